@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.22)
+project(aoctomap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every executable lands in <build>/bin, libraries in <build>/lib.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(AOCTOMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AOCTOMAP_BUILD_DEMOS "Build the demos" ON)
+option(AOCTOMAP_BUILD_BENCH "Build the benchmarks" ON)
+option(AOCTOMAP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+set(AOCTOMAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Public test data (Moving AI maps, point clouds); tests that need it skip when it is absent")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(AoctomapWarnings)
+include(AoctomapDependencies)
+
+if(AOCTOMAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(planners)
+add_subdirectory(apps)
+if(AOCTOMAP_BUILD_DEMOS)
+  add_subdirectory(demos)
+endif()
+if(AOCTOMAP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(AOCTOMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

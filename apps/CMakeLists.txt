@@ -1,0 +1,8 @@
+add_executable(aoctomap
+  aoctomap/main.cpp
+  aoctomap/cli.cpp
+  aoctomap/command_info.cpp
+  aoctomap/command_convert.cpp
+  aoctomap/command_scenes.cpp
+)
+target_link_libraries(aoctomap PRIVATE aoctomap::core Boost::program_options aoctomap_warnings)

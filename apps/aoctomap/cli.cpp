@@ -1,0 +1,170 @@
+#include "cli.h"
+
+#include "aoctomap/error.h"
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+namespace aoctomap::cli
+{
+    bool parseOptions(const std::string &command, const std::string &usage, const std::vector<std::string> &args,
+                      po::options_description &options, po::variables_map &values,
+                      const std::vector<std::string> &positional)
+    {
+        options.add_options()("help,h", "show this help");
+        po::positional_options_description positions;
+        for (const std::string &name : positional)
+            positions.add(name.c_str(), 1);
+        try
+        {
+            po::store(po::command_line_parser(args).options(options).positional(positions).run(), values);
+            if (values.count("help"))
+            {
+                std::cout << "usage: aoctomap " << command << " " << usage << "\n\n" << options << "\n";
+                return false;
+            }
+            po::notify(values);
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError(e.what());
+        }
+        return true;
+    }
+
+    void requireOneOf(const po::variables_map &values, std::initializer_list<const char *> flags)
+    {
+        int present = 0;
+        std::string names;
+        for (const char *flag : flags)
+        {
+            present += values.count(flag) ? 1 : 0;
+            if (!names.empty())
+                names += ", ";
+            names += "--";
+            names += flag;
+        }
+        if (present != 1)
+            throw UsageError("exactly one of " + names + " is required");
+    }
+
+    int runGuarded(const Command &command, const std::vector<std::string> &args)
+    {
+        try
+        {
+            return command.run(args);
+        }
+        catch (const UsageError &e)
+        {
+            std::cerr << "aoctomap " << command.name << ": " << e.what() << "\n"
+                      << "try 'aoctomap " << command.name << " --help'\n";
+            return 2;
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "aoctomap " << command.name << ": error: " << e.what() << "\n";
+            return 1;
+        }
+    }
+
+    std::string jsonString(const std::string &text)
+    {
+        std::string out = "\"";
+        for (const char c : text)
+        {
+            switch (c)
+            {
+                case '"':
+                    out += "\\\"";
+                    break;
+                case '\\':
+                    out += "\\\\";
+                    break;
+                case '\n':
+                    out += "\\n";
+                    break;
+                case '\t':
+                    out += "\\t";
+                    break;
+                default:
+                    if (static_cast<unsigned char>(c) < 0x20)
+                    {
+                        char buffer[8];
+                        std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+                        out += buffer;
+                    }
+                    else
+                        out += c;
+            }
+        }
+        return out + "\"";
+    }
+
+    namespace
+    {
+        std::string jsonNumber(double value)
+        {
+            if (!std::isfinite(value))
+                return "null";
+            char buffer[32];
+            return std::string(buffer, std::to_chars(buffer, buffer + sizeof(buffer), value).ptr);
+        }
+    }  // namespace
+
+    void JsonObject::key(const std::string &name)
+    {
+        if (!body_.empty())
+            body_ += ',';
+        body_ += jsonString(name) + ':';
+    }
+
+    JsonObject &JsonObject::add(const std::string &name, const std::string &value)
+    {
+        key(name);
+        body_ += jsonString(value);
+        return *this;
+    }
+
+    JsonObject &JsonObject::add(const std::string &name, double value)
+    {
+        key(name);
+        body_ += jsonNumber(value);
+        return *this;
+    }
+
+    JsonObject &JsonObject::add(const std::string &name, long long value)
+    {
+        key(name);
+        body_ += std::to_string(value);
+        return *this;
+    }
+
+    JsonObject &JsonObject::add(const std::string &name, bool value)
+    {
+        key(name);
+        body_ += value ? "true" : "false";
+        return *this;
+    }
+
+    JsonObject &JsonObject::add(const std::string &name, const std::vector<double> &values)
+    {
+        key(name);
+        body_ += '[';
+        for (std::size_t i = 0; i < values.size(); ++i)
+        {
+            if (i > 0)
+                body_ += ',';
+            body_ += jsonNumber(values[i]);
+        }
+        body_ += ']';
+        return *this;
+    }
+
+    JsonObject &JsonObject::addNull(const std::string &name)
+    {
+        key(name);
+        body_ += "null";
+        return *this;
+    }
+}  // namespace aoctomap::cli

@@ -1,0 +1,70 @@
+#pragma once
+// Shared plumbing of the aoctomap subcommands: option parsing with --help, the exit-code contract
+// (0 ok, 1 runtime error, 2 usage error) and one-line JSON output.
+
+#include <boost/program_options.hpp>
+
+#include <functional>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace aoctomap::cli
+{
+    namespace po = boost::program_options;
+
+    /// Wrong flags or values: printed with the usage line, exit status 2.
+    class UsageError : public std::runtime_error
+    {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+
+    struct Command
+    {
+        std::string name;
+        std::string summary;
+        std::function<int(const std::vector<std::string> &args)> run;
+    };
+
+    /// Parses args against `options` (plus --help). Returns false when --help was printed.
+    /// Positional names are given in order. Throws UsageError for anything malformed.
+    bool parseOptions(const std::string &command, const std::string &usage, const std::vector<std::string> &args,
+                      po::options_description &options, po::variables_map &values,
+                      const std::vector<std::string> &positional = {});
+
+    /// Throws UsageError unless exactly one of the flags is present.
+    void requireOneOf(const po::variables_map &values, std::initializer_list<const char *> flags);
+
+    /// Runs a command, turning exceptions into the message on stderr and the exit status.
+    int runGuarded(const Command &command, const std::vector<std::string> &args);
+
+    /// A flat JSON object written in insertion order, numbers in shortest round-trip form.
+    class JsonObject
+    {
+    public:
+        JsonObject &add(const std::string &key, const std::string &value);
+        JsonObject &add(const std::string &key, const char *value) { return add(key, std::string(value)); }
+        JsonObject &add(const std::string &key, double value);
+        JsonObject &add(const std::string &key, long long value);
+        JsonObject &add(const std::string &key, std::size_t value) { return add(key, static_cast<long long>(value)); }
+        JsonObject &add(const std::string &key, int value) { return add(key, static_cast<long long>(value)); }
+        JsonObject &add(const std::string &key, bool value);
+        JsonObject &add(const std::string &key, const std::vector<double> &values);
+        JsonObject &addNull(const std::string &key);
+        std::string str() const { return "{" + body_ + "}"; }
+
+    private:
+        void key(const std::string &name);
+        std::string body_;
+    };
+
+    /// Escapes a string for JSON.
+    std::string jsonString(const std::string &text);
+
+    int commandInfo(const std::vector<std::string> &args);
+    int commandConvert(const std::vector<std::string> &args);
+    int commandPerlin(const std::vector<std::string> &args);
+    int commandShapes(const std::vector<std::string> &args);
+}  // namespace aoctomap::cli

@@ -1,0 +1,49 @@
+// aoctomap: the command-line tool. `aoctomap SUBCOMMAND --flag value ...`; `--help` on each.
+
+#include "cli.h"
+
+#include <iostream>
+
+namespace
+{
+    using aoctomap::cli::Command;
+
+    const std::vector<Command> &commands()
+    {
+        static const std::vector<Command> all{
+            {"info", "format, point count and bounds of a cloud file", aoctomap::cli::commandInfo},
+            {"convert", "convert a cloud between xyz, ply and pcd", aoctomap::cli::commandConvert},
+            {"perlin", "generate a 2D Perlin-noise map as a point cloud", aoctomap::cli::commandPerlin},
+            {"shapes", "generate the 3D scene of non-convex shapes", aoctomap::cli::commandShapes},
+        };
+        return all;
+    }
+
+    void printUsage(std::ostream &out)
+    {
+        out << "usage: aoctomap SUBCOMMAND [--help] [options]\n\nsubcommands:\n";
+        for (const Command &command : commands())
+            out << "  " << command.name << std::string(10 - command.name.size(), ' ') << command.summary << "\n";
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc < 2)
+    {
+        printUsage(std::cerr);
+        return 2;
+    }
+    const std::string name = argv[1];
+    if (name == "--help" || name == "-h" || name == "help")
+    {
+        printUsage(std::cout);
+        return 0;
+    }
+    for (const Command &command : commands())
+        if (command.name == name)
+            return aoctomap::cli::runGuarded(command, std::vector<std::string>(argv + 2, argv + argc));
+    std::cerr << "aoctomap: unknown subcommand '" << name << "'\n";
+    printUsage(std::cerr);
+    return 2;
+}

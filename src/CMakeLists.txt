@@ -1,0 +1,22 @@
+# aoctomap::core: tree, grid, mapping, I/O and scene generators. No OMPL here.
+add_library(aoctomap_core
+  error.cpp
+  point_cloud.cpp
+  io/text_scanner.cpp
+  io/point_cloud_io.cpp
+  io/xyz.cpp
+  io/ply.cpp
+  io/pcd.cpp
+  io/octomap_bt.cpp
+  io/movingai.cpp
+  scenes/perlin_map.cpp
+  scenes/shapes_scene.cpp
+  render/image.cpp
+)
+add_library(aoctomap::core ALIAS aoctomap_core)
+set_target_properties(aoctomap_core PROPERTIES OUTPUT_NAME aoctomap_core EXPORT_NAME core)
+target_include_directories(aoctomap_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(aoctomap_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE aoctomap_warnings liblzf::liblzf PNG::PNG aoctomap_octomap TBB::tbb)

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# aoctomap_add_test(<name> <sources...>): one GoogleTest executable per folder of the code.
+function(aoctomap_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE aoctomap::core GTest::gtest_main GTest::gmock aoctomap_warnings)
+  target_compile_definitions(${name} PRIVATE
+    AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}"
+    AOCTOMAP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    AOCTOMAP_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
+  # Tests also reach the library's internal headers (src/) to test them directly.
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
+aoctomap_add_test(test_io
+  io/test_text_scanner.cpp
+  io/test_point_cloud_readers.cpp
+  io/test_point_cloud_roundtrip.cpp
+  io/test_point_cloud_malformed.cpp
+  io/test_movingai.cpp
+)
+target_link_libraries(test_io PRIVATE aoctomap_octomap)
+aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scene.cpp)
+aoctomap_add_test(test_render render/test_image.cpp)
+aoctomap_add_test(test_cli apps/test_cli.cpp)
+add_dependencies(test_cli aoctomap)
