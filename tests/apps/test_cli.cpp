@@ -1,0 +1,171 @@
+// The aoctomap command-line tool as a user runs it: exit codes (0 ok, 1 runtime error, 2 usage),
+// messages, and `info --json` on every real cloud of the shared data set.
+
+#include "aoctomap/io/point_cloud_io.h"
+
+#include "test_support.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+
+using ::testing::HasSubstr;
+
+namespace
+{
+    struct ToolRun
+    {
+        int status = -1;
+        std::string out, err;
+    };
+
+    std::string slurp(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    /// Runs bin/aoctomap with the given argument string (shell-quoted by the caller).
+    ToolRun runTool(const std::string &arguments)
+    {
+        const std::string tag = std::to_string(::getpid());
+        const std::string out = aoctomap::test::tmpPath("cli_out_" + tag), err = aoctomap::test::tmpPath("cli_err_" + tag);
+        const std::string command =
+            std::string(AOCTOMAP_BIN_DIR) + "/aoctomap " + arguments + " >" + out + " 2>" + err + " </dev/null";
+        const int raw = std::system(command.c_str());
+        ToolRun run;
+        run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        run.out = slurp(out);
+        run.err = slurp(err);
+        return run;
+    }
+
+    std::string lastLine(const std::string &text)
+    {
+        std::string line, last;
+        std::istringstream in(text);
+        while (std::getline(in, line))
+            if (!line.empty())
+                last = line;
+        return last;
+    }
+
+    long long jsonInteger(const std::string &json, const std::string &key)
+    {
+        const std::regex pattern("\"" + key + "\":(-?[0-9]+)");
+        std::smatch match;
+        if (!std::regex_search(json, match, pattern))
+            return -1;
+        return std::stoll(match[1]);
+    }
+}  // namespace
+
+TEST(Cli, UsageErrorsExitTwo)
+{
+    EXPECT_EQ(runTool("").status, 2);
+    const ToolRun unknown = runTool("frobnicate");
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_THAT(unknown.err, HasSubstr("unknown subcommand 'frobnicate'"));
+    const ToolRun missing = runTool("info");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_THAT(missing.err, HasSubstr("'--file' is required"));
+    const ToolRun flag = runTool("info x.pcd --colour red");
+    EXPECT_EQ(flag.status, 2);
+    EXPECT_THAT(flag.err, HasSubstr("unrecognised option '--colour'"));
+    const ToolRun encoding = runTool("convert a.pcd b.ply --encoding zip");
+    EXPECT_EQ(encoding.status, 2);
+    EXPECT_THAT(encoding.err, HasSubstr("--encoding 'zip'"));
+    const ToolRun number = runTool("perlin --seed abc --out x.xyz");
+    EXPECT_EQ(number.status, 2);
+    EXPECT_THAT(number.err, HasSubstr("seed"));
+}
+
+TEST(Cli, HelpExitsZero)
+{
+    const ToolRun top = runTool("--help");
+    EXPECT_EQ(top.status, 0);
+    for (const char *command : {"info", "convert", "perlin", "shapes"})
+    {
+        EXPECT_THAT(top.out, HasSubstr(command));
+        const ToolRun help = runTool(std::string(command) + " --help");
+        EXPECT_EQ(help.status, 0) << command;
+        EXPECT_THAT(help.out, HasSubstr(std::string("usage: aoctomap ") + command));
+    }
+}
+
+TEST(Cli, RuntimeErrorsExitOneWithTheFileInTheMessage)
+{
+    const ToolRun absent = runTool("info /no/such/cloud.pcd");
+    EXPECT_EQ(absent.status, 1);
+    EXPECT_THAT(absent.err, HasSubstr("/no/such/cloud.pcd: cannot open file for reading"));
+
+    const std::string bad = aoctomap::test::tmpPath("cli_bad.xyz");
+    std::ofstream(bad) << "1 2 3\n4 five 6\n";
+    const ToolRun malformed = runTool("info " + bad);
+    EXPECT_EQ(malformed.status, 1);
+    EXPECT_THAT(malformed.err, HasSubstr(bad + ":2: column 2: expected a number, found 'five'"));
+    EXPECT_EQ(malformed.out, "");
+}
+
+TEST(Cli, InfoJsonCountsEveryRealCloud)
+{
+    AOCTOMAP_REQUIRE_DATA("pointclouds");
+    const std::map<std::string, long long> expected{
+        {"capture0001.pcd", 249647}, {"capture0002.pcd", 249931}, {"frag_115.ply", 64365},
+        {"geb079.bt", 185673},       {"octomap_scan.dat", 88206}, {"office1.pcd", 254456},
+        {"redwood_livingroom_fragment.pcd", 113662}, {"room_scan1.pcd", 112586},
+    };
+    std::size_t seen = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(aoctomap::test::dataPath("pointclouds")))
+    {
+        const std::string name = entry.path().filename().string();
+        if (name == "SOURCES.md")
+            continue;
+        ASSERT_TRUE(expected.count(name)) << "no expected count for " << name;
+        const ToolRun run = runTool("info --json " + entry.path().string());
+        ASSERT_EQ(run.status, 0) << name << ": " << run.err;
+        const std::string json = lastLine(run.out);
+        EXPECT_EQ(jsonInteger(json, "points"), expected.at(name)) << json;
+        EXPECT_THAT(json, ::testing::MatchesRegex(R"(\{"format":"[a-z]+","points":[0-9]+,"min":\[.*\],"max":\[.*\]\})"));
+        ++seen;
+    }
+    EXPECT_EQ(seen, expected.size());
+}
+
+TEST(Cli, ConvertKeepsEveryPoint)
+{
+    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
+    const std::string in = aoctomap::test::dataPath("pointclouds/room_scan1.pcd");
+    const std::string ply = aoctomap::test::tmpPath("cli_room.ply"), xyz = aoctomap::test::tmpPath("cli_room.xyz");
+    ASSERT_EQ(runTool("convert " + in + " " + ply + " --encoding binary_big_endian").status, 0);
+    ASSERT_EQ(runTool("convert " + ply + " " + xyz).status, 0);
+    EXPECT_EQ(aoctomap::readPointCloud(xyz).points, aoctomap::readPointCloud(in).points);
+    EXPECT_EQ(runTool("convert " + in + " " + aoctomap::test::tmpPath("x.bt")).status, 2);
+}
+
+TEST(Cli, PerlinAndShapesWriteCloudsAndPictures)
+{
+    const std::string cloud = aoctomap::test::tmpPath("cli_perlin.pcd"), image = aoctomap::test::tmpPath("cli_perlin.png");
+    std::filesystem::remove(image);
+    const ToolRun perlin = runTool("perlin --seed 4 --points 35000 --out " + cloud + " --image " + image);
+    ASSERT_EQ(perlin.status, 0) << perlin.err;
+    EXPECT_TRUE(std::filesystem::exists(image));
+    const long long points = jsonInteger(lastLine(perlin.out), "points");
+    EXPECT_EQ(static_cast<long long>(aoctomap::readPointCloud(cloud).size()), points);
+    EXPECT_NEAR(static_cast<double>(points), 35000.0, 350.0);
+
+    const std::string shapes = aoctomap::test::tmpPath("cli_shapes.ply");
+    const ToolRun run = runTool("shapes --seed 2 --out " + shapes);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(static_cast<long long>(aoctomap::readPointCloud(shapes).size()), jsonInteger(lastLine(run.out), "points"));
+
+    EXPECT_EQ(runTool("perlin --seed 1 --width -5 --out " + cloud).status, 1);
+}

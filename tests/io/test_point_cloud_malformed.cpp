@@ -133,14 +133,16 @@ TEST_P(Malformed, GivesPreciseError)
         EXPECT_EQ(e.file(), name);
         EXPECT_EQ(e.unit(), bad.unit) << e.what();
         if (bad.position != anywhere)
+        {
             EXPECT_EQ(e.position(), bad.position) << e.what();
+        }
         EXPECT_THAT(e.what(), HasSubstr(bad.message));
         EXPECT_THAT(e.what(), HasSubstr(name));
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, Malformed, ::testing::ValuesIn(badFiles()),
-                         [](const auto &info) { return std::string(info.param.label); });
+                         [](const auto &testInfo) { return std::string(testInfo.param.label); });
 
 TEST(Malformed, BtInnerNodeBelowFinestDepth)
 {
@@ -178,7 +180,9 @@ TEST(Malformed, EveryTruncationOfARealFileFailsCleanly)
     const std::string ascii = formatPcd(cloud, CloudEncoding::Ascii, false);
     for (std::size_t cut = 0; cut + 1 < ascii.size(); ++cut)
         if (ascii[cut] == '\n')
+        {
             EXPECT_THROW(parsePcd(std::string_view(ascii).substr(0, cut + 1), "cut.pcd"), ParseError) << "cut at " << cut;
+        }
     const std::string ply = formatPly(cloud, CloudEncoding::Binary, false);
     for (std::size_t cut = 0; cut + 1 < ply.size(); ++cut)
         EXPECT_THROW(parsePly(std::string_view(ply).substr(0, cut), "cut.ply"), ParseError) << "cut at " << cut;

@@ -59,8 +59,8 @@ TEST_P(RealCloudTest, CountAndBoundsMatchSources)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealCloudTest, ::testing::ValuesIn(realClouds),
-                         [](const auto &info) {
-                             std::string name = info.param.file;
+                         [](const auto &testInfo) {
+                             std::string name = testInfo.param.file;
                              for (char &c : name)
                                  if (!std::isalnum(static_cast<unsigned char>(c)))
                                      c = '_';

@@ -75,7 +75,10 @@ TEST_P(RoundTrip, ReadsBackWhatWasWritten)
     {
         const PointCloud cloud = randomCloud(n, 7 + static_cast<unsigned>(n), 1e6);
         const PointCloud expected = e.doublePrecision ? cloud : asFloat(cloud);
-        const std::string path = test::tmpPath("roundtrip" + std::to_string(n) + e.extension);
+        // ctest runs the cases in parallel: one file name per case.
+        const std::string path = test::tmpPath("roundtrip_" + std::to_string(static_cast<int>(e.encoding)) +
+                                               (e.doublePrecision ? "_double_" : "_float_") + std::to_string(n) +
+                                               e.extension);
         writePointCloud(path, cloud, CloudWriteOptions{e.encoding, e.doublePrecision});
         const PointCloud back = readPointCloud(path);
         ASSERT_EQ(back.size(), n);
@@ -84,9 +87,9 @@ TEST_P(RoundTrip, ReadsBackWhatWasWritten)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllWriters, RoundTrip, ::testing::ValuesIn(encodings), [](const auto &info) {
-    return std::to_string(info.index) + "_" + std::string(cloudFormatName(info.param.format)) +
-           (info.param.doublePrecision ? "_double" : "_float");
+INSTANTIATE_TEST_SUITE_P(AllWriters, RoundTrip, ::testing::ValuesIn(encodings), [](const auto &testInfo) {
+    return std::to_string(testInfo.index) + "_" + std::string(cloudFormatName(testInfo.param.format)) +
+           (testInfo.param.doublePrecision ? "_double" : "_float");
 });
 
 TEST(RoundTrip, RealScanSurvivesEveryEncoding)

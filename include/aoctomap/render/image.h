@@ -53,6 +53,9 @@ namespace aoctomap
         double pixelsPerMetre() const { return scale_; }
         double px(double x) const { return margin_ + (x - minX_) * scale_; }
         double py(double y) const { return height_ - 1 - margin_ - (y - minY_) * scale_; }
+        /// The world point at pixel coordinates (the inverse of px/py); pixel i spans [i, i + 1).
+        double worldX(double pixelX) const { return minX_ + (pixelX - margin_) / scale_; }
+        double worldY(double pixelY) const { return minY_ + (height_ - 1 - margin_ - pixelY) / scale_; }
 
     private:
         double minX_, minY_, scale_;
