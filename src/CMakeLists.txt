@@ -12,6 +12,9 @@ add_library(aoctomap_core
   scenes/perlin_map.cpp
   scenes/shapes_scene.cpp
   render/image.cpp
+  grid/occupancy_grid.cpp
+  tree/adaptive_tree.cpp
+  tree/tree_queries.cpp
 )
 add_library(aoctomap::core ALIAS aoctomap_core)
 set_target_properties(aoctomap_core PROPERTIES OUTPUT_NAME aoctomap_core EXPORT_NAME core)

@@ -1,0 +1,102 @@
+#pragma once
+// OccupancyGrid<D>: the uniform grid map the planners search (the paper's Data Structure 1).
+// One bit per cell, row-major with x fastest. Every row of x starts on a 64-bit word and the
+// padding bits past the last column read as occupied, so a searcher can scan a row 64 cells per
+// word and stop at the map edge without a bounds check.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace aoctomap
+{
+    template <int D>
+    class OccupancyGrid
+    {
+        static_assert(D == 2 || D == 3, "OccupancyGrid is defined for 2 and 3 dimensions");
+
+    public:
+        using Cell = std::array<int, D>;
+        using Vector = Eigen::Matrix<double, D, 1>;
+
+        OccupancyGrid() = default;
+        /// All cells free. dims >= 1 on every axis and cellSize > 0 and finite, else InvalidArgument.
+        OccupancyGrid(const Cell &dims, double cellSize, const Vector &origin);
+
+        const Cell &dims() const { return dims_; }
+        double cellSize() const { return cellSize_; }
+        /// World position of the corner of cell (0, ..., 0).
+        const Vector &origin() const { return origin_; }
+        std::size_t cellCount() const;
+        std::size_t occupiedCount() const;
+
+        bool inside(const Cell &cell) const
+        {
+            for (int axis = 0; axis < D; ++axis)
+                if (cell[axis] < 0 || cell[axis] >= dims_[axis])
+                    return false;
+            return true;
+        }
+
+        /// Cells outside the grid read as occupied.
+        bool occupied(const Cell &cell) const
+        {
+            if (!inside(cell))
+                return true;
+            const std::size_t bit = bitIndex(cell);
+            return (words_[bit >> 6] >> (bit & 63)) & 1u;
+        }
+        bool free(const Cell &cell) const { return !occupied(cell); }
+        /// Cells outside the grid are ignored.
+        void setOccupied(const Cell &cell, bool value = true);
+        /// Marks every cell of the inclusive box [lo, hi], clipped to the grid.
+        void fillBox(Cell lo, Cell hi, bool value = true);
+
+        /// The cell holding p (floor of (p - origin) / cellSize); may lie outside the grid.
+        Cell cellOf(const Vector &p) const;
+        Vector cellCentre(const Cell &cell) const;
+        Vector cellMin(const Cell &cell) const;
+
+        /// Word-level access for row scans. A row is fixed by the cell's coordinates other than x.
+        std::size_t wordsPerRow() const { return wordsPerRow_; }
+        const std::uint64_t *rowWords(const Cell &cellInRow) const { return words_.data() + rowOffset(cellInRow); }
+        const std::vector<std::uint64_t> &words() const { return words_; }
+
+        /// Linear index of a cell, x fastest (for per-cell arrays of searchers): 0 .. cellCount()-1.
+        std::size_t linearIndex(const Cell &cell) const
+        {
+            std::size_t index = static_cast<std::size_t>(cell[D - 1]);
+            for (int axis = D - 2; axis >= 0; --axis)
+                index = index * static_cast<std::size_t>(dims_[axis]) + static_cast<std::size_t>(cell[axis]);
+            return index;
+        }
+        Cell cellAt(std::size_t linear) const;
+
+        bool operator==(const OccupancyGrid &other) const;
+
+    private:
+        std::size_t rowOffset(const Cell &cell) const
+        {
+            std::size_t row = 0;
+            for (int axis = D - 1; axis >= 1; --axis)
+                row = row * static_cast<std::size_t>(dims_[axis]) + static_cast<std::size_t>(cell[axis]);
+            return row * wordsPerRow_;
+        }
+        std::size_t bitIndex(const Cell &cell) const
+        {
+            return rowOffset(cell) * 64 + static_cast<std::size_t>(cell[0]);
+        }
+
+        Cell dims_{};
+        double cellSize_ = 1.0;
+        Vector origin_ = Vector::Zero();
+        std::size_t wordsPerRow_ = 0;
+        std::vector<std::uint64_t> words_;
+    };
+
+    extern template class OccupancyGrid<2>;
+    extern template class OccupancyGrid<3>;
+}  // namespace aoctomap

@@ -1,0 +1,194 @@
+#pragma once
+// AdaptiveTree<D>: the paper's adaptive quadtree (D = 2) / octree (D = 3), Data Structures 2 and 3
+// and Algorithm 1.
+//
+// - The domain is a cube (square) of edge L with its minimum corner at origin(); it is bisected on
+//   every axis at once, so a node at depth d is a cube of edge L / 2^d: its SplitBoundary. Its
+//   NodeBoundary is the tight axis-aligned box of the points below it.
+// - Sparse: a node exists only where points are. Nodes live in one flat array and refer to their
+//   parent and children by index (kNone where a child holds no point).
+// - Leaves own their points: a contiguous range of the tree's reordered point array. Internal
+//   nodes know how many points lie below them.
+// - Construction streams the points: a Morton (Z-order) key per point, an LSD radix sort on the
+//   bits that decide the leaf, then one pass that cuts the sorted keys into leaves and parents.
+// - Refinement (the paper's dynamic partition) splits chosen leaves one level, and insertion adds
+//   points; both touch only the nodes concerned, never rebuild the tree.
+//
+// A 2D tree reads x and y of each point and ignores z.
+
+#include "aoctomap/point_cloud.h"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace aoctomap
+{
+    /// How deep the tree goes: a fixed depth, the paper's MCR rule, or a leaf edge.
+    struct TreeResolution
+    {
+        enum class Kind
+        {
+            Depth,
+            Mcr,
+            LeafSize
+        };
+        Kind kind = Kind::Depth;
+        double value = 6;  ///< depth, MCR edge p, or leaf edge, by kind
+        double k = 2;      ///< MCR factor, k > 1
+
+        static TreeResolution depth(int d) { return {Kind::Depth, static_cast<double>(d), 2}; }
+        /// depth = ceil(log2(L / (k p))): leaves of edge <= k p.
+        static TreeResolution mcr(double p, double k = 2) { return {Kind::Mcr, p, k}; }
+        /// Leaves of exactly this edge: the domain grows to leafSize * 2^depth.
+        static TreeResolution leafSize(double s) { return {Kind::LeafSize, s, 2}; }
+    };
+
+    /// The paper's MCR rule: depth = ceil(log2(L / (k p))), at least 0. InvalidArgument unless
+    /// L > 0, p > 0 and k > 1 (all finite).
+    int depthFor(double L, double p, double k);
+
+    template <int D>
+    class AdaptiveTree
+    {
+        static_assert(D == 2 || D == 3, "AdaptiveTree is defined for 2 and 3 dimensions");
+
+    public:
+        using Vector = Eigen::Matrix<double, D, 1>;
+        using Box = Eigen::AlignedBox<double, D>;
+        using NodeIndex = std::int32_t;
+        static constexpr int kChildren = 1 << D;
+        /// Bits of each coordinate in a key: the deepest level a node can have.
+        static constexpr int kMaxDepth = D == 2 ? 31 : 21;
+        static constexpr NodeIndex kNone = -1;
+
+        struct Node
+        {
+            NodeIndex parent = kNone;
+            std::array<NodeIndex, kChildren> children;
+            /// Leaves: the range [begin, end) of points(). Internal nodes: unused (0, 0).
+            std::uint32_t begin = 0, end = 0;
+            /// Points below this node.
+            std::uint32_t count = 0;
+            std::uint8_t depth = 0;
+            /// Integer coordinates of the node's cell among the 2^depth cells per axis.
+            std::array<std::uint32_t, D> cell{};
+            /// Tight box of the points below (the paper's NodeBoundary).
+            Box nodeBoundary;
+
+            bool isLeaf() const
+            {
+                for (NodeIndex child : children)
+                    if (child != kNone)
+                        return false;
+                return true;
+            }
+        };
+
+        struct NearestPoint
+        {
+            std::size_t slot = 0;  ///< into point()
+            double distance = std::numeric_limits<double>::infinity();
+            bool found() const { return distance < std::numeric_limits<double>::infinity(); }
+        };
+
+        /// An empty tree over the unit cube at the origin.
+        AdaptiveTree();
+
+        /// Builds the tree over `cloud`. Without a domain the cloud's bounds are used, padded so no
+        /// point lies on the far faces; a given domain box must hold every point (its longest edge
+        /// becomes L, its minimum corner the origin). Throws InvalidArgument for non-finite points,
+        /// points outside the domain, an empty or non-finite domain, or a resolution that is out of
+        /// range or deeper than kMaxDepth.
+        AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution, const std::optional<Box> &domain = {});
+
+        // --- Shape -----------------------------------------------------------------------------
+        const Vector &origin() const { return origin_; }
+        /// Edge of the root cell.
+        double domainSize() const { return size_; }
+        Box domain() const { return Box(origin_, origin_ + Vector::Constant(size_)); }
+        /// The depth the tree was built at (refinement goes deeper).
+        int depth() const { return depth_; }
+        /// The deepest node present.
+        int maxDepth() const { return maxDepth_; }
+        double leafSize() const { return cellSize(depth_); }
+        double cellSize(int depth) const;
+
+        bool empty() const { return nodes_.empty(); }
+        NodeIndex root() const { return nodes_.empty() ? kNone : 0; }
+        const std::vector<Node> &nodes() const { return nodes_; }
+        const Node &node(NodeIndex index) const { return nodes_[static_cast<std::size_t>(index)]; }
+        std::size_t leafCount() const { return leafCount_; }
+        /// Points held (inserted ones included).
+        std::size_t pointCount() const { return livePoints_; }
+        /// The cell box of a node (the paper's SplitBoundary).
+        Box splitBoundary(NodeIndex index) const;
+
+        /// A leaf's points, and for each the index it had in the input cloud (inserted points
+        /// continue the numbering after the cloud's).
+        std::span<const Vector> leafPoints(NodeIndex leaf) const;
+        std::span<const std::uint32_t> leafInputIndices(NodeIndex leaf) const;
+        const Vector &point(std::size_t slot) const { return points_[slot]; }
+        /// Approximate heap bytes held by the tree.
+        std::size_t memoryBytes() const;
+
+        // --- Queries (const, exact) --------------------------------------------------------------
+        /// The leaf whose cell holds p, or kNone (outside the domain, or no points there).
+        NodeIndex leafAt(const Vector &p) const;
+        /// Leaves whose SplitBoundary intersects the closed box.
+        std::vector<NodeIndex> leavesInBox(const Box &box) const;
+        /// Calls visit(leafIndex) for every leaf, in Morton order of the build.
+        void forEachLeaf(const std::function<void(NodeIndex)> &visit) const;
+        /// Calls visit(nodeIndex) for every node whose SplitBoundary intersects the box, parents
+        /// before children; visit returns false to skip the node's children.
+        void visitNodes(const Box &box, const std::function<bool(NodeIndex)> &visit) const;
+        /// The nearest point to p and its distance; not found() on an empty tree.
+        NearestPoint nearest(const Vector &p) const;
+        /// Whether some point lies within distance r (<= r) of the segment a-b.
+        bool anyPointNearSegment(const Vector &a, const Vector &b, double r) const;
+        /// Whether some point lies within distance r (<= r) of p.
+        bool anyPointNear(const Vector &p, double r) const { return anyPointNearSegment(p, p, r); }
+
+        // --- Changes (local) ---------------------------------------------------------------------
+        /// Splits each given leaf one level, its points pushed into the new children. Returns the
+        /// new leaves. Throws InvalidArgument (and changes nothing) if an index is not a leaf or a
+        /// leaf is already at kMaxDepth.
+        std::vector<NodeIndex> subdivide(std::span<const NodeIndex> leaves);
+        /// Adds points to the tree: each goes into the leaf whose cell holds it, new nodes are made
+        /// down to depth() where there were none. Throws InvalidArgument (and changes nothing) for
+        /// a non-finite point or one outside the domain.
+        void insert(const PointCloud &cloud);
+
+    private:
+        using Key = std::uint64_t;
+
+        Key keyOf(const Vector &p) const;
+        int childDigit(Key key, int parentDepth) const;
+        NodeIndex newNode(NodeIndex parent, int depth, Key key);
+        void compact();
+
+        Vector origin_ = Vector::Zero();
+        double size_ = 1;
+        double keyScale_ = 0;  ///< 2^kMaxDepth / size_
+        int depth_ = 0;
+        int maxDepth_ = 0;
+        std::vector<Node> nodes_;
+        std::size_t leafCount_ = 0;
+        // Slots: points, their full-depth keys and input indices, grouped by leaf. Slots left by
+        // leaves that moved on insertion are garbage until the next compaction.
+        std::vector<Vector> points_;
+        std::vector<Key> keys_;
+        std::vector<std::uint32_t> inputIndex_;
+        std::size_t livePoints_ = 0;
+        std::uint32_t nextInputIndex_ = 0;
+    };
+
+    extern template class AdaptiveTree<2>;
+    extern template class AdaptiveTree<3>;
+}  // namespace aoctomap

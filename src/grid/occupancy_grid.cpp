@@ -1,0 +1,157 @@
+#include "aoctomap/grid/occupancy_grid.h"
+
+#include "aoctomap/error.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace aoctomap
+{
+    template <int D>
+    OccupancyGrid<D>::OccupancyGrid(const Cell &dims, double cellSize, const Vector &origin)
+      : dims_(dims), cellSize_(cellSize), origin_(origin)
+    {
+        if (!(cellSize > 0) || !std::isfinite(cellSize))
+            throw InvalidArgument("grid cell size " + std::to_string(cellSize) + " must be finite and > 0");
+        if (!origin.allFinite())
+            throw InvalidArgument("grid origin must be finite");
+        // Bounded so that every linear and bit index fits comfortably in 64 bits.
+        constexpr double maxCells = 1e11;
+        double cells = 1;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            if (dims[axis] < 1)
+                throw InvalidArgument("grid dimension " + std::to_string(axis) + " is " + std::to_string(dims[axis]) +
+                                      ", expected >= 1");
+            cells *= dims[axis];
+        }
+        if (cells > maxCells)
+            throw InvalidArgument("grid of " + std::to_string(cells) + " cells exceeds the limit of 1e11");
+        wordsPerRow_ = (static_cast<std::size_t>(dims[0]) + 63) / 64;
+        std::size_t rows = 1;
+        for (int axis = 1; axis < D; ++axis)
+            rows *= static_cast<std::size_t>(dims[axis]);
+        words_.assign(rows * wordsPerRow_, 0);
+        // Padding past the last column reads as occupied.
+        const unsigned tail = static_cast<unsigned>(dims[0] % 64);
+        if (tail != 0)
+        {
+            const std::uint64_t padding = ~std::uint64_t{0} << tail;
+            for (std::size_t row = 0; row < rows; ++row)
+                words_[row * wordsPerRow_ + wordsPerRow_ - 1] = padding;
+        }
+    }
+
+    template <int D>
+    std::size_t OccupancyGrid<D>::cellCount() const
+    {
+        if (words_.empty())
+            return 0;
+        std::size_t count = 1;
+        for (int axis = 0; axis < D; ++axis)
+            count *= static_cast<std::size_t>(dims_[axis]);
+        return count;
+    }
+
+    template <int D>
+    std::size_t OccupancyGrid<D>::occupiedCount() const
+    {
+        std::size_t bits = 0;
+        for (const std::uint64_t word : words_)
+            bits += static_cast<std::size_t>(std::popcount(word));
+        const std::size_t rows = wordsPerRow_ ? words_.size() / wordsPerRow_ : 0;
+        const std::size_t paddingPerRow = wordsPerRow_ * 64 - static_cast<std::size_t>(dims_[0]);
+        return bits - rows * (wordsPerRow_ ? paddingPerRow : 0);
+    }
+
+    template <int D>
+    void OccupancyGrid<D>::setOccupied(const Cell &cell, bool value)
+    {
+        if (!inside(cell))
+            return;
+        const std::size_t bit = bitIndex(cell);
+        const std::uint64_t mask = std::uint64_t{1} << (bit & 63);
+        if (value)
+            words_[bit >> 6] |= mask;
+        else
+            words_[bit >> 6] &= ~mask;
+    }
+
+    template <int D>
+    void OccupancyGrid<D>::fillBox(Cell lo, Cell hi, bool value)
+    {
+        for (int axis = 0; axis < D; ++axis)
+        {
+            lo[axis] = std::max(lo[axis], 0);
+            hi[axis] = std::min(hi[axis], dims_[axis] - 1);
+            if (lo[axis] > hi[axis])
+                return;
+        }
+        Cell cell = lo;
+        while (true)
+        {
+            for (cell[0] = lo[0]; cell[0] <= hi[0]; ++cell[0])
+                setOccupied(cell, value);
+            int axis = 1;
+            for (; axis < D; ++axis)
+            {
+                if (++cell[axis] <= hi[axis])
+                    break;
+                cell[axis] = lo[axis];
+            }
+            if (axis == D)
+                return;
+        }
+    }
+
+    template <int D>
+    typename OccupancyGrid<D>::Cell OccupancyGrid<D>::cellOf(const Vector &p) const
+    {
+        Cell cell;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            const double c = std::floor((p[axis] - origin_[axis]) / cellSize_);
+            cell[axis] = static_cast<int>(std::clamp(c, -2e9, 2e9));
+        }
+        return cell;
+    }
+
+    template <int D>
+    typename OccupancyGrid<D>::Vector OccupancyGrid<D>::cellMin(const Cell &cell) const
+    {
+        Vector p;
+        for (int axis = 0; axis < D; ++axis)
+            p[axis] = origin_[axis] + cell[axis] * cellSize_;
+        return p;
+    }
+
+    template <int D>
+    typename OccupancyGrid<D>::Vector OccupancyGrid<D>::cellCentre(const Cell &cell) const
+    {
+        return cellMin(cell) + Vector::Constant(cellSize_ / 2);
+    }
+
+    template <int D>
+    typename OccupancyGrid<D>::Cell OccupancyGrid<D>::cellAt(std::size_t linear) const
+    {
+        Cell cell;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            cell[axis] = static_cast<int>(linear % static_cast<std::size_t>(dims_[axis]));
+            linear /= static_cast<std::size_t>(dims_[axis]);
+        }
+        return cell;
+    }
+
+    template <int D>
+    bool OccupancyGrid<D>::operator==(const OccupancyGrid &other) const
+    {
+        return dims_ == other.dims_ && cellSize_ == other.cellSize_ && origin_ == other.origin_ && words_ == other.words_;
+    }
+
+    template class OccupancyGrid<2>;
+    template class OccupancyGrid<3>;
+}  // namespace aoctomap

@@ -1,0 +1,211 @@
+// AdaptiveTree queries. All are exact: the tree only prunes subtrees that cannot hold an answer
+// (by their NodeBoundary, or their SplitBoundary for cell queries); leaves are tested point by
+// point. Traversals use an explicit stack, so their depth does not grow the call stack.
+
+#include "aoctomap/tree/adaptive_tree.h"
+
+#include "aoctomap/error.h"
+
+#include "morton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace aoctomap
+{
+    namespace
+    {
+        /// Squared distance from p to the segment a-b.
+        template <typename Vector>
+        double segmentDistanceSquared(const Vector &p, const Vector &a, const Vector &b)
+        {
+            const Vector d = b - a;
+            const double length2 = d.squaredNorm();
+            double t = length2 > 0 ? (p - a).dot(d) / length2 : 0.0;
+            t = std::clamp(t, 0.0, 1.0);
+            return (a + t * d - p).squaredNorm();
+        }
+
+        /// Whether the segment a-b meets the closed box [lo, hi] (slab test).
+        template <typename Vector>
+        bool segmentMeetsBox(const Vector &a, const Vector &b, const Vector &lo, const Vector &hi)
+        {
+            double t0 = 0, t1 = 1;
+            for (int axis = 0; axis < a.size(); ++axis)
+            {
+                const double d = b[axis] - a[axis];
+                if (d == 0)
+                {
+                    if (a[axis] < lo[axis] || a[axis] > hi[axis])
+                        return false;
+                    continue;
+                }
+                double ta = (lo[axis] - a[axis]) / d, tb = (hi[axis] - a[axis]) / d;
+                if (ta > tb)
+                    std::swap(ta, tb);
+                t0 = std::max(t0, ta);
+                t1 = std::min(t1, tb);
+                if (t0 > t1)
+                    return false;
+            }
+            return true;
+        }
+    }  // namespace
+
+    template <int D>
+    typename AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::leafAt(const Vector &p) const
+    {
+        if (nodes_.empty() || !p.allFinite() || !domain().contains(p))
+            return kNone;
+        const Key key = keyOf(p);
+        NodeIndex current = 0;
+        while (!node(current).isLeaf())
+        {
+            current = node(current).children[childDigit(key, node(current).depth)];
+            if (current == kNone)
+                return kNone;
+        }
+        return current;
+    }
+
+    template <int D>
+    void AdaptiveTree<D>::visitNodes(const Box &box, const std::function<bool(NodeIndex)> &visit) const
+    {
+        if (nodes_.empty() || !splitBoundary(0).intersects(box))
+            return;
+        std::vector<NodeIndex> stack{0};
+        while (!stack.empty())
+        {
+            const NodeIndex current = stack.back();
+            stack.pop_back();
+            if (!visit(current))
+                continue;
+            const Node &n = node(current);
+            for (int c = kChildren - 1; c >= 0; --c)
+                if (n.children[c] != kNone && splitBoundary(n.children[c]).intersects(box))
+                    stack.push_back(n.children[c]);
+        }
+    }
+
+    template <int D>
+    std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::leavesInBox(const Box &box) const
+    {
+        std::vector<NodeIndex> leaves;
+        visitNodes(box, [&](NodeIndex index) {
+            if (node(index).isLeaf())
+                leaves.push_back(index);
+            return true;
+        });
+        return leaves;
+    }
+
+    template <int D>
+    void AdaptiveTree<D>::forEachLeaf(const std::function<void(NodeIndex)> &visit) const
+    {
+        if (nodes_.empty())
+            return;
+        std::vector<NodeIndex> stack{0};
+        while (!stack.empty())
+        {
+            const NodeIndex current = stack.back();
+            stack.pop_back();
+            const Node &n = node(current);
+            if (n.isLeaf())
+            {
+                visit(current);
+                continue;
+            }
+            for (int c = kChildren - 1; c >= 0; --c)
+                if (n.children[c] != kNone)
+                    stack.push_back(n.children[c]);
+        }
+    }
+
+    template <int D>
+    typename AdaptiveTree<D>::NearestPoint AdaptiveTree<D>::nearest(const Vector &p) const
+    {
+        NearestPoint best;
+        if (nodes_.empty() || livePoints_ == 0)
+            return best;
+        if (!p.allFinite())
+            throw InvalidArgument("nearest: query point is not finite");
+        double best2 = std::numeric_limits<double>::infinity();
+        struct Entry
+        {
+            NodeIndex index;
+            double distance2;
+        };
+        std::vector<Entry> stack{{0, node(0).nodeBoundary.squaredExteriorDistance(p)}};
+        std::array<Entry, kChildren> children;
+        while (!stack.empty())
+        {
+            const Entry entry = stack.back();
+            stack.pop_back();
+            if (entry.distance2 > best2)
+                continue;
+            const Node &n = node(entry.index);
+            if (n.isLeaf())
+            {
+                for (std::uint32_t s = n.begin; s < n.end; ++s)
+                {
+                    const double d2 = (points_[s] - p).squaredNorm();
+                    if (d2 < best2)
+                    {
+                        best2 = d2;
+                        best.slot = s;
+                    }
+                }
+                continue;
+            }
+            int count = 0;
+            for (NodeIndex child : n.children)
+                if (child != kNone)
+                    children[count++] = {child, node(child).nodeBoundary.squaredExteriorDistance(p)};
+            // Farthest first onto the stack, so the nearest child is searched next (insertion
+            // sort: at most 2^D entries).
+            for (int i = 1; i < count; ++i)
+                for (int j = i; j > 0 && children[j - 1].distance2 < children[j].distance2; --j)
+                    std::swap(children[j - 1], children[j]);
+            for (int c = 0; c < count; ++c)
+                if (children[c].distance2 <= best2)
+                    stack.push_back(children[c]);
+        }
+        best.distance = std::sqrt(best2);
+        return best;
+    }
+
+    template <int D>
+    bool AdaptiveTree<D>::anyPointNearSegment(const Vector &a, const Vector &b, double r) const
+    {
+        if (!a.allFinite() || !b.allFinite() || std::isnan(r))
+            throw InvalidArgument("segment query: endpoints and radius must be finite");
+        if (nodes_.empty() || livePoints_ == 0 || r < 0)
+            return false;
+        const double r2 = r * r;
+        // Boxes grow by a hair more than r so rounding never prunes a point at distance exactly r.
+        const Vector grow = Vector::Constant(r * (1 + 1e-12) + 1e-300);
+        std::vector<NodeIndex> stack{0};
+        while (!stack.empty())
+        {
+            const Node &n = node(stack.back());
+            stack.pop_back();
+            if (!segmentMeetsBox(a, b, Vector(n.nodeBoundary.min() - grow), Vector(n.nodeBoundary.max() + grow)))
+                continue;
+            if (n.isLeaf())
+            {
+                for (std::uint32_t s = n.begin; s < n.end; ++s)
+                    if (segmentDistanceSquared(points_[s], a, b) <= r2)
+                        return true;
+                continue;
+            }
+            for (NodeIndex child : n.children)
+                if (child != kNone)
+                    stack.push_back(child);
+        }
+        return false;
+    }
+
+    template class AdaptiveTree<2>;
+    template class AdaptiveTree<3>;
+}  // namespace aoctomap

@@ -1,0 +1,374 @@
+// AdaptiveTree against brute force: the structure's invariants and every query, on random clouds
+// in 2D and 3D, degenerate clouds, large offsets, and after refinement and insertion.
+
+#include "aoctomap/tree/adaptive_tree.h"
+
+#include "aoctomap/error.h"
+#include "tree/morton.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace aoctomap;
+
+namespace
+{
+    template <int D>
+    using Tree = AdaptiveTree<D>;
+
+    PointCloud randomCloud(std::size_t n, unsigned seed, double offset = 0, double scale = 10, int dims = 3)
+    {
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0, scale);
+        PointCloud cloud;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            Point3 p(offset + u(rng), offset + u(rng), dims == 3 ? offset + u(rng) : 0.0);
+            // Clusters and repeats, as scans have.
+            if (i % 7 == 3 && !cloud.points.empty())
+                p = cloud.points[rng() % cloud.points.size()];
+            cloud.points.push_back(p);
+        }
+        return cloud;
+    }
+
+    /// Every structural invariant, checked by walking the nodes and the input.
+    template <int D>
+    void checkInvariants(const Tree<D> &tree, const PointCloud &input)
+    {
+        using Vector = typename Tree<D>::Vector;
+        using Box = typename Tree<D>::Box;
+        ASSERT_EQ(tree.pointCount(), input.size());
+        if (input.empty())
+        {
+            EXPECT_TRUE(tree.empty());
+            return;
+        }
+        std::vector<int> seen(input.size(), 0);
+        std::size_t leaves = 0;
+        for (std::size_t i = 0; i < tree.nodes().size(); ++i)
+        {
+            const auto index = static_cast<typename Tree<D>::NodeIndex>(i);
+            const auto &n = tree.node(index);
+            ASSERT_GT(n.count, 0u) << "sparse: node " << i << " holds no point";
+            if (i == 0)
+                ASSERT_EQ(n.parent, Tree<D>::kNone);
+            else
+            {
+                ASSERT_NE(n.parent, Tree<D>::kNone);
+                const auto &p = tree.node(n.parent);
+                ASSERT_EQ(n.depth, p.depth + 1);
+                int digit = -1;
+                for (int c = 0; c < Tree<D>::kChildren; ++c)
+                    if (p.children[c] == index)
+                        digit = c;
+                ASSERT_GE(digit, 0) << "node " << i << " missing from its parent";
+                for (int axis = 0; axis < D; ++axis)
+                    ASSERT_EQ(n.cell[axis], 2 * p.cell[axis] + ((digit >> axis) & 1));
+            }
+            // Points below, by walking down.
+            Box tight;
+            tight.setEmpty();
+            std::uint32_t count = 0;
+            std::vector<typename Tree<D>::NodeIndex> stack{index};
+            while (!stack.empty())
+            {
+                const auto &m = tree.node(stack.back());
+                const auto mi = stack.back();
+                stack.pop_back();
+                if (m.isLeaf())
+                {
+                    for (const Vector &q : tree.leafPoints(mi))
+                        tight.extend(q);
+                    count += static_cast<std::uint32_t>(tree.leafPoints(mi).size());
+                }
+                for (auto c : m.children)
+                    if (c != Tree<D>::kNone)
+                        stack.push_back(c);
+            }
+            ASSERT_EQ(count, n.count) << "node " << i;
+            ASSERT_TRUE(tight.min() == n.nodeBoundary.min() && tight.max() == n.nodeBoundary.max()) << "node " << i;
+            ASSERT_TRUE(tree.splitBoundary(index).contains(n.nodeBoundary)) << "node " << i;
+            if (!n.isLeaf())
+                continue;
+            ++leaves;
+            ASSERT_GE(n.depth, tree.depth());
+            const auto points = tree.leafPoints(index);
+            const auto inputs = tree.leafInputIndices(index);
+            ASSERT_EQ(points.size(), inputs.size());
+            for (std::size_t k = 0; k < points.size(); ++k)
+            {
+                ASSERT_LT(inputs[k], input.size());
+                ++seen[inputs[k]];
+                ASSERT_EQ(points[k], Vector(input.points[inputs[k]].template head<D>()));
+                ASSERT_EQ(tree.leafAt(points[k]), index) << "a point's leaf must be the one holding it";
+            }
+        }
+        EXPECT_EQ(leaves, tree.leafCount());
+        for (std::size_t i = 0; i < seen.size(); ++i)
+            ASSERT_EQ(seen[i], 1) << "input point " << i << " held " << seen[i] << " times";
+    }
+
+    template <int D>
+    void checkQueries(const Tree<D> &tree, const PointCloud &input, unsigned seed)
+    {
+        using Vector = typename Tree<D>::Vector;
+        using Box = typename Tree<D>::Box;
+        std::mt19937_64 rng(seed);
+        const Box domain = tree.domain();
+        std::uniform_real_distribution<double> u(0, 1);
+        auto randomPoint = [&] {
+            Vector p;
+            for (int axis = 0; axis < D; ++axis)
+                p[axis] = domain.min()[axis] + (u(rng) * 1.2 - 0.1) * domain.sizes()[axis];
+            return p;
+        };
+        std::vector<typename Tree<D>::NodeIndex> allLeaves;
+        tree.forEachLeaf([&](auto leaf) { allLeaves.push_back(leaf); });
+        ASSERT_EQ(allLeaves.size(), tree.leafCount());
+        for (int q = 0; q < 60; ++q)
+        {
+            const Vector p = randomPoint();
+            // Nearest point, against every input point.
+            double best = std::numeric_limits<double>::infinity();
+            for (const Point3 &x : input.points)
+                best = std::min(best, (Vector(x.template head<D>()) - p).norm());
+            const auto nearest = tree.nearest(p);
+            if (input.empty())
+                EXPECT_FALSE(nearest.found());
+            else
+            {
+                ASSERT_TRUE(nearest.found());
+                EXPECT_DOUBLE_EQ(nearest.distance, best);
+                EXPECT_DOUBLE_EQ((tree.point(nearest.slot) - p).norm(), best);
+            }
+            // Segment within r, against every point with an independent distance formula.
+            const Vector b = randomPoint();
+            const double r = u(rng) * domain.sizes().maxCoeff() * 0.05;
+            bool expected = false;
+            for (const Point3 &x : input.points)
+            {
+                const Vector c = x.template head<D>();
+                const Vector ab = b - p;
+                const double t = std::clamp((c - p).dot(ab) / ab.dot(ab), 0.0, 1.0);
+                expected = expected || (p + t * ab - c).norm() <= r;
+            }
+            EXPECT_EQ(tree.anyPointNearSegment(p, b, r), expected);
+            // Leaves in a box: every leaf whose cell meets it.
+            Box box(p);
+            box.extend(b);
+            std::set<typename Tree<D>::NodeIndex> expectedLeaves;
+            for (auto leaf : allLeaves)
+                if (tree.splitBoundary(leaf).intersects(box))
+                    expectedLeaves.insert(leaf);
+            const auto found = tree.leavesInBox(box);
+            EXPECT_EQ(std::set<typename Tree<D>::NodeIndex>(found.begin(), found.end()), expectedLeaves);
+            // Leaf lookup: the leaf returned contains p; kNone means no leaf cell does.
+            const auto leaf = tree.leafAt(p);
+            if (leaf != Tree<D>::kNone)
+                EXPECT_TRUE(tree.splitBoundary(leaf).contains(p));
+            else
+                for (auto l : allLeaves)
+                {
+                    const Box cell = tree.splitBoundary(l);
+                    bool inside = true;
+                    for (int axis = 0; axis < D; ++axis)
+                        inside = inside && p[axis] >= cell.min()[axis] && p[axis] < cell.max()[axis];
+                    EXPECT_FALSE(inside) << "leaf " << l << " holds the query point";
+                }
+        }
+        // A point exactly at distance r counts as near.
+        if (!input.empty())
+        {
+            const Vector c = input.points[0].template head<D>();
+            Vector a = c, e = c;
+            a[0] += 0.5;
+            e[0] += 0.5;
+            e[1] += 1.0;
+            EXPECT_TRUE(tree.anyPointNearSegment(a, e, 0.5));
+        }
+    }
+
+    template <int D>
+    void buildAndCheck(const PointCloud &cloud, const TreeResolution &resolution, unsigned seed)
+    {
+        const Tree<D> tree(cloud, resolution);
+        checkInvariants(tree, cloud);
+        checkQueries(tree, cloud, seed);
+    }
+}  // namespace
+
+TEST(Morton, InterleaveMatchesBitByBit)
+{
+    std::mt19937_64 rng(1);
+    for (int i = 0; i < 1000; ++i)
+    {
+        const std::array<std::uint32_t, 3> q3{std::uint32_t(rng() & 0x1fffff), std::uint32_t(rng() & 0x1fffff),
+                                              std::uint32_t(rng() & 0x1fffff)};
+        std::uint64_t expected = 0;
+        for (int bit = 0; bit < 21; ++bit)
+            for (int axis = 0; axis < 3; ++axis)
+                expected |= std::uint64_t((q3[axis] >> bit) & 1) << (3 * bit + axis);
+        ASSERT_EQ(tree_detail::interleave<3>(q3), expected);
+        ASSERT_EQ(tree_detail::cellOfPrefix<3>(expected, 21), q3);
+        const std::array<std::uint32_t, 2> q2{std::uint32_t(rng() & 0x7fffffff), std::uint32_t(rng() & 0x7fffffff)};
+        expected = 0;
+        for (int bit = 0; bit < 31; ++bit)
+            for (int axis = 0; axis < 2; ++axis)
+                expected |= std::uint64_t((q2[axis] >> bit) & 1) << (2 * bit + axis);
+        ASSERT_EQ(tree_detail::interleave<2>(q2), expected);
+        ASSERT_EQ(tree_detail::cellOfPrefix<2>(expected, 31), q2);
+    }
+}
+
+TEST(DepthFor, McrRule)
+{
+    EXPECT_EQ(depthFor(200, 1.5, 2), 7);  // log2(200 / 3) = 6.06
+    EXPECT_EQ(depthFor(256, 1, 2), 7);    // exactly 2^7: leaves of edge k p
+    EXPECT_EQ(depthFor(1, 5, 2), 0);
+    EXPECT_THROW(depthFor(200, 0, 2), InvalidArgument);
+    EXPECT_THROW(depthFor(200, 1, 1), InvalidArgument);
+    EXPECT_THROW(depthFor(-1, 1, 2), InvalidArgument);
+}
+
+TEST(AdaptiveTree, RandomClouds2D)
+{
+    for (unsigned seed = 0; seed < 6; ++seed)
+        for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{500}, std::size_t{4000}})
+            buildAndCheck<2>(randomCloud(n, seed, 0, 10, 2), TreeResolution::depth(static_cast<int>(seed % 7)), seed);
+}
+
+TEST(AdaptiveTree, RandomClouds3D)
+{
+    for (unsigned seed = 0; seed < 6; ++seed)
+        for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{500}, std::size_t{4000}})
+            buildAndCheck<3>(randomCloud(n, seed), TreeResolution::mcr(0.2 + 0.1 * seed), seed);
+}
+
+TEST(AdaptiveTree, IdenticalPointsAndLargeOffsets)
+{
+    PointCloud same;
+    same.points.assign(300, Point3(1e6 + 0.25, -1e6, 7));
+    buildAndCheck<3>(same, TreeResolution::depth(5), 1);
+    buildAndCheck<2>(same, TreeResolution::leafSize(0.5), 2);
+    buildAndCheck<3>(randomCloud(2000, 9, 1e6, 50), TreeResolution::leafSize(0.7), 3);
+    buildAndCheck<2>(randomCloud(2000, 10, -1e6, 50, 2), TreeResolution::mcr(0.3, 3), 4);
+}
+
+TEST(AdaptiveTree, PointsOnTheFacesOfAGivenDomain)
+{
+    PointCloud cloud = randomCloud(1000, 5);
+    for (double x : {0.0, 10.0})
+        for (double y : {0.0, 10.0})
+            cloud.points.emplace_back(x, y, 5.0);
+    const Tree<3>::Box domain(Tree<3>::Vector(0, 0, 0), Tree<3>::Vector(10, 10, 10));
+    const Tree<3> tree(cloud, TreeResolution::depth(4), domain);
+    EXPECT_EQ(tree.domainSize(), 10);
+    EXPECT_EQ(tree.leafSize(), 10.0 / 16);
+    checkInvariants(tree, cloud);
+    checkQueries(tree, cloud, 7);
+}
+
+TEST(AdaptiveTree, ResolutionRules)
+{
+    const PointCloud cloud = randomCloud(500, 2, 0, 200, 2);
+    const Tree<2> mcr(cloud, TreeResolution::mcr(1.5, 2));
+    EXPECT_LE(mcr.leafSize(), 3.0);
+    EXPECT_GT(mcr.leafSize(), 1.5);
+    const Tree<2> leaf(cloud, TreeResolution::leafSize(3.0));
+    EXPECT_EQ(leaf.leafSize(), 3.0);
+    EXPECT_GE(leaf.domainSize(), 200 * (1 - 1e-9));
+    EXPECT_EQ(leaf.depth(), 7);  // 3 * 2^7 = 384 covers 200
+    EXPECT_THROW(Tree<3>(cloud, TreeResolution::depth(22)), InvalidArgument);
+    EXPECT_THROW(Tree<3>(cloud, TreeResolution::mcr(1e-9)), InvalidArgument);
+    EXPECT_THROW(Tree<2>(cloud, TreeResolution::leafSize(-1)), InvalidArgument);
+    PointCloud bad = cloud;
+    bad.points[3].y() = std::nan("");
+    EXPECT_THROW(Tree<2>(bad, TreeResolution::depth(3)), InvalidArgument);
+    const Tree<2>::Box small(Tree<2>::Vector(0, 0), Tree<2>::Vector(50, 50));
+    EXPECT_THROW(Tree<2>(cloud, TreeResolution::depth(3), small), InvalidArgument);
+}
+
+TEST(AdaptiveTree, SubdivideKeepsInvariants)
+{
+    for (unsigned seed = 0; seed < 4; ++seed)
+    {
+        const PointCloud cloud = randomCloud(3000, seed + 20);
+        Tree<3> tree(cloud, TreeResolution::depth(3));
+        std::mt19937 rng(seed);
+        for (int round = 0; round < 4; ++round)
+        {
+            std::vector<Tree<3>::NodeIndex> chosen;
+            tree.forEachLeaf([&](auto leaf) {
+                if (rng() % 3 == 0)
+                    chosen.push_back(leaf);
+            });
+            const std::size_t before = tree.leafCount();
+            const auto created = tree.subdivide(chosen);
+            EXPECT_EQ(tree.leafCount(), before - chosen.size() + created.size());
+            for (auto leaf : chosen)
+                EXPECT_FALSE(tree.node(leaf).isLeaf());
+            checkInvariants(tree, cloud);
+        }
+        EXPECT_GT(tree.maxDepth(), 3);
+        checkQueries(tree, cloud, seed);
+    }
+}
+
+TEST(AdaptiveTree, InsertKeepsInvariants)
+{
+    for (unsigned seed = 0; seed < 4; ++seed)
+    {
+        PointCloud all = randomCloud(2000, seed + 40, 0, 10, 2);
+        const Tree<2>::Box domain(Tree<2>::Vector(0, 0), Tree<2>::Vector(10, 10));
+        Tree<2> tree(all, TreeResolution::depth(4), domain);
+        std::vector<Tree<2>::NodeIndex> some;
+        tree.forEachLeaf([&](auto leaf) {
+            if (some.size() < 10)
+                some.push_back(leaf);
+        });
+        tree.subdivide(some);
+        for (int round = 0; round < 5; ++round)
+        {
+            // Some batches land in empty regions (new branches), some in existing leaves.
+            PointCloud batch = randomCloud(300 + 200 * round, seed * 10 + round, 0, round % 2 ? 10 : 3, 2);
+            tree.insert(batch);
+            all.points.insert(all.points.end(), batch.points.begin(), batch.points.end());
+            checkInvariants(tree, all);
+        }
+        checkQueries(tree, all, seed);
+    }
+}
+
+TEST(AdaptiveTree, InsertIntoAnEmptyTree)
+{
+    const Tree<3>::Box domain(Tree<3>::Vector(-5, -5, -5), Tree<3>::Vector(5, 5, 5));
+    Tree<3> tree(PointCloud{}, TreeResolution::depth(5), domain);
+    EXPECT_TRUE(tree.empty());
+    PointCloud batch = randomCloud(500, 3, -5, 10);
+    tree.insert(batch);
+    checkInvariants(tree, batch);
+    checkQueries(tree, batch, 1);
+}
+
+TEST(AdaptiveTree, BadChangesChangeNothing)
+{
+    const PointCloud cloud = randomCloud(500, 8);
+    Tree<3> tree(cloud, TreeResolution::depth(3));
+    const auto nodes = tree.nodes().size();
+    const std::vector<Tree<3>::NodeIndex> notLeaves{0};
+    EXPECT_THROW(tree.subdivide(notLeaves), InvalidArgument);
+    const std::vector<Tree<3>::NodeIndex> outOfRange{999999};
+    EXPECT_THROW(tree.subdivide(outOfRange), InvalidArgument);
+    PointCloud outside = randomCloud(10, 1);
+    outside.points[7] = Point3(100, 0, 0);
+    EXPECT_THROW(tree.insert(outside), InvalidArgument);
+    PointCloud nan = randomCloud(10, 1);
+    nan.points[2].z() = std::nan("");
+    EXPECT_THROW(tree.insert(nan), InvalidArgument);
+    EXPECT_EQ(tree.nodes().size(), nodes);
+    checkInvariants(tree, cloud);
+    EXPECT_THROW(tree.nearest(Tree<3>::Vector(std::nan(""), 0, 0)), InvalidArgument);
+}
