@@ -4,5 +4,6 @@ add_executable(aoctomap
   aoctomap/command_info.cpp
   aoctomap/command_convert.cpp
   aoctomap/command_scenes.cpp
+  aoctomap/command_tree.cpp
 )
 target_link_libraries(aoctomap PRIVATE aoctomap::core Boost::program_options aoctomap_warnings)

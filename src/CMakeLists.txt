@@ -13,8 +13,10 @@ add_library(aoctomap_core
   scenes/shapes_scene.cpp
   render/image.cpp
   grid/occupancy_grid.cpp
+  grid/grid_mapping.cpp
   tree/adaptive_tree.cpp
   tree/tree_queries.cpp
+  tree/tree_octomap.cpp
 )
 add_library(aoctomap::core ALIAS aoctomap_core)
 set_target_properties(aoctomap_core PROPERTIES OUTPUT_NAME aoctomap_core EXPORT_NAME core)
@@ -23,3 +25,14 @@ target_include_directories(aoctomap_core
 target_link_libraries(aoctomap_core
   PUBLIC Eigen3::Eigen
   PRIVATE aoctomap_warnings liblzf::liblzf PNG::PNG aoctomap_octomap TBB::tbb)
+
+# aoctomap::cgal: convex hulls. CGAL stays in this one small library, out of public headers: it is
+# slow to compile and adds -frounding-math to every file of a target that links it.
+add_library(aoctomap_cgal geometry/convex_hull.cpp)
+add_library(aoctomap::cgal ALIAS aoctomap_cgal)
+set_target_properties(aoctomap_cgal PROPERTIES OUTPUT_NAME aoctomap_cgal EXPORT_NAME cgal)
+target_include_directories(aoctomap_cgal
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(aoctomap_cgal
+  PUBLIC aoctomap_core
+  PRIVATE CGAL::CGAL aoctomap_warnings)

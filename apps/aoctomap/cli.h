@@ -67,4 +67,5 @@ namespace aoctomap::cli
     int commandConvert(const std::vector<std::string> &args);
     int commandPerlin(const std::vector<std::string> &args);
     int commandShapes(const std::vector<std::string> &args);
+    int commandTree(const std::vector<std::string> &args);
 }  // namespace aoctomap::cli

@@ -15,6 +15,7 @@ namespace
             {"convert", "convert a cloud between xyz, ply and pcd", aoctomap::cli::commandConvert},
             {"perlin", "generate a 2D Perlin-noise map as a point cloud", aoctomap::cli::commandPerlin},
             {"shapes", "generate the 3D scene of non-convex shapes", aoctomap::cli::commandShapes},
+            {"tree", "build the adaptive tree of a cloud; export .bt or a picture", aoctomap::cli::commandTree},
         };
         return all;
     }

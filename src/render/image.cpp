@@ -61,6 +61,14 @@ namespace aoctomap
                 set(x, y, colour);
     }
 
+    void Image::strokeRect(int x0, int y0, int x1, int y1, Rgb colour)
+    {
+        fillRect(x0, y0, x1, y0, colour);
+        fillRect(x0, y1, x1, y1, colour);
+        fillRect(x0, y0, x0, y1, colour);
+        fillRect(x1, y0, x1, y1, colour);
+    }
+
     void Image::drawLine(double x0, double y0, double x1, double y1, Rgb colour, double thickness)
     {
         // Stamps discs along the segment: simple, and thick lines get round joints for free.

@@ -86,7 +86,14 @@ namespace aoctomap
         else
         {
             origin_ = n > 0 ? bounds.min() : Vector::Zero();
-            extent = n > 0 ? bounds.sizes().maxCoeff() : 0.0;
+            if (resolution.kind == TreeResolution::Kind::LeafSize)
+            {
+                // Leaves on the world grid of their edge (k s, as OctoMap's voxels are), so a
+                // tree and a voxel map of the same resolution share their cells.
+                for (int axis = 0; axis < D; ++axis)
+                    origin_[axis] = std::floor(origin_[axis] / resolution.value) * resolution.value;
+            }
+            extent = n > 0 ? (bounds.max() - origin_).maxCoeff() : 0.0;
             // Pad so no point lies on the far faces (relative and absolute, for large offsets).
             const double magnitude = n > 0 ? std::max(bounds.min().cwiseAbs().maxCoeff(), bounds.max().cwiseAbs().maxCoeff()) : 0.0;
             const double base = resolution.kind == TreeResolution::Kind::Depth ? 1.0

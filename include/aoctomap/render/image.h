@@ -30,6 +30,8 @@ namespace aoctomap
         void blend(int x, int y, Rgb colour, double alpha);
         /// Inclusive rectangle, corners in any order.
         void fillRect(int x0, int y0, int x1, int y1, Rgb colour);
+        /// The one-pixel outline of the inclusive rectangle.
+        void strokeRect(int x0, int y0, int x1, int y1, Rgb colour);
         void drawLine(double x0, double y0, double x1, double y1, Rgb colour, double thickness = 1.0);
         void fillCircle(double cx, double cy, double radius, Rgb colour);
         /// Writes an 8-bit RGB PNG; throws Error naming the file on failure.

@@ -102,7 +102,8 @@ namespace aoctomap
         AdaptiveTree();
 
         /// Builds the tree over `cloud`. Without a domain the cloud's bounds are used, padded so no
-        /// point lies on the far faces; a given domain box must hold every point (its longest edge
+        /// point lies on the far faces (with a leaf size, the origin is also moved down onto a
+        /// multiple of it, so leaves sit on the world grid of that edge); a given domain box must hold every point (its longest edge
         /// becomes L, its minimum corner the origin). Throws InvalidArgument for non-finite points,
         /// points outside the domain, an empty or non-finite domain, or a resolution that is out of
         /// range or deeper than kMaxDepth.

@@ -1,0 +1,88 @@
+#include "aoctomap/grid/grid_mapping.h"
+
+#include "aoctomap/error.h"
+
+#include <cmath>
+#include <string>
+
+namespace aoctomap
+{
+    template <int D>
+    OccupancyGrid<D> emptyGridOver(const Eigen::AlignedBox<double, D> &region, double cellSize)
+    {
+        if (region.isEmpty() || !region.min().allFinite() || !region.max().allFinite())
+            throw InvalidArgument("grid region must be a non-empty finite box");
+        if (!(cellSize > 0) || !std::isfinite(cellSize))
+            throw InvalidArgument("grid cell size " + std::to_string(cellSize) + " must be finite and > 0");
+        typename OccupancyGrid<D>::Cell dims;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            const double cells = std::ceil(region.sizes()[axis] / cellSize - 1e-9);
+            if (cells > 1e9)
+                throw InvalidArgument("grid of cell size " + std::to_string(cellSize) + " over the region needs " +
+                                      std::to_string(cells) + " cells on axis " + std::to_string(axis));
+            dims[axis] = std::max(1, static_cast<int>(cells));
+        }
+        return OccupancyGrid<D>(dims, cellSize, region.min());
+    }
+
+    template <int D>
+    void mapFixed(const AdaptiveTree<D> &tree, double inflation, OccupancyGrid<D> &grid)
+    {
+        using Cell = typename OccupancyGrid<D>::Cell;
+        using Vector = typename AdaptiveTree<D>::Vector;
+        if (!(inflation >= 0) || !std::isfinite(inflation))
+            throw InvalidArgument("inflation radius " + std::to_string(inflation) + " must be finite and >= 0");
+        const double s = grid.cellSize();
+        const double r2 = inflation * inflation;
+        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
+            const auto &box = tree.node(leaf).nodeBoundary;
+            const Cell lo = grid.cellOf(Vector(box.min().array() - inflation));
+            const Cell hi = grid.cellOf(Vector(box.max().array() + inflation));
+            if (lo == hi)
+            {
+                // Every point of the leaf, grown by the inflation, stays in one cell.
+                grid.setOccupied(lo);
+                return;
+            }
+            if (inflation == 0)
+            {
+                for (const Vector &p : tree.leafPoints(leaf))
+                    grid.setOccupied(grid.cellOf(p));
+                return;
+            }
+            // Cells the grown points may reach, each marked when a point is within the radius of
+            // its box (exact squared distance from the point to the box).
+            for (const Vector &p : tree.leafPoints(leaf))
+            {
+                const Cell a = grid.cellOf(Vector(p.array() - inflation));
+                const Cell b = grid.cellOf(Vector(p.array() + inflation));
+                Cell cell = a;
+                while (true)
+                {
+                    if (!grid.occupied(cell))
+                    {
+                        const Vector lower = grid.cellMin(cell);
+                        const Eigen::AlignedBox<double, D> cellBox(lower, lower + Vector::Constant(s));
+                        if (cellBox.squaredExteriorDistance(p) <= r2)
+                            grid.setOccupied(cell);
+                    }
+                    int axis = 0;
+                    for (; axis < D; ++axis)
+                    {
+                        if (++cell[axis] <= b[axis])
+                            break;
+                        cell[axis] = a[axis];
+                    }
+                    if (axis == D)
+                        break;
+                }
+            }
+        });
+    }
+
+    template OccupancyGrid<2> emptyGridOver<2>(const Eigen::AlignedBox<double, 2> &, double);
+    template OccupancyGrid<3> emptyGridOver<3>(const Eigen::AlignedBox<double, 3> &, double);
+    template void mapFixed<2>(const AdaptiveTree<2> &, double, OccupancyGrid<2> &);
+    template void mapFixed<3>(const AdaptiveTree<3> &, double, OccupancyGrid<3> &);
+}  // namespace aoctomap
