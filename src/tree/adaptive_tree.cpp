@@ -136,7 +136,7 @@ namespace aoctomap
             return;
 
         // Keys, sorted on the bits that decide the leaf at depth_.
-        std::vector<KeyedSlot> records(n);
+        tree_detail::KeyedSlots records(n);
         for (std::size_t i = 0; i < n; ++i)
             records[i] = KeyedSlot{keyOf(project<D>(cloud.points[i])), static_cast<std::uint32_t>(i)};
         const int leafShift = D * (kMaxDepth - depth_);
@@ -303,7 +303,7 @@ namespace aoctomap
                                       std::to_string(kMaxDepth));
         }
         std::vector<NodeIndex> created;
-        std::vector<KeyedSlot> records;
+        tree_detail::KeyedSlots records;
         std::vector<Vector> movedPoints;
         std::vector<std::uint32_t> movedInput;
         for (NodeIndex leaf : leaves)
@@ -448,9 +448,9 @@ namespace aoctomap
     template <int D>
     void AdaptiveTree<D>::compact()
     {
-        std::vector<Vector> points;
-        std::vector<Key> keys;
-        std::vector<std::uint32_t> input;
+        LargeArray<Vector> points;
+        LargeArray<Key> keys;
+        LargeArray<std::uint32_t> input;
         points.reserve(livePoints_);
         keys.reserve(livePoints_);
         input.reserve(livePoints_);

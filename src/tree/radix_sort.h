@@ -2,6 +2,8 @@
 // Internal: LSD radix sort of (key, payload) records on a bit field of the key. Linear in the
 // number of records, stable, and passes whose digit is the same for every record are skipped.
 
+#include "aoctomap/detail/huge_page_allocator.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -15,10 +17,12 @@ namespace aoctomap::tree_detail
         std::uint32_t index;
     };
 
+    using KeyedSlots = std::vector<KeyedSlot, detail::HugePageAllocator<KeyedSlot>>;
+
     /// Sorts by (key >> shift) & ((1 << bits) - 1), bits <= 64 - shift, 8 bits per pass.
-    inline void radixSort(std::vector<KeyedSlot> &records, int shift, int bits)
+    inline void radixSort(KeyedSlots &records, int shift, int bits)
     {
-        std::vector<KeyedSlot> buffer(records.size());
+        KeyedSlots buffer(records.size());
         for (int low = 0; low < bits; low += 8)
         {
             const int width = bits - low < 8 ? bits - low : 8;

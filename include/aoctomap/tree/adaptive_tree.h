@@ -16,6 +16,7 @@
 //
 // A 2D tree reads x and y of each point and ignores z.
 
+#include "aoctomap/detail/huge_page_allocator.h"
 #include "aoctomap/point_cloud.h"
 
 #include <Eigen/Geometry>
@@ -183,9 +184,11 @@ namespace aoctomap
         std::size_t leafCount_ = 0;
         // Slots: points, their full-depth keys and input indices, grouped by leaf. Slots left by
         // leaves that moved on insertion are garbage until the next compaction.
-        std::vector<Vector> points_;
-        std::vector<Key> keys_;
-        std::vector<std::uint32_t> inputIndex_;
+        template <typename T>
+        using LargeArray = std::vector<T, detail::HugePageAllocator<T>>;
+        LargeArray<Vector> points_;
+        LargeArray<Key> keys_;
+        LargeArray<std::uint32_t> inputIndex_;
         std::size_t livePoints_ = 0;
         std::uint32_t nextInputIndex_ = 0;
     };

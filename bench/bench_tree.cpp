@@ -1,0 +1,144 @@
+// The paper's tree tables: build time for depths 4..8 on four scenes (Perlin 35k, the shapes scene,
+// room_scan1.pcd, office1.pcd) with octomap::OcTree::updateNode on the same points at the same leaf
+// size beside each, memory per point, and fixed-grid mapping and one-level partition times per
+// depth; then the 1.2M-point Perlin map at depth 8 as a throughput figure.
+// Usage: bench_tree [--data DIR] [--csv OUT] [--repeats N]
+
+#include "bench_common.h"
+
+#include "aoctomap/grid/grid_mapping.h"
+#include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/scenes/perlin_map.h"
+#include "aoctomap/scenes/shapes_scene.h"
+#include "aoctomap/tree/adaptive_tree.h"
+
+#include <octomap/OcTree.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+using namespace aoctomap;
+
+namespace
+{
+    struct Scene
+    {
+        std::string name;
+        PointCloud cloud;
+        int dim;
+    };
+
+    struct Row
+    {
+        std::string scene;
+        std::size_t points;
+        int depth;
+        double leafSize, buildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, partitionMs;
+    };
+
+    double octomapBuildMs(const PointCloud &cloud, double resolution, double &bytesPerPoint)
+    {
+        octomap::OcTree map(resolution);
+        const double ms = bench::timeMs([&] {
+            for (const Point3 &p : cloud.points)
+                map.updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                static_cast<float>(p.z())),
+                               true);
+        });
+        bytesPerPoint = static_cast<double>(map.memoryUsage()) / static_cast<double>(cloud.size());
+        return ms;
+    }
+
+    template <int D>
+    Row measure(const Scene &scene, int depth, int repeats, bool withOctomap)
+    {
+        Row row{scene.name, scene.cloud.size(), depth, 0, 0, 0, 0, 0, 0, 0};
+        std::vector<double> build, mapping, partition;
+        for (int r = 0; r < repeats; ++r)
+        {
+            std::optional<AdaptiveTree<D>> tree;
+            build.push_back(bench::timeMs([&] { tree.emplace(scene.cloud, TreeResolution::depth(depth)); }));
+            row.leafSize = tree->leafSize();
+            row.bytesPerPoint = static_cast<double>(tree->memoryBytes()) / static_cast<double>(scene.cloud.size());
+            OccupancyGrid<D> grid = emptyGridOver<D>(tree->domain(), tree->leafSize());
+            mapping.push_back(bench::timeMs([&] { mapFixed(*tree, 0.0, grid); }));
+            std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
+            tree->forEachLeaf([&](auto leaf) { leaves.push_back(leaf); });
+            partition.push_back(bench::timeMs([&] { tree->subdivide(leaves); }));
+        }
+        row.buildMs = bench::median(build);
+        row.mappingMs = bench::median(mapping);
+        row.partitionMs = bench::median(partition);
+        if (withOctomap)
+            row.octomapMs = octomapBuildMs(scene.cloud, row.leafSize, row.octomapBytesPerPoint);
+        return row;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string data = AOCTOMAP_DATA_DIR, csvPath;
+    int repeats = 5;
+    for (int i = 1; i + 1 < argc; i += 2)
+    {
+        const std::string flag = argv[i];
+        if (flag == "--data")
+            data = argv[i + 1];
+        else if (flag == "--csv")
+            csvPath = argv[i + 1];
+        else if (flag == "--repeats")
+            repeats = std::max(1, std::atoi(argv[i + 1]));
+        else
+        {
+            std::cerr << "usage: bench_tree [--data DIR] [--csv OUT] [--repeats N]\n";
+            return 2;
+        }
+    }
+
+    std::vector<Scene> scenes;
+    scenes.push_back({"perlin-35k", PerlinMap(PerlinMap::small(1)).samplePoints(), 2});
+    scenes.push_back({"shapes", generateShapesScene(ShapesSceneOptions{}), 3});
+    for (const char *file : {"room_scan1.pcd", "office1.pcd"})
+    {
+        const std::string path = data + "/pointclouds/" + file;
+        if (std::filesystem::exists(path))
+            scenes.push_back({file, readPointCloud(path), 3});
+        else
+            std::cerr << "skipping " << path << " (not found)\n";
+    }
+
+    std::vector<Row> rows;
+    const std::size_t total = scenes.size() * 5 + 1;
+    for (const Scene &scene : scenes)
+        for (int depth = 4; depth <= 8; ++depth)
+        {
+            std::cerr << "\r[" << rows.size() + 1 << "/" << total << "] " << scene.name << " depth " << depth << "   "
+                      << std::flush;
+            rows.push_back(scene.dim == 2 ? measure<2>(scene, depth, repeats, true) : measure<3>(scene, depth, repeats, true));
+        }
+    std::cerr << "\r[" << total << "/" << total << "] perlin-1.2M depth 8        " << std::flush;
+    const Scene big{"perlin-1.2M", PerlinMap(PerlinMapOptions{}).samplePoints(), 2};
+    rows.push_back(measure<2>(big, 8, repeats, true));
+    std::cerr << "\n";
+
+    std::printf("machine: %s; median of %d builds; octomap: OcTree::updateNode(point, true) per point, once\n",
+                bench::machineName().c_str(), repeats);
+    std::printf("| scene | points | depth | leaf (m) | build (ms) | Mpts/s | octomap (ms) | speedup | B/pt | octomap B/pt | map (ms) | partition (ms) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const Row &r : rows)
+        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.1f | %.1fx | %.1f | %.1f | %.3f | %.2f |\n", r.scene.c_str(),
+                    r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3, r.octomapMs,
+                    r.octomapMs / r.buildMs, r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.partitionMs);
+    if (!csvPath.empty())
+    {
+        std::ofstream csv(csvPath);
+        csv << "scene,points,depth,leaf_size,build_ms,octomap_ms,speedup,bytes_per_point,octomap_bytes_per_point,mapping_ms,"
+               "partition_ms\n";
+        for (const Row &r : rows)
+            csv << r.scene << ',' << r.points << ',' << r.depth << ',' << r.leafSize << ',' << r.buildMs << ',' << r.octomapMs
+                << ',' << r.octomapMs / r.buildMs << ',' << r.bytesPerPoint << ',' << r.octomapBytesPerPoint << ','
+                << r.mappingMs << ',' << r.partitionMs << '\n';
+    }
+    return 0;
+}
