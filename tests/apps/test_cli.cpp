@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -60,11 +59,11 @@ namespace
 
     long long jsonInteger(const std::string &json, const std::string &key)
     {
-        const std::regex pattern("\"" + key + "\":(-?[0-9]+)");
-        std::smatch match;
-        if (!std::regex_search(json, match, pattern))
+        const std::string needle = "\"" + key + "\":";
+        const std::size_t at = json.find(needle);
+        if (at == std::string::npos)
             return -1;
-        return std::stoll(match[1]);
+        return std::stoll(json.substr(at + needle.size()));
     }
 }  // namespace
 
@@ -168,4 +167,25 @@ TEST(Cli, PerlinAndShapesWriteCloudsAndPictures)
     EXPECT_EQ(static_cast<long long>(aoctomap::readPointCloud(shapes).size()), jsonInteger(lastLine(run.out), "points"));
 
     EXPECT_EQ(runTool("perlin --seed 1 --width -5 --out " + cloud).status, 1);
+}
+
+TEST(Cli, TreeReportsItsShapeAndExportsBt)
+{
+    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
+    const std::string in = aoctomap::test::dataPath("pointclouds/room_scan1.pcd");
+    const std::string bt = aoctomap::test::tmpPath("cli_room.bt");
+    const ToolRun run = runTool("tree --in " + in + " --leaf 0.2 --out " + bt);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::string json = lastLine(run.out);
+    EXPECT_EQ(jsonInteger(json, "points"), 112586);
+    for (const char *key : {"depth", "leaf_size", "leaves", "nodes", "build_ms", "bytes"})
+        EXPECT_THAT(json, HasSubstr(std::string("\"") + key + "\":")) << key;
+    EXPECT_EQ(static_cast<long long>(aoctomap::readPointCloud(bt).size()), jsonInteger(json, "leaves"));
+
+    EXPECT_EQ(runTool("tree --in " + in).status, 2);
+    EXPECT_EQ(runTool("tree --in " + in + " --depth 3 --leaf 1").status, 2);
+    EXPECT_EQ(runTool("tree --in " + in + " --depth 3 --dim 4").status, 2);
+    const ToolRun deep = runTool("tree --in " + in + " --depth 40");
+    EXPECT_EQ(deep.status, 1);
+    EXPECT_THAT(deep.err, HasSubstr("tree depth 40"));
 }
