@@ -114,6 +114,8 @@ namespace
         };
     }
 
+    void PrintTo(const BadFile &bad, std::ostream *out) { *out << bad.label; }
+
     class Malformed : public ::testing::TestWithParam<BadFile>
     {
     };

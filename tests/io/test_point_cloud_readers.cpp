@@ -34,6 +34,8 @@ namespace
         {"octomap_scan.dat", CloudFormat::Xyz, 88206, {-0.08, -15.10, -1.04}, {27.16, 16.46, 10.11}},
     };
 
+    void PrintTo(const RealCloud &cloud, std::ostream *out) { *out << cloud.file; }
+
     class RealCloudTest : public ::testing::TestWithParam<RealCloud>
     {
     };

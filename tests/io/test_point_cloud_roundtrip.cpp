@@ -63,6 +63,12 @@ namespace
         {CloudFormat::Xyz, CloudEncoding::Ascii, true, ".xyz"},
     };
 
+    void PrintTo(const Encoding &e, std::ostream *out)
+    {
+        *out << cloudFormatName(e.format) << " encoding " << static_cast<int>(e.encoding)
+             << (e.doublePrecision ? " double" : " float");
+    }
+
     class RoundTrip : public ::testing::TestWithParam<Encoding>
     {
     };
