@@ -1,0 +1,547 @@
+// convexHullVertices / convexHullMesh against an independent brute force. Coordinates are small
+// integers (exact in doubles), so the brute force uses exact integer arithmetic: by Carathéodory a
+// point is not a hull vertex iff it lies in the closed triangle (2D) or tetrahedron (3D) of three
+// or four other points, degenerate simplices (segments, triangles) included.
+
+#include "aoctomap/geometry/convex_hull.h"
+
+#include "aoctomap/error.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+#include <tuple>
+#include <utility>
+
+using namespace aoctomap;
+
+namespace
+{
+    // Products of three coordinate differences overflow 64 bits once coordinates pass 2^20.
+    __extension__ typedef __int128 Wide;
+
+    using V2 = Eigen::Vector2d;
+    using V3 = Eigen::Vector3d;
+
+    struct I2
+    {
+        Wide x, y;
+    };
+    struct I3
+    {
+        Wide x, y, z;
+    };
+
+    I2 exact(const V2 &p) { return {static_cast<Wide>(p.x()), static_cast<Wide>(p.y())}; }
+    I3 exact(const V3 &p)
+    {
+        return {static_cast<Wide>(p.x()), static_cast<Wide>(p.y()), static_cast<Wide>(p.z())};
+    }
+
+    I2 operator-(const I2 &a, const I2 &b) { return {a.x - b.x, a.y - b.y}; }
+    I3 operator-(const I3 &a, const I3 &b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+    bool operator==(const I2 &a, const I2 &b) { return a.x == b.x && a.y == b.y; }
+    bool operator==(const I3 &a, const I3 &b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+    Wide dot(const I2 &a, const I2 &b) { return a.x * b.x + a.y * b.y; }
+    Wide dot(const I3 &a, const I3 &b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+    Wide cross(const I2 &a, const I2 &b) { return a.x * b.y - a.y * b.x; }
+    I3 cross(const I3 &a, const I3 &b)
+    {
+        return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+    }
+    bool isZero(const I3 &a) { return a.x == 0 && a.y == 0 && a.z == 0; }
+    int sign(Wide v) { return (v > 0) - (v < 0); }
+
+    /// Sign of det[b - a, c - a, d - a]: positive when d is on the side the right-hand normal of
+    /// the triangle abc points to.
+    int orientation(const I3 &a, const I3 &b, const I3 &c, const I3 &d)
+    {
+        return sign(dot(cross(b - a, c - a), d - a));
+    }
+
+    // Closed simplices in 2D.
+    bool inSegment(const I2 &p, const I2 &a, const I2 &b)
+    {
+        return cross(b - a, p - a) == 0 && dot(p - a, p - b) <= 0;
+    }
+    bool inTriangle(const I2 &p, const I2 &a, const I2 &b, const I2 &c)
+    {
+        const int o = sign(cross(b - a, c - a));
+        if (o == 0)
+            return inSegment(p, a, b) || inSegment(p, b, c) || inSegment(p, a, c);
+        return sign(cross(b - a, p - a)) * o >= 0 && sign(cross(c - b, p - b)) * o >= 0 &&
+               sign(cross(a - c, p - c)) * o >= 0;
+    }
+
+    // Closed simplices in 3D; a degenerate simplex is the union of its facets (Carathéodory in the
+    // lower-dimensional span).
+    bool inSegment(const I3 &p, const I3 &a, const I3 &b)
+    {
+        return isZero(cross(b - a, p - a)) && dot(p - a, p - b) <= 0;
+    }
+    bool inTriangle(const I3 &p, const I3 &a, const I3 &b, const I3 &c)
+    {
+        const I3 n = cross(b - a, c - a);
+        if (isZero(n))
+            return inSegment(p, a, b) || inSegment(p, b, c) || inSegment(p, a, c);
+        if (dot(n, p - a) != 0)
+            return false;
+        return dot(cross(b - a, p - a), n) >= 0 && dot(cross(c - b, p - b), n) >= 0 &&
+               dot(cross(a - c, p - c), n) >= 0;
+    }
+    bool inTetrahedron(const I3 &p, const I3 &a, const I3 &b, const I3 &c, const I3 &d)
+    {
+        const int o = orientation(a, b, c, d);
+        if (o == 0)
+            return inTriangle(p, a, b, c) || inTriangle(p, a, b, d) || inTriangle(p, a, c, d) ||
+                   inTriangle(p, b, c, d);
+        return orientation(p, b, c, d) * o >= 0 && orientation(a, p, c, d) * o >= 0 &&
+               orientation(a, b, p, d) * o >= 0 && orientation(a, b, c, p) * o >= 0;
+    }
+
+    /// Hull vertices by definition: the lowest index of its coordinates, and not in the closed
+    /// simplex of any 3 (2D) or 4 (3D) points with other coordinates, repeats allowed so that
+    /// segments and triangles are tried too.
+    std::vector<std::size_t> bruteForceVertices(const std::vector<V2> &points)
+    {
+        std::vector<I2> p;
+        for (const V2 &q : points)
+            p.push_back(exact(q));
+        std::vector<std::size_t> result;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            bool vertex = true;
+            std::vector<std::size_t> others;
+            for (std::size_t j = 0; j < p.size() && vertex; ++j)
+            {
+                if (p[j] == p[i])
+                    vertex = j >= i;
+                else
+                    others.push_back(j);
+            }
+            const std::size_t m = others.size();
+            for (std::size_t a = 0; a < m && vertex; ++a)
+                for (std::size_t b = a; b < m && vertex; ++b)
+                    for (std::size_t c = b; c < m && vertex; ++c)
+                        vertex = !inTriangle(p[i], p[others[a]], p[others[b]], p[others[c]]);
+            if (vertex)
+                result.push_back(i);
+        }
+        return result;
+    }
+
+    std::vector<std::size_t> bruteForceVertices(const std::vector<V3> &points)
+    {
+        std::vector<I3> p;
+        for (const V3 &q : points)
+            p.push_back(exact(q));
+        std::vector<std::size_t> result;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            bool vertex = true;
+            std::vector<std::size_t> others;
+            for (std::size_t j = 0; j < p.size() && vertex; ++j)
+            {
+                if (p[j] == p[i])
+                    vertex = j >= i;
+                else
+                    others.push_back(j);
+            }
+            const std::size_t m = others.size();
+            for (std::size_t a = 0; a < m && vertex; ++a)
+                for (std::size_t b = a; b < m && vertex; ++b)
+                    for (std::size_t c = b; c < m && vertex; ++c)
+                        for (std::size_t d = c; d < m && vertex; ++d)
+                            vertex = !inTetrahedron(p[i], p[others[a]], p[others[b]], p[others[c]],
+                                                    p[others[d]]);
+            if (vertex)
+                result.push_back(i);
+        }
+        return result;
+    }
+
+    /// True when the points span 3D (some four are not coplanar).
+    bool spans3d(const std::vector<V3> &points)
+    {
+        std::vector<I3> p;
+        for (const V3 &q : points)
+            p.push_back(exact(q));
+        for (std::size_t a = 0; a < p.size(); ++a)
+            for (std::size_t b = a + 1; b < p.size(); ++b)
+                for (std::size_t c = b + 1; c < p.size(); ++c)
+                {
+                    if (isZero(cross(p[b] - p[a], p[c] - p[a])))
+                        continue;
+                    for (std::size_t d = c + 1; d < p.size(); ++d)
+                        if (orientation(p[a], p[b], p[c], p[d]) != 0)
+                            return true;
+                }
+        return false;
+    }
+
+    /// Everything a hull mesh promises, checked against the input and the expected vertices.
+    /// solid says whether the points span 3D, i.e. whether the mesh must have triangles.
+    void checkMesh(const std::vector<V3> &points, const HullMesh &mesh, const std::vector<std::size_t> &expected,
+                   bool solid)
+    {
+        ASSERT_EQ(mesh.vertices.size(), expected.size());
+        for (std::size_t k = 0; k < expected.size(); ++k)
+            ASSERT_EQ(mesh.vertices[k], points[expected[k]]) << "vertex " << k;
+        if (!solid)
+        {
+            EXPECT_TRUE(mesh.triangles.empty());
+            return;
+        }
+        ASSERT_FALSE(mesh.triangles.empty());
+
+        const int n = static_cast<int>(mesh.vertices.size());
+        std::vector<I3> v;
+        for (const V3 &q : mesh.vertices)
+            v.push_back(exact(q));
+        std::vector<I3> input;
+        for (const V3 &q : points)
+            input.push_back(exact(q));
+
+        std::vector<int> used(n, 0);
+        std::map<std::pair<int, int>, int> directedEdges;
+        for (const auto &t : mesh.triangles)
+        {
+            for (int k = 0; k < 3; ++k)
+            {
+                ASSERT_GE(t[k], 0);
+                ASSERT_LT(t[k], n);
+                ++used[t[k]];
+                ++directedEdges[{t[k], t[(k + 1) % 3]}];
+            }
+            const I3 normal = cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]);
+            ASSERT_FALSE(isZero(normal)) << "degenerate triangle";
+            // Outward orientation: no input point on the outer side of any triangle's plane.
+            for (std::size_t i = 0; i < input.size(); ++i)
+                ASSERT_LE(sign(dot(normal, input[i] - v[t[0]])), 0)
+                    << "point " << i << " outside triangle (" << t[0] << ", " << t[1] << ", " << t[2] << ")";
+        }
+        // The triangle vertices are exactly the hull vertices.
+        for (int k = 0; k < n; ++k)
+            EXPECT_GT(used[k], 0) << "hull vertex " << k << " is in no triangle";
+
+        // A closed, consistently oriented surface: every directed edge once, and its reverse once.
+        for (const auto &[edge, count] : directedEdges)
+        {
+            EXPECT_EQ(count, 1) << "edge " << edge.first << "-" << edge.second;
+            const auto reverse = directedEdges.find({edge.second, edge.first});
+            EXPECT_TRUE(reverse != directedEdges.end() && reverse->second == 1)
+                << "edge " << edge.first << "-" << edge.second << " has no opposite";
+        }
+        const long long V = n;
+        const long long E = static_cast<long long>(directedEdges.size()) / 2;
+        const long long F = static_cast<long long>(mesh.triangles.size());
+        EXPECT_EQ(V - E + F, 2) << "V " << V << " E " << E << " F " << F;
+    }
+
+    std::vector<V2> random2(std::mt19937_64 &rng, std::size_t n, int range, double offset = 0, double scale = 1)
+    {
+        std::uniform_int_distribution<int> u(-range, range);
+        std::vector<V2> points;
+        for (std::size_t i = 0; i < n; ++i)
+            points.emplace_back(offset + scale * u(rng), offset + scale * u(rng));
+        return points;
+    }
+
+    std::vector<V3> random3(std::mt19937_64 &rng, std::size_t n, int range, double offset = 0, double scale = 1)
+    {
+        std::uniform_int_distribution<int> u(-range, range);
+        std::vector<V3> points;
+        for (std::size_t i = 0; i < n; ++i)
+            points.emplace_back(offset + scale * u(rng), offset + scale * u(rng), offset + scale * u(rng));
+        return points;
+    }
+
+    /// Integer points on the plane through base spanned by integer directions u and w, or on the
+    /// line base + s u when w is zero.
+    std::vector<V3> randomFlat(std::mt19937_64 &rng, std::size_t n, int range, const V3 &base, const V3 &u,
+                               const V3 &w)
+    {
+        std::uniform_int_distribution<int> s(-range, range);
+        std::vector<V3> points;
+        for (std::size_t i = 0; i < n; ++i)
+            points.push_back(base + s(rng) * u + s(rng) * w);
+        return points;
+    }
+
+    std::vector<std::size_t> hull(const std::vector<V2> &points) { return convexHullVertices(std::span(points)); }
+    std::vector<std::size_t> hull(const std::vector<V3> &points) { return convexHullVertices(std::span(points)); }
+    HullMesh mesh(const std::vector<V3> &points) { return convexHullMesh(std::span(points)); }
+
+    /// Coordinate ranges from "everything collides" to "almost general position".
+    constexpr int kRanges[] = {1, 2, 3, 5, 10, 1000};
+}  // namespace
+
+TEST(ConvexHull2, EmptySingleAndIdentical)
+{
+    EXPECT_TRUE(hull(std::vector<V2>{}).empty());
+    EXPECT_THAT(hull(std::vector<V2>{V2(3, -4)}), testing::ElementsAre(0u));
+    EXPECT_THAT(hull(std::vector<V2>(6, V2(1.5, 2.5))), testing::ElementsAre(0u));
+    EXPECT_THAT(hull(std::vector<V2>{V2(0, 0), V2(1, 0)}), testing::ElementsAre(0u, 1u));
+    EXPECT_THAT(hull(std::vector<V2>{V2(1, 0), V2(1, 0), V2(0, 0), V2(0, 0)}), testing::ElementsAre(0u, 2u));
+}
+
+TEST(ConvexHull2, DuplicatesKeepTheLowestIndex)
+{
+    const std::vector<V2> points{V2(0.5, 0.5), V2(1, 0), V2(0, 0), V2(1, 1), V2(1, 0),
+                                 V2(0, 1),     V2(0, 0), V2(0, 1), V2(1, 1)};
+    EXPECT_THAT(hull(points), testing::ElementsAre(1u, 2u, 3u, 5u));
+}
+
+TEST(ConvexHull2, CollinearGivesTheEndPoints)
+{
+    // Unordered, with repeats, on a slanted line.
+    const std::vector<V2> points{V2(2, 3), V2(0, 1), V2(4, 5), V2(-3, -2), V2(1, 2), V2(4, 5), V2(-3, -2)};
+    EXPECT_THAT(hull(points), testing::ElementsAre(2u, 3u));
+    const std::vector<V2> vertical{V2(7, 0), V2(7, -5), V2(7, 2), V2(7, 9), V2(7, 1)};
+    EXPECT_THAT(hull(vertical), testing::ElementsAre(1u, 3u));
+}
+
+TEST(ConvexHull2, PointsOnEdgesAreNotVertices)
+{
+    // A square's corners, edge midpoints and centre; then a triangle with points along its edges.
+    std::vector<V2> square;
+    for (int x = 0; x <= 2; ++x)
+        for (int y = 0; y <= 2; ++y)
+            square.emplace_back(x, y);
+    EXPECT_THAT(hull(square), testing::ElementsAre(0u, 2u, 6u, 8u));
+    const std::vector<V2> triangle{V2(1, 0), V2(0, 0), V2(2, 2), V2(4, 0), V2(3, 1), V2(1, 1), V2(2, 0)};
+    EXPECT_THAT(hull(triangle), testing::ElementsAre(1u, 2u, 3u));
+}
+
+TEST(ConvexHull2, NonFiniteThrowsNamingTheIndex)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<V2> points{V2(0, 0), V2(1, 0), V2(0, 1), V2(nan, 0)};
+    EXPECT_THAT([&] { hull(points); },
+                testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 3")));
+    points[3] = V2(0, -inf);
+    EXPECT_THROW(hull(points), InvalidArgument);
+}
+
+TEST(ConvexHull2, MatchesBruteForceOnRandomIntegerClouds)
+{
+    for (unsigned seed = 0; seed < 600; ++seed)
+    {
+        std::mt19937_64 rng(seed);
+        const int range = kRanges[seed % std::size(kRanges)];
+        const std::size_t n = 1 + rng() % 25;
+        const std::vector<V2> points = random2(rng, n, range);
+        ASSERT_EQ(hull(points), bruteForceVertices(points)) << "seed " << seed << " n " << n << " range " << range;
+    }
+}
+
+TEST(ConvexHull2, MatchesBruteForceFarFromTheOrigin)
+{
+    // Large offsets and scales: the hull must not depend on rounding of constructed quantities.
+    for (unsigned seed = 0; seed < 200; ++seed)
+    {
+        std::mt19937_64 rng(1000 + seed);
+        const double offset = (seed % 2 == 0) ? 1 << 24 : -(1 << 20);
+        const double scale = (seed % 3 == 0) ? 1 : 64;
+        const std::vector<V2> points = random2(rng, 1 + rng() % 25, kRanges[seed % 4], offset, scale);
+        ASSERT_EQ(hull(points), bruteForceVertices(points)) << "seed " << seed;
+    }
+}
+
+TEST(ConvexHull3, EmptySingleAndIdentical)
+{
+    EXPECT_TRUE(hull(std::vector<V3>{}).empty());
+    EXPECT_THAT(hull(std::vector<V3>{V3(1, 2, 3)}), testing::ElementsAre(0u));
+    EXPECT_THAT(hull(std::vector<V3>(5, V3(-1, 0, 2))), testing::ElementsAre(0u));
+    EXPECT_THAT(hull(std::vector<V3>{V3(0, 0, 0), V3(0, 0, 1), V3(0, 0, 0)}), testing::ElementsAre(0u, 1u));
+
+    const HullMesh empty = mesh({});
+    EXPECT_TRUE(empty.vertices.empty());
+    EXPECT_TRUE(empty.triangles.empty());
+    const HullMesh single = mesh(std::vector<V3>(3, V3(4, 5, 6)));
+    EXPECT_THAT(single.vertices, testing::ElementsAre(V3(4, 5, 6)));
+    EXPECT_TRUE(single.triangles.empty());
+}
+
+TEST(ConvexHull3, CollinearGivesTheEndPoints)
+{
+    const std::vector<V3> points{V3(2, 3, 4), V3(0, 1, 2), V3(-2, -1, 0), V3(4, 5, 6), V3(1, 2, 3), V3(4, 5, 6)};
+    EXPECT_THAT(hull(points), testing::ElementsAre(2u, 3u));
+    const HullMesh m = mesh(points);
+    EXPECT_THAT(m.vertices, testing::ElementsAre(points[2], points[3]));
+    EXPECT_TRUE(m.triangles.empty());
+    const std::vector<V3> alongZ{V3(1, 1, 5), V3(1, 1, -5), V3(1, 1, 0), V3(1, 1, 6)};
+    EXPECT_THAT(hull(alongZ), testing::ElementsAre(1u, 3u));
+}
+
+TEST(ConvexHull3, CoplanarGivesThePolygonCorners)
+{
+    // A 3 x 3 grid on a tilted plane: 4 corners, edge midpoints and centre, and a repeated corner.
+    std::vector<V3> tilted;
+    for (int s = 0; s <= 2; ++s)
+        for (int t = 0; t <= 2; ++t)
+            tilted.push_back(V3(1, 2, 3) + s * V3(1, 1, 0) + t * V3(0, 1, 1));
+    tilted.push_back(tilted[8]);
+    EXPECT_THAT(hull(tilted), testing::ElementsAre(0u, 2u, 6u, 8u));
+    checkMesh(tilted, mesh(tilted), {0, 2, 6, 8}, false);
+
+    // Planes containing a coordinate axis direction: the projection must not drop that plane's
+    // only varying pair of coordinates.
+    const std::vector<V3> xConst{V3(5, 0, 0), V3(5, 2, 0), V3(5, 0, 2), V3(5, 2, 2), V3(5, 1, 1), V3(5, 1, 0)};
+    EXPECT_THAT(hull(xConst), testing::ElementsAre(0u, 1u, 2u, 3u));
+    const std::vector<V3> diagonal{V3(0, 0, 0), V3(1, 1, 0), V3(0, 0, 1), V3(1, 1, 1), V3(2, 2, 2), V3(2, 2, 0)};
+    EXPECT_THAT(hull(diagonal), testing::ElementsAre(0u, 2u, 4u, 5u));
+
+    // Three points in general position.
+    const std::vector<V3> triangle{V3(0, 0, 0), V3(1, 0, 0), V3(0, 1, 0)};
+    EXPECT_THAT(hull(triangle), testing::ElementsAre(0u, 1u, 2u));
+    checkMesh(triangle, mesh(triangle), {0, 1, 2}, false);
+}
+
+TEST(ConvexHull3, CubeWithInteriorFaceAndEdgePoints)
+{
+    // The 27 points of a 3 x 3 x 3 grid: only the 8 corners are vertices, although the faces and
+    // edges hold points that a triangulation could use.
+    std::vector<V3> points;
+    std::vector<std::size_t> corners;
+    for (int x = 0; x <= 2; ++x)
+        for (int y = 0; y <= 2; ++y)
+            for (int z = 0; z <= 2; ++z)
+            {
+                if (x != 1 && y != 1 && z != 1)
+                    corners.push_back(points.size());
+                points.emplace_back(x, y, z);
+            }
+    // Repeats of a corner and of the centre at the end.
+    points.push_back(points[0]);
+    points.push_back(V3(1, 1, 1));
+    EXPECT_EQ(hull(points), corners);
+    const HullMesh m = mesh(points);
+    checkMesh(points, m, corners, true);
+    EXPECT_EQ(m.triangles.size(), 12u);
+
+    // Face centres listed before the corners, so they reach the hull algorithm first.
+    std::vector<V3> reversed(points.rbegin(), points.rend());
+    EXPECT_EQ(hull(reversed), bruteForceVertices(reversed));
+    checkMesh(reversed, mesh(reversed), bruteForceVertices(reversed), true);
+}
+
+TEST(ConvexHull3, NonFiniteThrowsNamingTheIndex)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<V3> points{V3(0, 0, 0), V3(1, 0, 0), V3(0, 1, 0), V3(0, 0, 1), V3(0, 0, nan)};
+    EXPECT_THAT([&] { hull(points); },
+                testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 4")));
+    EXPECT_THAT([&] { mesh(points); },
+                testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 4")));
+    points[4] = V3(std::numeric_limits<double>::infinity(), 0, 0);
+    EXPECT_THROW(hull(points), InvalidArgument);
+}
+
+TEST(ConvexHull3, MatchesBruteForceOnRandomIntegerClouds)
+{
+    int solid = 0;
+    for (unsigned seed = 0; seed < 400; ++seed)
+    {
+        std::mt19937_64 rng(seed);
+        const int range = kRanges[seed % std::size(kRanges)];
+        const std::size_t n = 1 + rng() % 14;
+        const std::vector<V3> points = random3(rng, n, range);
+        const std::vector<std::size_t> expected = bruteForceVertices(points);
+        ASSERT_EQ(hull(points), expected) << "seed " << seed << " n " << n << " range " << range;
+        const bool full = spans3d(points);
+        solid += full;
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        checkMesh(points, mesh(points), expected, full);
+        if (HasFatalFailure())
+            return;
+    }
+    // Most clouds span 3D; the rest exercise the degenerate paths.
+    EXPECT_GT(solid, 250);
+}
+
+TEST(ConvexHull3, MatchesBruteForceOnFlatClouds)
+{
+    // Coplanar and collinear clouds in general directions, including planes that are parallel to
+    // a coordinate axis and ones through awkward integer directions.
+    const V3 directions[] = {V3(1, 0, 0), V3(0, 1, 0), V3(0, 0, 1), V3(1, 1, 0),  V3(1, 2, 3),
+                             V3(-2, 1, 1), V3(3, -1, 2), V3(0, 1, -1), V3(5, 7, -3)};
+    const std::size_t count = std::size(directions);
+    for (unsigned seed = 0; seed < 300; ++seed)
+    {
+        std::mt19937_64 rng(5000 + seed);
+        const V3 base(static_cast<double>(rng() % 21) - 10, static_cast<double>(rng() % 21) - 10,
+                      static_cast<double>(rng() % 21) - 10);
+        const V3 &u = directions[rng() % count];
+        V3 w = directions[rng() % count];
+        if (seed % 5 == 0)
+            w = V3::Zero();
+        const std::size_t n = 1 + rng() % 14;
+        const std::vector<V3> points = randomFlat(rng, n, kRanges[seed % 4], base, u, w);
+        const std::vector<std::size_t> expected = bruteForceVertices(points);
+        ASSERT_EQ(hull(points), expected) << "seed " << seed;
+        checkMesh(points, mesh(points), expected, false);
+    }
+}
+
+TEST(ConvexHull3, MatchesBruteForceFarFromTheOrigin)
+{
+    for (unsigned seed = 0; seed < 150; ++seed)
+    {
+        std::mt19937_64 rng(9000 + seed);
+        const double offset = (seed % 2 == 0) ? 1 << 24 : -(1 << 20);
+        const double scale = (seed % 3 == 0) ? 1 : 64;
+        const std::vector<V3> points = random3(rng, 1 + rng() % 14, kRanges[seed % 4], offset, scale);
+        const std::vector<std::size_t> expected = bruteForceVertices(points);
+        ASSERT_EQ(hull(points), expected) << "seed " << seed;
+        checkMesh(points, mesh(points), expected, spans3d(points));
+    }
+}
+
+TEST(ConvexHull3, LargeBallMeshContainsEveryPoint)
+{
+    // 100k lattice points in a ball of radius 1000: exact coordinates, many coplanar hull facets
+    // and lattice points on them.
+    std::mt19937_64 rng(42);
+    std::uniform_int_distribution<int> u(-1000, 1000);
+    std::vector<V3> points;
+    while (points.size() < 100000)
+    {
+        const V3 p(u(rng), u(rng), u(rng));
+        if (p.squaredNorm() <= 1e6)
+            points.push_back(p);
+    }
+    const std::vector<std::size_t> vertices = hull(points);
+    const HullMesh m = mesh(points);
+    ASSERT_GT(vertices.size(), 20u);
+    checkMesh(points, m, vertices, true);
+
+    // Independent spot checks of extremality. The squared norm is strictly convex, so every point
+    // of maximal norm is a vertex; so are the lexicographic extremes.
+    const std::set<std::size_t> vertexSet(vertices.begin(), vertices.end());
+    double maxNorm = 0;
+    for (const V3 &p : points)
+        maxNorm = std::max(maxNorm, p.squaredNorm());
+    std::set<std::tuple<double, double, double>> seen;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+        if (points[i].squaredNorm() == maxNorm && seen.insert({points[i].x(), points[i].y(), points[i].z()}).second)
+        {
+            EXPECT_TRUE(vertexSet.count(i)) << "farthest point " << i << " is not a vertex";
+        }
+    }
+    const auto lexLess = [](const V3 &a, const V3 &b)
+    { return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z()); };
+    // min_element and max_element both return the first of equal elements, the index kept.
+    const auto lo = std::min_element(points.begin(), points.end(), lexLess);
+    const auto hi = std::max_element(points.begin(), points.end(), lexLess);
+    EXPECT_TRUE(vertexSet.count(static_cast<std::size_t>(lo - points.begin())));
+    EXPECT_TRUE(vertexSet.count(static_cast<std::size_t>(hi - points.begin())));
+}
