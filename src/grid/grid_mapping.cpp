@@ -35,6 +35,30 @@ namespace aoctomap
             throw InvalidArgument("inflation radius " + std::to_string(inflation) + " must be finite and >= 0");
         const double s = grid.cellSize();
         const double r2 = inflation * inflation;
+        // A grid on the tree's own cells of some depth d: every node of depth d is exactly one grid
+        // cell, so the cells are read off the nodes without touching a point.
+        if (inflation == 0 && grid.origin() == tree.origin())
+            for (int d = 0; d <= tree.maxDepth(); ++d)
+                if (tree.cellSize(d) == s)
+                {
+                    for (const auto &node : tree.nodes())
+                    {
+                        if (node.depth != d && !(node.depth < d && node.isLeaf()))
+                            continue;
+                        if (node.depth == d)
+                        {
+                            Cell cell;
+                            for (int axis = 0; axis < D; ++axis)
+                                cell[axis] = static_cast<int>(node.cell[axis]);
+                            grid.setOccupied(cell);
+                            continue;
+                        }
+                        // A leaf above depth d (none in a tree built at depth >= d): its points.
+                        for (const Vector &p : tree.leafPoints(static_cast<typename AdaptiveTree<D>::NodeIndex>(&node - tree.nodes().data())))
+                            grid.setOccupied(grid.cellOf(p));
+                    }
+                    return;
+                }
         tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
             const auto &box = tree.node(leaf).nodeBoundary;
             const Cell lo = grid.cellOf(Vector(box.min().array() - inflation));

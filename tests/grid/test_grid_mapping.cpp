@@ -13,17 +13,17 @@ using namespace aoctomap;
 namespace
 {
     template <int D>
-    void checkAgainstBruteForce(unsigned seed, double cellSize, double inflation, int depth)
+    void checkAgainstBruteForce(unsigned seed, double cellSize, double inflation, int depth, double extent = 10)
     {
         using Vector = typename AdaptiveTree<D>::Vector;
         std::mt19937_64 rng(seed);
-        std::uniform_real_distribution<double> u(0, 10);
+        std::uniform_real_distribution<double> u(0, extent);
         PointCloud cloud;
         for (int i = 0; i < 400; ++i)
             cloud.points.emplace_back(u(rng), u(rng), D == 3 ? u(rng) : 0.0);
         // Points exactly on cell faces too.
         cloud.points.emplace_back(cellSize * 3, cellSize * 2, D == 3 ? cellSize : 0.0);
-        const Eigen::AlignedBox<double, D> region(Vector::Zero(), Vector::Constant(10.0));
+        const Eigen::AlignedBox<double, D> region(Vector::Zero(), Vector::Constant(extent));
         const AdaptiveTree<D> tree(cloud, TreeResolution::depth(depth), region);
         OccupancyGrid<D> grid = emptyGridOver<D>(region, cellSize);
         mapFixed(tree, inflation, grid);
@@ -72,6 +72,18 @@ TEST(FixedMapping, MatchesBruteForce3D)
         for (double inflation : {0.0, 0.45})
             for (int depth : {3, 6})
                 checkAgainstBruteForce<3>(seed, 0.8, inflation, depth);
+}
+
+TEST(FixedMapping, GridOnTheTreesOwnCells)
+{
+    // Cell 0.5 = 8 / 2^4: the tree's depth-4 cells, read off the nodes (and a shallower tree,
+    // where the points decide).
+    for (unsigned seed = 0; seed < 4; ++seed)
+        for (int depth : {2, 4, 6})
+        {
+            checkAgainstBruteForce<2>(seed, 0.5, 0.0, depth, 8.0);
+            checkAgainstBruteForce<3>(seed, 0.5, 0.0, depth, 8.0);
+        }
 }
 
 TEST(FixedMapping, RejectsBadArguments)
