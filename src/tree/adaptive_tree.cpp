@@ -303,7 +303,7 @@ namespace aoctomap
                                       std::to_string(kMaxDepth));
         }
         std::vector<NodeIndex> created;
-        tree_detail::KeyedSlots records;
+        tree_detail::KeyedSlots records, scratch;
         std::vector<Vector> movedPoints;
         std::vector<std::uint32_t> movedInput;
         for (NodeIndex leaf : leaves)
@@ -316,7 +316,7 @@ namespace aoctomap
             records.clear();
             for (std::uint32_t i = begin; i < end; ++i)
                 records.push_back({keys_[i], i});
-            tree_detail::radixSort(records, D * (kMaxDepth - depth - 1), D);
+            tree_detail::radixSort(records, D * (kMaxDepth - depth - 1), D, scratch);
             movedPoints.clear();
             movedInput.clear();
             for (const KeyedSlot &r : records)

@@ -20,9 +20,10 @@ namespace aoctomap::tree_detail
     using KeyedSlots = std::vector<KeyedSlot, detail::HugePageAllocator<KeyedSlot>>;
 
     /// Sorts by (key >> shift) & ((1 << bits) - 1), bits <= 64 - shift, 8 bits per pass.
-    inline void radixSort(KeyedSlots &records, int shift, int bits)
+    /// `buffer` is scratch space, kept by callers that sort many small ranges.
+    inline void radixSort(KeyedSlots &records, int shift, int bits, KeyedSlots &buffer)
     {
-        KeyedSlots buffer(records.size());
+        buffer.resize(records.size());
         for (int low = 0; low < bits; low += 8)
         {
             const int width = bits - low < 8 ? bits - low : 8;
@@ -43,5 +44,11 @@ namespace aoctomap::tree_detail
                 buffer[start[(r.key >> digitShift) & mask]++] = r;
             records.swap(buffer);
         }
+    }
+
+    inline void radixSort(KeyedSlots &records, int shift, int bits)
+    {
+        KeyedSlots buffer;
+        radixSort(records, shift, bits, buffer);
     }
 }  // namespace aoctomap::tree_detail
