@@ -14,6 +14,7 @@ add_library(aoctomap_core
   render/image.cpp
   grid/occupancy_grid.cpp
   grid/grid_mapping.cpp
+  grid/adaptive_mapping.cpp
   tree/adaptive_tree.cpp
   tree/tree_queries.cpp
   tree/tree_octomap.cpp

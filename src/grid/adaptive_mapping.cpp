@@ -1,0 +1,124 @@
+#include "aoctomap/grid/adaptive_mapping.h"
+
+#include "aoctomap/error.h"
+
+#include <cmath>
+#include <string>
+
+namespace aoctomap
+{
+    namespace
+    {
+        /// Marks every cell whose box lies within r of p (r = 0: the cell holding p).
+        template <int D>
+        void markCellsNear(OccupancyGrid<D> &grid, const Eigen::Matrix<double, D, 1> &p, double r)
+        {
+            using Vector = Eigen::Matrix<double, D, 1>;
+            using Cell = typename OccupancyGrid<D>::Cell;
+            if (r == 0)
+            {
+                grid.setOccupied(grid.cellOf(p));
+                return;
+            }
+            const Cell lo = grid.cellOf(Vector(p.array() - r)), hi = grid.cellOf(Vector(p.array() + r));
+            Cell cell = lo;
+            while (true)
+            {
+                const Vector min = grid.cellMin(cell);
+                if (Eigen::AlignedBox<double, D>(min, min + Vector::Constant(grid.cellSize())).squaredExteriorDistance(p) <=
+                    r * r)
+                    grid.setOccupied(cell);
+                int axis = 0;
+                for (; axis < D; ++axis)
+                {
+                    if (++cell[axis] <= hi[axis])
+                        break;
+                    cell[axis] = lo[axis];
+                }
+                if (axis == D)
+                    return;
+            }
+        }
+    }  // namespace
+
+    template <int D>
+    OccupancyGrid<D> adaptiveGridFor(const AdaptiveTree<D> &tree, int depth)
+    {
+        if (depth < 0 || depth > tree.maxDepth() || depth > 24)
+            throw InvalidArgument("adaptive grid depth " + std::to_string(depth) + " is outside 0.." +
+                                  std::to_string(std::min(tree.maxDepth(), 24)));
+        const double s = tree.cellSize(depth);
+        typename OccupancyGrid<D>::Cell dims;
+        dims.fill((1 << depth) + 1);
+        using Vector = typename AdaptiveTree<D>::Vector;
+        return OccupancyGrid<D>(dims, s, Vector(tree.origin() - Vector::Constant(s / 2)));
+    }
+
+    template <int D>
+    void mapAdaptive(const AdaptiveTree<D> &tree, const AdaptiveMappingOptions &options, OccupancyGrid<D> &grid)
+    {
+        using Vector = typename AdaptiveTree<D>::Vector;
+        using NodeIndex = typename AdaptiveTree<D>::NodeIndex;
+        constexpr int kChildren = AdaptiveTree<D>::kChildren;
+        const int depth = options.depth < 0 ? tree.depth() : options.depth;
+        if (!(options.ratio >= 0 && options.ratio < 1))
+            throw InvalidArgument("adaptive mapping ratio " + std::to_string(options.ratio) + " must lie in [0, 1)");
+        if (!(options.inflation >= 0) || !std::isfinite(options.inflation))
+            throw InvalidArgument("adaptive mapping inflation " + std::to_string(options.inflation) + " must be >= 0");
+        const OccupancyGrid<D> expected = adaptiveGridFor(tree, depth);
+        if (grid.dims() != expected.dims() || grid.cellSize() != expected.cellSize() || grid.origin() != expected.origin())
+            throw InvalidArgument("mapAdaptive needs the grid of adaptiveGridFor(tree, " + std::to_string(depth) + ")");
+
+        const double h = tree.cellSize(depth) / 2;
+        const double safeHalfWidth = options.ratio * h;
+        // At or past this distance from the centre a point is within the inflation of a face.
+        const double faceLimit = h - options.inflation;
+        std::vector<NodeIndex> stack;
+        for (std::size_t i = 0; i < tree.nodes().size(); ++i)
+        {
+            const auto &node = tree.nodes()[i];
+            if (node.depth != depth)
+                continue;
+            const Vector centre = tree.splitBoundary(static_cast<NodeIndex>(i)).center();
+            std::array<bool, kChildren> holds{};
+            // The points below the node: its own if a leaf, else its leaves'.
+            stack.assign(1, static_cast<NodeIndex>(i));
+            while (!stack.empty())
+            {
+                const NodeIndex current = stack.back();
+                stack.pop_back();
+                const auto &n = tree.node(current);
+                if (!n.isLeaf())
+                {
+                    for (NodeIndex child : n.children)
+                        if (child != AdaptiveTree<D>::kNone)
+                            stack.push_back(child);
+                    continue;
+                }
+                for (const Vector &p : tree.leafPoints(current))
+                {
+                    int q = 0;
+                    for (int axis = 0; axis < D; ++axis)
+                        q |= (p[axis] >= centre[axis] ? 1 : 0) << axis;
+                    holds[q] = true;
+                    const double offCentre = (p - centre).cwiseAbs().maxCoeff();
+                    if (offCentre > safeHalfWidth || offCentre >= faceLimit)
+                        markCellsNear(grid, p, options.inflation);
+                }
+            }
+            for (int q = 0; q < kChildren; ++q)
+                if (holds[q] && holds[q ^ (kChildren - 1)])
+                {
+                    typename OccupancyGrid<D>::Cell corner;
+                    for (int axis = 0; axis < D; ++axis)
+                        corner[axis] = static_cast<int>(node.cell[axis]) + ((q >> axis) & 1);
+                    grid.setOccupied(corner);
+                }
+        }
+    }
+
+    template OccupancyGrid<2> adaptiveGridFor<2>(const AdaptiveTree<2> &, int);
+    template OccupancyGrid<3> adaptiveGridFor<3>(const AdaptiveTree<3> &, int);
+    template void mapAdaptive<2>(const AdaptiveTree<2> &, const AdaptiveMappingOptions &, OccupancyGrid<2> &);
+    template void mapAdaptive<3>(const AdaptiveTree<3> &, const AdaptiveMappingOptions &, OccupancyGrid<3> &);
+}  // namespace aoctomap
