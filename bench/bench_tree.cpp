@@ -6,6 +6,7 @@
 
 #include "bench_common.h"
 
+#include "aoctomap/grid/adaptive_mapping.h"
 #include "aoctomap/grid/grid_mapping.h"
 #include "aoctomap/io/point_cloud_io.h"
 #include "aoctomap/scenes/perlin_map.h"
@@ -34,7 +35,7 @@ namespace
         std::string scene;
         std::size_t points;
         int depth;
-        double leafSize, buildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, partitionMs;
+        double leafSize, buildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, adaptiveMs, partitionMs;
     };
 
     double octomapBuildMs(const PointCloud &cloud, double resolution, double &bytesPerPoint)
@@ -53,8 +54,8 @@ namespace
     template <int D>
     Row measure(const Scene &scene, int depth, int repeats, bool withOctomap)
     {
-        Row row{scene.name, scene.cloud.size(), depth, 0, 0, 0, 0, 0, 0, 0};
-        std::vector<double> build, mapping, partition;
+        Row row{scene.name, scene.cloud.size(), depth, 0, 0, 0, 0, 0, 0, 0, 0};
+        std::vector<double> build, mapping, adaptive, partition;
         for (int r = 0; r < repeats; ++r)
         {
             std::optional<AdaptiveTree<D>> tree;
@@ -63,12 +64,15 @@ namespace
             row.bytesPerPoint = static_cast<double>(tree->memoryBytes()) / static_cast<double>(scene.cloud.size());
             OccupancyGrid<D> grid = emptyGridOver<D>(tree->domain(), tree->leafSize());
             mapping.push_back(bench::timeMs([&] { mapFixed(*tree, 0.0, grid); }));
+            OccupancyGrid<D> staggered = adaptiveGridFor(*tree, depth);
+            adaptive.push_back(bench::timeMs([&] { mapAdaptive(*tree, AdaptiveMappingOptions{}, staggered); }));
             std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
             tree->forEachLeaf([&](auto leaf) { leaves.push_back(leaf); });
             partition.push_back(bench::timeMs([&] { tree->subdivide(leaves); }));
         }
         row.buildMs = bench::median(build);
         row.mappingMs = bench::median(mapping);
+        row.adaptiveMs = bench::median(adaptive);
         row.partitionMs = bench::median(partition);
         if (withOctomap)
             row.octomapMs = octomapBuildMs(scene.cloud, row.leafSize, row.octomapBytesPerPoint);
@@ -124,21 +128,23 @@ int main(int argc, char **argv)
 
     std::printf("machine: %s; median of %d builds; octomap: OcTree::updateNode(point, true) per point, once\n",
                 bench::machineName().c_str(), repeats);
-    std::printf("| scene | points | depth | leaf (m) | build (ms) | Mpts/s | octomap (ms) | speedup | B/pt | octomap B/pt | map (ms) | partition (ms) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | points | depth | leaf (m) | build (ms) | Mpts/s | octomap (ms) | speedup | B/pt | octomap B/pt | "
+                "fixed map (ms) | adaptive map (ms) | partition (ms) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row &r : rows)
-        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.1f | %.1fx | %.1f | %.1f | %.3f | %.2f |\n", r.scene.c_str(),
-                    r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3, r.octomapMs,
-                    r.octomapMs / r.buildMs, r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.partitionMs);
+        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.1f | %.1fx | %.1f | %.1f | %.3f | %.2f | %.2f |\n",
+                    r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3, r.octomapMs,
+                    r.octomapMs / r.buildMs, r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.adaptiveMs,
+                    r.partitionMs);
     if (!csvPath.empty())
     {
         std::ofstream csv(csvPath);
         csv << "scene,points,depth,leaf_size,build_ms,octomap_ms,speedup,bytes_per_point,octomap_bytes_per_point,mapping_ms,"
-               "partition_ms\n";
+               "adaptive_mapping_ms,partition_ms\n";
         for (const Row &r : rows)
             csv << r.scene << ',' << r.points << ',' << r.depth << ',' << r.leafSize << ',' << r.buildMs << ',' << r.octomapMs
                 << ',' << r.octomapMs / r.buildMs << ',' << r.bytesPerPoint << ',' << r.octomapBytesPerPoint << ','
-                << r.mappingMs << ',' << r.partitionMs << '\n';
+                << r.mappingMs << ',' << r.adaptiveMs << ',' << r.partitionMs << '\n';
     }
     return 0;
 }
