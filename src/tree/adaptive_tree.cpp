@@ -44,6 +44,17 @@ namespace aoctomap
         }
     }  // namespace
 
+    // Inline: it runs once per point in the build, where a call per point showed in profiles.
+    template <int D>
+    inline typename AdaptiveTree<D>::Key AdaptiveTree<D>::keyOf(const Vector &p) const
+    {
+        constexpr double last = static_cast<double>((std::uint64_t{1} << kMaxDepth) - 1);
+        std::array<std::uint32_t, D> q;
+        for (int axis = 0; axis < D; ++axis)
+            q[axis] = static_cast<std::uint32_t>(std::clamp(std::floor((p[axis] - origin_[axis]) * keyScale_), 0.0, last));
+        return tree_detail::interleave<D>(q);
+    }
+
     template <int D>
     AdaptiveTree<D>::AdaptiveTree() : keyScale_(std::ldexp(1.0, kMaxDepth))
     {
@@ -226,16 +237,6 @@ namespace aoctomap
     double AdaptiveTree<D>::cellSize(int depth) const
     {
         return std::ldexp(size_, -depth);
-    }
-
-    template <int D>
-    typename AdaptiveTree<D>::Key AdaptiveTree<D>::keyOf(const Vector &p) const
-    {
-        constexpr double last = static_cast<double>((std::uint64_t{1} << kMaxDepth) - 1);
-        std::array<std::uint32_t, D> q;
-        for (int axis = 0; axis < D; ++axis)
-            q[axis] = static_cast<std::uint32_t>(std::clamp(std::floor((p[axis] - origin_[axis]) * keyScale_), 0.0, last));
-        return tree_detail::interleave<D>(q);
     }
 
     template <int D>
