@@ -35,7 +35,8 @@ namespace
         std::string scene;
         std::size_t points;
         int depth;
-        double leafSize, buildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, adaptiveMs, partitionMs;
+        double leafSize, buildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, adaptiveMs, adaptiveFromChildrenMs,
+            partitionMs;
     };
 
     double octomapBuildMs(const PointCloud &cloud, double resolution, double &bytesPerPoint)
@@ -54,8 +55,8 @@ namespace
     template <int D>
     Row measure(const Scene &scene, int depth, int repeats, bool withOctomap)
     {
-        Row row{scene.name, scene.cloud.size(), depth, 0, 0, 0, 0, 0, 0, 0, 0};
-        std::vector<double> build, mapping, adaptive, partition;
+        Row row{scene.name, scene.cloud.size(), depth, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+        std::vector<double> build, mapping, adaptive, fromChildren, partition;
         for (int r = 0; r < repeats; ++r)
         {
             std::optional<AdaptiveTree<D>> tree;
@@ -66,6 +67,10 @@ namespace
             mapping.push_back(bench::timeMs([&] { mapFixed(*tree, 0.0, grid); }));
             OccupancyGrid<D> staggered = adaptiveGridFor(*tree, depth);
             adaptive.push_back(bench::timeMs([&] { mapAdaptive(*tree, AdaptiveMappingOptions{}, staggered); }));
+            // The grid one level up, where the nodes' children answer instead of their points.
+            OccupancyGrid<D> coarse = adaptiveGridFor(*tree, depth - 1);
+            fromChildren.push_back(
+                bench::timeMs([&] { mapAdaptive(*tree, AdaptiveMappingOptions{depth - 1, 0.5, 0.0}, coarse); }));
             std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
             tree->forEachLeaf([&](auto leaf) { leaves.push_back(leaf); });
             partition.push_back(bench::timeMs([&] { tree->subdivide(leaves); }));
@@ -73,6 +78,7 @@ namespace
         row.buildMs = bench::median(build);
         row.mappingMs = bench::median(mapping);
         row.adaptiveMs = bench::median(adaptive);
+        row.adaptiveFromChildrenMs = bench::median(fromChildren);
         row.partitionMs = bench::median(partition);
         if (withOctomap)
             row.octomapMs = octomapBuildMs(scene.cloud, row.leafSize, row.octomapBytesPerPoint);
@@ -129,22 +135,22 @@ int main(int argc, char **argv)
     std::printf("machine: %s; median of %d builds; octomap: OcTree::updateNode(point, true) per point, once\n",
                 bench::machineName().c_str(), repeats);
     std::printf("| scene | points | depth | leaf (m) | build (ms) | Mpts/s | octomap (ms) | speedup | B/pt | octomap B/pt | "
-                "fixed map (ms) | adaptive map (ms) | partition (ms) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "fixed map (ms) | adaptive map (ms) | adaptive map, depth - 1 (ms) | partition (ms) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row &r : rows)
-        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.1f | %.1fx | %.1f | %.1f | %.3f | %.2f | %.2f |\n",
+        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.1f | %.1fx | %.1f | %.1f | %.3f | %.2f | %.3f | %.2f |\n",
                     r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3, r.octomapMs,
                     r.octomapMs / r.buildMs, r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.adaptiveMs,
-                    r.partitionMs);
+                    r.adaptiveFromChildrenMs, r.partitionMs);
     if (!csvPath.empty())
     {
         std::ofstream csv(csvPath);
         csv << "scene,points,depth,leaf_size,build_ms,octomap_ms,speedup,bytes_per_point,octomap_bytes_per_point,mapping_ms,"
-               "adaptive_mapping_ms,partition_ms\n";
+               "adaptive_mapping_ms,adaptive_mapping_from_children_ms,partition_ms\n";
         for (const Row &r : rows)
             csv << r.scene << ',' << r.points << ',' << r.depth << ',' << r.leafSize << ',' << r.buildMs << ',' << r.octomapMs
                 << ',' << r.octomapMs / r.buildMs << ',' << r.bytesPerPoint << ',' << r.octomapBytesPerPoint << ','
-                << r.mappingMs << ',' << r.adaptiveMs << ',' << r.partitionMs << '\n';
+                << r.mappingMs << ',' << r.adaptiveMs << ',' << r.adaptiveFromChildrenMs << ',' << r.partitionMs << '\n';
     }
     return 0;
 }

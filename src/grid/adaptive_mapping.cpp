@@ -39,6 +39,27 @@ namespace aoctomap
                     return;
             }
         }
+
+        /// The grid cell at corner q of the tree cell with integer coordinates `cell`.
+        template <int D>
+        typename OccupancyGrid<D>::Cell cornerCell(const std::array<std::uint32_t, D> &cell, int q)
+        {
+            typename OccupancyGrid<D>::Cell corner;
+            for (int axis = 0; axis < D; ++axis)
+                corner[axis] = static_cast<int>(cell[axis]) + ((q >> axis) & 1);
+            return corner;
+        }
+
+        /// Both corners of every diagonal pair of quadrants that both hold points.
+        template <int D>
+        void markDiagonalPairs(OccupancyGrid<D> &grid, const std::array<std::uint32_t, D> &cell,
+                               const std::array<bool, (1 << D)> &holds)
+        {
+            constexpr int kChildren = 1 << D;
+            for (int q = 0; q < kChildren; ++q)
+                if (holds[q] && holds[q ^ (kChildren - 1)])
+                    grid.setOccupied(cornerCell<D>(cell, q));
+        }
     }  // namespace
 
     template <int D>
@@ -81,6 +102,26 @@ namespace aoctomap
                 continue;
             const Vector centre = tree.splitBoundary(static_cast<NodeIndex>(i)).center();
             std::array<bool, kChildren> holds{};
+            if (!node.isLeaf() && options.inflation == 0)
+            {
+                // The children answer without a look at the points: a quadrant holds points iff its
+                // child exists, and holds an unsafe point iff the child's NodeBoundary leaves the
+                // central box (each box face is some point's coordinate); such a point's grid cell
+                // is the quadrant's corner.
+                const Eigen::AlignedBox<double, D> central(Vector(centre.array() - safeHalfWidth),
+                                                           Vector(centre.array() + safeHalfWidth));
+                for (int q = 0; q < kChildren; ++q)
+                {
+                    const NodeIndex child = node.children[q];
+                    if (child == AdaptiveTree<D>::kNone)
+                        continue;
+                    holds[q] = true;
+                    if (!central.contains(tree.node(child).nodeBoundary))
+                        grid.setOccupied(cornerCell<D>(node.cell, q));
+                }
+                markDiagonalPairs<D>(grid, node.cell, holds);
+                continue;
+            }
             // The points below the node: its own if a leaf, else its leaves'.
             stack.assign(1, static_cast<NodeIndex>(i));
             while (!stack.empty())
@@ -106,14 +147,7 @@ namespace aoctomap
                         markCellsNear(grid, p, options.inflation);
                 }
             }
-            for (int q = 0; q < kChildren; ++q)
-                if (holds[q] && holds[q ^ (kChildren - 1)])
-                {
-                    typename OccupancyGrid<D>::Cell corner;
-                    for (int axis = 0; axis < D; ++axis)
-                        corner[axis] = static_cast<int>(node.cell[axis]) + ((q >> axis) & 1);
-                    grid.setOccupied(corner);
-                }
+            markDiagonalPairs<D>(grid, node.cell, holds);
         }
     }
 

@@ -107,6 +107,10 @@ namespace
         OccupancyGrid<D> grid = adaptiveGridFor(tree, depth);
         mapAdaptive(tree, AdaptiveMappingOptions{depth, ratio, inflation}, grid);
         ASSERT_TRUE(grid == ruleFromPoints(tree, cloud, depth, ratio, inflation)) << "seed " << seed;
+        // One level above the leaves the children's boxes decide (no pass over the points).
+        OccupancyGrid<D> coarser = adaptiveGridFor(tree, depth - 1);
+        mapAdaptive(tree, AdaptiveMappingOptions{depth - 1, ratio, inflation}, coarser);
+        ASSERT_TRUE(coarser == ruleFromPoints(tree, cloud, depth - 1, ratio, inflation)) << "seed " << seed;
 
         // Straight moves between free neighbours keep more than the inflation from every point.
         for (std::size_t i = 0; i < grid.cellCount(); ++i)
