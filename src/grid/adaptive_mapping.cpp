@@ -9,37 +9,6 @@ namespace aoctomap
 {
     namespace
     {
-        /// Marks every cell whose box lies within r of p (r = 0: the cell holding p).
-        template <int D>
-        void markCellsNear(OccupancyGrid<D> &grid, const Eigen::Matrix<double, D, 1> &p, double r)
-        {
-            using Vector = Eigen::Matrix<double, D, 1>;
-            using Cell = typename OccupancyGrid<D>::Cell;
-            if (r == 0)
-            {
-                grid.setOccupied(grid.cellOf(p));
-                return;
-            }
-            const Cell lo = grid.cellOf(Vector(p.array() - r)), hi = grid.cellOf(Vector(p.array() + r));
-            Cell cell = lo;
-            while (true)
-            {
-                const Vector min = grid.cellMin(cell);
-                if (Eigen::AlignedBox<double, D>(min, min + Vector::Constant(grid.cellSize())).squaredExteriorDistance(p) <=
-                    r * r)
-                    grid.setOccupied(cell);
-                int axis = 0;
-                for (; axis < D; ++axis)
-                {
-                    if (++cell[axis] <= hi[axis])
-                        break;
-                    cell[axis] = lo[axis];
-                }
-                if (axis == D)
-                    return;
-            }
-        }
-
         /// The grid cell at corner q of the tree cell with integer coordinates `cell`.
         template <int D>
         typename OccupancyGrid<D>::Cell cornerCell(const std::array<std::uint32_t, D> &cell, int q)
@@ -144,7 +113,7 @@ namespace aoctomap
                     holds[q] = true;
                     const double offCentre = (p - centre).cwiseAbs().maxCoeff();
                     if (offCentre > safeHalfWidth || offCentre >= faceLimit)
-                        markCellsNear(grid, p, options.inflation);
+                        grid.markCellsWithin(p, options.inflation);
                 }
             }
             markDiagonalPairs<D>(grid, node.cell, holds);

@@ -34,7 +34,6 @@ namespace aoctomap
         if (!(inflation >= 0) || !std::isfinite(inflation))
             throw InvalidArgument("inflation radius " + std::to_string(inflation) + " must be finite and >= 0");
         const double s = grid.cellSize();
-        const double r2 = inflation * inflation;
         // A grid on the tree's own cells of some depth d: every node of depth d is exactly one grid
         // cell, so the cells are read off the nodes without touching a point.
         if (inflation == 0 && grid.origin() == tree.origin())
@@ -54,7 +53,8 @@ namespace aoctomap
                             continue;
                         }
                         // A leaf above depth d (none in a tree built at depth >= d): its points.
-                        for (const Vector &p : tree.leafPoints(static_cast<typename AdaptiveTree<D>::NodeIndex>(&node - tree.nodes().data())))
+                        const auto index = static_cast<typename AdaptiveTree<D>::NodeIndex>(&node - tree.nodes().data());
+                        for (const Vector &p : tree.leafPoints(index))
                             grid.setOccupied(grid.cellOf(p));
                     }
                     return;
@@ -69,39 +69,8 @@ namespace aoctomap
                 grid.setOccupied(lo);
                 return;
             }
-            if (inflation == 0)
-            {
-                for (const Vector &p : tree.leafPoints(leaf))
-                    grid.setOccupied(grid.cellOf(p));
-                return;
-            }
-            // Cells the grown points may reach, each marked when a point is within the radius of
-            // its box (exact squared distance from the point to the box).
             for (const Vector &p : tree.leafPoints(leaf))
-            {
-                const Cell a = grid.cellOf(Vector(p.array() - inflation));
-                const Cell b = grid.cellOf(Vector(p.array() + inflation));
-                Cell cell = a;
-                while (true)
-                {
-                    if (!grid.occupied(cell))
-                    {
-                        const Vector lower = grid.cellMin(cell);
-                        const Eigen::AlignedBox<double, D> cellBox(lower, lower + Vector::Constant(s));
-                        if (cellBox.squaredExteriorDistance(p) <= r2)
-                            grid.setOccupied(cell);
-                    }
-                    int axis = 0;
-                    for (; axis < D; ++axis)
-                    {
-                        if (++cell[axis] <= b[axis])
-                            break;
-                        cell[axis] = a[axis];
-                    }
-                    if (axis == D)
-                        break;
-                }
-            }
+                grid.markCellsWithin(p, inflation);
         });
     }
 

@@ -2,6 +2,8 @@
 
 #include "aoctomap/error.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -87,24 +89,25 @@ namespace aoctomap
         {
             lo[axis] = std::max(lo[axis], 0);
             hi[axis] = std::min(hi[axis], dims_[axis] - 1);
-            if (lo[axis] > hi[axis])
-                return;
         }
-        Cell cell = lo;
-        while (true)
+        forEachCellIn(lo, hi, [&](const Cell &cell) { setOccupied(cell, value); });
+    }
+
+    template <int D>
+    void OccupancyGrid<D>::markCellsWithin(const Vector &p, double r)
+    {
+        if (r == 0)
         {
-            for (cell[0] = lo[0]; cell[0] <= hi[0]; ++cell[0])
-                setOccupied(cell, value);
-            int axis = 1;
-            for (; axis < D; ++axis)
-            {
-                if (++cell[axis] <= hi[axis])
-                    break;
-                cell[axis] = lo[axis];
-            }
-            if (axis == D)
-                return;
+            setOccupied(cellOf(p));
+            return;
         }
+        forEachCellIn(cellOf(Vector(p.array() - r)), cellOf(Vector(p.array() + r)), [&](const Cell &cell) {
+            if (!inside(cell) || occupied(cell))
+                return;
+            const Vector lower = cellMin(cell);
+            if (Eigen::AlignedBox<double, D>(lower, lower + Vector::Constant(cellSize_)).squaredExteriorDistance(p) <= r * r)
+                setOccupied(cell);
+        });
     }
 
     template <int D>

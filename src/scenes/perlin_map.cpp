@@ -6,6 +6,7 @@
 
 #include "aoctomap/error.h"
 
+#include "option_check.h"
 #include "seeded_random.h"
 
 #include <tbb/blocked_range.h>
@@ -58,18 +59,11 @@ namespace aoctomap
             return kGradX[hash & 15] * dx + kGradY[hash & 15] * dy;
         }
 
-        std::string str(double v)
-        {
-            std::ostringstream out;
-            out << v;
-            return out.str();
-        }
+        using scene_detail::str;
 
         void check(bool ok, const std::string &name, const std::string &value, const std::string &expected)
         {
-            if (!ok)
-                throw InvalidArgument("PerlinMapOptions::" + name + " = " + value + " is out of range: expected " +
-                                      expected);
+            scene_detail::checkOption(ok, "PerlinMapOptions", name, value, expected);
         }
 
         void validate(const PerlinMapOptions &o)

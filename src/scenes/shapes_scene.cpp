@@ -4,6 +4,7 @@
 
 #include "aoctomap/error.h"
 
+#include "option_check.h"
 #include "seeded_random.h"
 
 #include <algorithm>
@@ -30,18 +31,11 @@ namespace aoctomap
         constexpr int kMaxShapesPerKind = 1000;
         constexpr double kMaxPoints = 2e8;
 
-        std::string str(double v)
-        {
-            std::ostringstream out;
-            out << v;
-            return out.str();
-        }
+        using scene_detail::str;
 
         void check(bool ok, const std::string &name, const std::string &value, const std::string &expected)
         {
-            if (!ok)
-                throw InvalidArgument("ShapesSceneOptions::" + name + " = " + value + " is out of range: expected " +
-                                      expected);
+            scene_detail::checkOption(ok, "ShapesSceneOptions", name, value, expected);
         }
 
         void validate(const ShapesSceneOptions &o)

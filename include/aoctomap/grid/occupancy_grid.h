@@ -77,6 +77,33 @@ namespace aoctomap
 
         bool operator==(const OccupancyGrid &other) const;
 
+        /// Calls visit(cell) for every cell of the inclusive box [lo, hi] (inside the grid or not),
+        /// x fastest.
+        template <typename Visit>
+        static void forEachCellIn(const Cell &lo, const Cell &hi, Visit &&visit)
+        {
+            for (int axis = 0; axis < D; ++axis)
+                if (lo[axis] > hi[axis])
+                    return;
+            Cell cell = lo;
+            while (true)
+            {
+                visit(cell);
+                int axis = 0;
+                for (; axis < D; ++axis)
+                {
+                    if (++cell[axis] <= hi[axis])
+                        break;
+                    cell[axis] = lo[axis];
+                }
+                if (axis == D)
+                    return;
+            }
+        }
+
+        /// Marks every cell whose box lies within distance r of p; with r = 0 the cell holding p.
+        void markCellsWithin(const Vector &p, double r);
+
     private:
         std::size_t rowOffset(const Cell &cell) const
         {
