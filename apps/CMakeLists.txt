@@ -5,5 +5,7 @@ add_executable(aoctomap
   aoctomap/command_convert.cpp
   aoctomap/command_scenes.cpp
   aoctomap/command_tree.cpp
+  aoctomap/command_movingai.cpp
 )
 target_link_libraries(aoctomap PRIVATE aoctomap::core Boost::program_options aoctomap_warnings)
+target_link_libraries(aoctomap PRIVATE aoctomap::planners)

@@ -68,4 +68,5 @@ namespace aoctomap::cli
     int commandPerlin(const std::vector<std::string> &args);
     int commandShapes(const std::vector<std::string> &args);
     int commandTree(const std::vector<std::string> &args);
+    int commandMovingAi(const std::vector<std::string> &args);
 }  // namespace aoctomap::cli

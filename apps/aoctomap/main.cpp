@@ -16,6 +16,7 @@ namespace
             {"perlin", "generate a 2D Perlin-noise map as a point cloud", aoctomap::cli::commandPerlin},
             {"shapes", "generate the 3D scene of non-convex shapes", aoctomap::cli::commandShapes},
             {"tree", "build the adaptive tree of a cloud; export .bt or a picture", aoctomap::cli::commandTree},
+            {"movingai", "run a Moving AI scenario file with JPS or A*", aoctomap::cli::commandMovingAi},
         };
         return all;
     }

@@ -3,59 +3,22 @@
 
 #include "aoctomap/io/point_cloud_io.h"
 
-#include "test_support.h"
+#include "cli_runner.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 using ::testing::HasSubstr;
 
 namespace
 {
-    struct ToolRun
-    {
-        int status = -1;
-        std::string out, err;
-    };
-
-    std::string slurp(const std::string &path)
-    {
-        std::ifstream in(path);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
-
-    /// Runs bin/aoctomap with the given argument string (shell-quoted by the caller).
-    ToolRun runTool(const std::string &arguments)
-    {
-        const std::string tag = std::to_string(::getpid());
-        const std::string out = aoctomap::test::tmpPath("cli_out_" + tag), err = aoctomap::test::tmpPath("cli_err_" + tag);
-        const std::string command =
-            std::string(AOCTOMAP_BIN_DIR) + "/aoctomap " + arguments + " >" + out + " 2>" + err + " </dev/null";
-        const int raw = std::system(command.c_str());
-        ToolRun run;
-        run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        run.out = slurp(out);
-        run.err = slurp(err);
-        return run;
-    }
-
-    std::string lastLine(const std::string &text)
-    {
-        std::string line, last;
-        std::istringstream in(text);
-        while (std::getline(in, line))
-            if (!line.empty())
-                last = line;
-        return last;
-    }
+    using aoctomap::test::lastLine;
+    using aoctomap::test::runTool;
+    using aoctomap::test::ToolRun;
 
     long long jsonInteger(const std::string &json, const std::string &key)
     {

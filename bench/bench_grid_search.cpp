@@ -1,0 +1,220 @@
+// bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--every2d K] [--every3d K]
+//
+// JPS against the project's own A* on the Moving AI maps (DESIGN.md section 4, "JPS is optimal
+// and fast"): per family (dao, bg512, room, maze, random, street, warframe 3D, and the small
+// "Simple" 3D map) the number of queries, median and p95 time of both planners, median expanded
+// nodes, the speedup of the medians and how many JPS costs match the published optimal lengths.
+// Both planners reuse their workspace across a map's queries; one untimed query per map first
+// pays for allocating it. The table goes to stdout, progress to stderr.
+
+#include "aoctomap/search/astar.h"
+#include "aoctomap/search/jps.h"
+#include "aoctomap/search/movingai_grid.h"
+
+#include "bench_common.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+
+using namespace aoctomap;
+namespace fs = std::filesystem;
+
+namespace
+{
+    struct Query
+    {
+        std::string family;
+        std::string map;
+        std::size_t index;
+        double optimal;
+        double tolerance;
+        double jpsLength, astarLength;
+        double jpsUs, astarUs;
+        std::size_t jpsExpanded, astarExpanded;
+    };
+
+    template <int D, typename Scenario, typename ToCells>
+    void runMap(const OccupancyGrid<D> &grid, const std::vector<Scenario> &scenarios, std::size_t every,
+                const std::string &family, const std::string &name, ToCells toCells, std::vector<Query> &out)
+    {
+        JumpPointSearch<D> jps;
+        AStar<D> astar;
+        if (!scenarios.empty())
+        {
+            const auto [start, goal] = toCells(scenarios.front());
+            jps.search(grid, start, goal);
+            astar.search(grid, start, goal);
+        }
+        for (std::size_t i = 0; i < scenarios.size(); i += every)
+        {
+            const auto [start, goal] = toCells(scenarios[i]);
+            Query q{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, 0, 0, 0, 0};
+            auto t0 = std::chrono::steady_clock::now();
+            const SearchResult<D> fast = jps.search(grid, start, goal);
+            auto t1 = std::chrono::steady_clock::now();
+            const SearchResult<D> reference = astar.search(grid, start, goal);
+            auto t2 = std::chrono::steady_clock::now();
+            q.jpsUs = std::chrono::duration<double, std::micro>(t1 - t0).count();
+            q.astarUs = std::chrono::duration<double, std::micro>(t2 - t1).count();
+            q.jpsLength = fast.found() ? fast.cost : -1;
+            q.astarLength = reference.found() ? reference.cost : -1;
+            q.jpsExpanded = fast.expanded;
+            q.astarExpanded = reference.expanded;
+            out.push_back(q);
+        }
+    }
+
+    double percentile(std::vector<double> values, double q)
+    {
+        if (values.empty())
+            return 0;
+        std::sort(values.begin(), values.end());
+        const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+        return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+    }
+
+    std::string argValue(int &i, int argc, char **argv)
+    {
+        if (i + 1 >= argc)
+            throw std::invalid_argument(std::string(argv[i]) + " needs a value");
+        return argv[++i];
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string data = AOCTOMAP_DATA_DIR;
+    std::string csvPath = "bench_grid_search.csv";
+    std::string queriesCsvPath;
+    std::size_t every2d = 1;
+    std::size_t every3d = 200;
+    try
+    {
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            if (arg == "--data")
+                data = argValue(i, argc, argv);
+            else if (arg == "--csv")
+                csvPath = argValue(i, argc, argv);
+            else if (arg == "--queries-csv")
+                queriesCsvPath = argValue(i, argc, argv);
+            else if (arg == "--every2d")
+                every2d = std::stoul(argValue(i, argc, argv));
+            else if (arg == "--every3d")
+                every3d = std::stoul(argValue(i, argc, argv));
+            else
+                throw std::invalid_argument("unknown argument " + arg);
+        }
+        if (every2d == 0 || every3d == 0)
+            throw std::invalid_argument("--every2d and --every3d must be at least 1");
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "bench_grid_search: " << e.what()
+                  << "\nusage: bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--every2d K] [--every3d K]\n";
+        return 2;
+    }
+
+    std::vector<Query> queries;
+    const std::vector<std::string> families2d{"dao", "bg512", "room", "maze", "random", "street"};
+    for (const std::string &family : families2d)
+    {
+        const fs::path dir = fs::path(data) / "movingai2d" / family;
+        if (!fs::exists(dir))
+            continue;
+        std::vector<fs::path> maps;
+        for (const auto &entry : fs::directory_iterator(dir))
+            if (entry.path().extension() == ".map")
+                maps.push_back(entry.path());
+        std::sort(maps.begin(), maps.end());
+        for (const fs::path &map : maps)
+        {
+            std::cerr << "2D " << family << " " << map.filename().string() << "\n";
+            const OccupancyGrid<2> grid = toOccupancyGrid(readMovingAiMap(map.string()));
+            const auto scenarios = readMovingAiScenarios(map.string() + ".scen");
+            runMap<2>(grid, scenarios, every2d, family, map.filename().string(),
+                      [](const Scenario2D &s)
+                      { return std::pair{std::array<int, 2>{s.startX, s.startY}, std::array<int, 2>{s.goalX, s.goalY}}; },
+                      queries);
+        }
+    }
+    const fs::path dir3d = fs::path(data) / "movingai3d";
+    if (fs::exists(dir3d))
+    {
+        std::vector<fs::path> maps;
+        for (const auto &entry : fs::directory_iterator(dir3d))
+            if (entry.path().extension() == ".3dmap")
+                maps.push_back(entry.path());
+        std::sort(maps.begin(), maps.end());
+        for (const fs::path &map : maps)
+        {
+            const bool simple = map.stem() == "Simple";
+            const std::string family = simple ? "simple 3D" : "warframe 3D";
+            std::cerr << "3D " << map.filename().string() << "\n";
+            const OccupancyGrid<3> grid = toOccupancyGrid(readMovingAi3dMap(map.string()));
+            const auto scenarios = readMovingAi3dScenarios(map.string() + ".3dscen");
+            runMap<3>(grid, scenarios, simple ? std::max<std::size_t>(1, every3d / 20) : every3d, family,
+                      map.filename().string(),
+                      [](const Scenario3D &s)
+                      {
+                          return std::pair{std::array<int, 3>{s.startX, s.startY, s.startZ},
+                                           std::array<int, 3>{s.goalX, s.goalY, s.goalZ}};
+                      },
+                      queries);
+        }
+    }
+
+    std::vector<std::string> order = families2d;
+    order.push_back("warframe 3D");
+    order.push_back("simple 3D");
+    std::ofstream csv(csvPath);
+    csv << "family,maps,queries,jps_median_us,jps_p95_us,astar_median_us,astar_p95_us,jps_expanded_median,"
+           "astar_expanded_median,speedup,jps_matches,astar_matches\n";
+    std::printf("machine: %s\n", bench::machineName().c_str());
+    std::printf("%-12s %5s %7s %10s %10s %11s %11s %10s %10s %8s %9s\n", "family", "maps", "queries", "JPS med us",
+                "JPS p95 us", "A* med us", "A* p95 us", "JPS exp", "A* exp", "speedup", "matches");
+    for (const std::string &family : order)
+    {
+        std::vector<double> jt, at, je, ae;
+        std::map<std::string, int> maps;
+        std::size_t jpsMatches = 0, astarMatches = 0;
+        for (const Query &q : queries)
+        {
+            if (q.family != family)
+                continue;
+            maps[q.map] = 1;
+            jt.push_back(q.jpsUs);
+            at.push_back(q.astarUs);
+            je.push_back(static_cast<double>(q.jpsExpanded));
+            ae.push_back(static_cast<double>(q.astarExpanded));
+            jpsMatches += q.jpsLength >= 0 && std::abs(q.jpsLength - q.optimal) <= q.tolerance;
+            astarMatches += q.astarLength >= 0 && std::abs(q.astarLength - q.optimal) <= q.tolerance;
+        }
+        if (jt.empty())
+            continue;
+        const double jm = bench::median(jt), am = bench::median(at);
+        std::printf("%-12s %5zu %7zu %10.1f %10.1f %11.1f %11.1f %10.0f %10.0f %7.1fx %4zu/%zu\n", family.c_str(),
+                    maps.size(), jt.size(), jm, percentile(jt, 0.95), am, percentile(at, 0.95), bench::median(je),
+                    bench::median(ae), am / jm, jpsMatches, jt.size());
+        csv << "\"" << family << "\"," << maps.size() << "," << jt.size() << "," << jm << "," << percentile(jt, 0.95) << ","
+            << am << "," << percentile(at, 0.95) << "," << bench::median(je) << "," << bench::median(ae) << "," << am / jm
+            << "," << jpsMatches << "," << astarMatches << "\n";
+    }
+    std::printf("every %zu-th 2D scenario, every %zu-th Warframe scenario; CSV: %s\n", every2d, every3d, csvPath.c_str());
+    if (!queriesCsvPath.empty())
+    {
+        std::ofstream out(queriesCsvPath);
+        out << "family,map,index,optimal,jps_length,astar_length,jps_us,astar_us,jps_expanded,astar_expanded\n";
+        for (const Query &q : queries)
+            out << "\"" << q.family << "\"," << q.map << "," << q.index << "," << q.optimal << "," << q.jpsLength << ","
+                << q.astarLength << "," << q.jpsUs << "," << q.astarUs << "," << q.jpsExpanded << "," << q.astarExpanded
+                << "\n";
+    }
+    return 0;
+}

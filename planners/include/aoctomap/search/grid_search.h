@@ -1,0 +1,83 @@
+#pragma once
+// Shared vocabulary of the grid searches (A*, Jump Point Search) on OccupancyGrid<D>.
+//
+// Move rules (DESIGN.md section 2, the rules the Moving AI optimal lengths assume):
+// - 2D is 8-connected, 3D is 26-connected; a step changes each coordinate by -1, 0 or +1.
+// - A step that changes k coordinates costs sqrt(k): 1, sqrt(2), sqrt(3).
+// - A step is legal only if every cell of the box spanned by its two end cells is free (2D: a
+//   diagonal needs both side cells free; 3D: no corner or edge cutting).
+// - The heuristic is the octile distance and its 3D analogue, admissible and consistent.
+
+#include "aoctomap/grid/occupancy_grid.h"
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace aoctomap
+{
+    enum class SearchStatus
+    {
+        Found,
+        NoPath,
+        StartBlocked,
+        GoalBlocked,
+        OutOfBounds,
+        Stopped
+    };
+
+    const char *searchStatusName(SearchStatus status);
+
+    struct SearchOptions
+    {
+        /// Polled every stopInterval expansions; returning true ends the search with Stopped.
+        /// This is where an OMPL PlannerTerminationCondition plugs in.
+        std::function<bool()> stop;
+        std::size_t stopInterval = 256;
+    };
+
+    template <int D>
+    struct SearchResult
+    {
+        using Cell = std::array<int, D>;
+
+        SearchStatus status = SearchStatus::NoPath;
+        /// The full cell-by-cell path from start to goal (both included), every step a legal unit
+        /// step; empty unless status is Found. JPS fills it too, by walking between its jump points.
+        std::vector<Cell> path;
+        /// Cost of path under the move rules; infinity unless Found.
+        double cost = std::numeric_limits<double>::infinity();
+        /// Nodes taken off the open list and expanded (for JPS: jump points).
+        std::size_t expanded = 0;
+
+        bool found() const { return status == SearchStatus::Found; }
+    };
+
+    /// Cost of a unit step that changes `changed` coordinates: 1, sqrt(2), sqrt(3).
+    double stepCost(int changed);
+
+    /// Octile distance (2D) and its 3D analogue: the cost of the cheapest path on an empty grid.
+    template <int D>
+    double octileDistance(const std::array<int, D> &a, const std::array<int, D> &b);
+
+    /// True when `from` -> `to` is a unit step (not zero) allowed by the box rule.
+    template <int D>
+    bool stepAllowed(const OccupancyGrid<D> &grid, const std::array<int, D> &from, const std::array<int, D> &to);
+
+    /// Checks that path is a sequence of allowed unit steps; on failure says why in *reason.
+    template <int D>
+    bool pathValid(const OccupancyGrid<D> &grid, const std::vector<std::array<int, D>> &path,
+                   std::string *reason = nullptr);
+
+    /// Sum of the step costs along path (which must consist of unit steps).
+    template <int D>
+    double pathCost(const std::vector<std::array<int, D>> &path);
+
+    /// The status for a query whose endpoints are unusable, or Found when both are usable.
+    template <int D>
+    SearchStatus checkEndpoints(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
+                                const std::array<int, D> &goal);
+}  // namespace aoctomap

@@ -1,0 +1,86 @@
+#pragma once
+// Jump Point Search (Harabor & Grastien 2011) on OccupancyGrid<D>, D = 2 or 3, under the move
+// rules of grid_search.h. Optimal: the tests check its cost against A* on random and corridor
+// grids (2D and 3D, every setting below) and against the Moving AI optimal lengths.
+//
+// - One implementation for both dimensions. Which successors a node keeps follows one rule
+//   derived for the box rule (see src/search/jps_rules.h): in 2D it reduces to the classic
+//   no-corner-cutting rules (a straight move is forced to turn where the cell beside the parent is
+//   blocked; diagonal moves have no forced neighbours), in 3D it gives the forced neighbours of
+//   face, edge and corner moves.
+// - Jumps are loops; a diagonal jump runs its sub-jumps (edge and face in 3D) at each step, with
+//   the nesting bounded by D, never recursion on the path length.
+// - Jumps along x test 64 cells per word (block-based jumping, Harabor & Grastien 2014); in 3D
+//   the word test is a necessary condition for a forced neighbour, confirmed cell by cell. In 2D
+//   vertical jumps do the same on a transposed copy of the grid, kept per searcher and rebuilt
+//   when the grid's contents change.
+// - In 3D, diagonal steps do not jump by default (see setDiagonalJumps()).
+// - A cell reached with equal cost from several directions keeps all of them and expands each, so
+//   the tie between parents never loses the canonical path.
+// - No allocation per node: per-cell records sized to the grid (24 bytes a cell: about 2.1 GB
+//   for an 896 x 390 x 255 Warframe map), reset lazily by a generation counter, and a binary heap
+//   in a reused vector. In 3D the successor sets are cached per occupancy pattern around a node,
+//   so the cache grows with the patterns a map contains, not with the nodes searched.
+//
+// result.path is the full cell-by-cell path; jumpPoints() gives the turning points of the last
+// path found (consecutive ones lie on one line of unit steps), and expandJumpPoints() turns such a
+// list into cells.
+
+#include "aoctomap/search/grid_search.h"
+
+#include <memory>
+#include <vector>
+
+namespace aoctomap
+{
+    template <int D>
+    class JumpPointSearch
+    {
+    public:
+        using Cell = std::array<int, D>;
+
+        JumpPointSearch();
+        ~JumpPointSearch();
+        JumpPointSearch(JumpPointSearch &&) noexcept;
+        JumpPointSearch &operator=(JumpPointSearch &&) noexcept;
+
+        /// Whether diagonal (edge and corner) steps jump, running their sub-jumps at every step,
+        /// or stop after one step so that the cell reached becomes a node. Both are optimal. The
+        /// default is true in 2D and false in 3D: in open 3D space a corner jump runs its edge
+        /// jumps, each running face jumps, at every step, a cost cubic in the free extent that
+        /// outweighs the nodes it saves; straight (face) jumps stay.
+        void setDiagonalJumps(bool jump);
+        bool getDiagonalJumps() const;
+
+        /// Longest straight jump along y or z in 3D (axes whose cells are not scanned a word at
+        /// a time; in 2D every straight jump is a word scan and this has no effect) before the cell reached becomes a node anyway; 0 = unlimited. Optimality is
+        /// unaffected. In open 3D space most such jumps run to a far wall and find nothing; a
+        /// short limit leaves that work to the open list, where it is only done if the node's f
+        /// comes up. Default 4 (measured on the Warframe maps).
+        void setMaxJump(int steps);
+        int getMaxJump() const;
+
+        SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
+                               const SearchOptions &options = {});
+
+        /// Start, jump points and goal of the last path found (empty when none was found).
+        const std::vector<Cell> &jumpPoints() const;
+
+    private:
+        class Impl;
+        std::unique_ptr<Impl> impl_;
+    };
+
+    /// One-shot JPS (allocates its workspace; use JumpPointSearch<D> for repeated queries).
+    template <int D>
+    SearchResult<D> jpsSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
+                              const std::array<int, D> &goal, const SearchOptions &options = {});
+
+    /// Cells between consecutive waypoints that lie on lines of unit steps (as jump points do),
+    /// both ends included. Throws InvalidArgument when two waypoints are not on such a line.
+    template <int D>
+    std::vector<std::array<int, D>> expandJumpPoints(const std::vector<std::array<int, D>> &waypoints);
+
+    extern template class JumpPointSearch<2>;
+    extern template class JumpPointSearch<3>;
+}  // namespace aoctomap

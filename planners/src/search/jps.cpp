@@ -1,0 +1,613 @@
+#include "aoctomap/search/jps.h"
+
+#include "aoctomap/error.h"
+
+#include "grid_access.h"
+#include "jps_rules.h"
+#include "search_workspace.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdlib>
+#include <unordered_map>
+
+namespace aoctomap
+{
+    using search_detail::Directions;
+    using search_detail::loadBits;
+    using search_detail::rowOf;
+
+    template <int D>
+    class JumpPointSearch<D>::Impl
+    {
+    public:
+        using Dirs = Directions<D>;
+
+        Impl()
+        {
+            if constexpr (D == 2)
+                table2_.assign(static_cast<std::size_t>(Dirs::kCount) << 16, kUnknown);
+            for (int code = 0; code < Dirs::kCount; ++code)
+                properSub_[code] = dirs_.natural[code] & ~(1u << code);
+        }
+
+        SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
+                               const SearchOptions &options);
+
+        std::vector<Cell> jumpPoints_;
+        bool diagonalJumps_ = D == 2;
+        int maxJump_ = D == 2 ? 0 : 4;
+
+    private:
+        static constexpr std::uint16_t kUnknown = 0xFFFF;
+        static constexpr double kEps = 1e-9;
+
+        std::uint32_t successors(const Cell &n, int code);
+        bool hasForced(const Cell &n, int code);
+        bool stepAllowed(const Cell &n, int code) const;
+        bool jump(Cell &n, int code, int &steps);
+        bool jumpFace(Cell &n, int code, int &steps);
+        bool jumpEdge(Cell &n, int code, int &steps);
+        bool jumpCorner(Cell &n, int code, int &steps);
+        bool jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps);
+        void updateTransposed(const OccupancyGrid<D> &grid);
+        std::uint32_t crossSection(const Cell &n, int axis) const;
+
+        bool atGoal(const Cell &n) const
+        {
+            bool same = true;
+            for (int axis = 0; axis < D; ++axis)
+                same &= n[axis] == goal_[axis];
+            return same;
+        }
+
+        static constexpr int kEast = Dirs::kCentre + 1;
+        static constexpr int kWest = Dirs::kCentre - 1;
+        void relax(const Cell &cell, int code, double g, std::uint32_t parent);
+
+        const Dirs &dirs_ = Dirs::get();
+        std::array<std::uint32_t, Dirs::kCount> properSub_{};
+        const OccupancyGrid<D> *grid_ = nullptr;
+        Cell goal_{};
+        search_detail::SearchWorkspace ws_;
+        /// Directions a cell was reached by at its best cost: still to expand, and expanded.
+        std::vector<std::uint32_t> pending_;
+        std::vector<std::uint32_t> done_;
+        /// Successor masks by (code, window): a full table in 2D (16-bit windows), a cache in 3D.
+        std::vector<std::uint16_t> table2_;
+        /// 2D only: the grid with x and y swapped, and the words it was made from.
+        OccupancyGrid<D> transposed_;
+        std::vector<std::uint64_t> transposedFrom_;
+        Cell transposedDims_{};
+        std::array<std::unordered_map<std::uint64_t, std::uint32_t>, Dirs::kCount> cache3_;
+    };
+
+    template <int D>
+    std::uint32_t JumpPointSearch<D>::Impl::successors(const Cell &n, int code)
+    {
+        if (code == Dirs::kCentre)
+            return search_detail::allowedSteps<D>(search_detail::neighbourhood<D>(*grid_, n));
+        const std::uint64_t window = search_detail::jpsWindow<D>(*grid_, n, code);
+        if (window == 0)
+            return dirs_.natural[code];
+        if constexpr (D == 2)
+        {
+            std::uint16_t &entry = table2_[(static_cast<std::size_t>(code) << 16) | window];
+            if (entry == kUnknown)
+                entry = static_cast<std::uint16_t>(search_detail::jpsSuccessors<D>(window, code));
+            return entry;
+        }
+        else
+        {
+            auto [it, inserted] = cache3_[code].try_emplace(window, 0u);
+            if (inserted)
+                it->second = search_detail::jpsSuccessors<D>(window, code);
+            return it->second;
+        }
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::Impl::hasForced(const Cell &n, int code)
+    {
+        if constexpr (D == 2)
+        {
+            // The classic rules, which the derived rule reduces to in 2D (a test checks every
+            // window): diagonal steps force nothing; a straight step forces a turn where the cell
+            // beside the node is free and the one behind it, beside the parent, is blocked.
+            const Cell &d = dirs_.offset[code];
+            if (dirs_.support[code] != 1)
+                return false;
+            const int side = d[0] != 0 ? 1 : 0;
+            for (int s = -1; s <= 1; s += 2)
+            {
+                Cell beside = n;
+                beside[side] += s;
+                Cell behind = beside;
+                behind[0] -= d[0];
+                behind[1] -= d[1];
+                if (grid_->occupied(behind) && !grid_->occupied(beside))
+                    return true;
+            }
+            return false;
+        }
+        else
+        {
+            const std::uint64_t window = search_detail::jpsWindow<D>(*grid_, n, code);
+            if (window == 0)
+                return false;
+            return (successors(n, code) & ~dirs_.natural[code]) != 0;
+        }
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::Impl::stepAllowed(const Cell &n, int code) const
+    {
+        for (std::uint32_t cells = dirs_.box[code]; cells != 0; cells &= cells - 1)
+        {
+            const int c = std::countr_zero(cells);
+            Cell cell = n;
+            for (int axis = 0; axis < D; ++axis)
+                cell[axis] += dirs_.offset[c][axis];
+            if (grid_->occupied(cell))
+                return false;
+        }
+        return true;
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::Impl::jump(Cell &n, int code, int &steps)
+    {
+        if (!diagonalJumps_ && dirs_.support[code] >= 2)
+        {
+            // Without diagonal jumps every cell a diagonal step reaches is a node; expanding it
+            // runs what the jump would have run from there, so optimality is unaffected.
+            if (!stepAllowed(n, code))
+                return false;
+            for (int axis = 0; axis < D; ++axis)
+                n[axis] += dirs_.offset[code][axis];
+            steps = 1;
+            return true;
+        }
+        switch (dirs_.support[code])
+        {
+            case 1:
+                return jumpFace(n, code, steps);
+            case 2:
+                return jumpEdge(n, code, steps);
+            default:
+                return jumpCorner(n, code, steps);
+        }
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::Impl::jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps)
+    {
+        // Bit j of each word is the cell j places ahead. A cell can only have a forced neighbour
+        // where a cell beside the node is free and the one behind it, beside the parent, is
+        // blocked (in 2D that is the rule itself, in 3D a necessary condition that hasForced()
+        // then decides), so `candidate` marks every cell that needs a closer look. The first set
+        // bit of blocked | candidate | goal ends the scan of this word.
+        const std::size_t wpr = grid.wordsPerRow();
+        constexpr int kLaterals = D == 2 ? 2 : 8;
+        std::array<const std::uint64_t *, kLaterals> laterals{};
+        int count = 0;
+        Cell rowCell = n;
+        const std::uint64_t *row = rowOf<D>(grid, rowCell);
+        const int depth = D == 3 ? 1 : 0;
+        for (int dz = -depth; dz <= depth; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+            {
+                if (dy == 0 && dz == 0)
+                    continue;
+                rowCell[1] = n[1] + dy;
+                if constexpr (D == 3)
+                    rowCell[2] = n[2] + dz;
+                laterals[count++] = rowOf<D>(grid, rowCell);
+            }
+        bool goalInRow = true;
+        for (int axis = 1; axis < D; ++axis)
+            goalInRow &= goal[axis] == n[axis];
+        const long start = n[0];
+        long x = n[0];
+        while (true)
+        {
+            // Cells base .. base + 63 are examined; `behind` is each one's predecessor on the ray.
+            const long base = dx > 0 ? x + 1 : x - 64;
+            const long behind = dx > 0 ? x : x - 63;
+            const std::uint64_t blocked = loadBits(row, wpr, base);
+            std::uint64_t candidate = 0;
+            for (const std::uint64_t *lateral : laterals)
+                candidate |= loadBits(lateral, wpr, behind) & ~loadBits(lateral, wpr, base);
+            std::uint64_t goalBit = 0;
+            if (goalInRow && goal[0] >= base && goal[0] < base + 64)
+                goalBit = std::uint64_t{1} << (goal[0] - base);
+            const std::uint64_t stop = blocked | candidate | goalBit;
+            if (stop == 0)
+            {
+                x += dx > 0 ? 64 : -64;
+                continue;
+            }
+            const int j = dx > 0 ? std::countr_zero(stop) : 63 - std::countl_zero(stop);
+            if ((blocked >> j) & 1u)
+                return false;
+            x = base + j;
+            n[0] = static_cast<int>(x);
+            // In 2D the candidate test is the forced-neighbour rule itself (and `grid` may be the
+            // transposed copy, which hasForced() does not know).
+            if (D == 2 || ((goalBit >> j) & 1u) || hasForced(n, dx > 0 ? kEast : kWest))
+            {
+                steps += static_cast<int>(std::labs(x - start));
+                return true;
+            }
+        }
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::Impl::updateTransposed(const OccupancyGrid<D> &grid)
+    {
+        if constexpr (D == 2)
+        {
+            // Comparing the words costs about a microsecond on a 512 x 512 grid; rebuilding, done
+            // only when the grid changed, visits each occupied cell once.
+            if (transposedDims_ == grid.dims() && transposedFrom_ == grid.words())
+                return;
+            const Cell dims = grid.dims();
+            transposed_ = OccupancyGrid<D>({dims[1], dims[0]}, 1.0, OccupancyGrid<D>::Vector::Zero());
+            const std::size_t wpr = grid.wordsPerRow();
+            for (int y = 0; y < dims[1]; ++y)
+            {
+                const std::uint64_t *row = grid.rowWords({0, y});
+                for (std::size_t w = 0; w < wpr; ++w)
+                    for (std::uint64_t bits = row[w]; bits != 0; bits &= bits - 1)
+                    {
+                        const int x = static_cast<int>(w * 64) + std::countr_zero(bits);
+                        if (x < dims[0])
+                            transposed_.setOccupied({y, x});
+                    }
+            }
+            transposedFrom_ = grid.words();
+            transposedDims_ = dims;
+        }
+        else
+            (void)grid;
+    }
+
+    template <int D>
+    std::uint32_t JumpPointSearch<D>::Impl::crossSection(const Cell &n, int axis) const
+    {
+        // Occupancy of the cells beside n across `axis` (axis >= 1), x fastest: 3 bits per row,
+        // the centre bit is n itself. Called at every step of a y or z jump, so the rows are
+        // addressed directly and the three bits come from one word unless they straddle two.
+        const std::size_t wpr = grid_->wordsPerRow();
+        const long x = n[0] - 1;
+        const bool oneWord = x >= 0 && (x & 63) <= 61;
+        const auto bits3 = [&](const Cell &rowCell) -> std::uint32_t
+        {
+            const std::uint64_t *row = rowOf<D>(*grid_, rowCell);
+            if (row == nullptr)
+                return 7u;
+            if (oneWord)
+                return static_cast<std::uint32_t>((row[x >> 6] >> (x & 63)) & 7u);
+            return static_cast<std::uint32_t>(loadBits(row, wpr, x) & 7u);
+        };
+        if constexpr (D == 2)
+        {
+            (void)axis;
+            return bits3(n);
+        }
+        else
+        {
+            const int other = axis == 1 ? 2 : 1;
+            Cell rowCell = n;
+            std::uint32_t bits = 0;
+            for (int k = -1; k <= 1; ++k)
+            {
+                rowCell[other] = n[other] + k;
+                bits |= bits3(rowCell) << (3 * (k + 1));
+            }
+            return bits;
+        }
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::Impl::jumpFace(Cell &n, int code, int &steps)
+    {
+        const Cell &d = dirs_.offset[code];
+        if (d[0] != 0)
+            return jumpRow(*grid_, goal_, n, d[0], steps);
+        if constexpr (D == 2)
+        {
+            // Vertical jumps scan the transposed grid, a word at a time like horizontal ones.
+            Cell t{n[1], n[0]};
+            const Cell transposedGoal{goal_[1], goal_[0]};
+            if (!jumpRow(transposed_, transposedGoal, t, d[1], steps))
+                return false;
+            n = {t[1], t[0]};
+            return true;
+        }
+        const int axis = d[1] != 0 ? 1 : 2;
+        constexpr std::uint32_t centre = D == 2 ? 2u : 16u;
+        // Same necessary condition as in jumpRow, on the cross-sections of parent and node.
+        std::uint32_t previous = crossSection(n, axis);
+        while (true)
+        {
+            Cell next = n;
+            next[axis] += d[axis];
+            if (next[axis] < 0 || next[axis] >= grid_->dims()[axis])
+                return false;
+            const std::uint32_t current = crossSection(next, axis);
+            if (current & centre)
+                return false;
+            n = next;
+            ++steps;
+            if (atGoal(n) || ((previous & ~current) != 0 && hasForced(n, code)) || steps == maxJump_)
+                return true;
+            previous = current;
+        }
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::Impl::jumpEdge(Cell &n, int code, int &steps)
+    {
+        const Cell &d = dirs_.offset[code];
+        while (true)
+        {
+            if (!stepAllowed(n, code))
+                return false;
+            for (int axis = 0; axis < D; ++axis)
+                n[axis] += d[axis];
+            ++steps;
+            if (atGoal(n) || hasForced(n, code))
+                return true;
+            for (std::uint32_t subs = properSub_[code]; subs != 0; subs &= subs - 1)
+            {
+                Cell probe = n;
+                int probeSteps = 0;
+                if (jumpFace(probe, std::countr_zero(subs), probeSteps))
+                    return true;
+            }
+        }
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::Impl::jumpCorner(Cell &n, int code, int &steps)
+    {
+        const Cell &d = dirs_.offset[code];
+        while (true)
+        {
+            if (!stepAllowed(n, code))
+                return false;
+            for (int axis = 0; axis < D; ++axis)
+                n[axis] += d[axis];
+            ++steps;
+            if (atGoal(n) || hasForced(n, code))
+                return true;
+            for (std::uint32_t subs = properSub_[code]; subs != 0; subs &= subs - 1)
+            {
+                const int sub = std::countr_zero(subs);
+                Cell probe = n;
+                int probeSteps = 0;
+                const bool found = dirs_.support[sub] == 2 ? jumpEdge(probe, sub, probeSteps)
+                                                           : jumpFace(probe, sub, probeSteps);
+                if (found)
+                    return true;
+            }
+        }
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::Impl::relax(const Cell &cell, int code, double g, std::uint32_t parent)
+    {
+        const auto index = static_cast<std::uint32_t>(grid_->linearIndex(cell));
+        const std::uint32_t bit = 1u << code;
+        search_detail::NodeRecord &record = ws_.node(index);
+        if (!ws_.seen(index) || g < record.g - kEps)
+        {
+            ws_.open(index, g, parent, octileDistance<D>(cell, goal_));
+            pending_[index] = bit;
+            done_[index] = 0;
+            return;
+        }
+        if (g > record.g + kEps || ((pending_[index] | done_[index]) & bit))
+            return;
+        // Reached again at the same cost from another direction: that direction has its own
+        // successors, so the cell is expanded again for it.
+        const bool idle = pending_[index] == 0;
+        pending_[index] |= bit;
+        if (idle)
+        {
+            ws_.reopen(index);
+            ws_.push(search_detail::OpenEntry{record.g + octileDistance<D>(cell, goal_), record.g, index});
+        }
+    }
+
+    template <int D>
+    SearchResult<D> JumpPointSearch<D>::Impl::search(const OccupancyGrid<D> &grid, const Cell &start,
+                                                      const Cell &goal, const SearchOptions &options)
+    {
+        SearchResult<D> result;
+        jumpPoints_.clear();
+        result.status = checkEndpoints<D>(grid, start, goal);
+        if (result.status != SearchStatus::Found)
+            return result;
+        if (start == goal)
+        {
+            result.cost = 0.0;
+            result.path = {start};
+            jumpPoints_ = {start};
+            return result;
+        }
+        grid_ = &grid;
+        goal_ = goal;
+        if constexpr (D == 2)
+            updateTransposed(grid);
+        ws_.begin(grid.cellCount());
+        if (pending_.size() != grid.cellCount())
+        {
+            pending_.assign(grid.cellCount(), 0);
+            done_.assign(grid.cellCount(), 0);
+        }
+        const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
+        const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
+        ws_.open(startIndex, 0.0, startIndex, octileDistance<D>(start, goal));
+        pending_[startIndex] = 1u << Dirs::kCentre;
+        done_[startIndex] = 0;
+
+        const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);
+        bool reached = false;
+        while (!ws_.empty())
+        {
+            const search_detail::OpenEntry top = ws_.pop();
+            const double g = ws_.node(top.index).g;
+            if (top.g > g + kEps || pending_[top.index] == 0)
+                continue;
+            if (top.index == goalIndex)
+            {
+                reached = true;
+                break;
+            }
+            ++result.expanded;
+            if (options.stop && result.expanded % interval == 0 && options.stop())
+            {
+                result.status = SearchStatus::Stopped;
+                return result;
+            }
+            const std::uint32_t arrived = pending_[top.index];
+            done_[top.index] |= arrived;
+            pending_[top.index] = 0;
+            ws_.close(top.index);
+            const Cell cell = grid.cellAt(top.index);
+            std::uint32_t next = 0;
+            for (std::uint32_t bits = arrived; bits != 0; bits &= bits - 1)
+                next |= successors(cell, std::countr_zero(bits));
+            for (; next != 0; next &= next - 1)
+            {
+                const int code = std::countr_zero(next);
+                Cell target = cell;
+                int steps = 0;
+                if (jump(target, code, steps))
+                    relax(target, code, g + steps * dirs_.cost[code], top.index);
+            }
+        }
+        if (!reached)
+        {
+            result.status = SearchStatus::NoPath;
+            return result;
+        }
+        result.status = SearchStatus::Found;
+        for (std::uint32_t index = goalIndex;; index = ws_.node(index).parent)
+        {
+            jumpPoints_.push_back(grid.cellAt(index));
+            if (index == startIndex)
+                break;
+        }
+        std::reverse(jumpPoints_.begin(), jumpPoints_.end());
+        result.path = expandJumpPoints<D>(jumpPoints_);
+        // Summed along the cells rather than per jump, so both planners round the same way.
+        result.cost = pathCost<D>(result.path);
+        return result;
+    }
+
+    template <int D>
+    JumpPointSearch<D>::JumpPointSearch() : impl_(std::make_unique<Impl>())
+    {
+    }
+    template <int D>
+    JumpPointSearch<D>::~JumpPointSearch() = default;
+    template <int D>
+    JumpPointSearch<D>::JumpPointSearch(JumpPointSearch &&) noexcept = default;
+    template <int D>
+    JumpPointSearch<D> &JumpPointSearch<D>::operator=(JumpPointSearch &&) noexcept = default;
+
+    template <int D>
+    SearchResult<D> JumpPointSearch<D>::search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
+                                               const SearchOptions &options)
+    {
+        return impl_->search(grid, start, goal, options);
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::setDiagonalJumps(bool jump)
+    {
+        impl_->diagonalJumps_ = jump;
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::setMaxJump(int steps)
+    {
+        if (steps < 0)
+            throw InvalidArgument("JPS max jump " + std::to_string(steps) + " must be >= 0 (0: unlimited)");
+        impl_->maxJump_ = steps;
+    }
+
+    template <int D>
+    int JumpPointSearch<D>::getMaxJump() const
+    {
+        return impl_->maxJump_;
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::getDiagonalJumps() const
+    {
+        return impl_->diagonalJumps_;
+    }
+
+    template <int D>
+    const std::vector<typename JumpPointSearch<D>::Cell> &JumpPointSearch<D>::jumpPoints() const
+    {
+        return impl_->jumpPoints_;
+    }
+
+    template <int D>
+    SearchResult<D> jpsSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
+                              const std::array<int, D> &goal, const SearchOptions &options)
+    {
+        JumpPointSearch<D> jps;
+        return jps.search(grid, start, goal, options);
+    }
+
+    template <int D>
+    std::vector<std::array<int, D>> expandJumpPoints(const std::vector<std::array<int, D>> &waypoints)
+    {
+        std::vector<std::array<int, D>> cells;
+        if (waypoints.empty())
+            return cells;
+        cells.push_back(waypoints.front());
+        for (std::size_t i = 1; i < waypoints.size(); ++i)
+        {
+            const std::array<int, D> &from = waypoints[i - 1];
+            const std::array<int, D> &to = waypoints[i];
+            int length = 0;
+            std::array<int, D> step;
+            for (int axis = 0; axis < D; ++axis)
+            {
+                const int delta = to[axis] - from[axis];
+                step[axis] = (delta > 0) - (delta < 0);
+                if (delta != 0)
+                {
+                    if (length != 0 && std::abs(delta) != length)
+                        throw InvalidArgument("waypoints " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                                              " are not on a line of unit steps");
+                    length = std::abs(delta);
+                }
+            }
+            std::array<int, D> cell = from;
+            for (int k = 0; k < length; ++k)
+            {
+                for (int axis = 0; axis < D; ++axis)
+                    cell[axis] += step[axis];
+                cells.push_back(cell);
+            }
+        }
+        return cells;
+    }
+
+    template class JumpPointSearch<2>;
+    template class JumpPointSearch<3>;
+    template SearchResult<2> jpsSearch<2>(const OccupancyGrid<2> &, const std::array<int, 2> &,
+                                          const std::array<int, 2> &, const SearchOptions &);
+    template SearchResult<3> jpsSearch<3>(const OccupancyGrid<3> &, const std::array<int, 3> &,
+                                          const std::array<int, 3> &, const SearchOptions &);
+    template std::vector<std::array<int, 2>> expandJumpPoints<2>(const std::vector<std::array<int, 2>> &);
+    template std::vector<std::array<int, 3>> expandJumpPoints<3>(const std::vector<std::array<int, 3>> &);
+}  // namespace aoctomap

@@ -1,0 +1,108 @@
+#pragma once
+// Per-cell search records sized to the grid and reused across queries. A record belongs to the
+// current query only when its generation matches, so starting a query costs O(1), not O(cells).
+// The open list is a binary heap in a vector that keeps its capacity; stale entries (a cell whose
+// g improved after it was pushed) are skipped when popped.
+
+#include "aoctomap/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace aoctomap::search_detail
+{
+    struct NodeRecord
+    {
+        double g = 0.0;
+        std::uint32_t parent = 0;
+        /// 2 * generation + 1 once expanded, 2 * generation while open.
+        std::uint32_t state = 0;
+    };
+
+    struct OpenEntry
+    {
+        OpenEntry(double fValue, double gValue, std::uint32_t cell)
+          : fKey(static_cast<std::int64_t>(std::nearbyint(fValue * kFScale))), g(gValue), index(cell)
+        {
+        }
+
+        /// f in units of 2^-32. Sums of 1, sqrt(2) and sqrt(3) along different paths to the same
+        /// f differ in the last bits; ordered on raw doubles, that noise would decide the ties
+        /// instead of the larger-g rule, and on open 3D ground A* would then expand whole plateaus
+        /// of equal f. The quantum is far below any difference between distinct path costs.
+        static constexpr double kFScale = 4294967296.0;
+        std::int64_t fKey;
+        double g;
+        std::uint32_t index;
+    };
+
+    class SearchWorkspace
+    {
+    public:
+        /// Prepares for a query on a grid of `cells` cells.
+        void begin(std::size_t cells)
+        {
+            if (cells >= std::numeric_limits<std::uint32_t>::max())
+                throw InvalidArgument("grid of " + std::to_string(cells) + " cells is too large to search (limit 2^32 - 1)");
+            if (nodes_.size() != cells)
+            {
+                nodes_.assign(cells, NodeRecord{});
+                generation_ = 0;
+            }
+            if (++generation_ >= (1u << 31))
+            {
+                std::fill(nodes_.begin(), nodes_.end(), NodeRecord{});
+                generation_ = 1;
+            }
+            open_.clear();
+        }
+
+        bool seen(std::uint32_t index) const { return (nodes_[index].state >> 1) == generation_; }
+        bool closed(std::uint32_t index) const { return nodes_[index].state == 2 * generation_ + 1; }
+        NodeRecord &node(std::uint32_t index) { return nodes_[index]; }
+
+        void open(std::uint32_t index, double g, std::uint32_t parent, double h)
+        {
+            NodeRecord &record = nodes_[index];
+            record.g = g;
+            record.parent = parent;
+            record.state = 2 * generation_;
+            push(OpenEntry{g + h, g, index});
+        }
+        void close(std::uint32_t index) { nodes_[index].state = 2 * generation_ + 1; }
+        void reopen(std::uint32_t index) { nodes_[index].state = 2 * generation_; }
+
+        void push(const OpenEntry &entry)
+        {
+            open_.push_back(entry);
+            std::push_heap(open_.begin(), open_.end(), worse);
+        }
+        bool empty() const { return open_.empty(); }
+        OpenEntry pop()
+        {
+            std::pop_heap(open_.begin(), open_.end(), worse);
+            const OpenEntry top = open_.back();
+            open_.pop_back();
+            return top;
+        }
+
+    private:
+        /// Smallest f first; among equal f the larger g (deeper node) first, which reaches the
+        /// goal with fewer expansions on open ground.
+        static bool worse(const OpenEntry &a, const OpenEntry &b)
+        {
+            if (a.fKey != b.fKey)
+                return a.fKey > b.fKey;
+            return a.g < b.g;
+        }
+
+        std::vector<NodeRecord> nodes_;
+        std::vector<OpenEntry> open_;
+        std::uint32_t generation_ = 0;
+    };
+}  // namespace aoctomap::search_detail

@@ -1,0 +1,54 @@
+#pragma once
+// Runs <build>/bin/aoctomap as a user would, capturing exit status, stdout and stderr.
+
+#include "test_support.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace aoctomap::test
+{
+    struct ToolRun
+    {
+        int status = -1;
+        std::string out, err;
+    };
+
+    inline std::string slurp(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    /// `aoctomap <arguments>` (shell-quoted by the caller), stdin closed.
+    inline ToolRun runTool(const std::string &arguments)
+    {
+        const std::string tag = std::to_string(::getpid());
+        const std::string out = tmpPath("cli_out_" + tag), err = tmpPath("cli_err_" + tag);
+        const std::string command =
+            std::string(AOCTOMAP_BIN_DIR) + "/aoctomap " + arguments + " >" + out + " 2>" + err + " </dev/null";
+        const int raw = std::system(command.c_str());
+        ToolRun run;
+        run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        run.out = slurp(out);
+        run.err = slurp(err);
+        return run;
+    }
+
+    /// The last non-empty line (where the commands print their JSON summary).
+    inline std::string lastLine(const std::string &text)
+    {
+        std::string line, last;
+        std::istringstream in(text);
+        while (std::getline(in, line))
+            if (!line.empty())
+                last = line;
+        return last;
+    }
+}  // namespace aoctomap::test

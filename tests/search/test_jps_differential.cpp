@@ -1,0 +1,157 @@
+// JPS (with and without diagonal jumps) against A* (and A* against Dijkstra) on random and corridor grids, 2D and 3D: same status
+// and cost on every query, and every path a valid chain of allowed steps with the reported cost.
+
+#include "aoctomap/search/astar.h"
+#include "aoctomap/search/jps.h"
+
+#include "search_test_grids.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace aoctomap;
+
+namespace
+{
+    template <int D>
+    void expectPathMatches(const OccupancyGrid<D> &grid, const SearchResult<D> &result,
+                           const std::array<int, D> &start, const std::array<int, D> &goal, const char *name)
+    {
+        ASSERT_FALSE(result.path.empty()) << name;
+        EXPECT_EQ(result.path.front(), start) << name;
+        EXPECT_EQ(result.path.back(), goal) << name;
+        std::string reason;
+        EXPECT_TRUE(pathValid<D>(grid, result.path, &reason)) << name << ": " << reason;
+        EXPECT_NEAR(pathCost<D>(result.path), result.cost, 1e-9) << name;
+    }
+
+    /// Runs `queries` random free start/goal pairs; returns how many had a path.
+    template <int D>
+    int compareOnGrid(const OccupancyGrid<D> &grid, int queries, std::mt19937 &rng, bool withDijkstra,
+                      const std::string &label)
+    {
+        const auto cells = test::freeCells(grid);
+        if (cells.size() < 2)
+            return 0;
+        AStar<D> astar;
+        AStar<D> dijkstra;
+        dijkstra.setUseHeuristic(false);
+        JumpPointSearch<D> jps;
+        // The other settings of diagonal jumps and jump limit than the defaults: all must be optimal.
+        JumpPointSearch<D> other;
+        other.setDiagonalJumps(!jps.getDiagonalJumps());
+        other.setMaxJump(D == 2 ? 3 : 0);
+        std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
+        int found = 0;
+        for (int q = 0; q < queries; ++q)
+        {
+            const auto start = cells[pick(rng)];
+            const auto goal = cells[pick(rng)];
+            SCOPED_TRACE(label + " query " + std::to_string(q));
+            const SearchResult<D> reference = astar.search(grid, start, goal);
+            const SearchResult<D> fast = jps.search(grid, start, goal);
+            const SearchResult<D> alternative = other.search(grid, start, goal);
+            EXPECT_EQ(reference.status, fast.status);
+            EXPECT_EQ(reference.status, alternative.status);
+            if (withDijkstra)
+            {
+                const SearchResult<D> exact = dijkstra.search(grid, start, goal);
+                EXPECT_EQ(exact.status, reference.status);
+                if (exact.found())
+                {
+                    EXPECT_NEAR(exact.cost, reference.cost, 1e-9);
+                }
+            }
+            if (!reference.found() || !fast.found())
+                continue;
+            ++found;
+            EXPECT_NEAR(fast.cost, reference.cost, 1e-9);
+            EXPECT_NEAR(alternative.cost, reference.cost, 1e-9);
+            expectPathMatches<D>(grid, alternative, start, goal, "JPS (other diagonal setting)");
+            expectPathMatches<D>(grid, reference, start, goal, "A*");
+            expectPathMatches<D>(grid, fast, start, goal, "JPS");
+            EXPECT_EQ(expandJumpPoints<D>(jps.jumpPoints()), fast.path);
+        }
+        return found;
+    }
+}  // namespace
+
+TEST(JpsDifferential, RandomGrids2D)
+{
+    const std::array<std::array<int, 2>, 3> sizes{{{37, 29}, {130, 21}, {64, 64}}};
+    int found = 0;
+    for (int seed = 0; seed < 60; ++seed)
+        for (const double density : {0.0, 0.05, 0.15, 0.25, 0.35, 0.45})
+        {
+            std::mt19937 rng(seed * 100 + static_cast<int>(density * 100));
+            const auto &dims = sizes[seed % sizes.size()];
+            const OccupancyGrid<2> grid = test::randomGrid<2>(dims, density, rng);
+            found += compareOnGrid<2>(grid, 12, rng, seed % 10 == 0,
+                                      "seed " + std::to_string(seed) + " density " + std::to_string(density));
+        }
+    EXPECT_GT(found, 2000);
+}
+
+TEST(JpsDifferential, CorridorGrids2D)
+{
+    int found = 0;
+    for (int seed = 0; seed < 40; ++seed)
+    {
+        std::mt19937 rng(seed);
+        const OccupancyGrid<2> grid = test::corridorGrid<2>({70 + seed, 31}, 1 + seed % 4, rng);
+        found += compareOnGrid<2>(grid, 20, rng, false, "corridor seed " + std::to_string(seed));
+    }
+    EXPECT_GT(found, 300);
+}
+
+TEST(JpsDifferential, RandomGrids3D)
+{
+    const std::array<std::array<int, 3>, 3> sizes{{{13, 11, 9}, {70, 7, 6}, {16, 16, 16}}};
+    int found = 0;
+    for (int seed = 0; seed < 40; ++seed)
+        for (const double density : {0.0, 0.05, 0.15, 0.25, 0.35, 0.45})
+        {
+            std::mt19937 rng(seed * 100 + static_cast<int>(density * 100) + 7);
+            const auto &dims = sizes[seed % sizes.size()];
+            const OccupancyGrid<3> grid = test::randomGrid<3>(dims, density, rng);
+            found += compareOnGrid<3>(grid, 10, rng, seed % 10 == 0,
+                                      "seed " + std::to_string(seed) + " density " + std::to_string(density));
+        }
+    EXPECT_GT(found, 1000);
+}
+
+TEST(JpsDifferential, CorridorGrids3D)
+{
+    int found = 0;
+    for (int seed = 0; seed < 30; ++seed)
+    {
+        std::mt19937 rng(seed + 1000);
+        const OccupancyGrid<3> grid = test::corridorGrid<3>({9 + seed % 7, 15, 8}, 1 + seed % 3, rng);
+        found += compareOnGrid<3>(grid, 15, rng, false, "corridor seed " + std::to_string(seed));
+    }
+    EXPECT_GT(found, 100);
+}
+
+TEST(JpsDifferential, StructuredObstacles3D)
+{
+    // Boxes and slabs rather than noise: long free runs next to flat walls, where 3D forced
+    // neighbours of face, edge and corner moves all occur.
+    int found = 0;
+    for (int seed = 0; seed < 40; ++seed)
+    {
+        std::mt19937 rng(seed + 5000);
+        OccupancyGrid<3> grid({24, 20, 16}, 1.0, Eigen::Vector3d::Zero());
+        std::uniform_int_distribution<int> coord(0, 23);
+        std::uniform_int_distribution<int> extent(0, 6);
+        for (int b = 0; b < 12; ++b)
+        {
+            std::array<int, 3> lo{coord(rng) % 24, coord(rng) % 20, coord(rng) % 16};
+            std::array<int, 3> hi{lo[0] + extent(rng), lo[1] + extent(rng), lo[2] + extent(rng)};
+            hi[b % 3] = lo[b % 3];
+            grid.fillBox(lo, hi);
+        }
+        found += compareOnGrid<3>(grid, 15, rng, false, "boxes seed " + std::to_string(seed));
+    }
+    EXPECT_GT(found, 400);
+}

@@ -1,0 +1,108 @@
+// The derived JPS successor rule (src/search/jps_rules.h) against what is known about it.
+
+#include "search/directions.h"
+#include "search/jps_rules.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+
+using namespace aoctomap;
+using namespace aoctomap::search_detail;
+
+namespace
+{
+    bool windowBlocked2(std::uint64_t window, int x, int y)
+    {
+        return (window >> (x + 4 * y)) & 1u;
+    }
+}  // namespace
+
+TEST(JpsRules, TwoDimensionalRuleIsTheClassicNoCornerCuttingRule)
+{
+    // Every window that can occur (the step p -> n allowed) for every direction: diagonal steps
+    // keep exactly their allowed natural successors; straight steps also keep the turns (0, s)
+    // and (dx, s) where the cell beside the parent is blocked.
+    const Directions<2> &dirs = Directions<2>::get();
+    int checked = 0;
+    for (int code = 0; code < 9; ++code)
+    {
+        if (code == Directions<2>::kCentre)
+            continue;
+        const auto a = dirs.offset[code];
+        const int nx = 1 + (a[0] > 0);
+        const int ny = 1 + (a[1] > 0);
+        const int px = nx - a[0];
+        const int py = ny - a[1];
+        const int extentX = 3 + (a[0] != 0);
+        const int extentY = 3 + (a[1] != 0);
+        for (std::uint64_t window = 0; window < (1u << 16); ++window)
+        {
+            bool outside = false;
+            for (int y = 0; y < 4; ++y)
+                for (int x = 0; x < 4; ++x)
+                    if ((x >= extentX || y >= extentY) && windowBlocked2(window, x, y))
+                        outside = true;
+            if (outside)
+                continue;
+            const auto blocked = [&](int x, int y) { return windowBlocked2(window, x, y); };
+            // The step p -> n must have been allowed.
+            if (blocked(px, py) || blocked(nx, ny) || blocked(px + a[0], py) || blocked(px, py + a[1]))
+                continue;
+            std::uint32_t expected = 0;
+            for (int b = 0; b < 9; ++b)
+            {
+                if (b == Directions<2>::kCentre)
+                    continue;
+                const auto d = dirs.offset[b];
+                const bool allowed = !blocked(nx + d[0], ny + d[1]) && !blocked(nx + d[0], ny) && !blocked(nx, ny + d[1]);
+                if (!allowed)
+                    continue;
+                if (dirs.natural[code] & (1u << b))
+                    expected |= 1u << b;
+                else if (dirs.support[code] == 1)
+                {
+                    // Turning sideways by s: kept when the cell beside the parent, p + s, is blocked.
+                    const int side = a[0] != 0 ? 1 : 0;
+                    const int s = d[side];
+                    const bool forwardOrZero = (side == 1 ? d[0] == 0 || d[0] == a[0] : d[1] == 0 || d[1] == a[1]);
+                    if (s != 0 && forwardOrZero)
+                    {
+                        const bool besideParentBlocked = side == 1 ? blocked(px, py + s) : blocked(px + s, py);
+                        if (besideParentBlocked)
+                            expected |= 1u << b;
+                    }
+                }
+            }
+            ASSERT_EQ(jpsSuccessors<2>(window, code), expected) << "code " << code << " window " << window;
+            ++checked;
+        }
+    }
+    // 4 straight directions with 2^(12 - 2) windows each and 4 diagonal ones with 2^(16 - 4).
+    EXPECT_EQ(checked, 4 * 1024 + 4 * 4096);
+}
+
+TEST(JpsRules, OpenSpaceKeepsOnlyNaturalSuccessors3D)
+{
+    const Directions<3> &dirs = Directions<3>::get();
+    for (int code = 0; code < 27; ++code)
+        if (code != Directions<3>::kCentre)
+        {
+            EXPECT_EQ(jpsSuccessors<3>(0, code), dirs.natural[code]);
+            EXPECT_EQ(std::popcount(dirs.natural[code]), (1 << dirs.support[code]) - 1);
+        }
+}
+
+TEST(JpsRules, BlockedBesideParentForcesTurns3D)
+{
+    // Straight step +x from p = (1,1,1) to n = (2,1,1) in the window; block the cell beside the
+    // parent at +y: the turns +y and +x+y (and their z-tilted variants) become successors.
+    const Directions<3> &dirs = Directions<3>::get();
+    const int code = Directions<3>::codeOf({1, 0, 0});
+    const auto bit = [](int x, int y, int z) { return std::uint64_t{1} << (x + 4 * y + 16 * z); };
+    const std::uint32_t kept = jpsSuccessors<3>(bit(1, 2, 1), code);
+    EXPECT_TRUE(kept & (1u << Directions<3>::codeOf({0, 1, 0})));
+    EXPECT_TRUE(kept & (1u << Directions<3>::codeOf({1, 1, 0})));
+    EXPECT_FALSE(kept & (1u << Directions<3>::codeOf({0, -1, 0})));
+    EXPECT_TRUE(kept & dirs.natural[code]);
+}
