@@ -4,6 +4,7 @@
 #include <aoctomap/grid/grid_mapping.h>
 #include <aoctomap/io/point_cloud_io.h>
 #include <aoctomap/scenes/perlin_map.h>
+#include <aoctomap/search/jps.h>
 #include <aoctomap/tree/adaptive_tree.h>
 
 #include <iostream>
@@ -23,12 +24,22 @@ int main()
     if (leaf != aoctomap::AdaptiveTree<2>::kNone)
         tree.subdivide(std::vector{leaf});  // one level deeper, locally
 
-    aoctomap::OccupancyGrid<2> grid = aoctomap::emptyGridOver<2>(tree.domain(), tree.leafSize());
+    // The grid on the tree's leaf cells, over the map (the tree's cube domain reaches past it).
+    const Eigen::AlignedBox2d region(tree.origin(), map.bounds().max.head<2>());
+    aoctomap::OccupancyGrid<2> grid = aoctomap::emptyGridOver<2>(region, tree.leafSize());
     aoctomap::mapFixed(tree, /*inflation=*/0.5, grid);
+
+    aoctomap::JumpPointSearch<2> jps;  // reuse it: its per-cell records are allocated once
+    auto from = grid.cellOf(start.head<2>()), to = grid.cellOf(goal.head<2>());
+    grid.setOccupied(from, false);  // the robot's own cell and the goal's count as free
+    grid.setOccupied(to, false);
+    aoctomap::SearchResult<2> path = jps.search(grid, from, to);
 
     std::cout << cloud.size() << " points, depth " << tree.depth() << ", leaf " << tree.leafSize() << " m, "
               << tree.leafCount() << " leaves; nearest point to the centre " << nearest.distance
               << " m away; straight line start-goal " << (blocked ? "blocked" : "free") << "; "
-              << grid.occupiedCount() << " of " << grid.cellCount() << " cells occupied\n";
+              << grid.occupiedCount() << " of " << grid.cellCount() << " cells occupied; JPS: "
+              << aoctomap::searchStatusName(path.status) << ", " << path.path.size() << " cells, cost " << path.cost
+              << " cells, " << path.expanded << " jump points expanded\n";
     return 0;
 }
