@@ -44,15 +44,10 @@ namespace aoctomap
         }
     }  // namespace
 
-    // Inline: it runs once per point in the build, where a call per point showed in profiles.
     template <int D>
-    inline typename AdaptiveTree<D>::Key AdaptiveTree<D>::keyOf(const Vector &p) const
+    typename AdaptiveTree<D>::Key AdaptiveTree<D>::keyOf(const Vector &p) const
     {
-        constexpr double last = static_cast<double>((std::uint64_t{1} << kMaxDepth) - 1);
-        std::array<std::uint32_t, D> q;
-        for (int axis = 0; axis < D; ++axis)
-            q[axis] = static_cast<std::uint32_t>(std::clamp(std::floor((p[axis] - origin_[axis]) * keyScale_), 0.0, last));
-        return tree_detail::interleave<D>(q);
+        return tree_detail::keyOfPoint<D, kMaxDepth>(p, origin_, keyScale_);
     }
 
     template <int D>
@@ -149,7 +144,9 @@ namespace aoctomap
         // Keys, sorted on the bits that decide the leaf at depth_.
         tree_detail::KeyedSlots records(n);
         for (std::size_t i = 0; i < n; ++i)
-            records[i] = KeyedSlot{keyOf(project<D>(cloud.points[i])), static_cast<std::uint32_t>(i)};
+            // The key helper directly, inlined: this loop runs once per point.
+            records[i] = KeyedSlot{tree_detail::keyOfPoint<D, kMaxDepth>(Vector(project<D>(cloud.points[i])), origin_, keyScale_),
+                                   static_cast<std::uint32_t>(i)};
         const int leafShift = D * (kMaxDepth - depth_);
         tree_detail::radixSort(records, leafShift, D * depth_);
 

@@ -3,6 +3,7 @@
 // top D bits below a node's prefix name its child (child digit bit a set = upper half on axis a).
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace aoctomap::tree_detail
@@ -38,6 +39,21 @@ namespace aoctomap::tree_detail
             return spread2(q[0]) | (spread2(q[1]) << 1);
         else
             return spread3(q[0]) | (spread3(q[1]) << 1) | (spread3(q[2]) << 2);
+    }
+
+    /// The full-depth key of p in a root cell at origin scaled by `scale` (= 2^bits / edge);
+    /// coordinates outside the cell are clamped to its border cells.
+    template <int D, int Bits, typename Vector>
+    inline std::uint64_t keyOfPoint(const Vector &p, const Vector &origin, double scale)
+    {
+        constexpr double last = static_cast<double>((std::uint64_t{1} << Bits) - 1);
+        std::array<std::uint32_t, D> q;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            const double c = (p[axis] - origin[axis]) * scale;
+            q[axis] = static_cast<std::uint32_t>(c <= 0 ? 0.0 : c >= last ? last : std::floor(c));
+        }
+        return interleave<D>(q);
     }
 
     /// The cell coordinates at `depth` of a key whose prefix of D * depth bits names the cell.

@@ -206,6 +206,17 @@ namespace aoctomap
         return false;
     }
 
-    template class AdaptiveTree<2>;
-    template class AdaptiveTree<3>;
+    // The class itself is instantiated in adaptive_tree.cpp; here only the members defined above.
+#define AOCTOMAP_INSTANTIATE_TREE_QUERIES(D)                                                                       \
+    template AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::leafAt(const AdaptiveTree<D>::Vector &) const;             \
+    template void AdaptiveTree<D>::visitNodes(const AdaptiveTree<D>::Box &,                                        \
+                                              const std::function<bool(AdaptiveTree<D>::NodeIndex)> &) const;      \
+    template std::vector<AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::leavesInBox(const AdaptiveTree<D>::Box &) const; \
+    template void AdaptiveTree<D>::forEachLeaf(const std::function<void(AdaptiveTree<D>::NodeIndex)> &) const;      \
+    template AdaptiveTree<D>::NearestPoint AdaptiveTree<D>::nearest(const AdaptiveTree<D>::Vector &) const;         \
+    template bool AdaptiveTree<D>::anyPointNearSegment(const AdaptiveTree<D>::Vector &, const AdaptiveTree<D>::Vector &, \
+                                                       double) const;
+    AOCTOMAP_INSTANTIATE_TREE_QUERIES(2)
+    AOCTOMAP_INSTANTIATE_TREE_QUERIES(3)
+#undef AOCTOMAP_INSTANTIATE_TREE_QUERIES
 }  // namespace aoctomap
