@@ -47,8 +47,7 @@ namespace aoctomap
         bool stepAllowed(const Cell &n, int code) const;
         bool jump(Cell &n, int code, int &steps);
         bool jumpFace(Cell &n, int code, int &steps);
-        bool jumpEdge(Cell &n, int code, int &steps);
-        bool jumpCorner(Cell &n, int code, int &steps);
+        bool jumpDiagonal(Cell &n, int code, int &steps);
         bool jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps);
         void updateTransposed(const OccupancyGrid<D> &grid);
         std::uint32_t crossSection(const Cell &n, int axis) const;
@@ -168,15 +167,7 @@ namespace aoctomap
             steps = 1;
             return true;
         }
-        switch (dirs_.support[code])
-        {
-            case 1:
-                return jumpFace(n, code, steps);
-            case 2:
-                return jumpEdge(n, code, steps);
-            default:
-                return jumpCorner(n, code, steps);
-        }
+        return dirs_.support[code] == 1 ? jumpFace(n, code, steps) : jumpDiagonal(n, code, steps);
     }
 
     template <int D>
@@ -346,31 +337,10 @@ namespace aoctomap
         }
     }
 
+    // Edge and corner diagonals alike: a corner's probes go along its edge and face
+    // sub-directions, an edge's along its faces, so calls nest at most D deep, whatever the path.
     template <int D>
-    bool JumpPointSearch<D>::Impl::jumpEdge(Cell &n, int code, int &steps)
-    {
-        const Cell &d = dirs_.offset[code];
-        while (true)
-        {
-            if (!stepAllowed(n, code))
-                return false;
-            for (int axis = 0; axis < D; ++axis)
-                n[axis] += d[axis];
-            ++steps;
-            if (atGoal(n) || hasForced(n, code))
-                return true;
-            for (std::uint32_t subs = properSub_[code]; subs != 0; subs &= subs - 1)
-            {
-                Cell probe = n;
-                int probeSteps = 0;
-                if (jumpFace(probe, std::countr_zero(subs), probeSteps))
-                    return true;
-            }
-        }
-    }
-
-    template <int D>
-    bool JumpPointSearch<D>::Impl::jumpCorner(Cell &n, int code, int &steps)
+    bool JumpPointSearch<D>::Impl::jumpDiagonal(Cell &n, int code, int &steps)
     {
         const Cell &d = dirs_.offset[code];
         while (true)
@@ -387,8 +357,8 @@ namespace aoctomap
                 const int sub = std::countr_zero(subs);
                 Cell probe = n;
                 int probeSteps = 0;
-                const bool found = dirs_.support[sub] == 2 ? jumpEdge(probe, sub, probeSteps)
-                                                           : jumpFace(probe, sub, probeSteps);
+                const bool found = dirs_.support[sub] == 1 ? jumpFace(probe, sub, probeSteps)
+                                                           : jumpDiagonal(probe, sub, probeSteps);
                 if (found)
                     return true;
             }
