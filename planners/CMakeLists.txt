@@ -8,6 +8,8 @@ add_library(aoctomap_planners
   src/search/jps_rules.cpp
   src/search/jps.cpp
   src/search/movingai_grid.cpp
+  src/planning/path_check.cpp
+  src/planning/grid_planner.cpp
 )
 add_library(aoctomap::planners ALIAS aoctomap_planners)
 set_target_properties(aoctomap_planners PROPERTIES OUTPUT_NAME aoctomap_planners EXPORT_NAME planners)

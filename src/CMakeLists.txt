@@ -15,6 +15,8 @@ add_library(aoctomap_core
   grid/occupancy_grid.cpp
   grid/grid_mapping.cpp
   grid/adaptive_mapping.cpp
+  grid/mapping_rules.cpp
+  grid/partitioned_grid.cpp
   tree/adaptive_tree.cpp
   tree/tree_queries.cpp
   tree/tree_octomap.cpp

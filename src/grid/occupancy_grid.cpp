@@ -82,6 +82,25 @@ namespace aoctomap
             words_[bit >> 6] &= ~mask;
     }
 
+    namespace
+    {
+        /// Bits lo..hi (inclusive, 0..63) of a word.
+        std::uint64_t bitRange(int lo, int hi)
+        {
+            const std::uint64_t upTo = hi == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (hi + 1)) - 1;
+            return upTo & (~std::uint64_t{0} << lo);
+        }
+
+        /// Calls visit(word index, mask) for the words covering x = lo..hi of a row of words.
+        template <typename Visit>
+        void forEachRowWord(int lo, int hi, Visit &&visit)
+        {
+            for (int word = lo >> 6; word <= hi >> 6; ++word)
+                visit(static_cast<std::size_t>(word),
+                      bitRange(word == lo >> 6 ? lo & 63 : 0, word == hi >> 6 ? hi & 63 : 63));
+        }
+    }  // namespace
+
     template <int D>
     void OccupancyGrid<D>::fillBox(Cell lo, Cell hi, bool value)
     {
@@ -89,25 +108,43 @@ namespace aoctomap
         {
             lo[axis] = std::max(lo[axis], 0);
             hi[axis] = std::min(hi[axis], dims_[axis] - 1);
+            if (lo[axis] > hi[axis])
+                return;
         }
-        forEachCellIn(lo, hi, [&](const Cell &cell) { setOccupied(cell, value); });
+        Cell rowLo = lo, rowHi = hi;
+        rowHi[0] = rowLo[0];
+        forEachCellIn(rowLo, rowHi, [&](const Cell &row) {
+            std::uint64_t *words = words_.data() + rowOffset(row);
+            forEachRowWord(lo[0], hi[0], [&](std::size_t word, std::uint64_t mask) {
+                words[word] = value ? words[word] | mask : words[word] & ~mask;
+            });
+        });
+    }
+
+    template <int D>
+    bool OccupancyGrid<D>::anyOccupiedIn(Cell lo, Cell hi) const
+    {
+        for (int axis = 0; axis < D; ++axis)
+        {
+            lo[axis] = std::max(lo[axis], 0);
+            hi[axis] = std::min(hi[axis], dims_[axis] - 1);
+            if (lo[axis] > hi[axis])
+                return false;
+        }
+        Cell rowLo = lo, rowHi = hi;
+        rowHi[0] = rowLo[0];
+        bool any = false;
+        forEachCellIn(rowLo, rowHi, [&](const Cell &row) {
+            const std::uint64_t *words = words_.data() + rowOffset(row);
+            forEachRowWord(lo[0], hi[0], [&](std::size_t word, std::uint64_t mask) { any = any || (words[word] & mask); });
+        });
+        return any;
     }
 
     template <int D>
     void OccupancyGrid<D>::markCellsWithin(const Vector &p, double r)
     {
-        if (r == 0)
-        {
-            setOccupied(cellOf(p));
-            return;
-        }
-        forEachCellIn(cellOf(Vector(p.array() - r)), cellOf(Vector(p.array() + r)), [&](const Cell &cell) {
-            if (!inside(cell) || occupied(cell))
-                return;
-            const Vector lower = cellMin(cell);
-            if (Eigen::AlignedBox<double, D>(lower, lower + Vector::Constant(cellSize_)).squaredExteriorDistance(p) <= r * r)
-                setOccupied(cell);
-        });
+        forEachCellWithin(origin_, cellSize_, p, r, [&](const Cell &cell) { setOccupied(cell); });
     }
 
     template <int D>
@@ -115,10 +152,7 @@ namespace aoctomap
     {
         Cell cell;
         for (int axis = 0; axis < D; ++axis)
-        {
-            const double c = std::floor((p[axis] - origin_[axis]) / cellSize_);
-            cell[axis] = static_cast<int>(std::clamp(c, -2e9, 2e9));
-        }
+            cell[axis] = floorCell(p[axis], origin_[axis], cellSize_);
         return cell;
     }
 

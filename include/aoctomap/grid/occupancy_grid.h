@@ -6,7 +6,9 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -52,8 +54,11 @@ namespace aoctomap
         bool free(const Cell &cell) const { return !occupied(cell); }
         /// Cells outside the grid are ignored.
         void setOccupied(const Cell &cell, bool value = true);
-        /// Marks every cell of the inclusive box [lo, hi], clipped to the grid.
+        /// Marks every cell of the inclusive box [lo, hi], clipped to the grid (a word at a time
+        /// along x).
         void fillBox(Cell lo, Cell hi, bool value = true);
+        /// Whether some cell of the inclusive box [lo, hi], clipped to the grid, is occupied.
+        bool anyOccupiedIn(Cell lo, Cell hi) const;
 
         /// The cell holding p (floor of (p - origin) / cellSize); may lie outside the grid.
         Cell cellOf(const Vector &p) const;
@@ -104,7 +109,40 @@ namespace aoctomap
         /// Marks every cell whose box lies within distance r of p; with r = 0 the cell holding p.
         void markCellsWithin(const Vector &p, double r);
 
+        /// Calls visit(cell) for every cell of the unbounded grid (corner of cell 0 at origin, edge
+        /// s) whose box lies within distance r of p; with r = 0 only the cell holding p.
+        template <typename Visit>
+        static void forEachCellWithin(const Vector &origin, double s, const Vector &p, double r, Visit &&visit)
+        {
+            Cell lo, hi;
+            for (int axis = 0; axis < D; ++axis)
+            {
+                lo[axis] = floorCell(p[axis] - r, origin[axis], s);
+                hi[axis] = floorCell(p[axis] + r, origin[axis], s);
+            }
+            if (r == 0)
+            {
+                visit(lo);
+                return;
+            }
+            forEachCellIn(lo, hi, [&](const Cell &cell) {
+                double squared = 0;
+                for (int axis = 0; axis < D; ++axis)
+                {
+                    const double low = origin[axis] + cell[axis] * s;
+                    const double gap = std::max({low - p[axis], p[axis] - (low + s), 0.0});
+                    squared += gap * gap;
+                }
+                if (squared <= r * r)
+                    visit(cell);
+            });
+        }
+
     private:
+        static int floorCell(double x, double origin, double s)
+        {
+            return static_cast<int>(std::clamp(std::floor((x - origin) / s), -2e9, 2e9));
+        }
         std::size_t rowOffset(const Cell &cell) const
         {
             std::size_t row = 0;

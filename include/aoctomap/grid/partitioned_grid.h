@@ -1,0 +1,125 @@
+#pragma once
+// PartitionedGrid<D>: the grid a planner searches under the paper's dynamic partition.
+//
+// The grid is drawn from mapping units: the tree's nodes at the base depth (and leaves above it).
+// Each unit is mapped at a depth of its own, at first the base depth: the points below it mark
+// cells of that depth's grid by the fixed or the adaptive rule (grid_mapping.h,
+// adaptive_mapping.h). refine() maps chosen units one level deeper. The grid is always at the
+// finest depth present; a cell marked at a coarser depth stands for all the finer cells it covers:
+// - fixed (tree-aligned cells): coarse cell c covers the fine cells m c .. m c + m - 1 per axis;
+// - adaptive (staggered cells centred on tree corners): coarse cell c covers the fine cells whose
+//   centres lie in its closed box, m c - m/2 .. m c + m/2 (neighbouring boxes share their
+//   boundary cells),
+// with m = 2^(grid depth - unit depth).
+//
+// Refinement is virtual: a unit "mapped at depth d" has its points grouped by the cells of depth d
+// they fall in, whether or not the tree has nodes there; the tree itself is not changed, so one
+// const tree can serve many planners and queries. So the tree can be built as deep as its queries
+// want (leaves at the MCR keep segment checks cheap) while the grid starts coarse. Marks are kept
+// per unit: a refinement recomputes only the refined units, then redraws the grid from the marks.
+//
+// The grid covers `region` (clipped to the tree's domain): it holds exactly the cells whose
+// centres lie in the region, so a path through cell centres stays inside it.
+
+#include "aoctomap/grid/occupancy_grid.h"
+#include "aoctomap/tree/adaptive_tree.h"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace aoctomap
+{
+    enum class GridMapping
+    {
+        Fixed,
+        Adaptive
+    };
+
+    /// "fixed" or "adaptive".
+    const char *gridMappingName(GridMapping mapping);
+
+    struct PartitionedGridOptions
+    {
+        GridMapping mapping = GridMapping::Adaptive;
+        /// Depth of the base grid; -1: the tree's build depth. Shallower than the leaves, the units
+        /// are inner nodes; deeper, every leaf is cut virtually.
+        int depth = -1;
+        /// Adaptive rule: half-width of the central safe box as a fraction of the half edge, [0, 1).
+        double ratio = 0.5;
+        /// Robot radius: cells within it of a point are marked (adaptive: of an unsafe point).
+        double inflation = 0;
+    };
+
+    template <int D>
+    class PartitionedGrid
+    {
+    public:
+        using Tree = AdaptiveTree<D>;
+        using NodeIndex = typename Tree::NodeIndex;
+        using Cell = typename OccupancyGrid<D>::Cell;
+        using Vector = typename Tree::Vector;
+        using Box = typename Tree::Box;
+
+        /// Maps every unit at the base depth. Throws InvalidArgument for options out of range, a
+        /// base depth beyond what the grid can hold, or a region that holds no cell centre. The
+        /// tree must outlive the grid and stay unchanged.
+        PartitionedGrid(const Tree &tree, const Box &region, const PartitionedGridOptions &options = {});
+
+        const Tree &tree() const { return *tree_; }
+        const Box &region() const { return region_; }
+        const PartitionedGridOptions &options() const { return options_; }
+        const OccupancyGrid<D> &grid() const { return grid_; }
+        int baseDepth() const { return baseDepth_; }
+        /// Depth of grid(): the finest depth a unit is mapped at.
+        int depth() const { return depth_; }
+        /// The unit a node belongs to: its ancestor at the base depth, or itself if it is a leaf
+        /// above it; kNone for an inner node above the base depth or an index out of range.
+        NodeIndex unitOf(NodeIndex node) const;
+        /// The depth the unit of a node is mapped at; -1 when unitOf() is kNone.
+        int mappedDepth(NodeIndex node) const;
+        /// Units mapped deeper than the base depth.
+        std::size_t refinedUnitCount() const;
+
+        /// Units with a mark covering an occupied cell of `cells`, a grid of grid()'s shape.
+        std::vector<NodeIndex> unitsMarking(const OccupancyGrid<D> &cells) const;
+
+        /// Maps the unit of each given node (any node at or below the base depth, or a leaf) one
+        /// level deeper than it is mapped now, each unit once, skipping units already at maxDepth
+        /// (at most Tree::kMaxDepth), and redraws grid(). Returns how many units were refined.
+        /// Throws InvalidArgument (changing nothing) if a node has no unit.
+        std::size_t refine(std::span<const NodeIndex> nodes, int maxDepth);
+
+        /// Keeps the grid cell holding p occupied from now on, at every depth (a planner's learned
+        /// obstacle, e.g. where a path through cell centres failed its check against the points).
+        void block(const Vector &p);
+
+    private:
+        struct UnitMarks
+        {
+            NodeIndex node;
+            int depth;
+            std::uint32_t begin, end;  ///< range of marks_
+        };
+
+        void mapUnit(UnitMarks &unit, int depth);
+        void rebuild();
+        /// The inclusive range of grid() cells a mark of the given depth covers.
+        void coveredCells(const Cell &mark, int markDepth, Cell &lo, Cell &hi) const;
+
+        const Tree *tree_;
+        Box region_;
+        PartitionedGridOptions options_;
+        int baseDepth_ = 0, depth_ = 0;
+        std::vector<UnitMarks> units_;
+        std::vector<std::int32_t> slotOfNode_;  ///< index into units_ per unit node, -1 for others
+        std::vector<Cell> marks_;
+        std::size_t liveMarks_ = 0;
+        std::vector<Vector> blocked_;
+        OccupancyGrid<D> grid_;
+        std::array<std::int64_t, D> windowLo_{};  ///< full-domain index of grid() cell 0
+    };
+
+    extern template class PartitionedGrid<2>;
+    extern template class PartitionedGrid<3>;
+}  // namespace aoctomap

@@ -1,0 +1,139 @@
+#pragma once
+// GridPlanner<D>: the paper's planning method end to end, on a const AdaptiveTree.
+//
+//   tree -> grid (fixed or adaptive mapping, PartitionedGrid) -> JPS -> on failure: dynamic
+//   partition and plan again -> world path through cell centres -> optional shortcutting ->
+//   check against the raw points with the robot radius.
+//
+// - Start and goal are points, not cells: each connects to the nearest free cell of its own cell
+//   and the 3^D - 1 around it whose centre it sees (a straight segment clear of the points by the
+//   radius). A start or goal outside the region or within the radius of a point is invalid.
+// - Dynamic partition (DESIGN.md section 1): when JPS finds no path, the cells reachable from the
+//   start's and from the goal's connections are flooded, and the leaves whose marks block a cell
+//   bordering either flood are mapped one level deeper (PartitionedGrid::refine); without a
+//   connection, the leaves around that endpoint. Rounds repeat until a path is
+//   found, no blocking leaf can go deeper (maxRefinements levels below the base, and cells no
+//   smaller than minCellSize), or the time limit or stop callback ends the query.
+// - A path through cell centres can fail its check where the adaptive grid is optimistic (a
+//   diagonal step across a cell's centre). The leaves near the failing segment are then refined,
+//   or, at the limit, the cell the step enters is blocked, and the query goes on: a path that
+//   fails the check is never reported.
+// - Each query starts from the base grid; refinements are not kept between queries.
+// Not thread-safe (one JPS workspace per planner); several planners may share one tree.
+
+#include "aoctomap/grid/partitioned_grid.h"
+#include "aoctomap/planning/path_check.h"
+#include "aoctomap/search/jps.h"
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+
+namespace aoctomap
+{
+    enum class PlanStatus
+    {
+        Exact,
+        NoPath,
+        InvalidStart,
+        InvalidGoal,
+        Timeout
+    };
+
+    /// "exact", "no_path", "invalid_start", "invalid_goal", "timeout".
+    const char *planStatusName(PlanStatus status);
+
+    struct GridPlannerOptions
+    {
+        GridMapping mapping = GridMapping::Adaptive;
+        /// Depth of the base grid; -1: the tree's depth (cells of the leaf size). A tree built
+        /// deeper than the grid (leaves at the MCR) keeps the segment checks cheap and gives the
+        /// partition its levels.
+        int depth = -1;
+        /// Adaptive rule: half-width of the central safe box as a fraction of the half edge.
+        double ratio = 0.5;
+        /// Robot radius r: paths keep more than r from every point.
+        double radius = 0;
+        /// Levels below the base depth a leaf may be refined to; 0 turns the partition off.
+        int maxRefinements = 3;
+        /// The MCR: no refinement makes cells smaller than this (0: no such limit).
+        double minCellSize = 0;
+        /// Seconds per query, partition included.
+        double timeLimit = std::numeric_limits<double>::infinity();
+        bool shortcut = true;
+    };
+
+    template <int D>
+    struct PlanResult
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
+
+        PlanStatus status = PlanStatus::NoPath;
+        /// Why the query ended without a path, or empty.
+        std::string message;
+        /// Start, waypoints, goal (after shortcutting, if on). Empty unless Exact.
+        WorldPath<D> path;
+        /// The path through the cell centres JPS found (start and goal included), before shortcutting.
+        WorldPath<D> gridPath;
+        double length = std::numeric_limits<double>::infinity();
+        double gridLength = std::numeric_limits<double>::infinity();
+        /// Partition rounds (each refines leaves or blocks a cell, then plans again).
+        std::size_t refinements = 0;
+        /// Mapping units (PartitionedGrid) mapped deeper than the base at the end.
+        std::size_t refinedUnits = 0;
+        /// Cells of the grid searched last, and its cell edge.
+        std::size_t cells = 0;
+        double cellSize = 0;
+        /// JPS expansions over all rounds.
+        std::size_t expanded = 0;
+        double timeMs = 0;
+
+        bool found() const { return status == PlanStatus::Exact; }
+    };
+
+    template <int D>
+    class GridPlanner
+    {
+    public:
+        using Tree = AdaptiveTree<D>;
+        using Vector = typename Tree::Vector;
+        using Box = typename Tree::Box;
+        using Cell = typename OccupancyGrid<D>::Cell;
+
+        /// Builds the base grid over `region` (clipped to the tree's domain). Throws
+        /// InvalidArgument for options out of range (negative radius or refinements, ...). The tree
+        /// must outlive the planner and stay unchanged.
+        GridPlanner(const Tree &tree, const Box &region, const GridPlannerOptions &options = {});
+        ~GridPlanner();
+        GridPlanner(GridPlanner &&) noexcept;
+        GridPlanner &operator=(GridPlanner &&) noexcept;
+
+        /// One query. `stop` is polled during the search and between rounds (an OMPL termination
+        /// condition plugs in here); it ends the query as Timeout, like the time limit.
+        PlanResult<D> plan(const Vector &start, const Vector &goal, const std::function<bool()> &stop = {});
+
+        const GridPlannerOptions &options() const { return options_; }
+        const Tree &tree() const { return *tree_; }
+        const Box &region() const { return base_.region(); }
+        /// The grid every query starts from.
+        const PartitionedGrid<D> &baseGrid() const { return base_; }
+        /// The grid the last query ended on (its refinements included).
+        const PartitionedGrid<D> &lastGrid() const;
+        /// Milliseconds the base grid took to build.
+        double baseGridMs() const { return baseGridMs_; }
+
+    private:
+        class Query;
+
+        const Tree *tree_;
+        GridPlannerOptions options_;
+        double baseGridMs_ = 0;  // before base_: set while base_ is built
+        PartitionedGrid<D> base_;
+        std::unique_ptr<PartitionedGrid<D>> last_;
+        std::unique_ptr<JumpPointSearch<D>> jps_;
+    };
+
+    extern template class GridPlanner<2>;
+    extern template class GridPlanner<3>;
+}  // namespace aoctomap

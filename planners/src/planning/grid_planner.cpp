@@ -1,0 +1,308 @@
+#include "aoctomap/planning/grid_planner.h"
+
+#include "aoctomap/error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iterator>
+#include <string>
+
+namespace aoctomap
+{
+    const char *planStatusName(PlanStatus status)
+    {
+        switch (status)
+        {
+        case PlanStatus::Exact: return "exact";
+        case PlanStatus::NoPath: return "no_path";
+        case PlanStatus::InvalidStart: return "invalid_start";
+        case PlanStatus::InvalidGoal: return "invalid_goal";
+        case PlanStatus::Timeout: return "timeout";
+        }
+        return "unknown";
+    }
+
+    namespace
+    {
+        using Clock = std::chrono::steady_clock;
+
+        double msSince(Clock::time_point start)
+        {
+            return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        }
+
+        const GridPlannerOptions &checked(const GridPlannerOptions &options)
+        {
+            if (!(options.radius >= 0) || !std::isfinite(options.radius))
+                throw InvalidArgument("robot radius " + std::to_string(options.radius) + " must be finite and >= 0");
+            if (options.maxRefinements < 0)
+                throw InvalidArgument("max refinements " + std::to_string(options.maxRefinements) + " must be >= 0");
+            if (!(options.minCellSize >= 0) || !std::isfinite(options.minCellSize))
+                throw InvalidArgument("minimum cell size " + std::to_string(options.minCellSize) + " must be finite and >= 0");
+            if (!(options.timeLimit > 0))
+                throw InvalidArgument("time limit " + std::to_string(options.timeLimit) + " s must be > 0");
+            return options;
+        }
+
+        PartitionedGridOptions gridOptions(const GridPlannerOptions &options)
+        {
+            return {options.mapping, options.depth, options.ratio, options.radius};
+        }
+
+        /// Floods the free cells face-connected to `from` (diagonal steps need their side cells free,
+        /// so face steps reach the same cells) into `reached`, and collects into `frontier` the
+        /// occupied cells beside them. Cells already reached are not flooded again.
+        template <int D>
+        void flood(const OccupancyGrid<D> &grid, const typename OccupancyGrid<D>::Cell &from, OccupancyGrid<D> &reached,
+                   OccupancyGrid<D> &frontier, std::vector<typename OccupancyGrid<D>::Cell> &queue)
+        {
+            if (grid.occupied(from) || reached.occupied(from))
+                return;
+            queue.assign(1, from);
+            reached.setOccupied(from);
+            while (!queue.empty())
+            {
+                const auto cell = queue.back();
+                queue.pop_back();
+                for (int axis = 0; axis < D; ++axis)
+                    for (const int step : {-1, 1})
+                    {
+                        auto next = cell;
+                        next[axis] += step;
+                        if (!grid.inside(next) || reached.occupied(next))
+                            continue;
+                        if (grid.occupied(next))
+                            frontier.setOccupied(next);
+                        else
+                        {
+                            reached.setOccupied(next);
+                            queue.push_back(next);
+                        }
+                    }
+            }
+        }
+    }  // namespace
+
+    template <int D>
+    GridPlanner<D>::GridPlanner(const Tree &tree, const Box &region, const GridPlannerOptions &options)
+      : tree_(&tree), options_(checked(options)), base_([&] {
+            const auto start = Clock::now();
+            PartitionedGrid<D> grid(tree, region, gridOptions(options));
+            baseGridMs_ = msSince(start);
+            return grid;
+        }()),
+        jps_(std::make_unique<JumpPointSearch<D>>())
+    {
+    }
+
+    template <int D>
+    GridPlanner<D>::~GridPlanner() = default;
+    template <int D>
+    GridPlanner<D>::GridPlanner(GridPlanner &&) noexcept = default;
+    template <int D>
+    GridPlanner<D> &GridPlanner<D>::operator=(GridPlanner &&) noexcept = default;
+
+    template <int D>
+    const PartitionedGrid<D> &GridPlanner<D>::lastGrid() const
+    {
+        return last_ ? *last_ : base_;
+    }
+
+    template <int D>
+    PlanResult<D> GridPlanner<D>::plan(const Vector &start, const Vector &goal, const std::function<bool()> &stop)
+    {
+        const auto began = Clock::now();
+        const double r = options_.radius;
+        const Tree &tree = *tree_;
+        PlanResult<D> result;
+        const auto finish = [&](PlanStatus status, std::string message) {
+            result.status = status;
+            result.message = std::move(message);
+            const PartitionedGrid<D> &grid = lastGrid();
+            result.cells = grid.grid().cellCount();
+            result.cellSize = grid.grid().cellSize();
+            result.refinedUnits = grid.refinedUnitCount();
+            result.timeMs = msSince(began);
+            return result;
+        };
+        last_.reset();
+
+        const auto endpointProblem = [&](const Vector &p) -> std::string {
+            if (!p.allFinite())
+                return "is not finite";
+            if (!region().contains(p))
+                return "lies outside the map region";
+            if (tree.anyPointNear(p, r))
+                return "lies within the robot radius " + std::to_string(r) + " of a point";
+            return {};
+        };
+        if (const std::string problem = endpointProblem(start); !problem.empty())
+            return finish(PlanStatus::InvalidStart, "the start " + problem);
+        if (const std::string problem = endpointProblem(goal); !problem.empty())
+            return finish(PlanStatus::InvalidGoal, "the goal " + problem);
+
+        const auto deadline = std::isfinite(options_.timeLimit)
+                                  ? began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.timeLimit))
+                                  : Clock::time_point::max();
+        const auto stopNow = [&] { return Clock::now() > deadline || (stop && stop()); };
+        SearchOptions searchOptions;
+        searchOptions.stop = stopNow;
+
+        // The deepest depth refinement may reach: maxRefinements below the base, cells >= the MCR.
+        int maxDepth = base_.depth() + options_.maxRefinements;
+        while (maxDepth > base_.depth() && tree.cellSize(maxDepth) < options_.minCellSize)
+            --maxDepth;
+
+        // Refinement works on a copy of the base grid, made when first needed.
+        const PartitionedGrid<D> *grid = &base_;
+        const auto working = [&]() -> PartitionedGrid<D> & {
+            if (!last_)
+                last_ = std::make_unique<PartitionedGrid<D>>(base_);
+            grid = last_.get();
+            return *last_;
+        };
+
+        // The free cells around p (its own cell and the ones beside it) whose centres p sees.
+        const auto connections = [&](const Vector &p) {
+            const OccupancyGrid<D> &cells = grid->grid();
+            const Cell home = cells.cellOf(p);
+            Cell lo = home, hi = home;
+            for (int axis = 0; axis < D; ++axis)
+                --lo[axis], ++hi[axis];
+            std::vector<std::pair<double, Cell>> candidates;
+            OccupancyGrid<D>::forEachCellIn(lo, hi, [&](const Cell &cell) {
+                if (cells.free(cell))
+                    candidates.emplace_back((cells.cellCentre(cell) - p).squaredNorm(), cell);
+            });
+            std::sort(candidates.begin(), candidates.end());
+            std::vector<Cell> visible;
+            for (const auto &[distance, cell] : candidates)
+                if (!tree.anyPointNearSegment(p, cells.cellCentre(cell), r))
+                    visible.push_back(cell);
+            return visible;
+        };
+        // Leaves whose cells lie around p: refined when p connects to no cell.
+        const auto leavesAround = [&](const Vector &p) {
+            const double s = grid->grid().cellSize();
+            return tree.leavesInBox(Box(Vector(p.array() - 1.5 * s - r), Vector(p.array() + 1.5 * s + r)));
+        };
+
+        std::vector<Cell> queue;
+        while (true)
+        {
+            if (stopNow())
+                return finish(PlanStatus::Timeout, "the time limit or stop request ended the query");
+            const OccupancyGrid<D> &cells = grid->grid();
+            const std::vector<Cell> fromStart = connections(start), fromGoal = connections(goal);
+            std::optional<std::pair<Cell, Cell>> ends;
+            SearchResult<D> search;
+            if (!fromStart.empty() && !fromGoal.empty())
+            {
+                search = jps_->search(cells, fromStart.front(), fromGoal.front(), searchOptions);
+                result.expanded += search.expanded;
+                if (search.status == SearchStatus::Stopped)
+                    return finish(PlanStatus::Timeout, "the time limit or stop request ended the search");
+            }
+            OccupancyGrid<D> reached(cells.dims(), cells.cellSize(), cells.origin());
+            OccupancyGrid<D> startFrontier = reached, goalFrontier = reached;
+            if (!search.found() && !fromStart.empty() && !fromGoal.empty())
+            {
+                // Another pair of connection cells may still be joined: flood from each start
+                // connection and take the first goal connection it reaches.
+                for (const Cell &from : fromStart)
+                {
+                    if (reached.occupied(from))
+                        continue;
+                    flood(cells, from, reached, startFrontier, queue);
+                    const auto to = std::find_if(fromGoal.begin(), fromGoal.end(), [&](const Cell &c) { return reached.occupied(c); });
+                    if (to != fromGoal.end())
+                    {
+                        search = jps_->search(cells, from, *to, searchOptions);
+                        result.expanded += search.expanded;
+                        if (search.status == SearchStatus::Stopped)
+                            return finish(PlanStatus::Timeout, "the time limit or stop request ended the search");
+                        break;
+                    }
+                }
+            }
+            if (!search.found())
+            {
+                // Dynamic partition: the units that block the border of the region reached from the
+                // start, and of the one reached from the goal. Units on both borders (between the two
+                // regions) go first; only when none of them can go deeper are all refined.
+                const auto blockingUnits = [&](const Vector &side, const std::vector<Cell> &connected, OccupancyGrid<D> &frontier) {
+                    for (const Cell &from : connected)
+                        flood(cells, from, reached, frontier, queue);
+                    std::vector<typename Tree::NodeIndex> units = grid->unitsMarking(frontier);
+                    if (connected.empty())
+                        for (const auto leaf : leavesAround(side))
+                            units.push_back(grid->unitOf(leaf));
+                    std::sort(units.begin(), units.end());
+                    units.erase(std::unique(units.begin(), units.end()), units.end());
+                    return units;
+                };
+                const auto startUnits = blockingUnits(start, fromStart, startFrontier);
+                const auto goalUnits = blockingUnits(goal, fromGoal, goalFrontier);
+                std::vector<typename Tree::NodeIndex> between, all;
+                std::set_intersection(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(),
+                                      std::back_inserter(between));
+                std::set_union(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(), std::back_inserter(all));
+                std::erase(between, Tree::kNone);
+                std::erase(all, Tree::kNone);
+                PartitionedGrid<D> &refined = working();
+                if (refined.refine(between, maxDepth) == 0 && refined.refine(all, maxDepth) == 0)
+                    return finish(PlanStatus::NoPath, "no path at the resolution limit (cells of " +
+                                                          std::to_string(grid->grid().cellSize()) + " m)");
+                ++result.refinements;
+                continue;
+            }
+
+            // A path through cell centres; check it against the points (and shortcut it).
+            WorldPath<D> centres{start};
+            for (const Cell &cell : search.path)
+                centres.push_back(cells.cellCentre(cell));
+            centres.push_back(goal);
+            WorldPath<D> shortened;
+            std::optional<std::size_t> blocked;
+            if (options_.shortcut)
+                blocked = shortcutPath(tree, centres, r, shortened);
+            else
+                for (std::size_t i = 0; i + 1 < centres.size() && !blocked; ++i)
+                    if (tree.anyPointNearSegment(centres[i], centres[i + 1], r))
+                        blocked = i;
+            if (blocked)
+            {
+                // The grid was optimistic here: refine the leaves near the step, or block the cell it
+                // enters (its leaving cell when it enters the goal's connection).
+                const Vector &a = centres[*blocked], &b = centres[*blocked + 1];
+                const Box near(Vector(a.cwiseMin(b).array() - r), Vector(a.cwiseMax(b).array() + r));
+                const auto leaves = tree.leavesInBox(near);
+                PartitionedGrid<D> &refined = working();
+                if (refined.refine(leaves, maxDepth) == 0)
+                    refined.block(*blocked + 2 < centres.size() ? b : a);
+                ++result.refinements;
+                continue;
+            }
+
+            result.gridPath.assign(1, start);
+            for (const Cell &cell : jps_->jumpPoints())
+                result.gridPath.push_back(cells.cellCentre(cell));
+            result.gridPath.push_back(goal);
+            result.gridLength = pathLength(centres);
+            result.path = options_.shortcut ? std::move(shortened) : result.gridPath;
+            // The check that stands behind every reported path, independent of how it was made.
+            const PathCheck<D> check = checkPath(tree, result.path, r, region());
+            if (!check.valid)
+            {
+                result.path.clear();
+                return finish(PlanStatus::NoPath, "the path failed its final check: " + check.reason);
+            }
+            result.length = pathLength(result.path);
+            return finish(PlanStatus::Exact, "");
+        }
+    }
+
+    template class GridPlanner<2>;
+    template class GridPlanner<3>;
+}  // namespace aoctomap

@@ -1,0 +1,96 @@
+#include "aoctomap/planning/path_check.h"
+
+#include <string>
+
+namespace aoctomap
+{
+    template <int D>
+    PathCheck<D> checkPath(const AdaptiveTree<D> &tree, const WorldPath<D> &path, double radius,
+                           const Eigen::AlignedBox<double, D> &region)
+    {
+        PathCheck<D> check;
+        const auto fail = [&](std::size_t index, std::string reason) {
+            check.valid = false;
+            check.failure = index;
+            check.reason = std::move(reason);
+            return check;
+        };
+        if (path.empty())
+        {
+            check.valid = false;
+            check.reason = "the path has no vertex";
+            return check;
+        }
+        for (std::size_t i = 0; i < path.size(); ++i)
+            if (!path[i].allFinite() || !region.contains(path[i]))
+                return fail(i, "vertex " + std::to_string(i) + " lies outside the map region");
+        // The region is convex, so segments between vertices inside it stay inside it.
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            if (tree.anyPointNearSegment(path[i], path[i + 1], radius))
+                return fail(i, "segment " + std::to_string(i) + " passes within the robot radius " +
+                                   std::to_string(radius) + " of a point");
+        if (path.size() == 1 && tree.anyPointNear(path[0], radius))
+            return fail(0, "vertex 0 lies within the robot radius of a point");
+        return check;
+    }
+
+    template <int D>
+    double pathLength(const WorldPath<D> &path)
+    {
+        double length = 0;
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            length += (path[i + 1] - path[i]).norm();
+        return length;
+    }
+
+    template <int D>
+    std::optional<std::size_t> shortcutPath(const AdaptiveTree<D> &tree, const WorldPath<D> &path, double radius,
+                                            WorldPath<D> &out)
+    {
+        out.clear();
+        if (path.empty())
+            return std::nullopt;
+        out.push_back(path.front());
+        const auto clear = [&](std::size_t a, std::size_t b) { return !tree.anyPointNearSegment(path[a], path[b], radius); };
+        std::size_t i = 0;
+        while (i + 1 < path.size())
+        {
+            if (!clear(i, i + 1))
+                return i;
+            // The farthest vertex seen from i: the last one if visible, else a galloping search
+            // (steps 2, 4, 8, ... then bisection between the last clear and the first blocked), so
+            // a long straight run costs O(log n) checks rather than one check per vertex.
+            std::size_t j = i + 1;
+            if (clear(i, path.size() - 1))
+                j = path.size() - 1;
+            else
+            {
+                std::size_t blocked = path.size() - 1;
+                for (std::size_t step = 2; i + step < blocked; step *= 2)
+                {
+                    if (!clear(i, i + step))
+                    {
+                        blocked = i + step;
+                        break;
+                    }
+                    j = i + step;
+                }
+                while (blocked - j > 1)
+                {
+                    const std::size_t mid = j + (blocked - j) / 2;
+                    (clear(i, mid) ? j : blocked) = mid;
+                }
+            }
+            out.push_back(path[j]);
+            i = j;
+        }
+        return std::nullopt;
+    }
+
+    template PathCheck<2> checkPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, const Eigen::AlignedBox<double, 2> &);
+    template PathCheck<3> checkPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, const Eigen::AlignedBox<double, 3> &);
+    template double pathLength<2>(const WorldPath<2> &);
+    template double pathLength<3>(const WorldPath<3> &);
+    template std::optional<std::size_t> shortcutPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, WorldPath<2> &);
+    template std::optional<std::size_t> shortcutPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, WorldPath<3> &);
+}  // namespace aoctomap

@@ -1,0 +1,217 @@
+#include "aoctomap/grid/partitioned_grid.h"
+
+#include "aoctomap/error.h"
+
+#include "mapping_rules.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace aoctomap
+{
+    const char *gridMappingName(GridMapping mapping)
+    {
+        return mapping == GridMapping::Fixed ? "fixed" : "adaptive";
+    }
+
+    namespace
+    {
+        /// Deepest grid: mark indices times 2^depth stay well inside 64 bits and cells inside int.
+        constexpr int kDeepestGrid = 30;
+    }  // namespace
+
+    template <int D>
+    PartitionedGrid<D>::PartitionedGrid(const Tree &tree, const Box &region, const PartitionedGridOptions &options)
+      : tree_(&tree), region_(region.intersection(tree.domain())), options_(options)
+    {
+        if (!(options.ratio >= 0 && options.ratio < 1))
+            throw InvalidArgument("mapping ratio " + std::to_string(options.ratio) + " must lie in [0, 1)");
+        if (!(options.inflation >= 0) || !std::isfinite(options.inflation))
+            throw InvalidArgument("inflation radius " + std::to_string(options.inflation) + " must be finite and >= 0");
+        const int limit = std::min(Tree::kMaxDepth, kDeepestGrid);
+        baseDepth_ = options.depth < 0 ? tree.depth() : options.depth;
+        if (baseDepth_ > limit)
+            throw InvalidArgument("grid depth " + std::to_string(baseDepth_) + " is beyond the deepest grid, " +
+                                  std::to_string(limit));
+        if (!region.min().allFinite() || !region.max().allFinite() || region_.isEmpty())
+            throw InvalidArgument("planning region must be a finite box that overlaps the tree's domain");
+        depth_ = baseDepth_;
+        // Units: nodes at the base depth, and leaves above it.
+        slotOfNode_.assign(tree.nodes().size(), -1);
+        for (std::size_t i = 0; i < tree.nodes().size(); ++i)
+        {
+            const auto &node = tree.nodes()[i];
+            if (node.depth == baseDepth_ || (node.depth < baseDepth_ && node.isLeaf()))
+            {
+                slotOfNode_[i] = static_cast<std::int32_t>(units_.size());
+                units_.push_back({static_cast<NodeIndex>(i), 0, 0, 0});
+            }
+        }
+        for (UnitMarks &unit : units_)
+            mapUnit(unit, baseDepth_);
+        rebuild();
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::mapUnit(UnitMarks &unit, int depth)
+    {
+        liveMarks_ -= unit.end - unit.begin;
+        unit.depth = depth;
+        unit.begin = static_cast<std::uint32_t>(marks_.size());
+        if (options_.mapping == GridMapping::Adaptive)
+            detail::adaptiveRuleMarks<D>(*tree_, unit.node, depth, options_.ratio, options_.inflation, marks_);
+        else
+            detail::fixedRuleMarks<D>(*tree_, unit.node, depth, options_.inflation, marks_);
+        unit.end = static_cast<std::uint32_t>(marks_.size());
+        liveMarks_ += unit.end - unit.begin;
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::coveredCells(const Cell &mark, int markDepth, Cell &lo, Cell &hi) const
+    {
+        const std::int64_t m = std::int64_t{1} << (depth_ - markDepth);
+        for (int axis = 0; axis < D; ++axis)
+        {
+            const std::int64_t c = mark[axis];
+            const std::int64_t first = options_.mapping == GridMapping::Adaptive ? m * c - m / 2 : m * c;
+            const std::int64_t last = options_.mapping == GridMapping::Adaptive ? m * c + m / 2 : m * c + m - 1;
+            lo[axis] = static_cast<int>(std::clamp<std::int64_t>(first - windowLo_[axis], -1, INT32_MAX));
+            hi[axis] = static_cast<int>(std::clamp<std::int64_t>(last - windowLo_[axis], -1, INT32_MAX));
+        }
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::rebuild()
+    {
+        // The window of the depth's full-domain grid whose cell centres lie in the region. Fixed
+        // cell j is centred at origin + s (j + 1/2), adaptive cell j at origin + s j.
+        const double s = tree_->cellSize(depth_);
+        const double shift = options_.mapping == GridMapping::Adaptive ? 0.0 : 0.5;
+        const double lastIndex = std::ldexp(1.0, depth_) - (options_.mapping == GridMapping::Adaptive ? 0 : 1);
+        Cell dims;
+        Vector origin;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            const double o = tree_->origin()[axis];
+            const double lo = std::max(0.0, std::ceil((region_.min()[axis] - o) / s - shift));
+            const double hi = std::min(lastIndex, std::floor((region_.max()[axis] - o) / s - shift));
+            if (lo > hi || hi - lo + 1 > 2e9)
+                throw InvalidArgument("planning region holds no cell centre on axis " + std::to_string(axis) +
+                                      " at cell size " + std::to_string(s) + ", or too many");
+            windowLo_[axis] = static_cast<std::int64_t>(lo);
+            dims[axis] = static_cast<int>(hi - lo + 1);
+            origin[axis] = o + s * (lo + shift - 0.5);
+        }
+        grid_ = OccupancyGrid<D>(dims, s, origin);
+        Cell lo, hi;
+        for (const UnitMarks &unit : units_)
+            for (std::uint32_t i = unit.begin; i < unit.end; ++i)
+            {
+                coveredCells(marks_[i], unit.depth, lo, hi);
+                grid_.fillBox(lo, hi);
+            }
+        for (const Vector &p : blocked_)
+            grid_.setOccupied(grid_.cellOf(p));
+    }
+
+    template <int D>
+    typename PartitionedGrid<D>::NodeIndex PartitionedGrid<D>::unitOf(NodeIndex node) const
+    {
+        if (node < 0 || static_cast<std::size_t>(node) >= slotOfNode_.size())
+            return Tree::kNone;
+        while (node != Tree::kNone && tree_->node(node).depth > baseDepth_)
+            node = tree_->node(node).parent;
+        return node != Tree::kNone && slotOfNode_[static_cast<std::size_t>(node)] >= 0 ? node : Tree::kNone;
+    }
+
+    template <int D>
+    int PartitionedGrid<D>::mappedDepth(NodeIndex node) const
+    {
+        const NodeIndex unit = unitOf(node);
+        return unit == Tree::kNone ? -1 : units_[static_cast<std::size_t>(slotOfNode_[static_cast<std::size_t>(unit)])].depth;
+    }
+
+    template <int D>
+    std::size_t PartitionedGrid<D>::refinedUnitCount() const
+    {
+        return static_cast<std::size_t>(
+            std::count_if(units_.begin(), units_.end(), [&](const UnitMarks &unit) { return unit.depth > baseDepth_; }));
+    }
+
+    template <int D>
+    std::vector<typename PartitionedGrid<D>::NodeIndex> PartitionedGrid<D>::unitsMarking(const OccupancyGrid<D> &cells) const
+    {
+        if (cells.dims() != grid_.dims())
+            throw InvalidArgument("unitsMarking needs a grid of the partitioned grid's shape");
+        std::vector<NodeIndex> found;
+        Cell lo, hi;
+        for (const UnitMarks &unit : units_)
+            for (std::uint32_t i = unit.begin; i < unit.end; ++i)
+            {
+                coveredCells(marks_[i], unit.depth, lo, hi);
+                if (cells.anyOccupiedIn(lo, hi))
+                {
+                    found.push_back(unit.node);
+                    break;
+                }
+            }
+        return found;
+    }
+
+    template <int D>
+    std::size_t PartitionedGrid<D>::refine(std::span<const NodeIndex> nodes, int maxDepth)
+    {
+        std::vector<std::int32_t> slots;
+        slots.reserve(nodes.size());
+        for (const NodeIndex node : nodes)
+        {
+            const NodeIndex unit = unitOf(node);
+            if (unit == Tree::kNone)
+                throw InvalidArgument("refine: node " + std::to_string(node) + " is not at or below the grid's base depth " +
+                                      std::to_string(baseDepth_));
+            slots.push_back(slotOfNode_[static_cast<std::size_t>(unit)]);
+        }
+        std::sort(slots.begin(), slots.end());
+        slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
+        maxDepth = std::min({maxDepth, Tree::kMaxDepth, kDeepestGrid});
+        std::size_t refined = 0;
+        for (const std::int32_t slot : slots)
+        {
+            UnitMarks &unit = units_[static_cast<std::size_t>(slot)];
+            if (unit.depth >= maxDepth)
+                continue;
+            mapUnit(unit, unit.depth + 1);
+            depth_ = std::max(depth_, unit.depth);
+            ++refined;
+        }
+        if (refined == 0)
+            return 0;
+        // Marks of refined units are appended; drop the stale ones once they dominate.
+        if (marks_.size() > 2 * liveMarks_ + 1024)
+        {
+            std::vector<Cell> compacted;
+            compacted.reserve(liveMarks_);
+            for (UnitMarks &unit : units_)
+            {
+                const auto begin = static_cast<std::uint32_t>(compacted.size());
+                compacted.insert(compacted.end(), marks_.begin() + unit.begin, marks_.begin() + unit.end);
+                unit.begin = begin;
+                unit.end = static_cast<std::uint32_t>(compacted.size());
+            }
+            marks_ = std::move(compacted);
+        }
+        rebuild();
+        return refined;
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::block(const Vector &p)
+    {
+        blocked_.push_back(p);
+        grid_.setOccupied(grid_.cellOf(p));
+    }
+
+    template class PartitionedGrid<2>;
+    template class PartitionedGrid<3>;
+}  // namespace aoctomap
