@@ -2,6 +2,7 @@
 
 #include "aoctomap/error.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -166,5 +167,45 @@ namespace aoctomap::cli
         key(name);
         body_ += "null";
         return *this;
+    }
+
+    bool endsWith(const std::string &text, const std::string &suffix)
+    {
+        return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+    }
+
+    double percentile(std::vector<double> values, double q)
+    {
+        if (values.empty())
+            return std::nan("");
+        std::sort(values.begin(), values.end());
+        const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+        return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+    }
+
+    std::string shortestNumber(double value)
+    {
+        char buffer[32];
+        return std::string(buffer, std::to_chars(buffer, buffer + sizeof(buffer), value).ptr);
+    }
+
+    std::vector<double> parseNumberList(const std::string &flag, const std::string &text)
+    {
+        std::vector<double> numbers;
+        std::size_t begin = 0;
+        while (true)
+        {
+            const std::size_t end = std::min(text.find(',', begin), text.size());
+            const std::string item = text.substr(begin, end - begin);
+            double value = 0;
+            const auto [ptr, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+            if (item.empty() || error != std::errc() || ptr != item.data() + item.size() || !std::isfinite(value))
+                throw UsageError("--" + flag + " expects comma-separated numbers, got '" + text + "' ('" + item +
+                                 "' is not a number)");
+            numbers.push_back(value);
+            if (end == text.size())
+                return numbers;
+            begin = end + 1;
+        }
     }
 }  // namespace aoctomap::cli

@@ -63,10 +63,20 @@ namespace aoctomap::cli
     /// Escapes a string for JSON.
     std::string jsonString(const std::string &text);
 
+    bool endsWith(const std::string &text, const std::string &suffix);
+    /// The q-quantile (nearest rank) of values; NaN when empty.
+    double percentile(std::vector<double> values, double q);
+    /// The shortest text that reads back as the same double.
+    std::string shortestNumber(double value);
+    /// "2.6,2.8,3" -> {2.6, 2.8, 3}; UsageError naming the flag for anything else.
+    std::vector<double> parseNumberList(const std::string &flag, const std::string &text);
+
     int commandInfo(const std::vector<std::string> &args);
     int commandConvert(const std::vector<std::string> &args);
     int commandPerlin(const std::vector<std::string> &args);
     int commandShapes(const std::vector<std::string> &args);
     int commandTree(const std::vector<std::string> &args);
     int commandMovingAi(const std::vector<std::string> &args);
+    int commandPlan(const std::vector<std::string> &args);
+    int commandExperiment(const std::vector<std::string> &args);
 }  // namespace aoctomap::cli

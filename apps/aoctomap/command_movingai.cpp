@@ -37,11 +37,6 @@ namespace aoctomap::cli
             double timeUs;
         };
 
-        bool endsWith(const std::string &text, const std::string &suffix)
-        {
-            return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-        }
-
         template <int D>
         std::array<int, D> toCell(const std::vector<int> &values)
         {
@@ -70,15 +65,6 @@ namespace aoctomap::cli
             return outcomes;
         }
 
-        double percentile(std::vector<double> values, double q)
-        {
-            if (values.empty())
-                return std::nan("");
-            std::sort(values.begin(), values.end());
-            const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-            return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-        }
-
         /// Numbers the problems by their place in the file, then applies --first and --every.
         std::vector<Problem> select(std::vector<Problem> all, const po::variables_map &values)
         {
@@ -95,12 +81,6 @@ namespace aoctomap::cli
                 chosen.back().index = i;
             }
             return chosen;
-        }
-
-        std::string number(double value)
-        {
-            char buffer[32];
-            return std::string(buffer, std::to_chars(buffer, buffer + sizeof(buffer), value).ptr);
         }
     }  // namespace
 
@@ -170,14 +150,14 @@ namespace aoctomap::cli
                 if (std::abs(outcome.length - problems[i].optimal) <= problems[i].tolerance)
                     ++matches;
                 else
-                    std::cerr << "scenario " << problems[i].index << ": length " << number(outcome.length) << ", optimal "
-                              << number(problems[i].optimal) << "\n";
+                    std::cerr << "scenario " << problems[i].index << ": length " << shortestNumber(outcome.length) << ", optimal "
+                              << shortestNumber(problems[i].optimal) << "\n";
             }
             else
-                std::cerr << "scenario " << problems[i].index << ": no path, optimal " << number(problems[i].optimal) << "\n";
+                std::cerr << "scenario " << problems[i].index << ": no path, optimal " << shortestNumber(problems[i].optimal) << "\n";
             if (csv)
-                *csv << problems[i].index << "," << (outcome.length >= 0 ? number(outcome.length) : "-1") << "," << outcome.expanded << ","
-                     << number(std::round(outcome.timeUs * 1000) / 1000) << "\n";
+                *csv << problems[i].index << "," << (outcome.length >= 0 ? shortestNumber(outcome.length) : "-1") << "," << outcome.expanded << ","
+                     << shortestNumber(std::round(outcome.timeUs * 1000) / 1000) << "\n";
         }
         if (csv && !*csv)
             throw std::runtime_error("failed writing " + values["csv"].as<std::string>());

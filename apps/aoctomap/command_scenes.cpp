@@ -1,6 +1,7 @@
 // aoctomap perlin / shapes: the seeded scenes of the paper's experiments, as clouds and pictures.
 
 #include "cli.h"
+#include "pictures.h"
 
 #include "aoctomap/io/point_cloud_io.h"
 #include "aoctomap/render/image.h"
@@ -11,34 +12,6 @@
 
 namespace aoctomap::cli
 {
-    namespace
-    {
-        constexpr int pictureSide = 1600;
-
-        /// Obstacle area in light grey, the sample points dark on top, start green, goal red.
-        Image drawPerlinMap(const PerlinMap &map, const PointCloud &cloud)
-        {
-            const WorldView view(map.bounds(), pictureSide);
-            Image image(view.width(), view.height());
-            const Box3 b = map.bounds();
-            for (int py = 0; py < image.height(); ++py)
-                for (int px = 0; px < image.width(); ++px)
-                {
-                    const double wx = view.worldX(px + 0.5), wy = view.worldY(py + 0.5);
-                    if (wx < b.min.x() || wy < b.min.y() || wx > b.max.x() || wy > b.max.y())
-                        image.set(px, py, {250, 250, 250});
-                    else if (map.isObstacle(wx, wy))
-                        image.set(px, py, {214, 218, 224});
-                }
-            for (const Point3 &p : cloud.points)
-                image.blend(static_cast<int>(view.px(p.x())), static_cast<int>(view.py(p.y())), {40, 48, 60}, 0.35);
-            const Point3 start = map.start(), goal = map.goal();
-            image.fillCircle(view.px(start.x()), view.py(start.y()), 7, {30, 160, 60});
-            image.fillCircle(view.px(goal.x()), view.py(goal.y()), 7, {210, 40, 40});
-            return image;
-        }
-    }  // namespace
-
     int commandPerlin(const std::vector<std::string> &args)
     {
         po::options_description options("options");
@@ -67,7 +40,7 @@ namespace aoctomap::cli
         const PointCloud cloud = map.samplePoints();
         writePointCloud(out, cloud);
         if (values.count("image"))
-            drawPerlinMap(map, cloud).writePng(values["image"].as<std::string>());
+            drawPerlinMap(map, cloud, WorldView(map.bounds(), kPictureSide)).writePng(values["image"].as<std::string>());
         const Point3 start = map.start(), goal = map.goal();
         std::cout << JsonObject()
                          .add("seed", static_cast<long long>(seed))
@@ -99,7 +72,7 @@ namespace aoctomap::cli
         const PointCloud cloud = generateShapesScene(sceneOptions);
         writePointCloud(out, cloud);
         if (values.count("image"))
-            renderCloudTopView(cloud, WorldView(cloud.bounds(), pictureSide)).writePng(values["image"].as<std::string>());
+            renderCloudTopView(cloud, WorldView(cloud.bounds(), kPictureSide)).writePng(values["image"].as<std::string>());
         const Box3 box = cloud.bounds();
         std::cout << JsonObject()
                          .add("seed", static_cast<long long>(sceneOptions.seed))

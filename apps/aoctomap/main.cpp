@@ -17,6 +17,8 @@ namespace
             {"shapes", "generate the 3D scene of non-convex shapes", aoctomap::cli::commandShapes},
             {"tree", "build the adaptive tree of a cloud; export .bt or a picture", aoctomap::cli::commandTree},
             {"movingai", "run a Moving AI scenario file with JPS or A*", aoctomap::cli::commandMovingAi},
+            {"plan", "plan a path: adaptive grid, JPS, dynamic partition, checked", aoctomap::cli::commandPlan},
+            {"experiment", "the paper's Perlin planning experiment (table, CSV, plots)", aoctomap::cli::commandExperiment},
         };
         return all;
     }
@@ -25,7 +27,7 @@ namespace
     {
         out << "usage: aoctomap SUBCOMMAND [--help] [options]\n\nsubcommands:\n";
         for (const Command &command : commands())
-            out << "  " << command.name << std::string(10 - command.name.size(), ' ') << command.summary << "\n";
+            out << "  " << command.name << std::string(12 - command.name.size(), ' ') << command.summary << "\n";
     }
 }  // namespace
 

@@ -36,6 +36,8 @@ namespace aoctomap
         {
             if (!(options.radius >= 0) || !std::isfinite(options.radius))
                 throw InvalidArgument("robot radius " + std::to_string(options.radius) + " must be finite and >= 0");
+            if (options.inflation && (!(*options.inflation >= 0) || !std::isfinite(*options.inflation)))
+                throw InvalidArgument("inflation " + std::to_string(*options.inflation) + " must be finite and >= 0");
             if (options.maxRefinements < 0)
                 throw InvalidArgument("max refinements " + std::to_string(options.maxRefinements) + " must be >= 0");
             if (!(options.minCellSize >= 0) || !std::isfinite(options.minCellSize))
@@ -47,7 +49,7 @@ namespace aoctomap
 
         PartitionedGridOptions gridOptions(const GridPlannerOptions &options)
         {
-            return {options.mapping, options.depth, options.ratio, options.radius};
+            return {options.mapping, options.depth, options.ratio, options.inflation.value_or(options.radius)};
         }
 
         /// Floods the free cells face-connected to `from` (diagonal steps need their side cells free,

@@ -28,6 +28,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace aoctomap
@@ -55,6 +56,11 @@ namespace aoctomap
         double ratio = 0.5;
         /// Robot radius r: paths keep more than r from every point.
         double radius = 0;
+        /// How far the grid grows obstacles (PartitionedGridOptions::inflation); unset: the radius.
+        /// Less than the radius is allowed: the paper maps cells by the points alone (0), and a
+        /// fixed-grid path through cell centres keeps half a cell from every point anyway; steps
+        /// that come too close are caught by the check and handled like other failed steps.
+        std::optional<double> inflation;
         /// Levels below the base depth a leaf may be refined to; 0 turns the partition off.
         int maxRefinements = 3;
         /// The MCR: no refinement makes cells smaller than this (0: no such limit).

@@ -1,0 +1,296 @@
+// aoctomap experiment perlin: the paper's table "JPS feasible solution discovery in 1000 trials".
+// For every map and base cell s: the fixed grid at s, the adaptive mapping at s, adaptive + dynamic
+// partition (3 levels), and the fixed grid at s/2 and s/4; the fixed grid at s/8 decides whether
+// the map counts (DESIGN.md section 4), and a fixed 0.25 m grid gives each map's reference length.
+// Every path counted is one the planner checked against the raw points.
+
+#include "cli.h"
+#include "pictures.h"
+#include "plan_scene.h"
+
+#include <atomic>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace aoctomap::cli
+{
+    namespace
+    {
+        constexpr int kPartitionLevels = 3;
+        constexpr double kReferenceCell = 0.25;
+
+        struct Method
+        {
+            const char *name;
+            GridMapping mapping;
+            int finer;   ///< levels below s the grid starts at
+            int refine;  ///< partition levels
+        };
+        // The order of the table's columns; the last is the solvability reference (s/8).
+        const Method kMethods[] = {{"fixed", GridMapping::Fixed, 0, 0},
+                                   {"adaptive", GridMapping::Adaptive, 0, 0},
+                                   {"adaptive+partition", GridMapping::Adaptive, 0, kPartitionLevels},
+                                   {"fixed s/2", GridMapping::Fixed, 1, 0},
+                                   {"fixed s/4", GridMapping::Fixed, 2, 0},
+                                   {"fixed s/8", GridMapping::Fixed, 3, 0}};
+        constexpr std::size_t kMethodCount = std::size(kMethods);
+        constexpr std::size_t kReference = kMethodCount - 1;
+
+        struct Outcome
+        {
+            bool found = false;
+            double length = 0, gridLength = 0, timeMs = 0, gridMs = 0;
+            std::size_t cells = 0, refinements = 0, expanded = 0;
+        };
+
+        struct MapResult
+        {
+            std::uint64_t seed = 0;
+            std::vector<std::array<Outcome, kMethodCount>> byCell;  ///< per base cell
+            Outcome reference;                                      ///< fixed 0.25 m
+        };
+
+        Outcome outcomeOf(const PlanResult<2> &result, double gridMs)
+        {
+            return {result.found(), result.length, result.gridLength, result.timeMs, gridMs,
+                    result.cells, result.refinements, result.expanded};
+        }
+
+        struct Query
+        {
+            Eigen::AlignedBox2d region;
+            Eigen::Vector2d start, goal;
+            double radius;
+        };
+
+        Outcome runMethod(const CellSetup<2> &setup, const Method &method, const Query &query, PlanResult<2> *keep = nullptr)
+        {
+            GridPlannerOptions options;
+            // The paper's mapping (cells from the points alone); paths are checked with the radius.
+            options.radius = query.radius;
+            options.inflation = 0.0;
+            options.mapping = method.mapping;
+            options.depth = setup.baseDepth + method.finer;
+            options.maxRefinements = method.refine;
+            GridPlanner<2> planner(setup.tree, query.region, options);
+            PlanResult<2> result = planner.plan(query.start, query.goal);
+            const Outcome outcome = outcomeOf(result, planner.baseGridMs());
+            if (keep)
+                *keep = std::move(result);
+            return outcome;
+        }
+
+        MapResult runMap(std::uint64_t seed, const std::vector<double> &cells, double radius)
+        {
+            PerlinMapOptions options;
+            options.seed = seed;
+            const PerlinMap map(options);
+            const PointCloud cloud = map.samplePoints();
+            const Query query{toBox<2>(map.bounds()), toVector<2>(map.start()), toVector<2>(map.goal()), radius};
+            MapResult result;
+            result.seed = seed;
+            for (const double s : cells)
+            {
+                const CellSetup<2> setup = treeForCell<2>(cloud, s, kPartitionLevels);
+                auto &row = result.byCell.emplace_back();
+                for (std::size_t m = 0; m < kMethodCount; ++m)
+                    row[m] = runMethod(setup, kMethods[m], query);
+            }
+            const CellSetup<2> fine = treeForCell<2>(cloud, kReferenceCell, 0);
+            result.reference = runMethod(fine, {"fixed 0.25 m", GridMapping::Fixed, 0, 0}, query);
+            return result;
+        }
+
+        void writeCsv(const std::string &path, const std::vector<MapResult> &maps, const std::vector<double> &cells)
+        {
+            std::ofstream out(path);
+            if (!out)
+                throw std::runtime_error("cannot write " + path);
+            out << "seed,cell,method,found,length,grid_length,time_ms,grid_ms,cells,refinements,expanded\n";
+            const auto row = [&](std::uint64_t seed, double cell, const char *method, const Outcome &o) {
+                out << seed << "," << shortestNumber(cell) << "," << method << "," << (o.found ? 1 : 0) << ","
+                    << (o.found ? shortestNumber(o.length) : "") << "," << (o.found ? shortestNumber(o.gridLength) : "") << ","
+                    << shortestNumber(o.timeMs) << "," << shortestNumber(o.gridMs) << "," << o.cells << "," << o.refinements
+                    << "," << o.expanded << "\n";
+            };
+            for (const MapResult &map : maps)
+            {
+                for (std::size_t c = 0; c < cells.size(); ++c)
+                    for (std::size_t m = 0; m < kMethodCount; ++m)
+                        row(map.seed, cells[c], kMethods[m].name, map.byCell[c][m]);
+                row(map.seed, kReferenceCell, "fixed 0.25 m", map.reference);
+            }
+            if (!out.flush())
+                throw std::runtime_error("cannot write " + path);
+        }
+
+        struct CellSummary
+        {
+            double cell = 0;
+            std::size_t solvable = 0;
+            std::array<std::size_t, kMethodCount> successes{};
+            std::array<double, kMethodCount> medianMs{};
+            /// adaptive + partition against the fixed grid at s, on maps both solve.
+            std::size_t bothSolve = 0;
+            double gridLengthRatio = 0, lengthRatio = 0;
+            /// Maps the fixed grid at s solves and adaptive + partition does not.
+            std::size_t partitionMisses = 0;
+            /// adaptive + partition against the 0.25 m reference (final lengths), median and max.
+            double referenceRatioMedian = 0, referenceRatioMax = 0;
+        };
+
+        CellSummary summarise(const std::vector<MapResult> &maps, std::size_t c, double cell)
+        {
+            CellSummary summary;
+            summary.cell = cell;
+            std::array<std::vector<double>, kMethodCount> times;
+            std::vector<double> gridRatios, ratios, referenceRatios;
+            constexpr std::size_t partition = 2;
+            for (const MapResult &map : maps)
+            {
+                const auto &row = map.byCell[c];
+                if (!row[kReference].found)
+                    continue;
+                ++summary.solvable;
+                for (std::size_t m = 0; m < kMethodCount; ++m)
+                {
+                    summary.successes[m] += row[m].found ? 1 : 0;
+                    times[m].push_back(row[m].timeMs);
+                }
+                if (row[0].found && row[partition].found)
+                {
+                    gridRatios.push_back(row[partition].gridLength / row[0].gridLength);
+                    ratios.push_back(row[partition].length / row[0].length);
+                }
+                if (row[0].found && !row[partition].found)
+                    ++summary.partitionMisses;
+                if (row[partition].found && map.reference.found)
+                    referenceRatios.push_back(row[partition].length / map.reference.length);
+            }
+            for (std::size_t m = 0; m < kMethodCount; ++m)
+                summary.medianMs[m] = percentile(times[m], 0.5);
+            const auto mean = [](const std::vector<double> &v) {
+                double sum = 0;
+                for (const double x : v)
+                    sum += x;
+                return v.empty() ? std::nan("") : sum / static_cast<double>(v.size());
+            };
+            summary.bothSolve = ratios.size();
+            summary.gridLengthRatio = mean(gridRatios);
+            summary.lengthRatio = mean(ratios);
+            summary.referenceRatioMedian = percentile(referenceRatios, 0.5);
+            summary.referenceRatioMax = percentile(referenceRatios, 1.0);
+            return summary;
+        }
+
+        std::string fixed(double value, int digits)
+        {
+            std::ostringstream out;
+            out << std::fixed << std::setprecision(digits) << value;
+            return out.str();
+        }
+
+        void printTable(std::ostream &out, const std::vector<CellSummary> &rows, std::size_t maps, std::size_t unsolvable)
+        {
+            out << "Perlin maps: " << maps << " (" << unsolvable << " without a path at s/8 are left out of each row)\n\n";
+            out << "| cell s (m) | solvable | fixed | adaptive | adaptive+partition | fixed s/2 | fixed s/4 | partition misses "
+                   "| grid length vs fixed | length vs fixed | length vs 0.25 m (median / max) | median ms fixed | "
+                   "median ms adaptive+partition |\n";
+            out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+            for (const CellSummary &r : rows)
+            {
+                out << "| " << shortestNumber(r.cell) << " | " << r.solvable;
+                for (std::size_t m = 0; m < kReference; ++m)
+                    out << " | " << r.successes[m];
+                out << " | " << r.partitionMisses << " | " << fixed(100 * (r.gridLengthRatio - 1), 1) << "% | "
+                    << fixed(100 * (r.lengthRatio - 1), 1) << "% | " << fixed(100 * (r.referenceRatioMedian - 1), 1) << "% / "
+                    << fixed(100 * (r.referenceRatioMax - 1), 1) << "% | " << fixed(r.medianMs[0], 3) << " | "
+                    << fixed(r.medianMs[2], 3) << " |\n";
+            }
+        }
+    }  // namespace
+
+    int commandExperiment(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("scene", po::value<std::string>()->required(), "perlin (the only experiment so far)")(
+            "maps", po::value<std::size_t>()->default_value(1000), "number of maps")(
+            "seed0", po::value<std::uint64_t>()->default_value(0), "seed of the first map")(
+            "cells", po::value<std::string>()->default_value("2.6,2.8,3.0,3.2,3.4"), "base cell sizes in metres")(
+            "radius", po::value<double>()->default_value(0.2), "robot radius the paths are checked with (m)")(
+            "threads", po::value<unsigned>()->default_value(std::max(1u, std::thread::hardware_concurrency())), "worker threads")(
+            "csv", po::value<std::string>(), "write one row per map, cell size and method")(
+            "plot", po::value<std::string>(), "write a PNG plot of success and length against the cell size")(
+            "figure", po::value<std::string>(), "write a PNG of one map with the fixed and adaptive paths");
+        po::variables_map values;
+        if (!parseOptions("experiment", "perlin --maps N [--seed0 S] [--cells 2.6,2.8,...] [--threads T] [--csv OUT] "
+                                        "[--plot PNG] [--figure PNG]",
+                          args, options, values, {"scene"}))
+            return 0;
+        if (values["scene"].as<std::string>() != "perlin")
+            throw UsageError("the experiment runs on perlin maps, not '" + values["scene"].as<std::string>() + "'");
+        const std::size_t mapCount = values["maps"].as<std::size_t>();
+        const std::uint64_t seed0 = values["seed0"].as<std::uint64_t>();
+        const std::vector<double> cells = parseNumberList("cells", values["cells"].as<std::string>());
+        for (const double s : cells)
+            if (!(s > 0))
+                throw UsageError("--cells must be positive, got " + shortestNumber(s));
+        const unsigned threads = values["threads"].as<unsigned>();
+        const double radius = values["radius"].as<double>();
+        if (!(radius >= 0) || !std::isfinite(radius))
+            throw UsageError("--radius must be finite and >= 0");
+        if (mapCount == 0 || threads == 0)
+            throw UsageError("--maps and --threads must be at least 1");
+
+        std::vector<MapResult> maps(mapCount);
+        std::atomic<std::size_t> next{0}, done{0};
+        std::mutex progress;
+        std::exception_ptr failure;
+        const auto work = [&] {
+            try
+            {
+                for (std::size_t i; (i = next++) < mapCount;)
+                {
+                    maps[i] = runMap(seed0 + i, cells, radius);
+                    const std::lock_guard lock(progress);
+                    std::cerr << "\rmaps " << ++done << "/" << mapCount << std::flush;
+                }
+            }
+            catch (...)
+            {
+                const std::lock_guard lock(progress);
+                failure = std::current_exception();
+                next = mapCount;
+            }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned t = 0; t < std::min<std::size_t>(threads, mapCount); ++t)
+            pool.emplace_back(work);
+        for (std::thread &thread : pool)
+            thread.join();
+        std::cerr << "\n";
+        if (failure)
+            std::rethrow_exception(failure);
+
+        std::vector<CellSummary> rows;
+        for (std::size_t c = 0; c < cells.size(); ++c)
+            rows.push_back(summarise(maps, c, cells[c]));
+        std::size_t unsolvable = 0;
+        for (const MapResult &map : maps)
+            unsolvable += map.byCell.empty() || !map.byCell[0][kReference].found ? 1 : 0;
+        printTable(std::cout, rows, mapCount, unsolvable);
+        if (values.count("csv"))
+            writeCsv(values["csv"].as<std::string>(), maps, cells);
+        std::size_t misses = 0, solvable = 0;
+        for (const CellSummary &r : rows)
+            misses += r.partitionMisses, solvable += r.solvable;
+        JsonObject json;
+        json.add("maps", mapCount).add("cells", cells).add("solvable_rows", solvable).add("partition_misses", misses);
+        std::cout << json.str() << "\n";
+        return 0;
+    }
+}  // namespace aoctomap::cli

@@ -1,0 +1,173 @@
+// aoctomap plan: one query of the planning pipeline (tree -> grid -> JPS -> dynamic partition ->
+// shortcut -> check against the points) on a cloud or a built-in scene.
+
+#include "cli.h"
+#include "pictures.h"
+#include "plan_scene.h"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+namespace aoctomap::cli
+{
+    namespace
+    {
+        void writePathCsv(const std::string &path, const std::vector<std::vector<double>> &vertices, int dim)
+        {
+            std::ofstream out(path);
+            if (!out)
+                throw std::runtime_error("cannot write " + path);
+            out << (dim == 3 ? "x,y,z\n" : "x,y\n");
+            for (const auto &v : vertices)
+            {
+                for (int axis = 0; axis < dim; ++axis)
+                    out << (axis ? "," : "") << shortestNumber(v[static_cast<std::size_t>(axis)]);
+                out << "\n";
+            }
+            if (!out.flush())
+                throw std::runtime_error("cannot write " + path);
+        }
+
+        template <int D>
+        int planOn(const PlanScene &scene, const po::variables_map &values)
+        {
+            const int levels = values["refine"].as<int>();
+            if (levels < 0 || levels > 12)
+                throw UsageError("--refine must lie in 0..12, not " + std::to_string(levels));
+            // On the Perlin maps the obstacles are samples about 0.1 m apart: a radius of 0.2 m makes
+            // them solid, and the paper maps the grid from the points alone.
+            const double radius = values.count("radius") ? values["radius"].as<double>() : scene.perlin ? 0.2 : 0.0;
+            if (!(radius >= 0) || !std::isfinite(radius))
+                throw UsageError("--radius must be finite and >= 0");
+            const std::string mapping = values["mapping"].as<std::string>();
+            if (mapping != "fixed" && mapping != "adaptive")
+                throw UsageError("--mapping must be fixed or adaptive, not '" + mapping + "'");
+            if (!scene.start || !scene.goal)
+                throw UsageError("this scene has no default start and goal: give --start and --goal");
+
+            GridPlannerOptions options;
+            options.mapping = mapping == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
+            options.radius = radius;
+            if (scene.perlin && !values.count("inflation"))
+                options.inflation = 0.0;
+            if (values.count("inflation"))
+            {
+                options.inflation = values["inflation"].as<double>();
+                if (!(*options.inflation >= 0) || !std::isfinite(*options.inflation))
+                    throw UsageError("--inflation must be finite and >= 0");
+            }
+            options.maxRefinements = levels;
+            options.shortcut = !values.count("no-shortcut");
+            if (values.count("time-limit"))
+                options.timeLimit = values["time-limit"].as<double>();
+            const auto buildStart = std::chrono::steady_clock::now();
+            std::optional<AdaptiveTree<D>> tree;
+            if (values.count("cell"))
+            {
+                const double cell = values["cell"].as<double>();
+                if (!(cell > 0) || !std::isfinite(cell))
+                    throw UsageError("--cell must be finite and > 0");
+                CellSetup<D> setup = treeForCell<D>(scene.cloud, cell, levels);
+                tree.emplace(std::move(setup.tree));
+                options.depth = setup.baseDepth;
+            }
+            else
+            {
+                // The MCR rule fixes the tree's leaves (<= k p); refinement may cut them virtually
+                // down to cells of p.
+                const double p = values["mcr"].as<double>();
+                tree.emplace(scene.cloud, TreeResolution::mcr(p, values["k"].as<double>()));
+                options.minCellSize = p;
+            }
+            const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count();
+            GridPlanner<D> planner(*tree, toBox<D>(scene.region), options);
+            const PlanResult<D> result = planner.plan(toVector<D>(*scene.start), toVector<D>(*scene.goal));
+
+            if (values.count("path"))
+            {
+                std::vector<std::vector<double>> vertices;
+                for (const auto &v : result.path)
+                    vertices.emplace_back(v.data(), v.data() + D);
+                writePathCsv(values["path"].as<std::string>(), vertices, D);
+            }
+            if (values.count("image"))
+            {
+                const WorldView view(scene.region, kPictureSide);
+                Image image = scene.perlin ? drawPerlinMap(*scene.perlin, scene.cloud, view) : renderCloudTopView(scene.cloud, view);
+                if constexpr (D == 2)
+                    shadeGrid(image, view, planner.lastGrid().grid(), {230, 120, 60}, 0.25);
+                drawPath<D>(image, view, result.gridPath, {240, 150, 30}, 2.0);
+                drawPath<D>(image, view, result.path, {30, 90, 220}, 3.0);
+                drawEndpoints(image, view, scene.start->x(), scene.start->y(), scene.goal->x(), scene.goal->y());
+                image.writePng(values["image"].as<std::string>());
+            }
+            JsonObject json;
+            json.add("status", planStatusName(result.status));
+            if (result.found())
+                json.add("length", result.length).add("grid_length", result.gridLength);
+            else
+                json.addNull("length").addNull("grid_length");
+            json.add("time_ms", result.timeMs)
+                .add("refinements", result.refinements)
+                .add("cells", result.cells)
+                .add("cell_size", result.cellSize)
+                .add("refined_units", result.refinedUnits)
+                .add("expanded", result.expanded)
+                .add("waypoints", result.path.size())
+                .add("points", scene.cloud.size())
+                .add("dim", D)
+                .add("tree_ms", buildMs)
+                .add("grid_ms", planner.baseGridMs())
+                .add("message", result.message);
+            std::cout << json.str() << "\n";
+            return 0;
+        }
+    }  // namespace
+
+    int commandPlan(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("cloud", po::value<std::string>(), "point cloud file (.xyz .ply .pcd .bt)")(
+            "scene", po::value<std::string>(), "perlin:SEED (2D, 200 x 150 m) or shapes:SEED (3D)")(
+            "dim", po::value<int>(), "2 or 3 (default: 2 for perlin, else 3)")(
+            "start", po::value<std::string>(), "x,y[,z] (default on perlin: the map's start)")(
+            "goal", po::value<std::string>(), "x,y[,z] (default on perlin: the map's goal)")(
+            "cell", po::value<double>(), "base grid cell edge in metres")(
+            "mcr", po::value<double>(), "minimum controllable region p: tree leaves <= k p, cells >= p")(
+            "k", po::value<double>()->default_value(2.0), "MCR factor k > 1")(
+            "mapping", po::value<std::string>()->default_value("adaptive"), "fixed or adaptive")(
+            "refine", po::value<int>()->default_value(3), "levels of dynamic partition below the base cell (0: off)")(
+            "radius", po::value<double>(), "robot radius in metres: paths keep more than this from every point "
+                                           "(default 0.2 on perlin, whose samples lie 0.1 m apart, else 0)")(
+            "inflation", po::value<double>(), "how far the grid grows obstacles (default: the radius; perlin: 0, the paper's mapping)")(
+            "time-limit", po::value<double>(), "seconds for the query")(
+            "no-shortcut", "keep the path through the cell centres")(
+            "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
+            "image", po::value<std::string>(), "write a PNG top view with the grid and the paths");
+        po::variables_map values;
+        if (!parseOptions("plan",
+                          "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
+                          "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
+                          "[--time-limit SEC] [--no-shortcut] [--path OUT.csv] [--image OUT.png]",
+                          args, options, values))
+            return 0;
+        requireOneOf(values, {"cloud", "scene"});
+        requireOneOf(values, {"cell", "mcr"});
+        if (values.count("time-limit") && !(values["time-limit"].as<double>() > 0))
+            throw UsageError("--time-limit must be > 0 seconds");
+        const auto optional = [&](const char *name) {
+            return values.count(name) ? std::optional<std::string>(values[name].as<std::string>()) : std::nullopt;
+        };
+        PlanScene scene = loadPlanScene(optional("cloud"), optional("scene"),
+                                        values.count("dim") ? std::optional<int>(values["dim"].as<int>()) : std::nullopt);
+        if (values.count("start") != values.count("goal"))
+            throw UsageError("give both --start and --goal, or neither");
+        if (values.count("start"))
+        {
+            scene.start = parsePoint("start", values["start"].as<std::string>(), scene.dim);
+            scene.goal = parsePoint("goal", values["goal"].as<std::string>(), scene.dim);
+        }
+        return scene.dim == 2 ? planOn<2>(scene, values) : planOn<3>(scene, values);
+    }
+}  // namespace aoctomap::cli
