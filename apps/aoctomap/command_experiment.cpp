@@ -95,12 +95,12 @@ namespace aoctomap::cli
             result.seed = seed;
             for (const double s : cells)
             {
-                const CellSetup<2> setup = treeForCell<2>(cloud, s, kPartitionLevels);
+                const CellSetup<2> setup = treeForCell<2>(cloud, map.bounds(), s, kPartitionLevels);
                 auto &row = result.byCell.emplace_back();
                 for (std::size_t m = 0; m < kMethodCount; ++m)
                     row[m] = runMethod(setup, kMethods[m], query);
             }
-            const CellSetup<2> fine = treeForCell<2>(cloud, kReferenceCell, 0);
+            const CellSetup<2> fine = treeForCell<2>(cloud, map.bounds(), kReferenceCell, 0);
             result.reference = runMethod(fine, {"fixed 0.25 m", GridMapping::Fixed, 0, 0}, query);
             return result;
         }

@@ -68,7 +68,7 @@ namespace aoctomap::cli
                 const double cell = values["cell"].as<double>();
                 if (!(cell > 0) || !std::isfinite(cell))
                     throw UsageError("--cell must be finite and > 0");
-                CellSetup<D> setup = treeForCell<D>(scene.cloud, cell, levels);
+                CellSetup<D> setup = treeForCell<D>(scene.cloud, scene.region, cell, levels);
                 tree.emplace(std::move(setup.tree));
                 options.depth = setup.baseDepth;
             }

@@ -41,7 +41,7 @@ namespace aoctomap::cli
     }
 
     /// A tree with leaves of cell / 2^levels (so the grid can be refined `levels` times below cells
-    /// of `cell`) and the planner depth of cells of `cell`.
+    /// of `cell`) over the region and the cloud, and the planner depth of cells of `cell`.
     template <int D>
     struct CellSetup
     {
@@ -50,9 +50,11 @@ namespace aoctomap::cli
     };
 
     template <int D>
-    CellSetup<D> treeForCell(const PointCloud &cloud, double cell, int levels)
+    CellSetup<D> treeForCell(const PointCloud &cloud, const Box3 &region, double cell, int levels)
     {
-        AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(std::ldexp(cell, -levels)));
+        Eigen::AlignedBox<double, D> domain = toBox<D>(region);
+        domain.extend(toBox<D>(cloud.bounds()));
+        AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(std::ldexp(cell, -levels)), domain);
         const int base = tree.depth() - levels;
         return {std::move(tree), base};
     }

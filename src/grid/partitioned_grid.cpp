@@ -111,8 +111,8 @@ namespace aoctomap
                 coveredCells(marks_[i], unit.depth, lo, hi);
                 grid_.fillBox(lo, hi);
             }
-        for (const Vector &p : blocked_)
-            grid_.setOccupied(grid_.cellOf(p));
+        for (const auto &[p, r] : blocked_)
+            grid_.markCellsWithin(p, r);
     }
 
     template <int D>
@@ -206,10 +206,10 @@ namespace aoctomap
     }
 
     template <int D>
-    void PartitionedGrid<D>::block(const Vector &p)
+    void PartitionedGrid<D>::block(const Vector &p, double r)
     {
-        blocked_.push_back(p);
-        grid_.setOccupied(grid_.cellOf(p));
+        blocked_.emplace_back(p, r);
+        grid_.markCellsWithin(p, r);
     }
 
     template class PartitionedGrid<2>;

@@ -175,35 +175,60 @@ namespace aoctomap
         return best;
     }
 
+    namespace
+    {
+        /// Calls visit(slot) for every point within r (<= r) of the segment a-b until visit returns
+        /// false; returns whether it was stopped.
+        template <int D, typename Visit>
+        bool visitPointsNearSegment(const AdaptiveTree<D> &tree, const typename AdaptiveTree<D>::Vector &a,
+                                    const typename AdaptiveTree<D>::Vector &b, double r, Visit &&visit)
+        {
+            using Vector = typename AdaptiveTree<D>::Vector;
+            using NodeIndex = typename AdaptiveTree<D>::NodeIndex;
+            if (!a.allFinite() || !b.allFinite() || std::isnan(r))
+                throw InvalidArgument("segment query: endpoints and radius must be finite");
+            if (tree.empty() || tree.pointCount() == 0 || r < 0)
+                return false;
+            const double r2 = r * r;
+            // Boxes grow by a hair more than r so rounding never prunes a point at distance exactly r.
+            const Vector grow = Vector::Constant(r * (1 + 1e-12) + 1e-300);
+            std::vector<NodeIndex> stack{0};
+            while (!stack.empty())
+            {
+                const auto &n = tree.node(stack.back());
+                stack.pop_back();
+                if (!segmentMeetsBox(a, b, Vector(n.nodeBoundary.min() - grow), Vector(n.nodeBoundary.max() + grow)))
+                    continue;
+                if (n.isLeaf())
+                {
+                    for (std::uint32_t s = n.begin; s < n.end; ++s)
+                        if (segmentDistanceSquared(tree.point(s), a, b) <= r2 && !visit(std::size_t{s}))
+                            return true;
+                    continue;
+                }
+                for (NodeIndex child : n.children)
+                    if (child != AdaptiveTree<D>::kNone)
+                        stack.push_back(child);
+            }
+            return false;
+        }
+    }  // namespace
+
     template <int D>
     bool AdaptiveTree<D>::anyPointNearSegment(const Vector &a, const Vector &b, double r) const
     {
-        if (!a.allFinite() || !b.allFinite() || std::isnan(r))
-            throw InvalidArgument("segment query: endpoints and radius must be finite");
-        if (nodes_.empty() || livePoints_ == 0 || r < 0)
-            return false;
-        const double r2 = r * r;
-        // Boxes grow by a hair more than r so rounding never prunes a point at distance exactly r.
-        const Vector grow = Vector::Constant(r * (1 + 1e-12) + 1e-300);
-        std::vector<NodeIndex> stack{0};
-        while (!stack.empty())
-        {
-            const Node &n = node(stack.back());
-            stack.pop_back();
-            if (!segmentMeetsBox(a, b, Vector(n.nodeBoundary.min() - grow), Vector(n.nodeBoundary.max() + grow)))
-                continue;
-            if (n.isLeaf())
-            {
-                for (std::uint32_t s = n.begin; s < n.end; ++s)
-                    if (segmentDistanceSquared(points_[s], a, b) <= r2)
-                        return true;
-                continue;
-            }
-            for (NodeIndex child : n.children)
-                if (child != kNone)
-                    stack.push_back(child);
-        }
-        return false;
+        return visitPointsNearSegment(*this, a, b, r, [](std::size_t) { return false; });
+    }
+
+    template <int D>
+    std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(const Vector &a, const Vector &b, double r) const
+    {
+        std::vector<std::size_t> slots;
+        visitPointsNearSegment(*this, a, b, r, [&](std::size_t slot) {
+            slots.push_back(slot);
+            return true;
+        });
+        return slots;
     }
 
     // The class itself is instantiated in adaptive_tree.cpp; here only the members defined above.
@@ -215,7 +240,9 @@ namespace aoctomap
     template void AdaptiveTree<D>::forEachLeaf(const std::function<void(AdaptiveTree<D>::NodeIndex)> &) const;      \
     template AdaptiveTree<D>::NearestPoint AdaptiveTree<D>::nearest(const AdaptiveTree<D>::Vector &) const;         \
     template bool AdaptiveTree<D>::anyPointNearSegment(const AdaptiveTree<D>::Vector &, const AdaptiveTree<D>::Vector &, \
-                                                       double) const;
+                                                       double) const;                                              \
+    template std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(const AdaptiveTree<D>::Vector &,            \
+                                                                         const AdaptiveTree<D>::Vector &, double) const;
     AOCTOMAP_INSTANTIATE_TREE_QUERIES(2)
     AOCTOMAP_INSTANTIATE_TREE_QUERIES(3)
 #undef AOCTOMAP_INSTANTIATE_TREE_QUERIES

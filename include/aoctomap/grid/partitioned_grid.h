@@ -90,9 +90,10 @@ namespace aoctomap
         /// Throws InvalidArgument (changing nothing) if a node has no unit.
         std::size_t refine(std::span<const NodeIndex> nodes, int maxDepth);
 
-        /// Keeps the grid cell holding p occupied from now on, at every depth (a planner's learned
-        /// obstacle, e.g. where a path through cell centres failed its check against the points).
-        void block(const Vector &p);
+        /// Keeps the grid cells within r of p (r = 0: the cell holding p) occupied from now on, at
+        /// every depth: a planner's learned obstacle, e.g. the points a path through cell centres
+        /// came too close to.
+        void block(const Vector &p, double r);
 
     private:
         struct UnitMarks
@@ -115,7 +116,7 @@ namespace aoctomap
         std::vector<std::int32_t> slotOfNode_;  ///< index into units_ per unit node, -1 for others
         std::vector<Cell> marks_;
         std::size_t liveMarks_ = 0;
-        std::vector<Vector> blocked_;
+        std::vector<std::pair<Vector, double>> blocked_;
         OccupancyGrid<D> grid_;
         std::array<std::int64_t, D> windowLo_{};  ///< full-domain index of grid() cell 0
     };

@@ -154,6 +154,8 @@ namespace aoctomap
         NearestPoint nearest(const Vector &p) const;
         /// Whether some point lies within distance r (<= r) of the segment a-b.
         bool anyPointNearSegment(const Vector &a, const Vector &b, double r) const;
+        /// The slots (into point()) of every point within distance r (<= r) of the segment a-b.
+        std::vector<std::size_t> pointsNearSegment(const Vector &a, const Vector &b, double r) const;
         /// Whether some point lies within distance r (<= r) of p.
         bool anyPointNear(const Vector &p, double r) const { return anyPointNearSegment(p, p, r); }
 

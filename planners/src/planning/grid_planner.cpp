@@ -275,14 +275,30 @@ namespace aoctomap
                         blocked = i;
             if (blocked)
             {
-                // The grid was optimistic here: refine the leaves near the step, or block the cell it
-                // enters (its leaving cell when it enters the goal's connection).
-                const Vector &a = centres[*blocked], &b = centres[*blocked + 1];
-                const Box near(Vector(a.cwiseMin(b).array() - r), Vector(a.cwiseMax(b).array() + r));
-                const auto leaves = tree.leavesInBox(near);
+                // The grid was optimistic here. Every step of the path that fails: refine the leaves
+                // near it; at the limit, block the cells within the radius of the points it came too
+                // close to (the grid inflated where it failed), or, with a radius of 0, the cell it
+                // enters. All failing steps at once, so a round is not spent per step.
+                std::vector<std::size_t> failing;
+                std::vector<typename Tree::NodeIndex> leaves;
+                for (std::size_t i = *blocked; i + 1 < centres.size(); ++i)
+                {
+                    const Vector &a = centres[i], &b = centres[i + 1];
+                    if (!tree.anyPointNearSegment(a, b, r))
+                        continue;
+                    failing.push_back(i);
+                    const auto near = tree.leavesInBox(Box(Vector(a.cwiseMin(b).array() - r), Vector(a.cwiseMax(b).array() + r)));
+                    leaves.insert(leaves.end(), near.begin(), near.end());
+                }
                 PartitionedGrid<D> &refined = working();
                 if (refined.refine(leaves, maxDepth) == 0)
-                    refined.block(*blocked + 2 < centres.size() ? b : a);
+                    for (const std::size_t i : failing)
+                    {
+                        if (r == 0)
+                            refined.block(i + 2 < centres.size() ? centres[i + 1] : centres[i], 0);
+                        for (const std::size_t slot : tree.pointsNearSegment(centres[i], centres[i + 1], r))
+                            refined.block(tree.point(slot), r);
+                    }
                 ++result.refinements;
                 continue;
             }

@@ -14,10 +14,11 @@
 //   connection, the leaves around that endpoint. Rounds repeat until a path is
 //   found, no blocking leaf can go deeper (maxRefinements levels below the base, and cells no
 //   smaller than minCellSize), or the time limit or stop callback ends the query.
-// - A path through cell centres can fail its check where the adaptive grid is optimistic (a
-//   diagonal step across a cell's centre). The leaves near the failing segment are then refined,
-//   or, at the limit, the cell the step enters is blocked, and the query goes on: a path that
-//   fails the check is never reported.
+// - A path through cell centres can fail its check where the grid is optimistic: the adaptive
+//   grid on a diagonal step across a cell's centre, or any grid inflated by less than the radius.
+//   The leaves near the failing step are then refined, or, at the limit, the cells within the
+//   radius of the points it came too close to are blocked (the grid inflated where it failed), and
+//   the query goes on: a path that fails the check is never reported.
 // - Each query starts from the base grid; refinements are not kept between queries.
 // Not thread-safe (one JPS workspace per planner); several planners may share one tree.
 

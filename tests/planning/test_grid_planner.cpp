@@ -1,0 +1,174 @@
+// GridPlanner end to end: every path it reports passes the brute-force check, the outcomes for bad
+// queries, and the paper's claim that adaptive + dynamic partition never fails where the fixed
+// grid of the same cell size succeeds.
+
+#include "planning_support.h"
+
+#include "aoctomap/error.h"
+#include "aoctomap/planning/grid_planner.h"
+#include "aoctomap/scenes/perlin_map.h"
+
+#include <gtest/gtest.h>
+
+using namespace aoctomap;
+
+namespace
+{
+    template <int D>
+    using Vector = Eigen::Matrix<double, D, 1>;
+
+    /// A random free point (more than r from every point) in the box, by rejection.
+    template <int D>
+    Vector<D> freePoint(const AdaptiveTree<D> &tree, std::mt19937_64 &rng, double extent, double r)
+    {
+        std::uniform_real_distribution<double> u(0.5, extent - 0.5);  // inside the region
+        while (true)
+        {
+            Vector<D> p;
+            for (int a = 0; a < D; ++a)
+                p[a] = u(rng);
+            if (!tree.anyPointNear(p, r))
+                return p;
+        }
+    }
+
+    template <int D>
+    void reportedPathsPassBruteForce(GridMapping mapping, int refine, double r, double inflation)
+    {
+        std::size_t found = 0, queries = 0;
+        for (unsigned seed = 0; seed < (D == 2 ? 12u : 5u); ++seed)
+        {
+            const double extent = 24;
+            const PointCloud cloud = test::obstacleCloud<D>(seed, extent, D == 2 ? 14 : 10, D == 2 ? 0.15 : 0.3);
+            const Eigen::AlignedBox<double, D> region(Vector<D>::Zero(), Vector<D>::Constant(extent));
+            const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.25), region);
+            GridPlannerOptions options;
+            options.mapping = mapping;
+            options.depth = tree.depth() - 3;
+            options.maxRefinements = refine;
+            options.radius = r;
+            options.inflation = inflation;
+            GridPlanner<D> planner(tree, region, options);
+            std::mt19937_64 rng(seed);
+            for (int q = 0; q < 6; ++q)
+            {
+                const Vector<D> start = freePoint<D>(tree, rng, extent, r), goal = freePoint<D>(tree, rng, extent, r);
+                const PlanResult<D> result = planner.plan(start, goal);
+                ++queries;
+                if (!result.found())
+                {
+                    EXPECT_EQ(result.status, PlanStatus::NoPath) << result.message;
+                    EXPECT_FALSE(result.message.empty());
+                    EXPECT_TRUE(result.path.empty());
+                    continue;
+                }
+                ++found;
+                ASSERT_GE(result.path.size(), 2u);
+                EXPECT_EQ(result.path.front(), start);
+                EXPECT_EQ(result.path.back(), goal);
+                EXPECT_EQ(test::brutePathProblem<D>(cloud, result.path, r, region), "") << "seed " << seed << " query " << q;
+                EXPECT_NEAR(result.length, pathLength(result.path), 1e-9);
+                EXPECT_LE(result.length, result.gridLength + 1e-9);
+                EXPECT_GE(result.length, (goal - start).norm() - 1e-9);
+            }
+        }
+        EXPECT_GT(found, queries / 3) << "the scenes are meant to be mostly solvable";
+    }
+}  // namespace
+
+TEST(GridPlanner, FixedPathsPassBruteForce2d) { reportedPathsPassBruteForce<2>(GridMapping::Fixed, 0, 0.1, 0.1); }
+TEST(GridPlanner, AdaptivePathsPassBruteForce2d) { reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 0, 0.1, 0.0); }
+TEST(GridPlanner, PartitionPathsPassBruteForce2d) { reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 3, 0.3, 0.0); }
+TEST(GridPlanner, PartitionPathsPassBruteForceInflated2d) { reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 3, 0.3, 0.3); }
+TEST(GridPlanner, PartitionPathsPassBruteForce3d) { reportedPathsPassBruteForce<3>(GridMapping::Adaptive, 2, 0.2, 0.0); }
+TEST(GridPlanner, FixedPathsPassBruteForce3d) { reportedPathsPassBruteForce<3>(GridMapping::Fixed, 1, 0.2, 0.2); }
+
+TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
+{
+    const PointCloud cloud = test::obstacleCloud<2>(2, 24, 10, 0.15);
+    const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(24));
+    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.5), region);
+    GridPlannerOptions options;
+    options.radius = 0.2;
+    GridPlanner<2> planner(tree, region, options);
+    const Eigen::Vector2d onPoint = cloud.points[10].head<2>();
+    std::mt19937_64 rng(1);
+    const Eigen::Vector2d free = freePoint<2>(tree, rng, 24, 0.2), other = freePoint<2>(tree, rng, 24, 0.2);
+    EXPECT_EQ(planner.plan(onPoint, free).status, PlanStatus::InvalidStart);
+    EXPECT_EQ(planner.plan(free, onPoint).status, PlanStatus::InvalidGoal);
+    EXPECT_EQ(planner.plan(free, Eigen::Vector2d(30, 5)).status, PlanStatus::InvalidGoal);
+    EXPECT_EQ(planner.plan(Eigen::Vector2d(std::nan(""), 1), free).status, PlanStatus::InvalidStart);
+    const auto stopped = planner.plan(free, other, [] { return true; });
+    EXPECT_EQ(stopped.status, PlanStatus::Timeout);
+    EXPECT_TRUE(stopped.path.empty());
+
+    GridPlannerOptions bad = options;
+    bad.radius = -1;
+    EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+    bad = options;
+    bad.maxRefinements = -2;
+    EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+    bad = options;
+    bad.timeLimit = 0;
+    EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+}
+
+TEST(GridPlanner, EnclosedGoalIsNoPathAtTheResolutionLimit)
+{
+    // A closed ring of points around the goal: no refinement opens it.
+    PointCloud cloud;
+    for (int i = 0; i < 2000; ++i)
+    {
+        const double a = 2 * M_PI * i / 2000;
+        cloud.points.emplace_back(12 + 3 * std::cos(a), 12 + 3 * std::sin(a), 0);
+    }
+    cloud.points.emplace_back(0, 0, 0);
+    cloud.points.emplace_back(24, 24, 0);
+    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.25));
+    GridPlannerOptions options;
+    options.depth = tree.depth() - 3;
+    options.radius = 0.1;
+    GridPlanner<2> planner(tree, tree.domain(), options);
+    const PlanResult<2> result = planner.plan(Eigen::Vector2d(2, 2), Eigen::Vector2d(12, 12));
+    EXPECT_EQ(result.status, PlanStatus::NoPath);
+    EXPECT_NE(result.message.find("resolution limit"), std::string::npos) << result.message;
+    EXPECT_GT(result.refinements, 0u);
+    EXPECT_DOUBLE_EQ(result.cellSize, tree.leafSize());
+}
+
+TEST(GridPlanner, PartitionNeverFailsWhereTheFixedGridSucceeds)
+{
+    // The paper's claim, over 200 of the 35k-point Perlin maps (samples 0.62 m apart, so the
+    // robot radius is 0.7 m to keep the obstacles solid; the maps' start and goal keep 1 m). Both
+    // grids are inflated by the radius.
+    std::size_t fixedSolved = 0, partitionSolved = 0;
+    for (std::uint64_t seed = 0; seed < 200; ++seed)
+    {
+        const PerlinMap map(PerlinMap::small(seed));
+        const PointCloud cloud = map.samplePoints();
+        const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(3.0 / 8));
+        const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d(200, 150));
+        const Eigen::Vector2d start = map.start().head<2>(), goal = map.goal().head<2>();
+        GridPlannerOptions options;
+        options.radius = 0.7;
+        options.depth = tree.depth() - 3;
+        options.mapping = GridMapping::Fixed;
+        options.maxRefinements = 0;
+        const PlanResult<2> fixedResult = GridPlanner<2>(tree, region, options).plan(start, goal);
+        options.mapping = GridMapping::Adaptive;
+        options.maxRefinements = 3;
+        const PlanResult<2> partition = GridPlanner<2>(tree, region, options).plan(start, goal);
+        fixedSolved += fixedResult.found() ? 1 : 0;
+        partitionSolved += partition.found() ? 1 : 0;
+        if (fixedResult.found())
+        {
+            EXPECT_TRUE(partition.found()) << "seed " << seed << ": " << partition.message;
+        }
+        if (partition.found())
+        {
+            EXPECT_EQ(test::brutePathProblem<2>(cloud, partition.path, 0.7, region), "") << "seed " << seed;
+        }
+    }
+    EXPECT_GT(fixedSolved, 20u);
+    EXPECT_GT(partitionSolved, fixedSolved);
+}

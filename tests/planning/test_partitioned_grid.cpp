@@ -1,0 +1,165 @@
+// PartitionedGrid: the base grid and every fully refined level against the mappings computed
+// independently (the fixed rule by brute force over the points, the adaptive one by mapAdaptive on
+// a tree built at that depth), partial refinement, and bad arguments.
+
+#include "planning_support.h"
+
+#include "aoctomap/error.h"
+#include "aoctomap/grid/adaptive_mapping.h"
+#include "aoctomap/grid/partitioned_grid.h"
+
+#include <gtest/gtest.h>
+
+using namespace aoctomap;
+
+namespace
+{
+    template <int D>
+    using Box = Eigen::AlignedBox<double, D>;
+
+    /// Fixed rule by brute force: the cell is occupied iff some point lies within r of its box.
+    template <int D>
+    void expectFixedByBruteForce(const OccupancyGrid<D> &grid, const PointCloud &cloud, double r, const std::string &what)
+    {
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+        {
+            const auto cell = grid.cellAt(i);
+            const auto lo = grid.cellMin(cell);
+            const Box<D> box(lo, lo + Eigen::Matrix<double, D, 1>::Constant(grid.cellSize()));
+            bool expected = false;
+            for (const Point3 &p : cloud.points)
+            {
+                const Eigen::Matrix<double, D, 1> q = p.head<D>();
+                // Cells are half-open: with r = 0 a point on the upper face belongs to the next cell.
+                const bool inside = r == 0 ? (box.contains(q) && (q.array() < box.max().array()).all())
+                                           : box.squaredExteriorDistance(q) <= r * r;
+                if (inside)
+                {
+                    expected = true;
+                    break;
+                }
+            }
+            mismatches += grid.occupied(cell) != expected ? 1 : 0;
+        }
+        EXPECT_EQ(mismatches, 0u) << what;
+    }
+
+    template <int D>
+    std::vector<typename AdaptiveTree<D>::NodeIndex> allNodes(const AdaptiveTree<D> &tree)
+    {
+        std::vector<typename AdaptiveTree<D>::NodeIndex> nodes;
+        tree.forEachLeaf([&](auto leaf) { nodes.push_back(leaf); });
+        return nodes;
+    }
+
+    template <int D>
+    void fixedLevels(double r)
+    {
+        for (unsigned seed = 0; seed < 6; ++seed)
+        {
+            const PointCloud cloud = test::obstacleCloud<D>(seed, 16, 5, 0.37);
+            const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.25));
+            const Box<D> region(Eigen::Matrix<double, D, 1>::Constant(0.5), Eigen::Matrix<double, D, 1>::Constant(15));
+            PartitionedGrid<D> grid(tree, region, {GridMapping::Fixed, tree.depth() - 3, 0.5, r});
+            for (int level = 0; level <= 3; ++level)
+            {
+                // Only cells whose centres lie in the region.
+                const auto &g = grid.grid();
+                EXPECT_TRUE(region.contains(g.cellCentre({})));
+                typename OccupancyGrid<D>::Cell last = g.dims();
+                for (int a = 0; a < D; ++a)
+                    --last[a];
+                EXPECT_TRUE(region.contains(g.cellCentre(last)));
+                EXPECT_DOUBLE_EQ(g.cellSize(), tree.cellSize(tree.depth() - 3 + level));
+                expectFixedByBruteForce<D>(g, cloud, r, "seed " + std::to_string(seed) + " level " + std::to_string(level));
+                if (level < 3)
+                {
+                    EXPECT_GT(grid.refine(allNodes(tree), tree.depth()), 0u);
+                }
+            }
+            EXPECT_EQ(grid.refine(allNodes(tree), tree.depth()), 0u) << "at the depth limit nothing is refined";
+        }
+    }
+
+    /// The adaptive grid refined everywhere to depth d equals mapAdaptive at d on the window.
+    template <int D>
+    void adaptiveLevels(double r)
+    {
+        for (unsigned seed = 0; seed < 6; ++seed)
+        {
+            const PointCloud cloud = test::obstacleCloud<D>(seed, 16, 5, 0.37);
+            const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.25));
+            const Box<D> region = tree.domain();
+            const int base = tree.depth() - 3;
+            PartitionedGrid<D> grid(tree, region, {GridMapping::Adaptive, base, 0.5, r});
+            for (int level = 0; level <= 3; ++level)
+            {
+                OccupancyGrid<D> expected = adaptiveGridFor(tree, base + level);
+                mapAdaptive(tree, {base + level, 0.5, r}, expected);
+                const auto &g = grid.grid();
+                std::size_t mismatches = 0;
+                for (std::size_t i = 0; i < g.cellCount(); ++i)
+                {
+                    const auto cell = g.cellAt(i);
+                    mismatches += g.occupied(cell) != expected.occupied(expected.cellOf(g.cellCentre(cell))) ? 1 : 0;
+                }
+                EXPECT_EQ(mismatches, 0u) << "seed " << seed << " level " << level;
+                if (level < 3)
+                    grid.refine(allNodes(tree), tree.depth());
+            }
+        }
+    }
+}  // namespace
+
+TEST(PartitionedGrid, FixedLevelsMatchBruteForce2d) { fixedLevels<2>(0); }
+TEST(PartitionedGrid, FixedLevelsMatchBruteForceInflated2d) { fixedLevels<2>(0.3); }
+TEST(PartitionedGrid, FixedLevelsMatchBruteForce3d) { fixedLevels<3>(0); }
+TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptive2d) { adaptiveLevels<2>(0); }
+TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptiveInflated2d) { adaptiveLevels<2>(0.2); }
+TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptive3d) { adaptiveLevels<3>(0); }
+
+TEST(PartitionedGrid, PartialRefinementOfTheFixedGridLiesBetweenItsLevels)
+{
+    // Refining some units frees cells only inside them: coarse (upsampled) >= partial >= fine.
+    const PointCloud cloud = test::obstacleCloud<2>(3, 16, 6, 0.3);
+    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.5));
+    const int base = tree.depth() - 2;
+    const PartitionedGridOptions options{GridMapping::Fixed, base, 0.5, 0};
+    PartitionedGrid<2> coarse(tree, tree.domain(), options), partial = coarse, fine = coarse;
+    auto leaves = allNodes(tree);
+    fine.refine(leaves, base + 1);
+    leaves.resize(leaves.size() / 2);
+    EXPECT_GT(partial.refine(leaves, base + 1), 0u);
+    EXPECT_GT(partial.refinedUnitCount(), 0u);
+    const auto &p = partial.grid();
+    ASSERT_EQ(p.dims(), fine.grid().dims());
+    std::size_t freed = 0;
+    for (std::size_t i = 0; i < p.cellCount(); ++i)
+    {
+        const auto cell = p.cellAt(i);
+        const bool coarseBit = coarse.grid().occupied(coarse.grid().cellOf(p.cellCentre(cell)));
+        EXPECT_TRUE(!fine.grid().occupied(cell) || p.occupied(cell));
+        EXPECT_TRUE(!p.occupied(cell) || coarseBit);
+        freed += coarseBit && !p.occupied(cell) ? 1 : 0;
+    }
+    EXPECT_GT(freed, 0u);
+}
+
+TEST(PartitionedGrid, BadArgumentsThrowAndChangeNothing)
+{
+    const PointCloud cloud = test::obstacleCloud<2>(1, 16, 4, 0.5);
+    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.5));
+    const Box<2> region = tree.domain();
+    EXPECT_THROW(PartitionedGrid<2>(tree, region, {GridMapping::Adaptive, -1, 1.0, 0}), InvalidArgument);
+    EXPECT_THROW(PartitionedGrid<2>(tree, region, {GridMapping::Adaptive, -1, 0.5, -1}), InvalidArgument);
+    EXPECT_THROW(PartitionedGrid<2>(tree, region, {GridMapping::Fixed, 40, 0.5, 0}), InvalidArgument);
+    EXPECT_THROW(PartitionedGrid<2>(tree, Box<2>(Eigen::Vector2d(-50, -50), Eigen::Vector2d(-40, -40))), InvalidArgument);
+    PartitionedGrid<2> grid(tree, region, {GridMapping::Fixed, tree.depth() - 1, 0.5, 0});
+    const OccupancyGrid<2> before = grid.grid();
+    // The root is above the base depth: it belongs to no unit.
+    const std::vector<AdaptiveTree<2>::NodeIndex> bad{tree.root()};
+    EXPECT_THROW(grid.refine(bad, tree.depth()), InvalidArgument);
+    EXPECT_EQ(grid.grid(), before);
+    EXPECT_EQ(grid.refinedUnitCount(), 0u);
+}

@@ -1,0 +1,75 @@
+// checkPath and shortcutPath against brute force on random clouds.
+
+#include "planning_support.h"
+
+#include "aoctomap/planning/path_check.h"
+
+#include <gtest/gtest.h>
+
+using namespace aoctomap;
+
+namespace
+{
+    template <int D>
+    void checkAgainstBruteForce()
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
+        for (unsigned seed = 0; seed < 20; ++seed)
+        {
+            const PointCloud cloud = test::obstacleCloud<D>(seed, 20, 6, 0.4);
+            const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.5));
+            const Eigen::AlignedBox<double, D> region(Vector::Zero(), Vector::Constant(20));
+            std::mt19937_64 rng(seed);
+            std::uniform_real_distribution<double> u(0, 20);
+            for (int trial = 0; trial < 20; ++trial)
+            {
+                std::vector<Vector> path;
+                for (int i = 0; i < 6; ++i)
+                {
+                    Vector v;
+                    for (int a = 0; a < D; ++a)
+                        v[a] = u(rng);
+                    path.push_back(v);
+                }
+                const double r = trial % 2 ? 0.3 : 0.05;
+                const bool expected = test::brutePathProblem<D>(cloud, path, r, region).empty();
+                EXPECT_EQ(checkPath(tree, path, r, region).valid, expected) << "seed " << seed << " trial " << trial;
+
+                std::vector<Vector> shortened;
+                const auto blocked = shortcutPath(tree, path, r, shortened);
+                if (expected)
+                {
+                    ASSERT_FALSE(blocked);
+                    EXPECT_EQ(shortened.front(), path.front());
+                    EXPECT_EQ(shortened.back(), path.back());
+                    EXPECT_LE(pathLength(shortened), pathLength(path) + 1e-9);
+                    EXPECT_EQ(test::brutePathProblem<D>(cloud, shortened, r, region), "");
+                }
+                else if (blocked)
+                {
+                    // The reported segment really is blocked.
+                    EXPECT_NE(test::brutePathProblem<D>(cloud, {path[*blocked], path[*blocked + 1]}, r, region), "");
+                }
+            }
+        }
+    }
+}  // namespace
+
+TEST(PathCheck, MatchesBruteForce2d) { checkAgainstBruteForce<2>(); }
+TEST(PathCheck, MatchesBruteForce3d) { checkAgainstBruteForce<3>(); }
+
+TEST(PathCheck, VertexOutsideRegionAndEmptyPath)
+{
+    PointCloud cloud;
+    cloud.points.emplace_back(5, 5, 0);
+    const AdaptiveTree<2> tree(cloud, TreeResolution::depth(2), Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10)));
+    const Eigen::AlignedBox2d region(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10));
+    const auto outside = checkPath<2>(tree, {Eigen::Vector2d(1, 1), Eigen::Vector2d(11, 1)}, 0.1, region);
+    EXPECT_FALSE(outside.valid);
+    EXPECT_EQ(outside.failure, 1u);
+    EXPECT_FALSE(checkPath<2>(tree, {}, 0.1, region).valid);
+    // A segment through the point fails; one past it at more than r passes.
+    EXPECT_FALSE(checkPath<2>(tree, {Eigen::Vector2d(1, 5), Eigen::Vector2d(9, 5)}, 0.1, region).valid);
+    EXPECT_TRUE(checkPath<2>(tree, {Eigen::Vector2d(1, 5.2), Eigen::Vector2d(9, 5.2)}, 0.1, region).valid);
+    EXPECT_FALSE(checkPath<2>(tree, {Eigen::Vector2d(1, 5.1), Eigen::Vector2d(9, 5.1)}, 0.1, region).valid);
+}
