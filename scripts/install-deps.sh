@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-program-options-dev libboost-serialization-dev
   libboost-filesystem-dev libboost-system-dev
   libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev libcgal-dev libtbb-dev
-  liblzf-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
+  liblzf-dev libpng-dev libfreetype-dev fonts-dejavu-core libgtest-dev libgmock-dev libbenchmark-dev
 )
 
 missing=()

@@ -12,6 +12,8 @@ add_library(aoctomap_core
   scenes/perlin_map.cpp
   scenes/shapes_scene.cpp
   render/image.cpp
+  render/text.cpp
+  render/line_plot.cpp
   grid/occupancy_grid.cpp
   grid/grid_mapping.cpp
   grid/adaptive_mapping.cpp
@@ -27,7 +29,7 @@ target_include_directories(aoctomap_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aoctomap_core
   PUBLIC Eigen3::Eigen
-  PRIVATE aoctomap_warnings liblzf::liblzf PNG::PNG aoctomap_octomap TBB::tbb)
+  PRIVATE aoctomap_warnings liblzf::liblzf PNG::PNG Freetype::Freetype aoctomap_octomap TBB::tbb)
 
 # aoctomap::cgal: convex hulls. CGAL stays in this one small library, out of public headers: it is
 # slow to compile and adds -frounding-math to every file of a target that links it.

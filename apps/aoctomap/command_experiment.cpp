@@ -8,6 +8,9 @@
 #include "pictures.h"
 #include "plan_scene.h"
 
+#include "aoctomap/render/line_plot.h"
+#include "aoctomap/render/text.h"
+
 #include <atomic>
 #include <fstream>
 #include <iomanip>
@@ -212,6 +215,75 @@ namespace aoctomap::cli
                     << fixed(r.medianMs[2], 3) << " |\n";
             }
         }
+
+        const Rgb kMethodColours[] = {{200, 60, 50}, {240, 150, 30}, {30, 90, 220}, {120, 170, 90}, {150, 110, 190}};
+
+        /// Success rate (of the solvable maps) and length change against the fixed grid, against s.
+        void writePlot(const std::string &path, const std::vector<CellSummary> &rows, std::size_t maps)
+        {
+            std::vector<PlotSeries> success, length;
+            // adaptive + partition last, so it is drawn on top where it meets fixed s/4 at 100%.
+            for (const std::size_t m : {0, 1, 3, 4, 2})
+            {
+                PlotSeries series{kMethods[m].name, kMethodColours[m], {}, {}};
+                for (const CellSummary &r : rows)
+                {
+                    series.x.push_back(r.cell);
+                    series.y.push_back(r.solvable ? 100.0 * static_cast<double>(r.successes[m]) / static_cast<double>(r.solvable) : std::nan(""));
+                }
+                success.push_back(series);
+            }
+            PlotSeries grid{"grid path", kMethodColours[2], {}, {}}, final{"after shortcutting", {30, 30, 30}, {}, {}};
+            for (const CellSummary &r : rows)
+            {
+                grid.x.push_back(r.cell);
+                grid.y.push_back(100 * (r.gridLengthRatio - 1));
+                final.x.push_back(r.cell);
+                final.y.push_back(100 * (r.lengthRatio - 1));
+            }
+            length = {grid, final};
+            Image image(1400, 560);
+            drawLinePlot(image, 0, 0, 800, 560,
+                         {"JPS success on " + std::to_string(maps) + " Perlin maps (of those solvable at s/8)", "base cell s (m)",
+                          "success %", 0.0, 102.0},
+                         success);
+            drawLinePlot(image, 800, 0, 600, 560,
+                         {"adaptive + partition: length vs fixed grid", "base cell s (m)", "length change % (maps both solve)", {}, {}},
+                         length);
+            image.writePng(path);
+        }
+
+        /// One map with the fixed-grid and the adaptive + partition paths (the paper's JPS figure).
+        void writeFigure(const std::string &path, std::uint64_t seed, double s, double radius)
+        {
+            PerlinMapOptions options;
+            options.seed = seed;
+            const PerlinMap map(options);
+            const PointCloud cloud = map.samplePoints();
+            const Query query{toBox<2>(map.bounds()), toVector<2>(map.start()), toVector<2>(map.goal()), radius};
+            const CellSetup<2> setup = treeForCell<2>(cloud, map.bounds(), s, kPartitionLevels);
+            PlanResult<2> fixedResult, partition;
+            runMethod(setup, kMethods[0], query, &fixedResult);
+            runMethod(setup, kMethods[2], query, &partition);
+            const WorldView view(map.bounds(), kPictureSide);
+            Image image = drawPerlinMap(map, cloud, view);
+            drawPath<2>(image, view, fixedResult.gridPath, kMethodColours[0], 2.0);
+            drawPath<2>(image, view, partition.gridPath, kMethodColours[1], 2.0);
+            drawPath<2>(image, view, partition.path, kMethodColours[2], 3.0);
+            drawEndpoints(image, view, map.start().x(), map.start().y(), map.goal().x(), map.goal().y());
+            const auto label = [](const char *name, const PlanResult<2> &r, double length) {
+                return std::string(name) + (r.found() ? ": " + fixed(length, 1) + " m" : ": no path");
+            };
+            const double font = 22;
+            for (int y = 8; y < 136; ++y)
+                for (int x = 8; x < 470; ++x)
+                    image.blend(x, y, {255, 255, 255}, 0.8);
+            drawText(image, 20, 34, "Perlin map " + std::to_string(seed) + ", base cell " + shortestNumber(s) + " m", font, {20, 20, 20});
+            drawText(image, 20, 64, label("fixed grid", fixedResult, fixedResult.gridLength), font, kMethodColours[0]);
+            drawText(image, 20, 94, label("adaptive + partition grid path", partition, partition.gridLength), font, kMethodColours[1]);
+            drawText(image, 20, 124, label("after shortcutting", partition, partition.length), font, kMethodColours[2]);
+            image.writePng(path);
+        }
     }  // namespace
 
     int commandExperiment(const std::vector<std::string> &args)
@@ -285,6 +357,21 @@ namespace aoctomap::cli
         printTable(std::cout, rows, mapCount, unsolvable);
         if (values.count("csv"))
             writeCsv(values["csv"].as<std::string>(), maps, cells);
+        if (values.count("plot"))
+            writePlot(values["plot"].as<std::string>(), rows, mapCount);
+        if (values.count("figure"))
+        {
+            // The first map both the fixed grid and adaptive + partition solve at the middle cell.
+            const std::size_t middle = cells.size() / 2;
+            std::uint64_t seed = seed0;
+            for (const MapResult &map : maps)
+                if (map.byCell[middle][0].found && map.byCell[middle][2].found)
+                {
+                    seed = map.seed;
+                    break;
+                }
+            writeFigure(values["figure"].as<std::string>(), seed, cells[middle], radius);
+        }
         std::size_t misses = 0, solvable = 0;
         for (const CellSummary &r : rows)
             misses += r.partitionMisses, solvable += r.solvable;
