@@ -1,5 +1,7 @@
 #include "aoctomap/planning/path_check.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace aoctomap
@@ -87,10 +89,42 @@ namespace aoctomap
         return std::nullopt;
     }
 
+    template <int D>
+    WorldPath<D> tightenPath(const AdaptiveTree<D> &tree, WorldPath<D> path, double radius, double spacing, int maxPasses)
+    {
+        double length = pathLength(path);
+        WorldPath<D> dense, shorter;
+        for (int pass = 0; pass < maxPasses && path.size() > 2; ++pass)
+        {
+            dense.assign(1, path.front());
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            {
+                const auto step = path[i + 1] - path[i];
+                const int pieces = std::max(1, static_cast<int>(std::ceil(step.norm() / spacing)));
+                for (int k = 1; k <= pieces; ++k)
+                    dense.push_back(path[i] + step * (static_cast<double>(k) / pieces));
+            }
+            if (shortcutPath(tree, dense, radius, shorter))
+                break;  // not reached for a valid path: every dense segment lies on a checked one
+            const double shorterLength = pathLength(shorter);
+            const bool gain = shorterLength < length * (1 - 1e-3);
+            if (shorterLength < length)
+            {
+                path.swap(shorter);
+                length = shorterLength;
+            }
+            if (!gain)
+                break;
+        }
+        return path;
+    }
+
     template PathCheck<2> checkPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, const Eigen::AlignedBox<double, 2> &);
     template PathCheck<3> checkPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, const Eigen::AlignedBox<double, 3> &);
     template double pathLength<2>(const WorldPath<2> &);
     template double pathLength<3>(const WorldPath<3> &);
     template std::optional<std::size_t> shortcutPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, WorldPath<2> &);
+    template WorldPath<2> tightenPath<2>(const AdaptiveTree<2> &, WorldPath<2>, double, double, int);
+    template WorldPath<3> tightenPath<3>(const AdaptiveTree<3> &, WorldPath<3>, double, double, int);
     template std::optional<std::size_t> shortcutPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, WorldPath<3> &);
 }  // namespace aoctomap

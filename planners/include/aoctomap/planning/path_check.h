@@ -44,4 +44,10 @@ namespace aoctomap
     template <int D>
     std::optional<std::size_t> shortcutPath(const AdaptiveTree<D> &tree, const WorldPath<D> &path, double radius,
                                             WorldPath<D> &out);
+    /// Shortens a valid path further: repeatedly inserts vertices every `spacing` along its
+    /// segments and shortcuts again (so corners can slide along the obstacles), until a pass gains
+    /// less than 0.1% or after maxPasses. Every vertex added lies on a checked segment, so the
+    /// result stays valid. `spacing` > 0.
+    template <int D>
+    WorldPath<D> tightenPath(const AdaptiveTree<D> &tree, WorldPath<D> path, double radius, double spacing, int maxPasses = 4);
 }  // namespace aoctomap

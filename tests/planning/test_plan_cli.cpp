@@ -1,0 +1,130 @@
+// `aoctomap plan` and `aoctomap experiment` as a user runs them: paths written as CSV that pass the
+// brute-force check against the scene's points, the JSON summary, and the answers to bad flags.
+
+#include "../cli_runner.h"
+#include "planning_support.h"
+
+#include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/scenes/perlin_map.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+using namespace aoctomap;
+using ::testing::HasSubstr;
+
+namespace
+{
+    /// The waypoints of a path CSV with the given header.
+    template <int D>
+    std::vector<Eigen::Matrix<double, D, 1>> readPathCsv(const std::string &path, const std::string &header)
+    {
+        std::istringstream in(test::slurp(path));
+        std::string line;
+        std::getline(in, line);
+        EXPECT_EQ(line, header);
+        std::vector<Eigen::Matrix<double, D, 1>> vertices;
+        while (std::getline(in, line))
+        {
+            std::replace(line.begin(), line.end(), ',', ' ');
+            std::istringstream row(line);
+            Eigen::Matrix<double, D, 1> v;
+            for (int a = 0; a < D; ++a)
+                row >> v[a];
+            EXPECT_TRUE(row) << line;
+            vertices.push_back(v);
+        }
+        return vertices;
+    }
+}  // namespace
+
+TEST(PlanCli, PerlinPathIsWrittenAndClearOfThePoints)
+{
+    const std::string csv = test::tmpPath("plan_perlin3.csv"), png = test::tmpPath("plan_perlin3.png");
+    const test::ToolRun run = test::runTool("plan --scene perlin:3 --cell 3 --path " + csv + " --image " + png);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::string json = test::lastLine(run.out);
+    EXPECT_THAT(json, HasSubstr("\"status\":\"exact\""));
+    EXPECT_THAT(json, HasSubstr("\"grid_length\":"));
+    const auto path = readPathCsv<2>(csv, "x,y");
+    ASSERT_GE(path.size(), 2u);
+    PerlinMapOptions options;
+    options.seed = 3;
+    const PerlinMap map(options);
+    EXPECT_EQ(path.front(), map.start().head<2>());
+    EXPECT_EQ(path.back(), map.goal().head<2>());
+    const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d(200, 150));
+    EXPECT_EQ(test::brutePathProblem<2>(map.samplePoints(), path, 0.2, region), "");
+    EXPECT_GT(test::slurp(png).size(), 1000u);
+
+    const test::ToolRun straight = test::runTool("plan --scene perlin:3 --cell 3 --no-shortcut --path " + csv);
+    ASSERT_EQ(straight.status, 0) << straight.err;
+    EXPECT_GT(readPathCsv<2>(csv, "x,y").size(), path.size());
+}
+
+TEST(PlanCli, RoomScanIn3dWithARobotRadius)
+{
+    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
+    const std::string cloud = test::dataPath("pointclouds/room_scan1.pcd"), csv = test::tmpPath("plan_room.csv");
+    const test::ToolRun run =
+        test::runTool("plan --cloud " + cloud + " --start -1,0,0 --goal 6,-5.5,0 --cell 0.8 --radius 0.3 --path " + csv);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_THAT(test::lastLine(run.out), HasSubstr("\"status\":\"exact\""));
+    const PointCloud points = readPointCloud(cloud);
+    const Box3 b = points.bounds();
+    EXPECT_EQ(test::brutePathProblem<3>(points, readPathCsv<3>(csv, "x,y,z"), 0.3, Eigen::AlignedBox3d(b.min, b.max)), "");
+}
+
+TEST(PlanCli, QueriesThePlannerCannotAnswerAreStatuses)
+{
+    // Start on the obstacle band of the map: a status, not an error.
+    PerlinMapOptions options;
+    options.seed = 3;
+    const Point3 onPoint = PerlinMap(options).samplePoints().points[1000];
+    std::ostringstream start;
+    start << onPoint.x() << "," << onPoint.y();
+    const test::ToolRun run = test::runTool("plan --scene perlin:3 --cell 3 --start " + start.str() + " --goal 195,75");
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_THAT(test::lastLine(run.out), HasSubstr("\"status\":\"invalid_start\""));
+    EXPECT_THAT(test::lastLine(run.out), HasSubstr("\"length\":null"));
+}
+
+TEST(PlanCli, BadFlagsAreUsageErrors)
+{
+    for (const std::string &args :
+         {std::string("plan --scene perlin:1 --cell 0"), std::string("plan --scene perlin:x --cell 3"),
+          std::string("plan --scene moon:1 --cell 3"), std::string("plan --scene perlin:1 --cell 3 --start 1,2,3 --goal 4,5,6"),
+          std::string("plan --scene shapes:1 --cell 1"), std::string("plan --scene perlin:1 --cell 3 --mapping foo"),
+          std::string("plan --scene perlin:1 --cell 3 --mcr 1"), std::string("plan --scene perlin:1"),
+          std::string("plan --scene perlin:1 --cell 3 --start 1,2"), std::string("plan --scene perlin:1 --cell 3 --radius -1"),
+          std::string("plan --scene perlin:1 --cell 3 --time-limit 0"), std::string("experiment moon"),
+          std::string("experiment perlin --maps 1 --cells 3,x"), std::string("experiment perlin --maps 0")})
+    {
+        const test::ToolRun run = test::runTool(args);
+        EXPECT_EQ(run.status, 2) << args << "\n" << run.err;
+        EXPECT_FALSE(run.err.empty()) << args;
+    }
+    const test::ToolRun missing = test::runTool("plan --cloud /nonexistent/room.pcd --cell 1 --start 0,0,0 --goal 1,1,1");
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_THAT(missing.err, HasSubstr("/nonexistent/room.pcd"));
+}
+
+TEST(ExperimentCli, ShortRunWritesTheTableAndOneCsvRowPerMapCellAndMethod)
+{
+    const std::string csv = test::tmpPath("experiment.csv"), plot = test::tmpPath("experiment.png");
+    const test::ToolRun run = test::runTool("experiment perlin --maps 2 --cells 3 --threads 1 --csv " + csv + " --plot " + plot);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_THAT(run.out, HasSubstr("| 3 |"));
+    EXPECT_THAT(test::lastLine(run.out), HasSubstr("\"maps\":2"));
+    std::istringstream in(test::slurp(csv));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "seed,cell,method,found,length,grid_length,time_ms,grid_ms,cells,refinements,expanded");
+    int rows = 0;
+    while (std::getline(in, line))
+        ++rows;
+    EXPECT_EQ(rows, 2 * (6 + 1));  // 6 methods at s = 3 and the 0.25 m reference, per map
+    EXPECT_GT(test::slurp(plot).size(), 1000u);
+}
