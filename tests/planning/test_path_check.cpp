@@ -73,3 +73,28 @@ TEST(PathCheck, VertexOutsideRegionAndEmptyPath)
     EXPECT_TRUE(checkPath<2>(tree, {Eigen::Vector2d(1, 5.2), Eigen::Vector2d(9, 5.2)}, 0.1, region).valid);
     EXPECT_FALSE(checkPath<2>(tree, {Eigen::Vector2d(1, 5.1), Eigen::Vector2d(9, 5.1)}, 0.1, region).valid);
 }
+
+TEST(PathCheck, TighteningKeepsTheEndpointsExactlyAndStaysClear)
+{
+    for (unsigned seed = 0; seed < 10; ++seed)
+    {
+        const PointCloud cloud = test::obstacleCloud<2>(seed, 20, 6, 0.2);
+        const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(20));
+        const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.5), region);
+        // A clear zig-zag: the vertices of a coarse free-space walk along a row of free cells.
+        std::vector<Eigen::Vector2d> path;
+        for (double x = 0.3; x < 19.7; x += 1.3)
+        {
+            const Eigen::Vector2d v(x, 0.3 + 0.01 * std::fmod(x * 7.3, 1.0));
+            if (!tree.anyPointNear(v, 0.25))
+                path.push_back(v);
+        }
+        if (path.size() < 3 || !checkPath<2>(tree, path, 0.1, region).valid)
+            continue;
+        const auto tight = tightenPath<2>(tree, path, 0.1, 0.37);
+        EXPECT_EQ(tight.front(), path.front());
+        EXPECT_EQ(tight.back(), path.back());
+        EXPECT_LE(pathLength(tight), pathLength(path) + 1e-12);
+        EXPECT_EQ(test::brutePathProblem<2>(cloud, tight, 0.1, region), "") << "seed " << seed;
+    }
+}

@@ -101,8 +101,9 @@ namespace aoctomap
             {
                 const auto step = path[i + 1] - path[i];
                 const int pieces = std::max(1, static_cast<int>(std::ceil(step.norm() / spacing)));
-                for (int k = 1; k <= pieces; ++k)
+                for (int k = 1; k < pieces; ++k)
                     dense.push_back(path[i] + step * (static_cast<double>(k) / pieces));
+                dense.push_back(path[i + 1]);  // exactly: the goal stays the goal
             }
             if (shortcutPath(tree, dense, radius, shorter))
                 break;  // not reached for a valid path: every dense segment lies on a checked one
