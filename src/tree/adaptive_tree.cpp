@@ -13,8 +13,6 @@
 
 namespace aoctomap
 {
-    using tree_detail::KeyedSlot;
-
     int depthFor(double L, double p, double k)
     {
         if (!(L > 0) || !std::isfinite(L))
@@ -141,45 +139,19 @@ namespace aoctomap
         if (n == 0)
             return;
 
-        // Keys, sorted on the bits that decide the leaf at depth_.
-        tree_detail::KeyedSlots records(n);
-        for (std::size_t i = 0; i < n; ++i)
-            // The key helper directly, inlined: this loop runs once per point.
-            records[i] = KeyedSlot{tree_detail::keyOfPoint<D, kMaxDepth>(Vector(project<D>(cloud.points[i])), origin_, keyScale_),
-                                   static_cast<std::uint32_t>(i)};
-        const int leafShift = D * (kMaxDepth - depth_);
-        tree_detail::radixSort(records, leafShift, D * depth_);
-
-        points_.resize(n);
-        keys_.resize(n);
-        inputIndex_.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            points_[i] = project<D>(cloud.points[records[i].index]);
-            keys_[i] = records[i].key;
-            inputIndex_[i] = records[i].index;
-        }
+        // Points and input indices in Morton order of their leaves, and the leaves' point ranges.
+        std::vector<LevelNode> leaves;
+        if (D * depth_ <= 32)
+            sortIntoLeaves<std::uint32_t>(cloud, leaves);
+        else
+            sortIntoLeaves<std::uint64_t>(cloud, leaves);
         livePoints_ = n;
         nextInputIndex_ = static_cast<std::uint32_t>(n);
 
-        // Levels bottom-up: runs of equal prefixes are the nodes of a level, runs of equal parent
-        // prefixes among them the nodes above. Each level keeps (prefix, first child, child count).
-        struct LevelNode
-        {
-            Key prefix;
-            std::uint32_t first, count;  // leaves: point range; others: range in the level below
-        };
+        // Levels bottom-up: runs of equal parent prefixes among the nodes of a level are the nodes
+        // above. Each level keeps (prefix, first child, child count).
         std::vector<std::vector<LevelNode>> levels(static_cast<std::size_t>(depth_) + 1);
-        {
-            std::vector<LevelNode> &leaves = levels[static_cast<std::size_t>(depth_)];
-            std::uint32_t begin = 0;
-            for (std::uint32_t i = 1; i <= n; ++i)
-                if (i == n || (keys_[i] >> leafShift) != (keys_[begin] >> leafShift))
-                {
-                    leaves.push_back({keys_[begin] >> leafShift, begin, i - begin});
-                    begin = i;
-                }
-        }
+        levels[static_cast<std::size_t>(depth_)] = std::move(leaves);
         for (int level = depth_ - 1; level >= 0; --level)
         {
             const std::vector<LevelNode> &below = levels[static_cast<std::size_t>(level) + 1];
@@ -188,7 +160,7 @@ namespace aoctomap
             for (std::uint32_t i = 1; i <= below.size(); ++i)
                 if (i == below.size() || (below[i].prefix >> D) != (below[first].prefix >> D))
                 {
-                    here.push_back({below[first].prefix >> D, first, i - first});
+                    here.push_back({below[first].prefix >> D, first, i - first, Box()});
                     first = i;
                 }
         }
@@ -212,8 +184,7 @@ namespace aoctomap
                     node.begin = ln.first;
                     node.end = ln.first + ln.count;
                     node.count = ln.count;
-                    for (std::uint32_t i = node.begin; i < node.end; ++i)
-                        node.nodeBoundary.extend(points_[i]);
+                    node.nodeBoundary = ln.box;
                     continue;
                 }
                 for (std::uint32_t c = 0; c < ln.count; ++c)
@@ -228,6 +199,107 @@ namespace aoctomap
             }
         }
         leafCount_ = levels.back().size();
+    }
+
+    template <int D>
+    template <typename Prefix>
+    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, std::vector<LevelNode> &leaves)
+    {
+        // Only the top D * depth_ bits of a key, its leaf prefix, decide the leaf, so only they are
+        // sorted, stably (points keep their input order within a leaf).
+        const std::size_t n = cloud.size();
+        const int bits = D * depth_;
+        // Locals, not members: the stores into points_ and inputIndex_ could alias the members,
+        // which would reload them for every point.
+        const Vector origin = origin_;
+        const double scale = keyScale_;
+        const int depth = depth_;
+        const Point3 *in = cloud.points.data();
+        const auto prefixOf = [&](std::size_t i) {
+            return static_cast<Prefix>(tree_detail::prefixOfPoint<D, kMaxDepth>(Vector(project<D>(in[i])), origin, scale, depth));
+        };
+        points_.resize(n);
+        inputIndex_.resize(n);
+        const tree_detail::RadixDigits digits(bits);
+        if (digits.passes <= 1)
+        {
+            // One counting pass (up to 2^16 leaf cells): count the points per cell, then place each
+            // point straight into its slot. The cloud is read in order both times, the only
+            // scratch is each point's cell (2 bytes: cheaper to store than to compute again), and
+            // the nonzero counters are the leaves.
+            std::vector<std::uint32_t> start(std::size_t{1} << bits, 0);
+            LargeArray<std::uint16_t> cells(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const auto cell = static_cast<std::uint16_t>(prefixOf(i));
+                cells[i] = cell;
+                ++start[cell];
+            }
+            std::uint32_t sum = 0;
+            for (std::size_t cell = 0; cell < start.size(); ++cell)
+            {
+                const std::uint32_t count = start[cell];
+                if (count > 0)
+                    leaves.push_back({cell, sum, count, Box()});
+                start[cell] = sum;
+                sum += count;
+            }
+            Vector *points = points_.data();
+            std::uint32_t *input = inputIndex_.data();
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const std::uint32_t slot = start[cells[i]]++;
+                points[slot] = project<D>(in[i]);
+                input[slot] = static_cast<std::uint32_t>(i);
+            }
+            // The leaves' boxes in a sequential pass over the sorted points (growing them while
+            // counting instead was slower: a point's box update waits on its neighbour's, in
+            // memory). In a local, as a box in memory might alias the points and be reloaded.
+            for (LevelNode &leaf : leaves)
+            {
+                Box box;
+                box.setEmpty();
+                for (std::uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i)
+                    box.extend(points[i]);
+                leaf.box = box;
+            }
+            return;
+        }
+
+        // Several passes. (1) Each point's prefix, written as a record with the point's index
+        // while every radix digit's histogram is counted. (2) A stable LSD radix sort of the
+        // records. (3) One gather of the points in sorted order, cutting the runs of equal
+        // prefixes into leaves. The records hold the index instead of the point, so the sort moves
+        // 8 bytes per point and pass (with a 32-bit prefix) rather than the point and its index.
+        tree_detail::RadixHistograms histograms(digits);
+        tree_detail::PrefixRecords<Prefix> records(n), buffer;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Prefix prefix = prefixOf(i);
+            records[i] = {prefix, static_cast<std::uint32_t>(i)};
+            histograms.add(digits, prefix);
+        }
+        tree_detail::radixSort(records, buffer, digits, histograms);
+        Vector *points = points_.data();
+        std::uint32_t *input = inputIndex_.data();
+        std::uint32_t begin = 0;
+        Box box;
+        box.setEmpty();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const tree_detail::PrefixRecord<Prefix> r = records[i];
+            if (i > 0 && r.prefix != records[i - 1].prefix)
+            {
+                leaves.push_back({records[i - 1].prefix, begin, static_cast<std::uint32_t>(i) - begin, box});
+                begin = static_cast<std::uint32_t>(i);
+                box.setEmpty();
+            }
+            const Vector p = project<D>(in[r.index]);
+            points[i] = p;
+            input[i] = r.index;
+            box.extend(p);
+        }
+        leaves.push_back({records[n - 1].prefix, begin, static_cast<std::uint32_t>(n) - begin, box});
     }
 
     template <int D>
@@ -270,7 +342,7 @@ namespace aoctomap
     template <int D>
     std::size_t AdaptiveTree<D>::memoryBytes() const
     {
-        return nodes_.capacity() * sizeof(Node) + points_.capacity() * sizeof(Vector) + keys_.capacity() * sizeof(Key) +
+        return nodes_.capacity() * sizeof(Node) + points_.capacity() * sizeof(Vector) +
                inputIndex_.capacity() * sizeof(std::uint32_t);
     }
 
@@ -301,7 +373,7 @@ namespace aoctomap
                                       std::to_string(kMaxDepth));
         }
         std::vector<NodeIndex> created;
-        tree_detail::KeyedSlots records, scratch;
+        std::vector<std::uint8_t> digits;
         std::vector<Vector> movedPoints;
         std::vector<std::uint32_t> movedInput;
         for (NodeIndex leaf : leaves)
@@ -310,40 +382,44 @@ namespace aoctomap
                 continue;  // listed twice
             const std::uint32_t begin = node(leaf).begin, end = node(leaf).end;
             const int depth = node(leaf).depth;
-            // A stable counting sort of the leaf's slots on the next digit; the range stays put.
-            records.clear();
+            // A stable counting sort of the leaf's slots on the next digit of their keys; the
+            // range stays put.
+            digits.resize(end - begin);
+            std::array<std::uint32_t, kChildren + 1> start{};
             for (std::uint32_t i = begin; i < end; ++i)
-                records.push_back({keys_[i], i});
-            tree_detail::radixSort(records, D * (kMaxDepth - depth - 1), D, scratch);
-            movedPoints.clear();
-            movedInput.clear();
-            for (const KeyedSlot &r : records)
             {
-                movedPoints.push_back(points_[r.index]);
-                movedInput.push_back(inputIndex_[r.index]);
+                digits[i - begin] = static_cast<std::uint8_t>(childDigit(keyOf(points_[i]), depth));
+                ++start[digits[i - begin] + 1];
             }
-            for (std::uint32_t i = 0; i < end - begin; ++i)
+            for (int c = 0; c < kChildren; ++c)
+                start[c + 1] += start[c];
+            const std::array<std::uint32_t, kChildren + 1> bounds = start;
+            movedPoints.resize(end - begin);
+            movedInput.resize(end - begin);
+            for (std::uint32_t i = begin; i < end; ++i)
             {
-                keys_[begin + i] = records[i].key;
-                points_[begin + i] = movedPoints[i];
-                inputIndex_[begin + i] = movedInput[i];
+                const std::uint32_t slot = start[digits[i - begin]]++;
+                movedPoints[slot] = points_[i];
+                movedInput[slot] = inputIndex_[i];
             }
-            std::uint32_t first = begin;
+            std::copy(movedPoints.begin(), movedPoints.end(), points_.begin() + begin);
+            std::copy(movedInput.begin(), movedInput.end(), inputIndex_.begin() + begin);
             --leafCount_;  // the leaf becomes internal; each child below is a new leaf
-            for (std::uint32_t i = begin + 1; i <= end; ++i)
-                if (i == end || childDigit(keys_[i], depth) != childDigit(keys_[first], depth))
-                {
-                    const NodeIndex child = newNode(leaf, depth + 1, keys_[first]);
-                    Node &c = nodes_[static_cast<std::size_t>(child)];
-                    c.begin = first;
-                    c.end = i;
-                    c.count = i - first;
-                    for (std::uint32_t s = first; s < i; ++s)
-                        c.nodeBoundary.extend(points_[s]);
-                    created.push_back(child);
-                    ++leafCount_;
-                    first = i;
-                }
+            for (int digit = 0; digit < kChildren; ++digit)
+            {
+                const std::uint32_t first = begin + bounds[digit], last = begin + bounds[digit + 1];
+                if (first == last)
+                    continue;
+                const NodeIndex child = newNode(leaf, depth + 1, keyOf(points_[first]));
+                Node &c = nodes_[static_cast<std::size_t>(child)];
+                c.begin = first;
+                c.end = last;
+                c.count = last - first;
+                for (std::uint32_t i = first; i < last; ++i)
+                    c.nodeBoundary.extend(points_[i]);
+                created.push_back(child);
+                ++leafCount_;
+            }
             Node &parent = nodes_[static_cast<std::size_t>(leaf)];
             parent.begin = parent.end = 0;
         }
@@ -413,7 +489,6 @@ namespace aoctomap
             for (std::uint32_t s = n.begin; s < n.end; ++s)
             {
                 points_.push_back(points_[s]);
-                keys_.push_back(keys_[s]);
                 inputIndex_.push_back(inputIndex_[s]);
             }
             for (std::size_t v = t; v < u; ++v)
@@ -421,7 +496,6 @@ namespace aoctomap
                 const std::uint32_t i = targets[v].second;
                 const Vector p = project<D>(cloud.points[i]);
                 points_.push_back(p);
-                keys_.push_back(keyOf(p));
                 inputIndex_.push_back(nextInputIndex_ + i);
             }
             Node &moved = nodes_[static_cast<std::size_t>(leaf)];
@@ -447,10 +521,8 @@ namespace aoctomap
     void AdaptiveTree<D>::compact()
     {
         LargeArray<Vector> points;
-        LargeArray<Key> keys;
         LargeArray<std::uint32_t> input;
         points.reserve(livePoints_);
-        keys.reserve(livePoints_);
         input.reserve(livePoints_);
         for (Node &n : nodes_)
         {
@@ -460,14 +532,12 @@ namespace aoctomap
             for (std::uint32_t s = n.begin; s < n.end; ++s)
             {
                 points.push_back(points_[s]);
-                keys.push_back(keys_[s]);
                 input.push_back(inputIndex_[s]);
             }
             n.begin = begin;
             n.end = static_cast<std::uint32_t>(points.size());
         }
         points_.swap(points);
-        keys_.swap(keys);
         inputIndex_.swap(input);
     }
 

@@ -2,58 +2,71 @@
 // Internal: Morton (Z-order) keys. Bit `axis` of each D-bit group is that axis's bit, so the
 // top D bits below a node's prefix name its child (child digit bit a set = upper half on axis a).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 
 namespace aoctomap::tree_detail
 {
-    /// Spreads the low 32 bits of v to the even bits of the result.
-    inline std::uint64_t spread2(std::uint64_t v)
-    {
-        v &= 0xffffffffull;
-        v = (v | (v << 16)) & 0x0000ffff0000ffffull;
-        v = (v | (v << 8)) & 0x00ff00ff00ff00ffull;
-        v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0full;
-        v = (v | (v << 2)) & 0x3333333333333333ull;
-        v = (v | (v << 1)) & 0x5555555555555555ull;
-        return v;
-    }
+    /// kSpread<D>[b]: the 8 bits of b moved to bits 0, D, 2D, ... (one byte of one coordinate's
+    /// share of a key). A table look-up per byte costs a fraction of the usual chain of dependent
+    /// shift-and-mask steps, and key computation is the build's dearest per-point work.
+    template <int D>
+    inline constexpr std::array<std::uint32_t, 256> kSpread = [] {
+        std::array<std::uint32_t, 256> table{};
+        for (std::uint32_t b = 0; b < 256; ++b)
+            for (int bit = 0; bit < 8; ++bit)
+                table[b] |= ((b >> bit) & 1u) << (D * bit);
+        return table;
+    }();
 
-    /// Spreads the low 21 bits of v to every third bit of the result.
-    inline std::uint64_t spread3(std::uint64_t v)
+    /// Interleaves the low `bits` bits of each q[axis] (the rest must be 0): bit `axis` of each
+    /// D-bit group of the result is that axis's bit.
+    template <int D>
+    std::uint64_t interleaveLow(const std::array<std::uint32_t, D> &q, int bits)
     {
-        v &= 0x1fffffull;
-        v = (v | (v << 32)) & 0x1f00000000ffffull;
-        v = (v | (v << 16)) & 0x1f0000ff0000ffull;
-        v = (v | (v << 8)) & 0x100f00f00f00f00full;
-        v = (v | (v << 4)) & 0x10c30c30c30c30c3ull;
-        v = (v | (v << 2)) & 0x1249249249249249ull;
-        return v;
+        std::uint64_t key = 0;
+        for (int byte = 0; 8 * byte < bits; ++byte)
+        {
+            std::uint64_t group = 0;
+            for (int axis = 0; axis < D; ++axis)
+                group |= std::uint64_t{kSpread<D>[(q[axis] >> (8 * byte)) & 0xffu]} << axis;
+            key |= group << (8 * D * byte);
+        }
+        return key;
     }
 
     template <int D>
     std::uint64_t interleave(const std::array<std::uint32_t, D> &q)
     {
-        if constexpr (D == 2)
-            return spread2(q[0]) | (spread2(q[1]) << 1);
-        else
-            return spread3(q[0]) | (spread3(q[1]) << 1) | (spread3(q[2]) << 2);
+        return interleaveLow<D>(q, D == 2 ? 31 : 21);
     }
 
-    /// The full-depth key of p in a root cell at origin scaled by `scale` (= 2^bits / edge);
-    /// coordinates outside the cell are clamped to its border cells.
+    /// The top `depth` bits of each coordinate of p's full-depth key, interleaved: the prefix that
+    /// names p's cell at that depth, equal to keyOfPoint(p) >> (D * (Bits - depth)). The root cell
+    /// is at origin, scaled by `scale` (= 2^Bits / edge); coordinates outside it are clamped to
+    /// its border cells.
     template <int D, int Bits, typename Vector>
-    inline std::uint64_t keyOfPoint(const Vector &p, const Vector &origin, double scale)
+    inline std::uint64_t prefixOfPoint(const Vector &p, const Vector &origin, double scale, int depth)
     {
         constexpr double last = static_cast<double>((std::uint64_t{1} << Bits) - 1);
         std::array<std::uint32_t, D> q;
         for (int axis = 0; axis < D; ++axis)
         {
             const double c = (p[axis] - origin[axis]) * scale;
-            q[axis] = static_cast<std::uint32_t>(c <= 0 ? 0.0 : c >= last ? last : std::floor(c));
+            // Clamped to [0, last], where the conversion's truncation is floor (std::floor itself
+            // would be a library call per coordinate on a baseline x86-64 build).
+            q[axis] = static_cast<std::uint32_t>(std::min(std::max(c, 0.0), last)) >> (Bits - depth);
         }
-        return interleave<D>(q);
+        return interleaveLow<D>(q, depth);
+    }
+
+    /// The full-depth key of p (see prefixOfPoint).
+    template <int D, int Bits, typename Vector>
+    inline std::uint64_t keyOfPoint(const Vector &p, const Vector &origin, double scale)
+    {
+        return prefixOfPoint<D, Bits>(p, origin, scale, Bits);
     }
 
     /// The cell coordinates at `depth` of a key whose prefix of D * depth bits names the cell.

@@ -247,6 +247,19 @@ TEST(AdaptiveTree, RandomClouds3D)
             buildAndCheck<3>(randomCloud(n, seed), TreeResolution::mcr(0.2 + 0.1 * seed), seed);
 }
 
+TEST(AdaptiveTree, EveryWidthOfLeafPrefix)
+{
+    // The build sorts D * depth bits: one counting pass up to 16 bits, several passes of 32-bit
+    // prefixes up to 32, of 64-bit ones beyond, down to the deepest level a key holds. (Seeds
+    // whose first x + 0.5 is exact in doubles, as the distance-r check in checkQueries needs.)
+    const PointCloud cloud2 = randomCloud(3000, 11, 0, 10, 2);
+    for (int depth : {0, 1, 8, 9, 12, 16, 17, 24, 31})
+        buildAndCheck<2>(cloud2, TreeResolution::depth(depth), static_cast<unsigned>(depth));
+    const PointCloud cloud3 = randomCloud(3000, 13);
+    for (int depth : {0, 1, 5, 6, 8, 10, 11, 16, 21})
+        buildAndCheck<3>(cloud3, TreeResolution::depth(depth), static_cast<unsigned>(depth));
+}
+
 TEST(AdaptiveTree, IdenticalPointsAndLargeOffsets)
 {
     PointCloud same;

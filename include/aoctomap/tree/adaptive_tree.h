@@ -92,6 +92,9 @@ namespace aoctomap
             }
         };
 
+        /// The nodes, in one flat array (huge-page backed: a deep tree's nodes take tens of MiB).
+        using NodeArray = std::vector<Node, detail::HugePageAllocator<Node>>;
+
         struct NearestPoint
         {
             std::size_t slot = 0;  ///< into point()
@@ -124,7 +127,7 @@ namespace aoctomap
 
         bool empty() const { return nodes_.empty(); }
         NodeIndex root() const { return nodes_.empty() ? kNone : 0; }
-        const std::vector<Node> &nodes() const { return nodes_; }
+        const NodeArray &nodes() const { return nodes_; }
         const Node &node(NodeIndex index) const { return nodes_[static_cast<std::size_t>(index)]; }
         std::size_t leafCount() const { return leafCount_; }
         /// Points held (inserted ones included).
@@ -170,9 +173,23 @@ namespace aoctomap
     private:
         using Key = std::uint64_t;
 
+        /// A node of one level during construction: its prefix (the top D * depth bits of its
+        /// keys) and its range of points (leaves) or of nodes in the level below (others); leaves
+        /// also carry the tight box of their points.
+        struct LevelNode
+        {
+            Key prefix;
+            std::uint32_t first, count;
+            Box box;
+        };
+
         Key keyOf(const Vector &p) const;
         int childDigit(Key key, int parentDepth) const;
         NodeIndex newNode(NodeIndex parent, int depth, Key key);
+        /// Fills points_ and inputIndex_ in leaf order and lists the leaves (with their boxes);
+        /// Prefix holds D * depth_ bits.
+        template <typename Prefix>
+        void sortIntoLeaves(const PointCloud &cloud, std::vector<LevelNode> &leaves);
         void compact();
 
         Vector origin_ = Vector::Zero();
@@ -180,14 +197,14 @@ namespace aoctomap
         double keyScale_ = 0;  ///< 2^kMaxDepth / size_
         int depth_ = 0;
         int maxDepth_ = 0;
-        std::vector<Node> nodes_;
+        NodeArray nodes_;
         std::size_t leafCount_ = 0;
-        // Slots: points, their full-depth keys and input indices, grouped by leaf. Slots left by
-        // leaves that moved on insertion are garbage until the next compaction.
+        // Slots: points and their input indices, grouped by leaf (a point's key is recomputed
+        // from it when needed, cheaper than storing 8 bytes per point). Slots left by leaves that
+        // moved on insertion are garbage until the next compaction.
         template <typename T>
         using LargeArray = std::vector<T, detail::HugePageAllocator<T>>;
         LargeArray<Vector> points_;
-        LargeArray<Key> keys_;
         LargeArray<std::uint32_t> inputIndex_;
         std::size_t livePoints_ = 0;
         std::uint32_t nextInputIndex_ = 0;
