@@ -26,6 +26,9 @@ namespace aoctomap
 
     namespace
     {
+        /// How many points ahead the gather of the sorted points prefetches.
+        constexpr std::size_t kGatherLookahead = 16;
+
         template <int D>
         Eigen::Matrix<double, D, 1> project(const Point3 &p)
         {
@@ -140,7 +143,7 @@ namespace aoctomap
             return;
 
         // Points and input indices in Morton order of their leaves, and the leaves' point ranges.
-        std::vector<LevelNode> leaves;
+        LargeArray<LevelNode> leaves;
         if (D * depth_ <= 32)
             sortIntoLeaves<std::uint32_t>(cloud, leaves);
         else
@@ -149,53 +152,66 @@ namespace aoctomap
         nextInputIndex_ = static_cast<std::uint32_t>(n);
 
         // Levels bottom-up: runs of equal parent prefixes among the nodes of a level are the nodes
-        // above. Each level keeps (prefix, first child, child count).
-        std::vector<std::vector<LevelNode>> levels(static_cast<std::size_t>(depth_) + 1);
+        // above. Each node gets its points and box from its children here, and each child its
+        // parent's position in the level above, so the nodes can then be written once each, in
+        // their final order.
+        std::vector<LargeArray<LevelNode>> levels(static_cast<std::size_t>(depth_) + 1);
         levels[static_cast<std::size_t>(depth_)] = std::move(leaves);
         for (int level = depth_ - 1; level >= 0; --level)
         {
-            const std::vector<LevelNode> &below = levels[static_cast<std::size_t>(level) + 1];
-            std::vector<LevelNode> &here = levels[static_cast<std::size_t>(level)];
-            std::uint32_t first = 0;
-            for (std::uint32_t i = 1; i <= below.size(); ++i)
-                if (i == below.size() || (below[i].prefix >> D) != (below[first].prefix >> D))
+            LargeArray<LevelNode> &below = levels[static_cast<std::size_t>(level) + 1];
+            LargeArray<LevelNode> &here = levels[static_cast<std::size_t>(level)];
+            for (std::uint32_t first = 0; first < below.size();)
+            {
+                const Key prefix = below[first].prefix >> D;
+                LevelNode node{prefix, first, 0, 0, 0, below[first].box};
+                std::uint32_t i = first;
+                for (; i < below.size() && (below[i].prefix >> D) == prefix; ++i)
                 {
-                    here.push_back({below[first].prefix >> D, first, i - first, Box()});
-                    first = i;
+                    below[i].parent = static_cast<std::uint32_t>(here.size());
+                    node.points += below[i].points;
+                    node.box.extend(below[i].box);
                 }
+                node.count = i - first;
+                here.push_back(node);
+                first = i;
+            }
         }
 
-        // Lay the levels out root first; children of a node are then contiguous.
+        // The nodes root first, level by level; children of a node are then contiguous. A cell is
+        // its parent's cell doubled plus its digit.
         std::vector<std::size_t> offset(levels.size() + 1, 0);
         for (std::size_t level = 0; level < levels.size(); ++level)
             offset[level + 1] = offset[level] + levels[level].size();
-        nodes_.assign(offset.back(), emptyNode<D>());
-        for (int level = depth_; level >= 0; --level)
+        // Filled in place: a Node built on the stack and copied in stalled on the copy's loads of
+        // the fields just stored.
+        nodes_.resize(offset.back());
+        std::size_t next = 0;
+        for (int level = 0; level <= depth_; ++level)
         {
             const auto l = static_cast<std::size_t>(level);
-            for (std::size_t j = 0; j < levels[l].size(); ++j)
+            for (const LevelNode &ln : levels[l])
             {
-                const LevelNode &ln = levels[l][j];
-                Node &node = nodes_[offset[l] + j];
+                Node &node = nodes_[next++];
+                node.children.fill(kNone);
                 node.depth = static_cast<std::uint8_t>(level);
-                node.cell = tree_detail::cellOfPrefix<D>(ln.prefix, level);
+                node.count = ln.points;
+                node.nodeBoundary = ln.box;
+                if (level > 0)
+                {
+                    node.parent = static_cast<NodeIndex>(offset[l - 1] + ln.parent);
+                    const Node &parent = nodes_[static_cast<std::size_t>(node.parent)];
+                    for (int axis = 0; axis < D; ++axis)
+                        node.cell[axis] = 2 * parent.cell[axis] + static_cast<std::uint32_t>((ln.prefix >> axis) & 1);
+                }
                 if (level == depth_)
                 {
                     node.begin = ln.first;
                     node.end = ln.first + ln.count;
-                    node.count = ln.count;
-                    node.nodeBoundary = ln.box;
-                    continue;
                 }
-                for (std::uint32_t c = 0; c < ln.count; ++c)
-                {
-                    const std::size_t childIndex = offset[l + 1] + ln.first + c;
-                    Node &child = nodes_[childIndex];
-                    child.parent = static_cast<NodeIndex>(offset[l] + j);
-                    node.children[levels[l + 1][ln.first + c].prefix & (kChildren - 1)] = static_cast<NodeIndex>(childIndex);
-                    node.count += child.count;
-                    node.nodeBoundary.extend(child.nodeBoundary);
-                }
+                else
+                    for (std::uint32_t c = ln.first; c < ln.first + ln.count; ++c)
+                        node.children[levels[l + 1][c].prefix & (kChildren - 1)] = static_cast<NodeIndex>(offset[l + 1] + c);
             }
         }
         leafCount_ = levels.back().size();
@@ -203,7 +219,7 @@ namespace aoctomap
 
     template <int D>
     template <typename Prefix>
-    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, std::vector<LevelNode> &leaves)
+    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, LargeArray<LevelNode> &leaves)
     {
         // Only the top D * depth_ bits of a key, its leaf prefix, decide the leaf, so only they are
         // sorted, stably (points keep their input order within a leaf).
@@ -235,12 +251,13 @@ namespace aoctomap
                 cells[i] = cell;
                 ++start[cell];
             }
+            leaves.reserve(static_cast<std::size_t>(start.size() - std::count(start.begin(), start.end(), 0u)));
             std::uint32_t sum = 0;
             for (std::size_t cell = 0; cell < start.size(); ++cell)
             {
                 const std::uint32_t count = start[cell];
                 if (count > 0)
-                    leaves.push_back({cell, sum, count, Box()});
+                    leaves.push_back({cell, sum, count, count, 0, Box()});
                 start[cell] = sum;
                 sum += count;
             }
@@ -280,6 +297,10 @@ namespace aoctomap
             histograms.add(digits, prefix);
         }
         tree_detail::radixSort(records, buffer, digits, histograms);
+        std::size_t leafCount = 1;
+        for (std::size_t i = 1; i < n; ++i)
+            leafCount += records[i].prefix != records[i - 1].prefix;
+        leaves.reserve(leafCount);
         Vector *points = points_.data();
         std::uint32_t *input = inputIndex_.data();
         std::uint32_t begin = 0;
@@ -290,16 +311,21 @@ namespace aoctomap
             const tree_detail::PrefixRecord<Prefix> r = records[i];
             if (i > 0 && r.prefix != records[i - 1].prefix)
             {
-                leaves.push_back({records[i - 1].prefix, begin, static_cast<std::uint32_t>(i) - begin, box});
+                leaves.push_back({records[i - 1].prefix, begin, static_cast<std::uint32_t>(i) - begin,
+                                  static_cast<std::uint32_t>(i) - begin, 0, box});
                 begin = static_cast<std::uint32_t>(i);
                 box.setEmpty();
             }
+            // The reads of the cloud are random here: ask for them a few points ahead.
+            if (i + kGatherLookahead < n)
+                __builtin_prefetch(&in[records[i + kGatherLookahead].index]);
             const Vector p = project<D>(in[r.index]);
             points[i] = p;
             input[i] = r.index;
             box.extend(p);
         }
-        leaves.push_back({records[n - 1].prefix, begin, static_cast<std::uint32_t>(n) - begin, box});
+        leaves.push_back({records[n - 1].prefix, begin, static_cast<std::uint32_t>(n) - begin,
+                          static_cast<std::uint32_t>(n) - begin, 0, box});
     }
 
     template <int D>

@@ -173,13 +173,17 @@ namespace aoctomap
     private:
         using Key = std::uint64_t;
 
+        template <typename T>
+        using LargeArray = std::vector<T, detail::HugePageAllocator<T>>;
+
         /// A node of one level during construction: its prefix (the top D * depth bits of its
-        /// keys) and its range of points (leaves) or of nodes in the level below (others); leaves
-        /// also carry the tight box of their points.
+        /// keys), its range [first, first + count) of points (leaves) or of nodes in the level
+        /// below (others), the points below it, its parent's position in the level above, and the
+        /// tight box of its points.
         struct LevelNode
         {
             Key prefix;
-            std::uint32_t first, count;
+            std::uint32_t first, count, points, parent;
             Box box;
         };
 
@@ -189,7 +193,7 @@ namespace aoctomap
         /// Fills points_ and inputIndex_ in leaf order and lists the leaves (with their boxes);
         /// Prefix holds D * depth_ bits.
         template <typename Prefix>
-        void sortIntoLeaves(const PointCloud &cloud, std::vector<LevelNode> &leaves);
+        void sortIntoLeaves(const PointCloud &cloud, LargeArray<LevelNode> &leaves);
         void compact();
 
         Vector origin_ = Vector::Zero();
@@ -202,8 +206,6 @@ namespace aoctomap
         // Slots: points and their input indices, grouped by leaf (a point's key is recomputed
         // from it when needed, cheaper than storing 8 bytes per point). Slots left by leaves that
         // moved on insertion are garbage until the next compaction.
-        template <typename T>
-        using LargeArray = std::vector<T, detail::HugePageAllocator<T>>;
         LargeArray<Vector> points_;
         LargeArray<std::uint32_t> inputIndex_;
         std::size_t livePoints_ = 0;
