@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace aoctomap
@@ -300,21 +301,25 @@ namespace aoctomap
         std::size_t leafCount = 1;
         for (std::size_t i = 1; i < n; ++i)
             leafCount += records[i].prefix != records[i - 1].prefix;
-        leaves.reserve(leafCount);
+        leaves.resize(leafCount);
         Vector *points = points_.data();
         std::uint32_t *input = inputIndex_.data();
+        // The running box in two vectors that stay in registers (a Box whose address escapes
+        // into the leaf list would be stored and reloaded for every point).
+        const Vector none = Vector::Constant(std::numeric_limits<double>::infinity());
+        Vector lo = none, hi = -none;
         std::uint32_t begin = 0;
-        Box box;
-        box.setEmpty();
+        std::size_t leaf = 0;
         for (std::size_t i = 0; i < n; ++i)
         {
             const tree_detail::PrefixRecord<Prefix> r = records[i];
             if (i > 0 && r.prefix != records[i - 1].prefix)
             {
-                leaves.push_back({records[i - 1].prefix, begin, static_cast<std::uint32_t>(i) - begin,
-                                  static_cast<std::uint32_t>(i) - begin, 0, box});
+                const auto count = static_cast<std::uint32_t>(i) - begin;
+                leaves[leaf++] = {records[i - 1].prefix, begin, count, count, 0, Box(lo, hi)};
                 begin = static_cast<std::uint32_t>(i);
-                box.setEmpty();
+                lo = none;
+                hi = -none;
             }
             // The reads of the cloud are random here: ask for them a few points ahead.
             if (i + kGatherLookahead < n)
@@ -322,10 +327,11 @@ namespace aoctomap
             const Vector p = project<D>(in[r.index]);
             points[i] = p;
             input[i] = r.index;
-            box.extend(p);
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
         }
-        leaves.push_back({records[n - 1].prefix, begin, static_cast<std::uint32_t>(n) - begin,
-                          static_cast<std::uint32_t>(n) - begin, 0, box});
+        const auto count = static_cast<std::uint32_t>(n) - begin;
+        leaves[leaf] = {records[n - 1].prefix, begin, count, count, 0, Box(lo, hi)};
     }
 
     template <int D>
