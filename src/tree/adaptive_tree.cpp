@@ -322,8 +322,10 @@ namespace aoctomap
                 hi = -none;
             }
             // The reads of the cloud are random here: ask for them a few points ahead.
+#if defined(__GNUC__)
             if (i + kGatherLookahead < n)
                 __builtin_prefetch(&in[records[i + kGatherLookahead].index]);
+#endif
             const Vector p = project<D>(in[r.index]);
             points[i] = p;
             input[i] = r.index;
