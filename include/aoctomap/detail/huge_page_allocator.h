@@ -196,7 +196,7 @@ namespace aoctomap::detail
             return static_cast<T *>(::operator new(bytes, std::align_val_t(alignof(T))));
         }
 
-        void deallocate(T *p, std::size_t n) noexcept
+        void deallocate(T *p, [[maybe_unused]] std::size_t n) noexcept
         {
 #if AOCTOMAP_HUGE_PAGE_MAPPINGS
             if (n * sizeof(T) >= kLargeBlock)
