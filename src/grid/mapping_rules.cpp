@@ -21,6 +21,11 @@ namespace aoctomap::detail
         template <int D, typename AtDepth, typename LeafAbove>
         void forEachNodeAt(const AdaptiveTree<D> &tree, NodeIndex<D> node, int depth, AtDepth &&atDepth, LeafAbove &&leafAbove)
         {
+            if (tree.node(node).depth >= depth)
+            {
+                atDepth(node);  // the common case, without a stack
+                return;
+            }
             std::vector<NodeIndex<D>> stack{node};
             while (!stack.empty())
             {
@@ -133,10 +138,35 @@ namespace aoctomap::detail
             const double faceLimit = h - inflation;
             // The staggered grid: cell c is centred on corner c, so its corner lies half a cell lower.
             const Vector<D> staggeredOrigin = tree.origin() - Vector<D>::Constant(h);
-            const CellsAtDepth<D> cellOf(tree, tree.node(index), depth);
+            const auto &node = tree.node(index);
+            if (node.depth == depth && node.isLeaf() && inflation == 0)
+            {
+                // A leaf of that very depth, uninflated (the common case): one cell, whose unsafe
+                // points mark their quadrants' corners; no list of cells needed.
+                const Vector<D> centre = tree.splitBoundary(index).center();
+                unsigned quadrants = 0, unsafe = 0;
+                for (const Vector<D> &p : tree.leafPoints(index))
+                {
+                    int q = 0;
+                    for (int axis = 0; axis < D; ++axis)
+                        q |= (p[axis] >= centre[axis] ? 1 : 0) << axis;
+                    quadrants |= 1u << q;
+                    if ((p - centre).cwiseAbs().maxCoeff() > safeHalfWidth)
+                        unsafe |= 1u << q;
+                }
+                RuleCell<D> cell;
+                for (int axis = 0; axis < D; ++axis)
+                    cell[axis] = static_cast<int>(node.cell[axis]);
+                for (int q = 0; q < AdaptiveTree<D>::kChildren; ++q)
+                    if (unsafe >> q & 1u)
+                        out.push_back(cornerOf<D>(cell, q));
+                markDiagonalPairs<D>(cell, quadrants, out);
+                return;
+            }
+            const CellsAtDepth<D> cellOf(tree, node, depth);
             // (cell of `depth`, quadrant holding a point) per point, merged per cell below.
             std::vector<std::pair<std::uint64_t, std::uint8_t>> holds;
-            holds.reserve(tree.node(index).count);
+            holds.reserve(node.count);
             forEachPointBelow(tree, index, [&](const Vector<D> &p) {
                 const RuleCell<D> cell = cellOf(p);
                 int q = 0;

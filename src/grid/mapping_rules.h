@@ -32,6 +32,12 @@ namespace aoctomap::detail
     template <int D, typename Visit>
     void forEachPointBelow(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex node, Visit &&visit)
     {
+        if (tree.node(node).isLeaf())
+        {
+            for (const auto &p : tree.leafPoints(node))  // the common case, without a stack
+                visit(p);
+            return;
+        }
         std::vector<typename AdaptiveTree<D>::NodeIndex> stack{node};
         while (!stack.empty())
         {
