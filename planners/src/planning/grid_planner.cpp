@@ -308,7 +308,7 @@ namespace aoctomap
                 result.gridPath.push_back(cells.cellCentre(cell));
             result.gridPath.push_back(goal);
             result.gridLength = pathLength(centres);
-            result.path = options_.shortcut ? tightenPath(tree, std::move(shortened), r, cells.cellSize()) : result.gridPath;
+            result.path = options_.shortcut ? tightenPath(tree, std::move(shortened), r, std::min(cells.cellSize(), tree.leafSize())) : result.gridPath;
             // The check that stands behind every reported path, independent of how it was made.
             const PathCheck<D> check = checkPath(tree, result.path, r, region());
             if (!check.valid)
