@@ -9,5 +9,5 @@ cd "$(dirname "$0")/.."
 mkdir -p out
 ./build/bin/aoctomap experiment perlin --maps 50 --cells 2.6,2.8,3.0,3.2,3.4 --csv out/experiment.csv \
   --plot out/experiment_plot.png --figure out/experiment_jps.png
-./build/bin/aoctomap plan --scene perlin:1 --cell 3 --path out/plan_perlin1.csv --image out/plan_perlin1.png
-echo "pictures: out/experiment_plot.png out/experiment_jps.png out/plan_perlin1.png" >&2
+./build/bin/aoctomap plan --scene perlin:4 --cell 3 --path out/plan_perlin4.csv --image out/plan_perlin4.png
+echo "pictures: out/experiment_plot.png out/experiment_jps.png out/plan_perlin4.png" >&2
