@@ -1,7 +1,5 @@
 # aoctomap::planners: grid search (JPS, A*) and the planning pipeline, on the core only.
 # aoctomap::ompl: the OMPL side (planner, validity checkers, FCL robots).
-# aoctomap::ompl is a header-less placeholder until the OMPL work lands; it already carries its
-# dependencies so users and demos can link the final name.
 add_library(aoctomap_planners
   src/search/grid_search.cpp
   src/search/astar.cpp
@@ -17,6 +15,13 @@ target_include_directories(aoctomap_planners
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aoctomap_planners PUBLIC aoctomap::core PRIVATE aoctomap_warnings)
 
-add_library(aoctomap_ompl INTERFACE)
+add_library(aoctomap_ompl
+  src/ompl/state_position.cpp
+  src/ompl/tree_checkers.cpp
+  src/ompl/jps_planner.cpp
+)
 add_library(aoctomap::ompl ALIAS aoctomap_ompl)
-target_link_libraries(aoctomap_ompl INTERFACE aoctomap::planners aoctomap_ompl_imported fcl)
+set_target_properties(aoctomap_ompl PROPERTIES OUTPUT_NAME aoctomap_ompl EXPORT_NAME ompl)
+target_include_directories(aoctomap_ompl
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(aoctomap_ompl PUBLIC aoctomap::planners aoctomap_ompl_imported fcl PRIVATE aoctomap_warnings)

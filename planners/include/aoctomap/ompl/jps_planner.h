@@ -1,0 +1,63 @@
+#pragma once
+// JpsPlanner: the planning pipeline of GridPlanner (grid from the tree, JPS, dynamic partition on
+// failure, shortcutting, the exact check against the points) as an ompl::base::Planner, for
+// RealVectorStateSpace of dimension D and the position of SE2 (D = 2) / SE3 (D = 3) states.
+//
+// - The map region is the space's position bounds; start and goal come from the problem
+//   definition (a GoalState, or a sample of a GoalSampleableRegion).
+// - The termination condition is polled during the search and between partition rounds.
+// - Outcomes: EXACT_SOLUTION (a PathGeometric through the waypoints; SE2/SE3 waypoints keep the
+//   start's orientation, the last is the goal state), INVALID_START, INVALID_GOAL, TIMEOUT,
+//   UNRECOGNIZED_GOAL_TYPE, and ABORT with a message for "no path at the resolution limit" or an
+//   unsupported state space.
+// - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth (-1: the tree's depth),
+//   max_refinements, robot_radius (-1: the TreeValidityChecker's), shortcut.
+// - Benchmark columns: expanded, refinements, cells, grid_length.
+
+#include "aoctomap/ompl/state_position.h"
+#include "aoctomap/planning/grid_planner.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace aoctomap::ompl_bridge
+{
+    template <int D>
+    class JpsPlanner : public ::ompl::base::Planner
+    {
+    public:
+        JpsPlanner(const ::ompl::base::SpaceInformationPtr &si, std::shared_ptr<const AdaptiveTree<D>> tree);
+        ~JpsPlanner() override;
+
+        ::ompl::base::PlannerStatus solve(const ::ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(::ompl::base::PlannerData &data) const override;
+
+        void setMapping(const std::string &mapping);  ///< "fixed" or "adaptive"; throws otherwise
+        std::string getMapping() const;
+        void setBaseDepth(int depth) { options_.depth = depth, planner_.reset(); }
+        int getBaseDepth() const { return options_.depth; }
+        void setMaxRefinements(int levels) { options_.maxRefinements = levels, planner_.reset(); }
+        int getMaxRefinements() const { return options_.maxRefinements; }
+        void setRobotRadius(double radius) { robotRadius_ = radius, planner_.reset(); }
+        double getRobotRadius() const { return robotRadius_; }
+        void setShortcut(bool shortcut) { options_.shortcut = shortcut, planner_.reset(); }
+        bool getShortcut() const { return options_.shortcut; }
+
+    private:
+        std::shared_ptr<const AdaptiveTree<D>> tree_;
+        GridPlannerOptions options_;
+        double robotRadius_ = -1;
+        std::unique_ptr<GridPlanner<D>> planner_;
+        std::optional<PlanResult<D>> last_;
+        std::shared_ptr<::ompl::geometric::PathGeometric> lastPath_;  ///< its states are the planner data's vertices
+    };
+
+    extern template class JpsPlanner<2>;
+    extern template class JpsPlanner<3>;
+}  // namespace aoctomap::ompl_bridge

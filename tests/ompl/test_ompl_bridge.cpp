@@ -1,0 +1,265 @@
+// The OMPL bridge: the checkers against brute force, the exact motion check against OMPL's
+// discrete one on a thin wall, and JpsPlanner through SimpleSetup (2D, 3D, SE2) with
+// PathGeometric::check() and an independent clearance check, and the statuses of bad problems.
+
+#include "../planning/planning_support.h"
+
+#include "aoctomap/ompl/jps_planner.h"
+#include "aoctomap/ompl/tree_checkers.h"
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
+
+using namespace aoctomap;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using ompl_bridge::JpsPlanner;
+using ompl_bridge::TreeMotionValidator;
+using ompl_bridge::TreeValidityChecker;
+
+namespace
+{
+    constexpr double kExtent = 24;
+
+    template <int D>
+    std::shared_ptr<ob::RealVectorStateSpace> boxSpace()
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(D);
+        space->setBounds(0, kExtent);
+        return space;
+    }
+
+    template <int D>
+    struct Scene
+    {
+        PointCloud cloud;
+        std::shared_ptr<const AdaptiveTree<D>> tree;
+    };
+
+    template <int D>
+    Scene<D> scene(unsigned seed)
+    {
+        Scene<D> s;
+        s.cloud = test::obstacleCloud<D>(seed, kExtent, D == 2 ? 14 : 10, D == 2 ? 0.15 : 0.3);
+        const Eigen::AlignedBox<double, D> box(Eigen::Matrix<double, D, 1>::Zero(), Eigen::Matrix<double, D, 1>::Constant(kExtent));
+        s.tree = std::make_shared<const AdaptiveTree<D>>(s.cloud, TreeResolution::leafSize(0.25), box);
+        return s;
+    }
+
+    /// SimpleSetup with the tree's checkers and JpsPlanner (partition down to a quarter metre).
+    template <int D>
+    og::SimpleSetup setup(const Scene<D> &s, const ob::StateSpacePtr &space, double r)
+    {
+        og::SimpleSetup ss(space);
+        const auto si = ss.getSpaceInformation();
+        ss.setStateValidityChecker(std::make_shared<TreeValidityChecker<D>>(si, s.tree, r));
+        si->setMotionValidator(std::make_shared<TreeMotionValidator<D>>(si, s.tree, r));
+        auto planner = std::make_shared<JpsPlanner<D>>(si, s.tree);
+        planner->setBaseDepth(s.tree->depth() - 3);
+        ss.setPlanner(planner);
+        return ss;
+    }
+
+    template <int D>
+    Eigen::Matrix<double, D, 1> positionOf(const ob::State *state)
+    {
+        Eigen::Matrix<double, D, 1> p;
+        for (int a = 0; a < D; ++a)
+            p[a] = state->as<ob::RealVectorStateSpace::StateType>()->values[a];
+        return p;
+    }
+
+    /// A random valid state of the setup, by rejection.
+    void randomValid(og::SimpleSetup &ss, ob::ScopedState<> &state, std::mt19937_64 &rng, unsigned dim)
+    {
+        std::uniform_real_distribution<double> u(0.5, kExtent - 0.5);
+        do
+            for (unsigned a = 0; a < dim; ++a)
+                state[a] = u(rng);
+        while (!ss.getStateValidityChecker()->isValid(state.get()));
+    }
+
+    template <int D>
+    void solvesAndChecks()
+    {
+        std::size_t solved = 0;
+        for (unsigned seed = 0; seed < 6; ++seed)
+        {
+            const Scene<D> s = scene<D>(seed);
+            const double r = 0.2;
+            og::SimpleSetup ss = setup<D>(s, boxSpace<D>(), r);
+            std::mt19937_64 rng(seed);
+            ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+            randomValid(ss, start, rng, D);
+            randomValid(ss, goal, rng, D);
+            ss.setStartAndGoalStates(start, goal);
+            const ob::PlannerStatus status = ss.solve(5.0);
+            if (status != ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                EXPECT_EQ(status, ob::PlannerStatus::ABORT) << "seed " << seed;
+                continue;
+            }
+            ++solved;
+            og::PathGeometric &path = ss.getSolutionPath();
+            EXPECT_TRUE(path.check()) << "seed " << seed;
+            std::vector<Eigen::Matrix<double, D, 1>> vertices;
+            for (const ob::State *state : path.getStates())
+                vertices.push_back(positionOf<D>(state));
+            EXPECT_EQ(vertices.front(), positionOf<D>(start.get()));
+            EXPECT_EQ(vertices.back(), positionOf<D>(goal.get()));
+            const Eigen::AlignedBox<double, D> box(Eigen::Matrix<double, D, 1>::Zero(), Eigen::Matrix<double, D, 1>::Constant(kExtent));
+            EXPECT_EQ(test::brutePathProblem<D>(s.cloud, vertices, r, box), "") << "seed " << seed;
+            ob::PlannerData data(ss.getSpaceInformation());
+            ss.getPlannerData(data);
+            EXPECT_EQ(data.properties.count("expanded INTEGER"), 1u);
+            EXPECT_EQ(data.numVertices(), path.getStateCount());
+        }
+        EXPECT_GE(solved, 3u);
+    }
+}  // namespace
+
+TEST(OmplBridge, ValidityAndClearanceMatchBruteForce)
+{
+    const Scene<2> s = scene<2>(4);
+    const double r = 0.3;
+    auto si = std::make_shared<ob::SpaceInformation>(boxSpace<2>());
+    const TreeValidityChecker<2> checker(si, s.tree, r);
+    std::mt19937_64 rng(2);
+    std::uniform_real_distribution<double> u(-1, kExtent + 1);
+    ob::ScopedState<> state(si);
+    for (int i = 0; i < 2000; ++i)
+    {
+        state[0] = u(rng);
+        state[1] = u(rng);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Point3 &p : s.cloud.points)
+            nearest = std::min(nearest, (p.head<2>() - Eigen::Vector2d(state[0], state[1])).norm());
+        const bool inside = state[0] >= 0 && state[0] <= kExtent && state[1] >= 0 && state[1] <= kExtent;
+        EXPECT_EQ(checker.isValid(state.get()), inside && nearest > r);
+        EXPECT_NEAR(checker.clearance(state.get()), nearest - r, 1e-12);
+    }
+    EXPECT_THROW(TreeValidityChecker<2>(si, nullptr, r), ompl::Exception);
+    EXPECT_THROW(TreeValidityChecker<2>(si, s.tree, -1), ompl::Exception);
+    EXPECT_THROW(TreeValidityChecker<3>(si, std::make_shared<const AdaptiveTree<3>>(), r), ompl::Exception);
+}
+
+TEST(OmplBridge, ExactMotionCheckSeesAThinWallTheDiscreteOneSkips)
+{
+    // A wall of points along x = 12 (1 cm apart), robot radius 1 cm: a band 4 cm wide, thinner than
+    // OMPL's default step (1% of the space's extent, 34 cm here).
+    PointCloud cloud;
+    for (double y = 0; y <= kExtent; y += 0.01)
+        cloud.points.emplace_back(12, y, 0);
+    auto tree = std::make_shared<const AdaptiveTree<2>>(cloud, TreeResolution::leafSize(0.25),
+                                                        Eigen::AlignedBox2d(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent)));
+    auto si = std::make_shared<ob::SpaceInformation>(boxSpace<2>());
+    si->setStateValidityChecker(std::make_shared<TreeValidityChecker<2>>(si, tree, 0.01));
+    si->setup();
+    ob::ScopedState<> a(si), b(si);
+    a[0] = 10.0;
+    a[1] = 5;
+    b[0] = 13.9;
+    b[1] = 5;
+    const ob::DiscreteMotionValidator discrete(si);
+    ASSERT_TRUE(discrete.checkMotion(a.get(), b.get())) << "the premise: OMPL's sampling steps over the wall";
+    const TreeMotionValidator<2> exact(si, tree, 0.01);
+    EXPECT_FALSE(exact.checkMotion(a.get(), b.get()));
+    ob::ScopedState<> last(si);
+    std::pair<ob::State *, double> lastValid{last.get(), 0.0};
+    EXPECT_FALSE(exact.checkMotion(a.get(), b.get(), lastValid));
+    // The motion is valid until the robot's radius before the wall: x = 11.99, fraction 1.99 / 3.9.
+    EXPECT_NEAR(lastValid.second, 1.99 / 3.9, 1e-5);
+    EXPECT_NEAR(last[0], 11.99, 1e-4);
+    b[0] = 11.5;
+    EXPECT_TRUE(exact.checkMotion(a.get(), b.get()));
+}
+
+TEST(OmplBridge, JpsPlannerSolves2d) { solvesAndChecks<2>(); }
+TEST(OmplBridge, JpsPlannerSolves3d) { solvesAndChecks<3>(); }
+
+TEST(OmplBridge, JpsPlannerOnSe2KeepsTheStartOrientation)
+{
+    const Scene<2> s = scene<2>(1);
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0);
+    bounds.setHigh(kExtent);
+    space->setBounds(bounds);
+    og::SimpleSetup ss = setup<2>(s, space, 0.2);
+    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+    start->setXY(1, 1);
+    start->setYaw(0.5);
+    goal->setXY(23, 23);
+    goal->setYaw(-1);
+    ASSERT_TRUE(ss.getStateValidityChecker()->isValid(start.get()));
+    ASSERT_TRUE(ss.getStateValidityChecker()->isValid(goal.get()));
+    ss.setStartAndGoalStates(start, goal);
+    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &states = ss.getSolutionPath().getStates();
+    EXPECT_DOUBLE_EQ(states.front()->as<ob::SE2StateSpace::StateType>()->getYaw(), 0.5);
+    EXPECT_DOUBLE_EQ(states.back()->as<ob::SE2StateSpace::StateType>()->getYaw(), -1.0);
+    EXPECT_TRUE(ss.getSolutionPath().check());
+}
+
+TEST(OmplBridge, BadProblemsGetTheRightStatus)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const Scene<2> s = scene<2>(2);
+    const double r = 0.2;
+    const Eigen::Vector2d onPoint = s.cloud.points[10].head<2>();
+    {
+        og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), r);
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        start[0] = onPoint.x();
+        start[1] = onPoint.y();
+        std::mt19937_64 rng(1);
+        randomValid(ss, goal, rng, 2);
+        ss.setStartAndGoalStates(start, goal);
+        EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_START);
+    }
+    {
+        og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), r);
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        std::mt19937_64 rng(2);
+        randomValid(ss, start, rng, 2);
+        goal[0] = kExtent + 5;  // outside the bounds
+        goal[1] = 1;
+        ss.setStartAndGoalStates(start, goal);
+        EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    }
+    {
+        // A space JpsPlanner does not plan in: ABORT, no crash.
+        og::SimpleSetup ss(std::make_shared<ob::SO2StateSpace>());
+        ss.setStateValidityChecker([](const ob::State *) { return true; });
+        ss.setPlanner(std::make_shared<JpsPlanner<2>>(ss.getSpaceInformation(), s.tree));
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        start[0] = 0.1;
+        goal[0] = 1.0;
+        ss.setStartAndGoalStates(start, goal);
+        EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::ABORT);
+    }
+    {
+        og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), r);
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        std::mt19937_64 rng(3);
+        randomValid(ss, start, rng, 2);
+        randomValid(ss, goal, rng, 2);
+        ss.setStartAndGoalStates(start, goal);
+        ss.setup();
+        EXPECT_EQ(ss.getPlanner()->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+    }
+    auto planner = std::make_shared<JpsPlanner<2>>(std::make_shared<ob::SpaceInformation>(boxSpace<2>()), s.tree);
+    EXPECT_THROW(planner->setMapping("voxel"), ompl::Exception);
+    EXPECT_THROW(planner->params().setParam("mapping", "voxel") ? throw ompl::Exception("accepted") : void(), ompl::Exception);
+    EXPECT_TRUE(planner->params().setParam("max_refinements", "2"));
+    EXPECT_EQ(planner->getMaxRefinements(), 2);
+    EXPECT_TRUE(planner->params().setParam("mapping", "fixed"));
+    EXPECT_EQ(planner->getMapping(), "fixed");
+}
