@@ -19,6 +19,7 @@ add_library(aoctomap_ompl
   src/ompl/state_position.cpp
   src/ompl/tree_checkers.cpp
   src/ompl/jps_planner.cpp
+  src/ompl/tree_projection.cpp
 )
 add_library(aoctomap::ompl ALIAS aoctomap_ompl)
 set_target_properties(aoctomap_ompl PROPERTIES OUTPUT_NAME aoctomap_ompl EXPORT_NAME ompl)

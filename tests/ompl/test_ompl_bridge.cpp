@@ -6,6 +6,7 @@
 
 #include "aoctomap/ompl/jps_planner.h"
 #include "aoctomap/ompl/tree_checkers.h"
+#include "aoctomap/ompl/tree_projection.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerData.h>
@@ -13,6 +14,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/util/Console.h>
 
 #include <gtest/gtest.h>
@@ -262,4 +264,34 @@ TEST(OmplBridge, BadProblemsGetTheRightStatus)
     EXPECT_EQ(planner->getMaxRefinements(), 2);
     EXPECT_TRUE(planner->params().setParam("mapping", "fixed"));
     EXPECT_EQ(planner->getMapping(), "fixed");
+}
+
+TEST(OmplBridge, KpieceWithTheTreeCellProjectionFindsAValidPath)
+{
+    const Scene<2> s = scene<2>(0);
+    auto space = boxSpace<2>();
+    const auto projection = std::make_shared<ompl_bridge::TreeCellProjection<2>>(space.get(), s.tree, s.tree->depth() - 2);
+    og::SimpleSetup ss = setup<2>(s, space, 0.2);
+    // Given to the planner: a default projection registered on the space is replaced by the
+    // space's own when it is set up.
+    auto kpiece = std::make_shared<og::KPIECE1>(ss.getSpaceInformation());
+    kpiece->setProjectionEvaluator(projection);
+    ss.setPlanner(kpiece);
+    ss.setup();
+    EXPECT_EQ(projection->getCellSizes(), std::vector<double>(2, s.tree->cellSize(s.tree->depth() - 2)));
+    ob::ScopedState<> state(space);
+    state[0] = 3.5;
+    state[1] = 7.25;
+    Eigen::VectorXd projected(2);
+    projection->project(state.get(), projected);
+    EXPECT_EQ(projected, Eigen::Vector2d(3.5, 7.25));
+
+    std::mt19937_64 rng(5);
+    ob::ScopedState<> start(space), goal(space);
+    randomValid(ss, start, rng, 2);
+    randomValid(ss, goal, rng, 2);
+    ss.setStartAndGoalStates(start, goal);
+    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(ss.getSolutionPath().check());
+    EXPECT_THROW(ompl_bridge::TreeCellProjection<2>(space.get(), nullptr), ompl::Exception);
 }
