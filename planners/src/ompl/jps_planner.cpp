@@ -49,6 +49,7 @@ namespace aoctomap::ompl_bridge
         declareParam<int>("base_depth", this, &JpsPlanner::setBaseDepth, &JpsPlanner::getBaseDepth, "-1:1:30");
         declareParam<int>("max_refinements", this, &JpsPlanner::setMaxRefinements, &JpsPlanner::getMaxRefinements, "0:1:12");
         declareParam<double>("robot_radius", this, &JpsPlanner::setRobotRadius, &JpsPlanner::getRobotRadius, "-1.:0.01:10.");
+        declareParam<double>("inflation", this, &JpsPlanner::setInflation, &JpsPlanner::getInflation, "-1.:0.01:10.");
         declareParam<bool>("shortcut", this, &JpsPlanner::setShortcut, &JpsPlanner::getShortcut, "0,1");
     }
 
@@ -74,6 +75,12 @@ namespace aoctomap::ompl_bridge
     void JpsPlanner<D>::setup()
     {
         ob::Planner::setup();
+        buildGridPlanner();
+    }
+
+    template <int D>
+    void JpsPlanner<D>::buildGridPlanner()
+    {
         planner_.reset();
         if (!StatePosition<D>::supports(si_->getStateSpace().get()))
         {
@@ -87,6 +94,8 @@ namespace aoctomap::ompl_bridge
             const auto *checker = dynamic_cast<const TreeValidityChecker<D> *>(si_->getStateValidityChecker().get());
             options.radius = checker ? checker->getRobotRadius() : 0.0;
         }
+        if (inflation_ >= 0)
+            options.inflation = inflation_;
         planner_ = std::make_unique<GridPlanner<D>>(*tree_, positionBounds<D>(si_->getStateSpace().get()), options);
     }
 
@@ -102,6 +111,8 @@ namespace aoctomap::ompl_bridge
     ob::PlannerStatus JpsPlanner<D>::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
+        if (!planner_)
+            buildGridPlanner();  // a parameter changed since setup()
         if (!planner_)
         {
             OMPL_ERROR("%s: not set up for state space '%s'", getName().c_str(), si_->getStateSpace()->getName().c_str());

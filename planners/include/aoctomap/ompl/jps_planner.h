@@ -11,7 +11,8 @@
 //   UNRECOGNIZED_GOAL_TYPE, and ABORT with a message for "no path at the resolution limit" or an
 //   unsupported state space.
 // - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth (-1: the tree's depth),
-//   max_refinements, robot_radius (-1: the TreeValidityChecker's), shortcut.
+//   max_refinements, robot_radius (-1: the TreeValidityChecker's), inflation (-1: the robot radius),
+//   shortcut.
 // - Benchmark columns: expanded, refinements, cells, grid_length.
 
 #include "aoctomap/ompl/state_position.h"
@@ -46,13 +47,21 @@ namespace aoctomap::ompl_bridge
         int getMaxRefinements() const { return options_.maxRefinements; }
         void setRobotRadius(double radius) { robotRadius_ = radius, planner_.reset(); }
         double getRobotRadius() const { return robotRadius_; }
+        /// How far the grid grows obstacles; -1: the robot radius. 0 is the paper's mapping (cells
+        /// from the points alone; the exact check catches steps that come too close).
+        void setInflation(double inflation) { inflation_ = inflation, planner_.reset(); }
+        double getInflation() const { return inflation_; }
         void setShortcut(bool shortcut) { options_.shortcut = shortcut, planner_.reset(); }
         bool getShortcut() const { return options_.shortcut; }
 
     private:
+        /// The GridPlanner for the current parameters (its base grid is built here, once).
+        void buildGridPlanner();
+
         std::shared_ptr<const AdaptiveTree<D>> tree_;
         GridPlannerOptions options_;
         double robotRadius_ = -1;
+        double inflation_ = -1;
         std::unique_ptr<GridPlanner<D>> planner_;
         std::optional<PlanResult<D>> last_;
         std::shared_ptr<::ompl::geometric::PathGeometric> lastPath_;  ///< its states are the planner data's vertices

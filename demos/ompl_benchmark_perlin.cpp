@@ -1,0 +1,180 @@
+// ompl::tools::Benchmark on Perlin maps: JpsPlanner against RRTConnect, RRT*, PRM, BIT* and KPIECE1
+// under the same validity checker and exact motion validator (a disc robot of radius 0.2 m).
+// Writes one OMPL .log per map into DIR (ompl_benchmark_statistics turns them into a database),
+// prints a summary (success, median time, median simplified length per planner), writes it as CSV
+// and as a PNG.
+// Usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--time T] [--runs R] --out DIR
+
+#include <aoctomap/ompl/jps_planner.h>
+#include <aoctomap/ompl/tree_checkers.h>
+#include <aoctomap/ompl/tree_projection.h>
+#include <aoctomap/render/image.h>
+#include <aoctomap/render/text.h>
+#include <aoctomap/scenes/perlin_map.h>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace aoctomap;
+
+namespace
+{
+    constexpr double kCell = 3.0, kRadius = 0.2;
+
+    struct Tally
+    {
+        int runs = 0, solved = 0;
+        std::vector<double> times, lengths;
+    };
+
+    double median(std::vector<double> v)
+    {
+        if (v.empty())
+            return std::nan("");
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    }
+
+    std::string argument(int argc, char **argv, const std::string &flag, const std::string &fallback)
+    {
+        for (int i = 1; i + 1 < argc; ++i)
+            if (argv[i] == flag)
+                return argv[i + 1];
+        return fallback;
+    }
+
+    void writeChart(const std::string &path, const std::vector<std::string> &names, const std::map<std::string, Tally> &tallies,
+                    int maps)
+    {
+        const int rowHeight = 44, left = 170, width = 1200;
+        Image image(width, 90 + rowHeight * static_cast<int>(names.size()));
+        drawText(image, 20, 30, "Perlin maps: " + std::to_string(maps) + ", robot radius 0.2 m (bar: success %; text: median time and length)",
+                 18, {20, 20, 20});
+        for (std::size_t i = 0; i < names.size(); ++i)
+        {
+            const Tally &t = tallies.at(names[i]);
+            const int y = 60 + rowHeight * static_cast<int>(i);
+            const double rate = t.runs ? static_cast<double>(t.solved) / t.runs : 0;
+            drawText(image, left - 10, y + 26, names[i], 18, {20, 20, 20}, TextAlign::Right);
+            image.fillRect(left, y + 8, left + static_cast<int>(rate * 500), y + rowHeight - 8,
+                           names[i] == "JPS" ? Rgb{30, 90, 220} : Rgb{150, 150, 160});
+            char text[160];
+            std::snprintf(text, sizeof text, "%d/%d   %.2f ms   %.1f m", t.solved, t.runs, 1000 * median(t.times), median(t.lengths));
+            drawText(image, left + 520, y + 26, text, 18, {20, 20, 20});
+        }
+        image.writePng(path);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::RNG::setSeed(1);  // first OMPL call: reproducible sampling planners
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const int maps = std::stoi(argument(argc, argv, "--maps", "10"));
+    const std::uint64_t seed0 = std::stoull(argument(argc, argv, "--seed0", "0"));
+    const double time = std::stod(argument(argc, argv, "--time", "1.0"));
+    const unsigned runs = static_cast<unsigned>(std::stoi(argument(argc, argv, "--runs", "1")));
+    const std::string out = argument(argc, argv, "--out", "");
+    if (out.empty() || maps < 1 || !(time > 0) || runs < 1)
+    {
+        std::cerr << "usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--time T] [--runs R] --out DIR\n";
+        return 2;
+    }
+    std::filesystem::create_directories(out);
+    std::vector<std::string> names;
+    std::map<std::string, Tally> tallies;
+    for (int m = 0; m < maps; ++m)
+    {
+        PerlinMapOptions options;
+        options.seed = seed0 + static_cast<std::uint64_t>(m);
+        const PerlinMap map(options);
+        const Eigen::AlignedBox2d region(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
+        auto tree = std::make_shared<const AdaptiveTree<2>>(map.samplePoints(), TreeResolution::leafSize(kCell / 8), region);
+
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(0);
+        bounds.setHigh(0, 200);
+        bounds.setHigh(1, 150);
+        space->setBounds(bounds);
+        og::SimpleSetup ss(space);
+        const auto si = ss.getSpaceInformation();
+        ss.setStateValidityChecker(std::make_shared<ompl_bridge::TreeValidityChecker<2>>(si, tree, kRadius));
+        si->setMotionValidator(std::make_shared<ompl_bridge::TreeMotionValidator<2>>(si, tree, kRadius));
+        ob::ScopedState<> start(space), goal(space);
+        start[0] = map.start().x();
+        start[1] = map.start().y();
+        goal[0] = map.goal().x();
+        goal[1] = map.goal().y();
+        ss.setStartAndGoalStates(start, goal);
+
+        ompl::tools::Benchmark benchmark(ss, "perlin_" + std::to_string(options.seed));
+        auto jps = std::make_shared<ompl_bridge::JpsPlanner<2>>(si, tree);
+        jps->setBaseDepth(tree->depth() - 3);  // 3 m cells, partition down to 3/8 m
+        jps->setInflation(0);                  // the paper's mapping, as in `aoctomap experiment`
+        benchmark.addPlanner(jps);
+        benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
+        benchmark.addPlanner(std::make_shared<og::RRTstar>(si));
+        benchmark.addPlanner(std::make_shared<og::PRM>(si));
+        benchmark.addPlanner(std::make_shared<og::BITstar>(si));
+        auto kpiece = std::make_shared<og::KPIECE1>(si);
+        kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<2>>(space.get(), tree, tree->depth() - 3));
+        benchmark.addPlanner(kpiece);
+        ompl::tools::Benchmark::Request request(time, 4096.0, runs, 0.05, false, false, true);
+        benchmark.benchmark(request);
+        benchmark.saveResultsToFile((std::filesystem::path(out) / ("perlin_" + std::to_string(options.seed) + ".log")).c_str());
+
+        for (const auto &planner : benchmark.getRecordedExperimentData().planners)
+        {
+            if (std::find(names.begin(), names.end(), planner.name) == names.end())
+                names.push_back(planner.name);
+            Tally &t = tallies[planner.name];
+            for (const auto &run : planner.runs)
+            {
+                ++t.runs;
+                const auto get = [&](const char *key) {
+                    const auto it = run.find(key);
+                    return it == run.end() ? std::string() : it->second;
+                };
+                if (get("solved BOOLEAN") != "1" || get("approximate solution BOOLEAN") == "1")
+                    continue;
+                ++t.solved;
+                t.times.push_back(std::stod(get("time REAL")));
+                const std::string simplified = get("simplified solution length REAL");
+                t.lengths.push_back(std::stod(simplified.empty() ? get("solution length REAL") : simplified));
+            }
+        }
+        std::cerr << "\rmaps " << m + 1 << "/" << maps << std::flush;
+    }
+    std::cerr << "\n";
+    std::ofstream csv(std::filesystem::path(out) / "summary.csv");
+    csv << "planner,runs,solved,median_time_s,median_length_m\n";
+    std::cout << "| planner | solved | median time (ms) | median length (m) |\n|---|---|---|---|\n";
+    for (const std::string &name : names)
+    {
+        const Tally &t = tallies[name];
+        std::printf("| %s | %d/%d | %.2f | %.1f |\n", name.c_str(), t.solved, t.runs, 1000 * median(t.times), median(t.lengths));
+        csv << name << "," << t.runs << "," << t.solved << "," << median(t.times) << "," << median(t.lengths) << "\n";
+    }
+    writeChart((std::filesystem::path(out) / "summary.png").string(), names, tallies, maps);
+    return 0;
+}
