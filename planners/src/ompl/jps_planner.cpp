@@ -54,7 +54,18 @@ namespace aoctomap::ompl_bridge
     }
 
     template <int D>
-    JpsPlanner<D>::~JpsPlanner() = default;
+    JpsPlanner<D>::~JpsPlanner()
+    {
+        freeWaypoints();
+    }
+
+    template <int D>
+    void JpsPlanner<D>::freeWaypoints()
+    {
+        for (ob::State *state : waypoints_)
+            si_->freeState(state);
+        waypoints_.clear();
+    }
 
     template <int D>
     void JpsPlanner<D>::setMapping(const std::string &mapping)
@@ -104,7 +115,7 @@ namespace aoctomap::ompl_bridge
     {
         ob::Planner::clear();
         last_.reset();
-        lastPath_.reset();
+        freeWaypoints();
     }
 
     template <int D>
@@ -133,7 +144,7 @@ namespace aoctomap::ompl_bridge
         if (goalState == nullptr)
             return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
 
-        lastPath_.reset();
+        freeWaypoints();
         last_ = planner_->plan(position(start), position(goalState), [&] { return ptc(); });
         switch (last_->status)
         {
@@ -158,10 +169,9 @@ namespace aoctomap::ompl_bridge
             si_->copyState(state, i + 1 == last_->path.size() ? goalState : start);
             if (i + 1 < last_->path.size())
                 position.set(state, last_->path[i]);
-            path->append(state);
-            si_->freeState(state);
+            path->append(state);  // the path keeps a copy
+            waypoints_.push_back(state);
         }
-        lastPath_ = path;
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
@@ -176,13 +186,10 @@ namespace aoctomap::ompl_bridge
         data.properties["refinements INTEGER"] = std::to_string(last_->refinements);
         data.properties["cells INTEGER"] = std::to_string(last_->cells);
         data.properties["grid_length REAL"] = std::to_string(last_->found() ? last_->gridLength : 0.0);
-        if (!lastPath_)
-            return;
         // The waypoints, each joined to the next.
-        const auto &states = lastPath_->getStates();
-        for (std::size_t i = 0; i < states.size(); ++i)
+        for (std::size_t i = 0; i < waypoints_.size(); ++i)
         {
-            data.addVertex(ob::PlannerDataVertex(states[i]));
+            data.addVertex(ob::PlannerDataVertex(waypoints_[i]));
             if (i > 0)
                 data.addEdge(static_cast<unsigned>(i - 1), static_cast<unsigned>(i));
         }

@@ -19,11 +19,11 @@
 #include "aoctomap/planning/grid_planner.h"
 
 #include <ompl/base/Planner.h>
-#include <ompl/geometric/PathGeometric.h>
 
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace aoctomap::ompl_bridge
 {
@@ -64,7 +64,10 @@ namespace aoctomap::ompl_bridge
         double inflation_ = -1;
         std::unique_ptr<GridPlanner<D>> planner_;
         std::optional<PlanResult<D>> last_;
-        std::shared_ptr<::ompl::geometric::PathGeometric> lastPath_;  ///< its states are the planner data's vertices
+        /// Copies of the last solution's states: the planner data's vertices, owned here until clear()
+        /// (the solution path itself may be simplified in place, freeing its states).
+        std::vector<::ompl::base::State *> waypoints_;
+        void freeWaypoints();
     };
 
     extern template class JpsPlanner<2>;
