@@ -74,9 +74,11 @@ namespace
             const Tally &t = tallies.at(names[i]);
             const int y = 60 + rowHeight * static_cast<int>(i);
             const double rate = t.runs ? static_cast<double>(t.solved) / t.runs : 0;
-            drawText(image, left - 10, y + 26, names[i], 18, {20, 20, 20}, TextAlign::Right);
+            // Benchmark prefixes the planners' names with "geometric_".
+            const std::string shown = names[i].substr(names[i].find('_') == std::string::npos ? 0 : names[i].find('_') + 1);
+            drawText(image, left - 10, y + 26, shown, 18, {20, 20, 20}, TextAlign::Right);
             image.fillRect(left, y + 8, left + static_cast<int>(rate * 500), y + rowHeight - 8,
-                           names[i] == "JPS" ? Rgb{30, 90, 220} : Rgb{150, 150, 160});
+                           shown == "JPS" ? Rgb{30, 90, 220} : Rgb{150, 150, 160});
             char text[160];
             std::snprintf(text, sizeof text, "%d/%d   %.2f ms   %.1f m", t.solved, t.runs, 1000 * median(t.times), median(t.lengths));
             drawText(image, left + 520, y + 26, text, 18, {20, 20, 20});
