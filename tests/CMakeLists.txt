@@ -44,3 +44,10 @@ aoctomap_add_test(test_plan_cli planning/test_plan_cli.cpp)
 add_dependencies(test_plan_cli aoctomap)
 aoctomap_add_test(test_search_cli search/test_movingai_cli.cpp)
 add_dependencies(test_search_cli aoctomap)
+
+# The OMPL benchmark's logs through OMPL's own statistics script (Debian package ompl-demos).
+if(TARGET ompl_benchmark_perlin AND EXISTS /usr/bin/ompl_benchmark_statistics)
+  add_test(NAME OmplBenchmark.LogsLoadIntoOmplBenchmarkStatistics
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ompl/benchmark_statistics.sh $<TARGET_FILE:ompl_benchmark_perlin>
+            ${CMAKE_BINARY_DIR}/test-tmp/ompl_benchmark)
+endif()
