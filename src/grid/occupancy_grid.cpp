@@ -90,19 +90,11 @@ namespace aoctomap
             const std::uint64_t upTo = hi == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (hi + 1)) - 1;
             return upTo & (~std::uint64_t{0} << lo);
         }
-
-        /// Calls visit(word index, mask) for the words covering x = lo..hi of a row of words.
-        template <typename Visit>
-        void forEachRowWord(int lo, int hi, Visit &&visit)
-        {
-            for (int word = lo >> 6; word <= hi >> 6; ++word)
-                visit(static_cast<std::size_t>(word),
-                      bitRange(word == lo >> 6 ? lo & 63 : 0, word == hi >> 6 ? hi & 63 : 63));
-        }
     }  // namespace
 
     template <int D>
-    void OccupancyGrid<D>::fillBox(Cell lo, Cell hi, bool value)
+    template <typename Visit>
+    void OccupancyGrid<D>::forEachWordIn(Cell lo, Cell hi, Visit &&visit) const
     {
         for (int axis = 0; axis < D; ++axis)
         {
@@ -114,30 +106,26 @@ namespace aoctomap
         Cell rowLo = lo, rowHi = hi;
         rowHi[0] = rowLo[0];
         forEachCellIn(rowLo, rowHi, [&](const Cell &row) {
-            std::uint64_t *words = words_.data() + rowOffset(row);
-            forEachRowWord(lo[0], hi[0], [&](std::size_t word, std::uint64_t mask) {
-                words[word] = value ? words[word] | mask : words[word] & ~mask;
-            });
+            const std::size_t offset = rowOffset(row);
+            for (int word = lo[0] >> 6; word <= hi[0] >> 6; ++word)
+                visit(offset + static_cast<std::size_t>(word),
+                      bitRange(word == lo[0] >> 6 ? lo[0] & 63 : 0, word == hi[0] >> 6 ? hi[0] & 63 : 63));
+        });
+    }
+
+    template <int D>
+    void OccupancyGrid<D>::fillBox(Cell lo, Cell hi, bool value)
+    {
+        forEachWordIn(lo, hi, [&](std::size_t word, std::uint64_t mask) {
+            words_[word] = value ? words_[word] | mask : words_[word] & ~mask;
         });
     }
 
     template <int D>
     bool OccupancyGrid<D>::anyOccupiedIn(Cell lo, Cell hi) const
     {
-        for (int axis = 0; axis < D; ++axis)
-        {
-            lo[axis] = std::max(lo[axis], 0);
-            hi[axis] = std::min(hi[axis], dims_[axis] - 1);
-            if (lo[axis] > hi[axis])
-                return false;
-        }
-        Cell rowLo = lo, rowHi = hi;
-        rowHi[0] = rowLo[0];
         bool any = false;
-        forEachCellIn(rowLo, rowHi, [&](const Cell &row) {
-            const std::uint64_t *words = words_.data() + rowOffset(row);
-            forEachRowWord(lo[0], hi[0], [&](std::size_t word, std::uint64_t mask) { any = any || (words[word] & mask); });
-        });
+        forEachWordIn(lo, hi, [&](std::size_t word, std::uint64_t mask) { any = any || (words_[word] & mask); });
         return any;
     }
 

@@ -139,6 +139,10 @@ namespace aoctomap
         }
 
     private:
+        /// Calls visit(index into words_, mask) for the words covering the inclusive box [lo, hi]
+        /// clipped to the grid, a row at a time (fillBox and anyOccupiedIn).
+        template <typename Visit>
+        void forEachWordIn(Cell lo, Cell hi, Visit &&visit) const;
         static int floorCell(double x, double origin, double s)
         {
             return static_cast<int>(std::clamp(std::floor((x - origin) / s), -2e9, 2e9));
