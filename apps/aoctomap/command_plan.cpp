@@ -32,31 +32,20 @@ namespace aoctomap::cli
         template <int D>
         int planOn(const PlanScene &scene, const po::variables_map &values)
         {
+            // The flags were checked before the scene was loaded (checkPlanFlags).
             const int levels = values["refine"].as<int>();
-            if (levels < 0 || levels > 12)
-                throw UsageError("--refine must lie in 0..12, not " + std::to_string(levels));
-            // On the Perlin maps the obstacles are samples about 0.1 m apart: a radius of 0.2 m makes
-            // them solid, and the paper maps the grid from the points alone.
-            const double radius = values.count("radius") ? values["radius"].as<double>() : scene.perlin ? 0.2 : 0.0;
-            if (!(radius >= 0) || !std::isfinite(radius))
-                throw UsageError("--radius must be finite and >= 0");
-            const std::string mapping = values["mapping"].as<std::string>();
-            if (mapping != "fixed" && mapping != "adaptive")
-                throw UsageError("--mapping must be fixed or adaptive, not '" + mapping + "'");
             if (!scene.start || !scene.goal)
                 throw UsageError("this scene has no default start and goal: give --start and --goal");
 
             GridPlannerOptions options;
-            options.mapping = mapping == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
-            options.radius = radius;
-            if (scene.perlin && !values.count("inflation"))
-                options.inflation = 0.0;
+            options.mapping = values["mapping"].as<std::string>() == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
+            // On the Perlin maps the obstacles are samples about 0.1 m apart: a radius of 0.2 m makes
+            // them solid, and the paper maps the grid from the points alone.
+            options.radius = values.count("radius") ? values["radius"].as<double>() : scene.perlin ? 0.2 : 0.0;
             if (values.count("inflation"))
-            {
                 options.inflation = values["inflation"].as<double>();
-                if (!(*options.inflation >= 0) || !std::isfinite(*options.inflation))
-                    throw UsageError("--inflation must be finite and >= 0");
-            }
+            else if (scene.perlin)
+                options.inflation = 0.0;
             options.maxRefinements = levels;
             options.shortcut = !values.count("no-shortcut");
             if (values.count("time-limit"))
@@ -65,10 +54,7 @@ namespace aoctomap::cli
             std::optional<AdaptiveTree<D>> tree;
             if (values.count("cell"))
             {
-                const double cell = values["cell"].as<double>();
-                if (!(cell > 0) || !std::isfinite(cell))
-                    throw UsageError("--cell must be finite and > 0");
-                CellSetup<D> setup = treeForCell<D>(scene.cloud, scene.region, cell, levels);
+                CellSetup<D> setup = treeForCell<D>(scene.cloud, scene.region, values["cell"].as<double>(), levels);
                 tree.emplace(std::move(setup.tree));
                 options.depth = setup.baseDepth;
             }
@@ -123,6 +109,29 @@ namespace aoctomap::cli
             std::cout << json.str() << "\n";
             return 0;
         }
+        /// The flags that do not depend on the scene, checked before it is loaded (a Perlin map
+        /// takes a while to generate).
+        void checkPlanFlags(const po::variables_map &values)
+        {
+            const int levels = values["refine"].as<int>();
+            if (levels < 0 || levels > 12)
+                throw UsageError("--refine must lie in 0..12, not " + std::to_string(levels));
+            const std::string mapping = values["mapping"].as<std::string>();
+            if (mapping != "fixed" && mapping != "adaptive")
+                throw UsageError("--mapping must be fixed or adaptive, not '" + mapping + "'");
+            const auto requireNonNegative = [&](const char *flag) {
+                if (values.count(flag) && (!(values[flag].as<double>() >= 0) || !std::isfinite(values[flag].as<double>())))
+                    throw UsageError(std::string("--") + flag + " must be finite and >= 0");
+            };
+            requireNonNegative("radius");
+            requireNonNegative("inflation");
+            if (values.count("cell") && (!(values["cell"].as<double>() > 0) || !std::isfinite(values["cell"].as<double>())))
+                throw UsageError("--cell must be finite and > 0");
+            if (values.count("time-limit") && !(values["time-limit"].as<double>() > 0))
+                throw UsageError("--time-limit must be > 0 seconds");
+            if (values.count("start") != values.count("goal"))
+                throw UsageError("give both --start and --goal, or neither");
+        }
     }  // namespace
 
     int commandPlan(const std::vector<std::string> &args)
@@ -154,15 +163,12 @@ namespace aoctomap::cli
             return 0;
         requireOneOf(values, {"cloud", "scene"});
         requireOneOf(values, {"cell", "mcr"});
-        if (values.count("time-limit") && !(values["time-limit"].as<double>() > 0))
-            throw UsageError("--time-limit must be > 0 seconds");
+        checkPlanFlags(values);
         const auto optional = [&](const char *name) {
             return values.count(name) ? std::optional<std::string>(values[name].as<std::string>()) : std::nullopt;
         };
         PlanScene scene = loadPlanScene(optional("cloud"), optional("scene"),
                                         values.count("dim") ? std::optional<int>(values["dim"].as<int>()) : std::nullopt);
-        if (values.count("start") != values.count("goal"))
-            throw UsageError("give both --start and --goal, or neither");
         if (values.count("start"))
         {
             scene.start = parsePoint("start", values["start"].as<std::string>(), scene.dim);

@@ -109,6 +109,9 @@ TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
     bad.maxRefinements = -2;
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
     bad = options;
+    bad.inflation = -0.5;
+    EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+    bad = options;
     bad.timeLimit = 0;
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
 }

@@ -36,8 +36,7 @@ namespace aoctomap
         {
             if (!(options.radius >= 0) || !std::isfinite(options.radius))
                 throw InvalidArgument("robot radius " + std::to_string(options.radius) + " must be finite and >= 0");
-            if (options.inflation && (!(*options.inflation >= 0) || !std::isfinite(*options.inflation)))
-                throw InvalidArgument("inflation " + std::to_string(*options.inflation) + " must be finite and >= 0");
+            // The inflation is checked where it is used, by PartitionedGrid.
             if (options.maxRefinements < 0)
                 throw InvalidArgument("max refinements " + std::to_string(options.maxRefinements) + " must be >= 0");
             if (!(options.minCellSize >= 0) || !std::isfinite(options.minCellSize))
