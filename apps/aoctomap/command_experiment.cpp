@@ -199,7 +199,8 @@ namespace aoctomap::cli
 
         void printTable(std::ostream &out, const std::vector<CellSummary> &rows, std::size_t maps, std::size_t unsolvable)
         {
-            out << "Perlin maps: " << maps << " (" << unsolvable << " without a path at s/8 are left out of each row)\n\n";
+            out << "Perlin maps: " << maps << " (" << unsolvable << " without a path at s/8 for the first s; each row leaves out "
+                << "the maps without a path at its own s/8)\n\n";
             out << "| cell s (m) | solvable | fixed | adaptive | adaptive+partition | fixed s/2 | fixed s/4 | partition misses "
                    "| grid length vs fixed | length vs fixed | length vs 0.25 m (median / max) | median ms fixed | "
                    "median ms adaptive+partition |\n";
