@@ -5,3 +5,6 @@ target_compile_definitions(bench_tree PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA
 add_executable(bench_grid_search bench_grid_search.cpp)
 target_link_libraries(bench_grid_search PRIVATE aoctomap::planners aoctomap::core aoctomap_warnings)
 target_compile_definitions(bench_grid_search PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}")
+add_executable(bench_downsampling bench_downsampling.cpp)
+target_link_libraries(bench_downsampling PRIVATE aoctomap::cgal aoctomap::core aoctomap_warnings)
+target_compile_definitions(bench_downsampling PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}")

@@ -22,6 +22,7 @@ add_library(aoctomap_core
   tree/adaptive_tree.cpp
   tree/tree_queries.cpp
   tree/tree_octomap.cpp
+  downsampling/baselines.cpp
 )
 add_library(aoctomap::core ALIAS aoctomap_core)
 set_target_properties(aoctomap_core PROPERTIES OUTPUT_NAME aoctomap_core EXPORT_NAME core)
@@ -31,13 +32,14 @@ target_link_libraries(aoctomap_core
   PUBLIC Eigen3::Eigen
   PRIVATE aoctomap_warnings liblzf::liblzf PNG::PNG Freetype::Freetype aoctomap_octomap TBB::tbb)
 
-# aoctomap::cgal: convex hulls. CGAL stays in this one small library, out of public headers: it is
-# slow to compile and adds -frounding-math to every file of a target that links it.
-add_library(aoctomap_cgal geometry/convex_hull.cpp)
+# aoctomap::cgal: convex hulls and the downsampling built on them. CGAL stays in this small library,
+# out of public headers: it is slow to compile and adds -frounding-math to every file of a target
+# that links it.
+add_library(aoctomap_cgal geometry/convex_hull.cpp downsampling/hull_downsampling.cpp)
 add_library(aoctomap::cgal ALIAS aoctomap_cgal)
 set_target_properties(aoctomap_cgal PROPERTIES OUTPUT_NAME aoctomap_cgal EXPORT_NAME cgal)
 target_include_directories(aoctomap_cgal
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aoctomap_cgal
   PUBLIC aoctomap_core
-  PRIVATE CGAL::CGAL aoctomap_warnings)
+  PRIVATE CGAL::CGAL TBB::tbb aoctomap_warnings)

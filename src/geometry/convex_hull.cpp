@@ -1,19 +1,27 @@
 // Convex hulls with CGAL's exact predicates. CGAL's hull functions return degenerate input in
 // another shape (segment, triangle, polygon), and convex_hull_3's triangle-soup output for coplanar
 // input has out-of-range indices. So the affine dimension is found first with exact predicates and
-// lower-dimensional inputs go to a 2D hull in their own plane. CGAL does not promise that
-// convex_hull_3 keeps no point of a hull facet's or edge's interior as a vertex, and callers rely
-// on extreme points only, so the 3D triangulation is checked vertex by vertex (a few predicates per
-// vertex, cheap next to the hull itself).
+// lower-dimensional inputs go to CGAL's 2D hull in their own plane.
+//
+// The 3D hull is built here, beneath-beyond on CGAL's exact orientation predicate, rather than by
+// CGAL::convex_hull_3: on the small sets a tree leaf holds, convex_hull_3 costs 13 us (triangle
+// soup) to 25 us (Surface_mesh) for 12 points, which is most of a downsampling budget, and its
+// triangle-soup output drops a true vertex of some nearly coplanar inputs (five points of a
+// cuboid face, within 1e-17 of a plane). The incremental hull tests each new point against every
+// current face, O(n h) for n points and h hull vertices, which is what small sets want. Points on
+// a face's plane count as beneath it, so the surface may keep vertices that end inside a flat
+// facet or on an edge; callers want extreme points only, so each vertex is checked (a few
+// predicates per vertex).
 
 #include "aoctomap/geometry/convex_hull.h"
 
 #include "aoctomap/error.h"
 
+#include "extremal_hull_interior.h"
+
 #include <CGAL/Convex_hull_traits_adapter_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
-#include <CGAL/convex_hull_3.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
@@ -148,70 +156,145 @@ namespace aoctomap
             return false;
         }
 
-        /// Makes consistently oriented hull triangles counter-clockwise seen from outside. CGAL's
-        /// triangle-soup output is consistent but, for a bare tetrahedron, inward.
-        void orientOutward(const std::vector<CgalPoint3> &vertices, std::vector<Triangle> &triangles)
+        /// The position of the first point after `first` that is not collinear with pts[0] and
+        /// pts[1], and of the first after that not coplanar with the three; pts.size() where none.
+        /// pts[0] != pts[1] (the points are distinct).
+        std::array<std::size_t, 2> affineBasis(const std::vector<CgalPoint3> &pts)
         {
-            const Triangle &first = triangles.front();
-            for (const CgalPoint3 &p : vertices)
-            {
-                const CGAL::Orientation side =
-                    CGAL::orientation(vertices[first[0]], vertices[first[1]], vertices[first[2]], p);
-                if (side == CGAL::COPLANAR)
-                    continue;
-                // Every other hull point is on the inner side, where orientation() is negative.
-                if (side == CGAL::POSITIVE)
-                    for (Triangle &tri : triangles)
-                        std::swap(tri[1], tri[2]);
-                return;
-            }
+            const std::size_t n = pts.size();
+            std::size_t third = 2;
+            while (third < n && CGAL::collinear(pts[0], pts[1], pts[third]))
+                ++third;
+            std::size_t fourth = third + 1;
+            while (fourth < n && CGAL::coplanar(pts[0], pts[1], pts[third], pts[fourth]))
+                ++fourth;
+            return {third, std::min(fourth, n)};
         }
 
-        /// Hull of distinct points spanning 3D. Returns the positions in pts of the extreme points
-        /// and, if wanted, the triangles over exactly those points (as positions in pts).
-        std::vector<std::size_t> extremePoints3(const std::vector<CgalPoint3> &pts, std::vector<Triangle> *mesh)
+        /// Beneath-beyond hull of distinct points whose positions 0, 1, third and fourth span a
+        /// tetrahedron: triangles over positions in pts, counter-clockwise seen from outside.
+        std::vector<Triangle> incrementalHull3(const std::vector<CgalPoint3> &pts, std::size_t third, std::size_t fourth)
         {
-            std::vector<CgalPoint3> hullPoints;
-            std::vector<Triangle> hullTriangles;
-            CGAL::convex_hull_3(pts.begin(), pts.end(), hullPoints, hullTriangles);
-
-            std::vector<std::vector<std::size_t>> incident(hullPoints.size());
-            for (std::size_t t = 0; t < hullTriangles.size(); ++t)
-                for (std::size_t v : hullTriangles[t])
-                    incident[v].push_back(t);
-
-            // pts is sorted lexicographically (distinctPoints), and CGAL's lexicographic order on
-            // points is the same, so a hull vertex maps back by binary search.
-            std::vector<std::size_t> positionOf(hullPoints.size());
-            std::vector<std::size_t> extreme;
-            for (std::size_t v = 0; v < hullPoints.size(); ++v)
+            const std::array<std::size_t, 4> simplex{0, 1, third, fourth};
+            std::vector<Triangle> faces;
+            for (int skipped = 0; skipped < 4; ++skipped)
             {
-                positionOf[v] = static_cast<std::size_t>(
-                    std::lower_bound(pts.begin(), pts.end(), hullPoints[v]) - pts.begin());
-                if (isExtremeVertex(hullPoints, hullTriangles, incident[v]))
-                    extreme.push_back(positionOf[v]);
+                Triangle face{};
+                int k = 0;
+                for (int v = 0; v < 4; ++v)
+                    if (v != skipped)
+                        face[k++] = simplex[v];
+                // Outward: the opposite corner on the negative side.
+                if (CGAL::orientation(pts[face[0]], pts[face[1]], pts[face[2]], pts[simplex[skipped]]) ==
+                    CGAL::POSITIVE)
+                    std::swap(face[1], face[2]);
+                faces.push_back(face);
             }
+
+            // Insertion order: the axis-extremal points first, so that the hull soon holds most of
+            // the set and the remaining points are rejected early; points inside the hull of the
+            // extremal points cannot be vertices and are never inserted.
+            std::vector<std::size_t> extremal;
+            geometry_detail::axisExtremalPositions<3>(pts, extremal);
+            std::vector<CgalPoint3> extremalPoints;
+            for (std::size_t position : extremal)
+                extremalPoints.push_back(pts[position]);
+            const geometry_detail::ExtremalHullInterior<3> interior(extremalPoints);
+            std::vector<char> queued(pts.size(), 0);
+            for (std::size_t position : simplex)
+                queued[position] = 1;
+            std::vector<std::size_t> order;
+            order.reserve(pts.size());
+            for (std::size_t position : extremal)
+                if (!queued[position])
+                {
+                    queued[position] = 1;
+                    order.push_back(position);
+                }
+            for (std::size_t position = 0; position < pts.size(); ++position)
+                if (!queued[position] && !interior.contains(pts[position]))
+                    order.push_back(position);
+
+            std::vector<char> visible;
+            std::vector<std::array<std::size_t, 2>> horizon;
+            for (std::size_t q : order)
+            {
+                visible.assign(faces.size(), 0);
+                bool any = false;
+                for (std::size_t f = 0; f < faces.size(); ++f)
+                {
+                    const Triangle &t = faces[f];
+                    visible[f] = CGAL::orientation(pts[t[0]], pts[t[1]], pts[t[2]], pts[q]) == CGAL::POSITIVE;
+                    any |= visible[f] != 0;
+                }
+                if (!any)
+                    continue;  // in the closed hull: not a vertex of it
+                // The horizon: edges of visible faces whose opposite edge is on a face not visible.
+                horizon.clear();
+                for (std::size_t f = 0; f < faces.size(); ++f)
+                {
+                    if (!visible[f])
+                        continue;
+                    for (int e = 0; e < 3; ++e)
+                    {
+                        const std::size_t u = faces[f][e], v = faces[f][(e + 1) % 3];
+                        bool inner = false;
+                        for (std::size_t g = 0; g < faces.size() && !inner; ++g)
+                            if (visible[g] && g != f)
+                                for (int h = 0; h < 3 && !inner; ++h)
+                                    inner = faces[g][h] == v && faces[g][(h + 1) % 3] == u;
+                        if (!inner)
+                            horizon.push_back({u, v});
+                    }
+                }
+                std::size_t alive = 0;
+                for (std::size_t f = 0; f < faces.size(); ++f)
+                    if (!visible[f])
+                        faces[alive++] = faces[f];
+                faces.resize(alive);
+                // A visible face u, v, w turned outward; u, v, q keeps its orientation.
+                for (const auto &[u, v] : horizon)
+                    faces.push_back({u, v, q});
+            }
+            return faces;
+        }
+
+        /// Hull of distinct points spanning 3D, with the affine basis of affineBasis(). Returns the
+        /// positions in pts of the extreme points, ascending, and, if wanted, the triangles over
+        /// exactly those points (as positions in pts).
+        std::vector<std::size_t> extremePoints3(const std::vector<CgalPoint3> &pts, std::size_t third,
+                                                std::size_t fourth, std::vector<Triangle> *mesh)
+        {
+            const std::vector<Triangle> faces = incrementalHull3(pts, third, fourth);
+            std::vector<std::vector<std::size_t>> incident(pts.size());
+            for (std::size_t t = 0; t < faces.size(); ++t)
+                for (std::size_t v : faces[t])
+                    incident[v].push_back(t);
+            std::vector<std::size_t> extreme;
+            for (std::size_t v = 0; v < pts.size(); ++v)
+                if (!incident[v].empty() && isExtremeVertex(pts, faces, incident[v]))
+                    extreme.push_back(v);
             if (mesh == nullptr)
                 return extreme;
 
-            if (extreme.size() == hullPoints.size())
+            std::size_t used = 0;
+            for (const auto &list : incident)
+                used += list.empty() ? 0 : 1;
+            if (extreme.size() == used)
             {
-                orientOutward(hullPoints, hullTriangles);
-                mesh->clear();
-                for (const Triangle &tri : hullTriangles)
-                    mesh->push_back({positionOf[tri[0]], positionOf[tri[1]], positionOf[tri[2]]});
+                *mesh = faces;
                 return extreme;
             }
-            // Some triangulation vertices were not extreme: the hull of the extreme points alone has
-            // the same surface and only extreme vertices (no three of them are collinear, so no
+            // Some surface vertices were not extreme: the hull of the extreme points alone has the
+            // same surface and only extreme vertices (no three of them are collinear, so no
             // triangle is degenerate either).
-            std::sort(extreme.begin(), extreme.end());
             std::vector<CgalPoint3> extremePts;
             extremePts.reserve(extreme.size());
             for (std::size_t position : extreme)
                 extremePts.push_back(pts[position]);
+            const auto [t3, t4] = affineBasis(extremePts);
             std::vector<Triangle> triangles;
-            extremePoints3(extremePts, &triangles);
+            extremePoints3(extremePts, t3, t4, &triangles);
             mesh->clear();
             for (const Triangle &tri : triangles)
                 mesh->push_back({extreme[tri[0]], extreme[tri[1]], extreme[tri[2]]});
@@ -235,14 +318,9 @@ namespace aoctomap
                 pts.emplace_back(points[index].x(), points[index].y(), points[index].z());
 
             // Affine dimension with exact predicates: pts[0] != pts[1] as the points are distinct.
-            std::size_t third = 2;
-            while (third < n && CGAL::collinear(pts[0], pts[1], pts[third]))
-                ++third;
+            const auto [third, fourth] = affineBasis(pts);
             if (third == n)
                 return toInputIndices({0, n - 1}, distinct);
-            std::size_t fourth = third + 1;
-            while (fourth < n && CGAL::coplanar(pts[0], pts[1], pts[third], pts[fourth]))
-                ++fourth;
 
             if (fourth == n)
             {
@@ -267,7 +345,8 @@ namespace aoctomap
             }
 
             std::vector<Triangle> mesh;
-            const std::vector<std::size_t> extreme = extremePoints3(pts, triangles != nullptr ? &mesh : nullptr);
+            const std::vector<std::size_t> extreme =
+                extremePoints3(pts, third, fourth, triangles != nullptr ? &mesh : nullptr);
             std::vector<std::size_t> indices = toInputIndices(extreme, distinct);
             if (triangles != nullptr)
             {

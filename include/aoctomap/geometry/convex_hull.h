@@ -21,16 +21,18 @@ namespace aoctomap
     std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector2d> points);
     std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector3d> points);
 
-    /// Triangulated surface of a 3D convex hull.
-    struct HullMesh
+    /// A triangle mesh: vertices and index triples, counter-clockwise seen from outside
+    /// (right-hand normals point out).
+    struct TriangleMesh
     {
-        /// The extreme points, in the order of convexHullVertices(): vertices[k] is
-        /// points[convexHullVertices(points)[k]].
         std::vector<Eigen::Vector3d> vertices;
-        /// Indices into vertices, counter-clockwise seen from outside (right-hand normals point
-        /// out). Every vertex is used by at least one triangle.
         std::vector<std::array<int, 3>> triangles;
     };
+
+    /// Triangulated surface of a 3D convex hull: vertices are the extreme points in the order of
+    /// convexHullVertices() (vertices[k] is points[convexHullVertices(points)[k]]), and every
+    /// vertex is used by at least one triangle.
+    using HullMesh = TriangleMesh;
 
     /// The hull surface of points. When the points do not span 3D (all coplanar, collinear or
     /// identical, or none) the hull has no volume: triangles is empty and vertices still holds the

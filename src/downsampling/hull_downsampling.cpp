@@ -1,0 +1,192 @@
+// Algorithm 3 per leaf, leaves in parallel.
+
+#include "aoctomap/downsampling/hull_downsampling.h"
+
+#include "aoctomap/error.h"
+
+#include "../geometry/extremal_hull_interior.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <string>
+
+namespace aoctomap
+{
+    namespace
+    {
+        using geometry_detail::CgalPoint;
+        using geometry_detail::ExtremalHullInterior;
+        using geometry_detail::toCgal;
+
+        template <int D>
+        using Vector = Eigen::Matrix<double, D, 1>;
+
+        /// Buffers of one worker, reused from leaf to leaf.
+        template <int D>
+        struct LeafScratch
+        {
+            std::vector<CgalPoint<D>> cgalPoints, extremal;
+            std::vector<std::size_t> extremalPositions;
+            std::array<std::vector<Vector<D>>, (1 << D)> groupPoints;
+            std::array<std::vector<std::size_t>, (1 << D)> groupPositions;
+            std::vector<std::size_t> kept;
+        };
+
+        template <int D>
+        void keepLeafHullPoints(std::span<const Vector<D>> points, const Vector<D> &centre, LeafScratch<D> &scratch)
+        {
+            scratch.kept.clear();
+            const std::size_t n = points.size();
+            if (n <= 1)
+            {
+                if (n == 1)
+                    scratch.kept.push_back(0);
+                return;
+            }
+
+            // Step 1: the extremal points along each axis, the first one on ties.
+            scratch.cgalPoints.clear();
+            for (const Vector<D> &p : points)
+                scratch.cgalPoints.push_back(toCgal<D>(p));
+            geometry_detail::axisExtremalPositions<D>(scratch.cgalPoints, scratch.extremalPositions);
+            scratch.extremal.clear();
+            for (std::size_t position : scratch.extremalPositions)
+                scratch.extremal.push_back(scratch.cgalPoints[position]);
+
+            // Steps 2 and 3: drop the interior of conv(E), group the rest by the sides of the centre.
+            const ExtremalHullInterior<D> interior(scratch.extremal);
+            for (int g = 0; g < (1 << D); ++g)
+            {
+                scratch.groupPoints[g].clear();
+                scratch.groupPositions[g].clear();
+            }
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (interior.contains(scratch.cgalPoints[i]))
+                    continue;
+                int group = 0;
+                for (int axis = 0; axis < D; ++axis)
+                    group |= (points[i][axis] >= centre[axis] ? 1 : 0) << axis;
+                scratch.groupPoints[group].push_back(points[i]);
+                scratch.groupPositions[group].push_back(i);
+            }
+
+            // Step 4: the hull vertices of every group.
+            for (int g = 0; g < (1 << D); ++g)
+            {
+                if (scratch.groupPoints[g].empty())
+                    continue;
+                const std::span<const Vector<D>> group(scratch.groupPoints[g]);
+                for (std::size_t vertex : convexHullVertices(group))
+                    scratch.kept.push_back(scratch.groupPositions[g][vertex]);
+            }
+            std::sort(scratch.kept.begin(), scratch.kept.end());
+        }
+
+        /// Leaves per task: enough work to amortise scheduling, and a fixed cut so that the output
+        /// order is the same for any number of threads.
+        constexpr std::size_t kLeavesPerChunk = 64;
+
+        struct ChunkOutput
+        {
+            std::vector<std::uint32_t> kept;
+            TriangleMesh mesh;
+        };
+
+        void appendMesh(const TriangleMesh &part, TriangleMesh &mesh)
+        {
+            const int offset = static_cast<int>(mesh.vertices.size());
+            mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
+            for (const auto &t : part.triangles)
+                mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+        }
+    }  // namespace
+
+    template <int D>
+    std::vector<std::size_t> leafHullPoints(std::span<const Vector<D>> points, const Vector<D> &centre)
+    {
+        for (std::size_t i = 0; i < points.size(); ++i)
+            if (!points[i].allFinite())
+                throw InvalidArgument("leafHullPoints: point " + std::to_string(i) + " has a non-finite coordinate");
+        if (!centre.allFinite())
+            throw InvalidArgument("leafHullPoints: the centre has a non-finite coordinate");
+        LeafScratch<D> scratch;
+        keepLeafHullPoints<D>(points, centre, scratch);
+        return scratch.kept;
+    }
+
+    template <int D>
+    HullDownsampleResult hullDownsample(const AdaptiveTree<D> &tree, const HullDownsampleOptions &options)
+    {
+        if (options.threads < 0)
+            throw InvalidArgument("hullDownsample: threads " + std::to_string(options.threads) +
+                                  ": expected 0 (every core) or a positive count");
+        if (options.meshes && D != 3)
+            throw InvalidArgument("hullDownsample: meshes are hull surfaces, which need a 3D tree");
+
+        std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
+        leaves.reserve(tree.leafCount());
+        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) { leaves.push_back(leaf); });
+        const std::size_t chunks = (leaves.size() + kLeavesPerChunk - 1) / kLeavesPerChunk;
+        std::vector<ChunkOutput> outputs(chunks);
+
+        const auto runChunk = [&](std::size_t chunk)
+        {
+            LeafScratch<D> scratch;
+            std::vector<Eigen::Vector3d> meshPoints;
+            ChunkOutput &out = outputs[chunk];
+            const std::size_t last = std::min(leaves.size(), (chunk + 1) * kLeavesPerChunk);
+            for (std::size_t l = chunk * kLeavesPerChunk; l < last; ++l)
+            {
+                const auto leaf = leaves[l];
+                const std::span<const Vector<D>> points = tree.leafPoints(leaf);
+                const std::span<const std::uint32_t> inputIndex = tree.leafInputIndices(leaf);
+                keepLeafHullPoints<D>(points, tree.splitBoundary(leaf).center(), scratch);
+                const std::size_t first = out.kept.size();
+                for (std::size_t position : scratch.kept)
+                    out.kept.push_back(inputIndex[position]);
+                std::sort(out.kept.begin() + static_cast<std::ptrdiff_t>(first), out.kept.end());
+                if constexpr (D == 3)
+                    if (options.meshes)
+                    {
+                        meshPoints.clear();
+                        for (std::size_t position : scratch.kept)
+                            meshPoints.push_back(points[position]);
+                        appendMesh(convexHullMesh(meshPoints), out.mesh);
+                    }
+            }
+        };
+
+        tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
+        arena.execute(
+            [&]
+            {
+                tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
+                                  [&](const tbb::blocked_range<std::size_t> &range)
+                                  {
+                                      for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk)
+                                          runChunk(chunk);
+                                  });
+            });
+
+        HullDownsampleResult result;
+        std::size_t total = 0;
+        for (const ChunkOutput &out : outputs)
+            total += out.kept.size();
+        result.kept.reserve(total);
+        for (const ChunkOutput &out : outputs)
+        {
+            result.kept.insert(result.kept.end(), out.kept.begin(), out.kept.end());
+            appendMesh(out.mesh, result.mesh);
+        }
+        return result;
+    }
+
+    template HullDownsampleResult hullDownsample<2>(const AdaptiveTree<2> &, const HullDownsampleOptions &);
+    template HullDownsampleResult hullDownsample<3>(const AdaptiveTree<3> &, const HullDownsampleOptions &);
+    template std::vector<std::size_t> leafHullPoints<2>(std::span<const Eigen::Vector2d>, const Eigen::Vector2d &);
+    template std::vector<std::size_t> leafHullPoints<3>(std::span<const Eigen::Vector3d>, const Eigen::Vector3d &);
+}  // namespace aoctomap
