@@ -8,8 +8,9 @@ add_executable(aoctomap
   aoctomap/command_movingai.cpp
   aoctomap/command_plan.cpp
   aoctomap/command_experiment.cpp
+  aoctomap/command_downsample.cpp
   aoctomap/plan_scene.cpp
   aoctomap/pictures.cpp
 )
 target_link_libraries(aoctomap PRIVATE aoctomap::core Boost::program_options aoctomap_warnings)
-target_link_libraries(aoctomap PRIVATE aoctomap::planners)
+target_link_libraries(aoctomap PRIVATE aoctomap::planners aoctomap::cgal)

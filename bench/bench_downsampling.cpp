@@ -1,14 +1,15 @@
 // The paper's downsampling tables.
 //  1. Scaling: time and retention of the hull method at depth 7 for 100k..900k points (seeded
-//     random subsets of the shapes scene, like the paper's growing clouds), beside the voxel-grid
+//     random subsets of the 1.2M-point Perlin map, the paper's map), beside the voxel-grid
 //     centroid filter of the same tree and the voxel grid at the hull's retention. Times are from
 //     the cloud: the tree build is part of every method's time, and is also shown alone.
 //  2. Quality at matched retention on Perlin maps, the shapes scene and the real scans: the hull
 //     method against the voxel grid (leaf size bisected to keep as many points) and random
 //     sampling: Chamfer and Hausdorff distances to the original, and the occupancy cells that
 //     changed at the leaf size and at a planning cell size.
-// Usage: bench_downsampling [--data DIR] [--csv PREFIX] [--repeats N] [--threads T] [--quick]
-// Writes PREFIX_scaling.csv and PREFIX_quality.csv.
+// Usage: bench_downsampling [--data DIR] [--csv PREFIX] [--png FILE] [--repeats N] [--threads T] [--quick]
+// Writes PREFIX_scaling.csv and PREFIX_quality.csv, and with --png the original / voxel grid / hull
+// picture of a window of the Perlin map.
 
 #include "bench_common.h"
 
@@ -16,11 +17,15 @@
 #include "aoctomap/downsampling/hull_downsampling.h"
 #include "aoctomap/grid/grid_mapping.h"
 #include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/render/image.h"
+#include "aoctomap/render/text.h"
 #include "aoctomap/scenes/perlin_map.h"
 #include "aoctomap/scenes/shapes_scene.h"
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <tuple>
 #include <filesystem>
 #include <iostream>
 
@@ -30,29 +35,32 @@ namespace
 {
     constexpr int kDepth = 7;
 
+    template <int D>
+    using Tree = AdaptiveTree<D>;
+
+    /// The voxel edge whose centroid filter keeps about `target` points (bisection on the edge:
+    /// the count falls as the edge grows).
+    template <int D>
+    double voxelLeafFor(const PointCloud &cloud, std::size_t target)
+    {
+        const Box3 box = cloud.bounds();
+        const double extent = (box.max - box.min).head<D>().maxCoeff();
+        double lo = 1e-4 * extent, hi = extent;
+        for (int step = 0; step < 40 && hi / lo > 1.002; ++step)
+        {
+            const double mid = std::sqrt(lo * hi);
+            (Tree<D>(cloud, TreeResolution::leafSize(mid)).leafCount() > target ? lo : hi) = mid;
+        }
+        return std::sqrt(lo * hi);
+    }
+
     struct ScalingRow
     {
         std::size_t points;
         double buildMs, hullMs, hullRetention, voxelMs, voxelRetention, matchedVoxelMs, matchedVoxelLeaf;
     };
 
-    /// The voxel edge whose centroid filter keeps about `target` points (bisection on the edge,
-    /// the count falls as the edge grows).
-    double voxelLeafFor(const PointCloud &cloud, std::size_t target)
-    {
-        const Box3 box = cloud.bounds();
-        double lo = 1e-4 * (box.max - box.min).maxCoeff(), hi = (box.max - box.min).maxCoeff();
-        for (int step = 0; step < 40; ++step)
-        {
-            const double mid = std::sqrt(lo * hi);
-            const AdaptiveTree<3> tree(cloud, TreeResolution::leafSize(mid));
-            (tree.leafCount() > target ? lo : hi) = mid;
-            if (hi / lo < 1.001)
-                break;
-        }
-        return std::sqrt(lo * hi);
-    }
-
+    template <int D>
     ScalingRow measureScaling(const PointCloud &cloud, int repeats, int threads)
     {
         ScalingRow row{cloud.size(), 0, 0, 0, 0, 0, 0, 0};
@@ -62,26 +70,26 @@ namespace
         std::size_t kept = 0, voxels = 0;
         for (int r = 0; r < repeats; ++r)
         {
-            build.push_back(bench::timeMs([&] { const AdaptiveTree<3> tree(cloud, TreeResolution::depth(kDepth)); }));
+            build.push_back(bench::timeMs([&] { const Tree<D> tree(cloud, TreeResolution::depth(kDepth)); }));
             hull.push_back(bench::timeMs(
                 [&]
                 {
-                    const AdaptiveTree<3> tree(cloud, TreeResolution::depth(kDepth));
+                    const Tree<D> tree(cloud, TreeResolution::depth(kDepth));
                     kept = hullDownsample(tree, options).kept.size();
                 }));
             voxel.push_back(bench::timeMs(
                 [&]
                 {
-                    const AdaptiveTree<3> tree(cloud, TreeResolution::depth(kDepth));
+                    const Tree<D> tree(cloud, TreeResolution::depth(kDepth));
                     voxels = voxelGridDownsample(tree, cloud).size();
                 }));
         }
-        row.matchedVoxelLeaf = voxelLeafFor(cloud, kept);
+        row.matchedVoxelLeaf = voxelLeafFor<D>(cloud, kept);
         for (int r = 0; r < repeats; ++r)
             matched.push_back(bench::timeMs(
                 [&]
                 {
-                    const AdaptiveTree<3> tree(cloud, TreeResolution::leafSize(row.matchedVoxelLeaf));
+                    const Tree<D> tree(cloud, TreeResolution::leafSize(row.matchedVoxelLeaf));
                     voxelGridDownsample(tree, cloud);
                 }));
         row.buildMs = bench::median(build);
@@ -92,11 +100,120 @@ namespace
         row.voxelRetention = static_cast<double>(voxels) / static_cast<double>(cloud.size());
         return row;
     }
+
+    struct Scene
+    {
+        std::string name;
+        PointCloud cloud;
+        int dim;
+        double planningCell;
+    };
+
+    struct MethodQuality
+    {
+        std::size_t kept = 0;
+        double ms = 0;
+        CloudDistances distances;
+        /// Occupied cells of the original lost and cells newly occupied, at the leaf size and
+        /// at the planning cell size.
+        std::size_t leafLost = 0, leafAdded = 0, planLost = 0, planAdded = 0;
+    };
+
+    struct QualityRow
+    {
+        std::string scene;
+        int dim;
+        std::size_t points;
+        double leafSize, planningCell, voxelLeaf;
+        std::size_t leafCells, planCells;
+        MethodQuality hull, voxel, random;
+    };
+
+    template <int D>
+    std::pair<std::size_t, std::size_t> occupancyChange(const Tree<D> &tree, const PointCloud &sample, double cell)
+    {
+        OccupancyGrid<D> before = emptyGridOver<D>(tree.domain(), cell);
+        OccupancyGrid<D> after = before;
+        mapFixed(tree, 0.0, before);
+        mapFixed(Tree<D>(sample, TreeResolution::depth(tree.depth()), tree.domain()), 0.0, after);
+        std::size_t lost = 0, added = 0;
+        for (std::size_t i = 0; i < before.cellCount(); ++i)
+        {
+            const auto cell = before.cellAt(i);
+            lost += before.occupied(cell) && !after.occupied(cell) ? 1 : 0;
+            added += after.occupied(cell) && !before.occupied(cell) ? 1 : 0;
+        }
+        return {lost, added};
+    }
+
+    template <int D>
+    void fillQuality(const Scene &scene, const Tree<D> &tree, const PointCloud &sample, MethodQuality &q)
+    {
+        q.kept = sample.size();
+        q.distances = cloudDistances(scene.cloud, sample);
+        std::tie(q.leafLost, q.leafAdded) = occupancyChange<D>(tree, sample, tree.leafSize());
+        std::tie(q.planLost, q.planAdded) = occupancyChange<D>(tree, sample, scene.planningCell);
+    }
+
+    template <int D>
+    QualityRow measureQuality(const Scene &scene, int threads)
+    {
+        QualityRow row{scene.name, D, scene.cloud.size(), 0, scene.planningCell, 0, 0, 0, {}, {}, {}};
+        const Tree<D> tree(scene.cloud, TreeResolution::depth(kDepth));
+        row.leafSize = tree.leafSize();
+        {
+            OccupancyGrid<D> grid = emptyGridOver<D>(tree.domain(), tree.leafSize());
+            mapFixed(tree, 0.0, grid);
+            row.leafCells = grid.occupiedCount();
+            OccupancyGrid<D> plan = emptyGridOver<D>(tree.domain(), scene.planningCell);
+            mapFixed(tree, 0.0, plan);
+            row.planCells = plan.occupiedCount();
+        }
+        HullDownsampleOptions options;
+        options.threads = threads;
+        HullDownsampleResult hull;
+        row.hull.ms = bench::timeMs([&] { hull = hullDownsample(Tree<D>(scene.cloud, TreeResolution::depth(kDepth)), options); });
+        fillQuality<D>(scene, tree, selectPoints(scene.cloud, hull.kept), row.hull);
+
+        row.voxelLeaf = voxelLeafFor<D>(scene.cloud, hull.kept.size());
+        PointCloud voxels;
+        row.voxel.ms = bench::timeMs(
+            [&] { voxels = voxelGridDownsample(Tree<D>(scene.cloud, TreeResolution::leafSize(row.voxelLeaf)), scene.cloud); });
+        fillQuality<D>(scene, tree, voxels, row.voxel);
+
+        std::vector<std::uint32_t> picked;
+        row.random.ms = bench::timeMs([&] { picked = randomSample(scene.cloud.size(), hull.kept.size(), 1); });
+        fillQuality<D>(scene, tree, selectPoints(scene.cloud, picked), row.random);
+        return row;
+    }
+
+    /// Three panels of a window of a 2D scene: the original points, the voxel grid and the hull
+    /// method at the same retention, each point a dot.
+    void writeComparisonPng(const std::vector<const PointCloud *> &clouds,
+                            const std::vector<std::string> &titles, const Box3 &window, const std::string &path)
+    {
+        const int panel = 700, gap = 12, titleHeight = 44;
+        const WorldView view(window, panel, 0);
+        Image image(static_cast<int>(clouds.size()) * (view.width() + gap) - gap, view.height() + titleHeight);
+        for (std::size_t k = 0; k < clouds.size(); ++k)
+        {
+            const int x0 = static_cast<int>(k) * (view.width() + gap);
+            image.fillRect(x0, titleHeight, x0 + view.width() - 1, titleHeight + view.height() - 1, {246, 246, 246});
+            for (const Point3 &p : clouds[k]->points)
+            {
+                if (p.x() < window.min.x() || p.x() > window.max.x() || p.y() < window.min.y() || p.y() > window.max.y())
+                    continue;
+                image.fillCircle(x0 + view.px(p.x()), titleHeight + view.py(p.y()), 1.6, {30, 60, 120});
+            }
+            drawText(image, x0 + view.width() / 2.0, 30, titles[k], 22, {0, 0, 0}, TextAlign::Centre);
+        }
+        image.writePng(path);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::string data = AOCTOMAP_DATA_DIR, csvPrefix;
+    std::string data = AOCTOMAP_DATA_DIR, csvPrefix, png;
     int repeats = 5, threads = 2;
     bool quick = false;
     for (int i = 1; i < argc; ++i)
@@ -108,36 +225,128 @@ int main(int argc, char **argv)
             data = argv[++i];
         else if (i + 1 < argc && flag == "--csv")
             csvPrefix = argv[++i];
+        else if (i + 1 < argc && flag == "--png")
+            png = argv[++i];
         else if (i + 1 < argc && flag == "--repeats")
             repeats = std::max(1, std::atoi(argv[++i]));
         else if (i + 1 < argc && flag == "--threads")
             threads = std::max(0, std::atoi(argv[++i]));
         else
         {
-            std::cerr << "usage: bench_downsampling [--data DIR] [--csv PREFIX] [--repeats N] [--threads T] [--quick]\n";
+            std::cerr << "usage: bench_downsampling [--data DIR] [--csv PREFIX] [--png FILE] [--repeats N] [--threads T] "
+                         "[--quick]\n";
             return 2;
         }
     }
     std::cout << "machine: " << bench::machineName() << ", hull threads " << threads << "\n\n";
 
-    // 1. Scaling on subsets of the shapes scene.
-    ShapesSceneOptions shapes;
-    shapes.spacing = 0.045;
-    const PointCloud scene = generateShapesScene(shapes);
+    // 1. Scaling on seeded subsets of the 1.2M-point Perlin map (2D, the paper's map).
+    PerlinMapOptions perlinOptions;
+    const PerlinMap perlin(perlinOptions);
+    const PointCloud perlinCloud = perlin.samplePoints();
     std::vector<ScalingRow> scaling;
-    std::printf("Scaling, depth %d, shapes scene subsets (%zu points in all); times from the cloud, medians of %d\n",
-                kDepth, scene.size(), repeats);
+    std::printf("Scaling, depth %d, subsets of the Perlin map (%zu points); times from the cloud, medians of %d\n", kDepth,
+                perlinCloud.size(), repeats);
     std::printf("%8s %9s %9s %8s %9s %8s %11s %11s %10s\n", "points", "build ms", "hull ms", "kept %", "voxel ms", "kept %",
                 "matched ms", "matched s", "hull/match");
-    for (std::size_t n = 100000; n <= 900000 && n <= scene.size(); n += quick ? 400000 : 100000)
+    for (std::size_t n = 100000; n <= 900000; n += quick ? 400000 : 100000)
     {
-        const PointCloud cloud = selectPoints(scene, randomSample(scene.size(), n, n));
-        const ScalingRow row = measureScaling(cloud, repeats, threads);
+        std::fprintf(stderr, "\rscaling %zu/900k   ", n / 1000);
+        const PointCloud cloud = selectPoints(perlinCloud, randomSample(perlinCloud.size(), n, n));
+        const ScalingRow row = measureScaling<2>(cloud, repeats, threads);
         scaling.push_back(row);
         std::printf("%8zu %9.1f %9.1f %8.1f %9.1f %8.1f %11.1f %11.4f %9.2fx\n", row.points, row.buildMs, row.hullMs,
                     100 * row.hullRetention, row.voxelMs, 100 * row.voxelRetention, row.matchedVoxelMs, row.matchedVoxelLeaf,
                     row.hullMs / row.matchedVoxelMs);
         std::fflush(stdout);
+    }
+    std::fprintf(stderr, "\n");
+
+    // 2. Quality at matched retention.
+    std::vector<Scene> scenes;
+    scenes.push_back({"perlin 1.2M", perlinCloud, 2, 2.6});
+    {
+        PerlinMapOptions small;
+        small.points = 35000;
+        scenes.push_back({"perlin 35k", PerlinMap(small).samplePoints(), 2, 2.6});
+    }
+    scenes.push_back({"shapes", generateShapesScene(ShapesSceneOptions{}), 3, 0.5});
+    for (const char *file : {"room_scan1.pcd", "office1.pcd", "capture0001.pcd", "redwood_livingroom_fragment.pcd",
+                             "frag_115.ply", "octomap_scan.dat", "geb079.bt"})
+    {
+        const std::string path = data + "/pointclouds/" + file;
+        if (quick && scenes.size() >= 4)
+            break;
+        if (std::filesystem::exists(path))
+            scenes.push_back({file, readPointCloud(path), 3, 0.2});
+    }
+    std::vector<QualityRow> quality;
+    std::printf("\nQuality at the hull's retention (depth %d; voxel edge bisected to keep as many points; random "
+                "sampling seeded)\n",
+                kDepth);
+    std::printf("%-32s %8s %7s %8s | %9s %9s %9s | %9s %9s %9s | %13s %13s | %13s %13s\n", "scene", "points", "kept %",
+                "hull ms", "chamf hul", "chamf vox", "chamf rnd", "haus hull", "haus vox", "haus rnd", "leaf lost h/v",
+                "leaf added v", "plan lost h/v", "plan added v");
+    for (std::size_t k = 0; k < scenes.size(); ++k)
+    {
+        const Scene &scene = scenes[k];
+        std::fprintf(stderr, "\rquality %zu/%zu %s          ", k + 1, scenes.size(), scene.name.c_str());
+        const QualityRow row = scene.dim == 2 ? measureQuality<2>(scene, threads) : measureQuality<3>(scene, threads);
+        quality.push_back(row);
+        std::printf("%-32s %8zu %7.1f %8.1f | %9.4f %9.4f %9.4f | %9.4f %9.4f %9.4f | %6zu/%-6zu %13zu | %6zu/%-6zu %13zu\n",
+                    row.scene.c_str(), row.points, 100.0 * row.hull.kept / row.points, row.hull.ms,
+                    row.hull.distances.chamfer, row.voxel.distances.chamfer, row.random.distances.chamfer,
+                    row.hull.distances.hausdorff, row.voxel.distances.hausdorff, row.random.distances.hausdorff,
+                    row.hull.leafLost, row.voxel.leafLost, row.voxel.leafAdded, row.hull.planLost, row.voxel.planLost,
+                    row.voxel.planAdded);
+        std::fflush(stdout);
+    }
+    std::fprintf(stderr, "\n");
+
+    if (!png.empty())
+    {
+        // The paper's downsampling figure on a window of the Perlin map.
+        const Scene &scene = scenes.front();
+        const Tree<2> tree(scene.cloud, TreeResolution::depth(kDepth));
+        const PointCloud hull = selectPoints(scene.cloud, hullDownsample(tree).kept);
+        const PointCloud voxels =
+            voxelGridDownsample(Tree<2>(scene.cloud, TreeResolution::leafSize(quality.front().voxelLeaf)), scene.cloud);
+        Box3 window;
+        window.extend(Point3(86, 62, 0));
+        window.extend(Point3(98, 71, 0));
+        char hullTitle[64], voxelTitle[64];
+        std::snprintf(voxelTitle, sizeof voxelTitle, "voxel grid %.2f m: %zu points", quality.front().voxelLeaf, voxels.size());
+        std::snprintf(hullTitle, sizeof hullTitle, "hull, depth %d: %zu points", kDepth, hull.size());
+        writeComparisonPng({&scene.cloud, &voxels, &hull},
+                           {"original: " + std::to_string(scene.cloud.size()) + " points", voxelTitle, hullTitle}, window, png);
+        std::cout << "\npicture: " << png << "\n";
+    }
+
+    if (!csvPrefix.empty())
+    {
+        std::ofstream csv(csvPrefix + "_scaling.csv");
+        csv << "points,build_ms,hull_ms,hull_retention,voxel_ms,voxel_retention,matched_voxel_ms,matched_voxel_leaf\n";
+        for (const ScalingRow &r : scaling)
+            csv << r.points << ',' << r.buildMs << ',' << r.hullMs << ',' << r.hullRetention << ',' << r.voxelMs << ','
+                << r.voxelRetention << ',' << r.matchedVoxelMs << ',' << r.matchedVoxelLeaf << '\n';
+        std::ofstream q(csvPrefix + "_quality.csv");
+        q << "scene,dim,points,leaf_size,planning_cell,leaf_cells,planning_cells,voxel_leaf";
+        for (const char *m : {"hull", "voxel", "random"})
+            for (const char *f : {"kept", "ms", "chamfer", "hausdorff", "mean_original_to_sample", "leaf_lost", "leaf_added",
+                                  "plan_lost", "plan_added"})
+                q << ',' << m << '_' << f;
+        q << '\n';
+        for (const QualityRow &r : quality)
+        {
+            q << '"' << r.scene << "\"," << r.dim << ',' << r.points << ',' << r.leafSize << ',' << r.planningCell << ','
+              << r.leafCells << ',' << r.planCells << ',' << r.voxelLeaf;
+            for (const MethodQuality *m : {&r.hull, &r.voxel, &r.random})
+                q << ',' << m->kept << ',' << m->ms << ',' << m->distances.chamfer << ',' << m->distances.hausdorff << ','
+                  << m->distances.meanOriginalToSample << ',' << m->leafLost << ',' << m->leafAdded << ',' << m->planLost << ','
+                  << m->planAdded;
+            q << '\n';
+        }
+        std::cout << "CSV: " << csvPrefix << "_scaling.csv, " << csvPrefix << "_quality.csv\n";
     }
     return 0;
 }

@@ -9,6 +9,7 @@ add_library(aoctomap_core
   io/pcd.cpp
   io/octomap_bt.cpp
   io/movingai.cpp
+  io/mesh_io.cpp
   scenes/perlin_map.cpp
   scenes/shapes_scene.cpp
   render/image.cpp

@@ -33,8 +33,10 @@ aoctomap_add_test(test_tree tree/test_adaptive_tree.cpp tree/test_tree_octomap.c
 target_link_libraries(test_tree PRIVATE aoctomap_octomap)
 aoctomap_add_test(test_geometry geometry/test_convex_hull.cpp)
 target_link_libraries(test_geometry PRIVATE aoctomap::cgal)
-aoctomap_add_test(test_downsampling downsampling/test_hull_downsampling.cpp downsampling/test_baselines.cpp)
+aoctomap_add_test(test_downsampling downsampling/test_hull_downsampling.cpp downsampling/test_baselines.cpp
+  downsampling/test_downsample_cli.cpp)
 target_link_libraries(test_downsampling PRIVATE aoctomap::cgal)
+add_dependencies(test_downsampling aoctomap)
 aoctomap_add_test(test_search search/test_grid_search.cpp search/test_jps_rules.cpp search/test_jps_differential.cpp search/test_movingai_optimal.cpp)
 target_link_libraries(test_search PRIVATE aoctomap::planners)
 target_include_directories(test_search PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)

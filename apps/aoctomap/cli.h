@@ -79,4 +79,5 @@ namespace aoctomap::cli
     int commandMovingAi(const std::vector<std::string> &args);
     int commandPlan(const std::vector<std::string> &args);
     int commandExperiment(const std::vector<std::string> &args);
+    int commandDownsample(const std::vector<std::string> &args);
 }  // namespace aoctomap::cli

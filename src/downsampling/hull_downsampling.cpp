@@ -155,7 +155,9 @@ namespace aoctomap
                         meshPoints.clear();
                         for (std::size_t position : scratch.kept)
                             meshPoints.push_back(points[position]);
-                        appendMesh(convexHullMesh(meshPoints), out.mesh);
+                        const TriangleMesh hull = convexHullMesh(meshPoints);
+                        if (!hull.triangles.empty())  // a flat hull has no surface to add
+                            appendMesh(hull, out.mesh);
                     }
             }
         };
