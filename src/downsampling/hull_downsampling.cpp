@@ -4,7 +4,7 @@
 
 #include "aoctomap/error.h"
 
-#include "../geometry/extremal_hull_interior.h"
+#include "../geometry/hull_kernels.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -30,9 +30,10 @@ namespace aoctomap
         {
             std::vector<CgalPoint<D>> cgalPoints, extremal;
             std::vector<std::size_t> extremalPositions;
-            std::array<std::vector<Vector<D>>, (1 << D)> groupPoints;
+            std::array<std::vector<CgalPoint<D>>, (1 << D)> groupPoints;
             std::array<std::vector<std::size_t>, (1 << D)> groupPositions;
-            std::vector<std::size_t> kept;
+            geometry_detail::HullScratch hull;
+            std::vector<std::size_t> vertices, kept;
         };
 
         template <int D>
@@ -70,7 +71,7 @@ namespace aoctomap
                 int group = 0;
                 for (int axis = 0; axis < D; ++axis)
                     group |= (points[i][axis] >= centre[axis] ? 1 : 0) << axis;
-                scratch.groupPoints[group].push_back(points[i]);
+                scratch.groupPoints[group].push_back(scratch.cgalPoints[i]);
                 scratch.groupPositions[group].push_back(i);
             }
 
@@ -79,8 +80,8 @@ namespace aoctomap
             {
                 if (scratch.groupPoints[g].empty())
                     continue;
-                const std::span<const Vector<D>> group(scratch.groupPoints[g]);
-                for (std::size_t vertex : convexHullVertices(group))
+                geometry_detail::extremePositions(scratch.groupPoints[g], scratch.hull, scratch.vertices);
+                for (std::size_t vertex : scratch.vertices)
                     scratch.kept.push_back(scratch.groupPositions[g][vertex]);
             }
             std::sort(scratch.kept.begin(), scratch.kept.end());

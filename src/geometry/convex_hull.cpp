@@ -1,150 +1,218 @@
-// Convex hulls with CGAL's exact predicates. CGAL's hull functions return degenerate input in
-// another shape (segment, triangle, polygon), and convex_hull_3's triangle-soup output for coplanar
-// input has out-of-range indices. So the affine dimension is found first with exact predicates and
-// lower-dimensional inputs go to CGAL's 2D hull in their own plane.
-//
-// The 3D hull is built here, beneath-beyond on CGAL's exact orientation predicate, rather than by
-// CGAL::convex_hull_3: on the small sets a tree leaf holds, convex_hull_3 costs 13 us (triangle
-// soup) to 25 us (Surface_mesh) for 12 points, which is most of a downsampling budget, and its
-// triangle-soup output drops a true vertex of some nearly coplanar inputs (five points of a
-// cuboid face, within 1e-17 of a plane). The incremental hull tests each new point against every
-// current face, O(n h) for n points and h hull vertices, which is what small sets want. Points on
-// a face's plane count as beneath it, so the surface may keep vertices that end inside a flat
-// facet or on an edge; callers want extreme points only, so each vertex is checked (a few
-// predicates per vertex).
+// Convex hulls with CGAL's exact predicates (Epick's filtered orientation tests), built here rather
+// than by CGAL's hull functions, which cost too much on the small sets a tree leaf holds: 13 us
+// (convex_hull_3, triangle soup) to 25 us (Surface_mesh) for 12 points, most of a downsampling
+// budget, and convex_hull_3's triangle-soup output drops a true vertex of some nearly coplanar
+// inputs (five points of a cuboid face, within 1e-17 of a plane). So:
+// - points are made distinct and sorted lexicographically, and the affine dimension is found with
+//   exact predicates; collinear sets give their two ends;
+// - 2D sets, and 3D sets in a plane (projected by dropping a coordinate, an affine bijection of
+//   the plane, so extreme points stay extreme), go through Andrew's monotone chain, popping on
+//   every turn that is not strictly left, so points inside hull edges are not vertices;
+// - 3D sets go through beneath-beyond: the axis-extremal points first (so most others fall inside
+//   early; points inside the hull of the extremal points are never inserted), each new point
+//   tested against every face, O(n h). Points on a face's plane count as beneath it, so the
+//   surface may keep vertices that end inside a flat facet or on an edge; each vertex is then
+//   checked for three distinct planes among its triangles.
 
 #include "aoctomap/geometry/convex_hull.h"
 
 #include "aoctomap/error.h"
 
-#include "extremal_hull_interior.h"
-
-#include <CGAL/Convex_hull_traits_adapter_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/convex_hull_2.h>
-#include <CGAL/property_map.h>
+#include "hull_kernels.h"
 
 #include <algorithm>
-#include <iterator>
 #include <numeric>
 #include <string>
-#include <utility>
 
-namespace aoctomap
+namespace aoctomap::geometry_detail
 {
     namespace
     {
-        using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-        using CgalPoint2 = Kernel::Point_2;
-        using CgalPoint3 = Kernel::Point_3;
-        using Triangle = std::array<std::size_t, 3>;
+        using P2 = Kernel::Point_2;
+        using P3 = Kernel::Point_3;
 
-        template <int D>
-        using Vector = Eigen::Matrix<double, D, 1>;
-
-        template <int D>
-        void requireFinite(std::span<const Vector<D>> points, const char *function)
+        /// order = the positions of pts in lexicographic order of the points (CGAL's operator<),
+        /// each set of equal points reduced to its first position.
+        template <typename P>
+        void distinctOrder(const std::vector<P> &pts, std::vector<std::size_t> &order)
         {
-            for (std::size_t i = 0; i < points.size(); ++i)
-                if (!points[i].allFinite())
-                    throw InvalidArgument(std::string(function) + ": point " + std::to_string(i) +
-                                          " has a non-finite coordinate");
-        }
-
-        template <int D>
-        bool lexicographicLess(const Vector<D> &a, const Vector<D> &b)
-        {
-            for (int axis = 0; axis < D; ++axis)
-                if (a[axis] != b[axis])
-                    return a[axis] < b[axis];
-            return false;
-        }
-
-        /// The lowest input index of every distinct point, in lexicographic order of the
-        /// coordinates. Working on distinct points spares CGAL zero-length edges, and the
-        /// lexicographic order is monotone along any line, which gives the end points of collinear
-        /// input for free.
-        template <int D>
-        std::vector<std::size_t> distinctPoints(std::span<const Vector<D>> points)
-        {
-            std::vector<std::size_t> order(points.size());
+            order.resize(pts.size());
             std::iota(order.begin(), order.end(), std::size_t{0});
             std::sort(order.begin(), order.end(),
                       [&](std::size_t a, std::size_t b)
                       {
-                          if (lexicographicLess<D>(points[a], points[b]))
+                          if (pts[a] < pts[b])
                               return true;
-                          if (lexicographicLess<D>(points[b], points[a]))
+                          if (pts[b] < pts[a])
                               return false;
                           return a < b;
                       });
-            // Equal points are adjacent with the lowest index first, and unique() keeps the first.
-            order.erase(std::unique(order.begin(), order.end(),
-                                    [&](std::size_t a, std::size_t b) { return points[a] == points[b]; }),
+            order.erase(std::unique(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pts[a] == pts[b]; }),
                         order.end());
-            return order;
         }
 
-        std::vector<std::size_t> allPositions(std::size_t n)
+        /// Andrew's monotone chain over the positions `order` of distinct points sorted
+        /// lexicographically: appends the extreme points, counter-clockwise.
+        void monotoneChain(const std::vector<P2> &pts, const std::vector<std::size_t> &order, std::vector<std::size_t> &chain,
+                           std::vector<std::size_t> &out)
         {
-            std::vector<std::size_t> positions(n);
-            std::iota(positions.begin(), positions.end(), std::size_t{0});
-            return positions;
+            const std::size_t n = order.size();
+            if (n <= 2)
+            {
+                out.insert(out.end(), order.begin(), order.end());
+                return;
+            }
+            chain.clear();
+            const auto turnsLeft = [&](std::size_t next)
+            { return CGAL::orientation(pts[chain[chain.size() - 2]], pts[chain.back()], pts[next]) == CGAL::LEFT_TURN; };
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                while (chain.size() >= 2 && !turnsLeft(order[k]))
+                    chain.pop_back();
+                chain.push_back(order[k]);
+            }
+            const std::size_t lower = chain.size();
+            for (std::size_t k = n - 1; k-- > 0;)
+            {
+                while (chain.size() > lower && !turnsLeft(order[k]))
+                    chain.pop_back();
+                chain.push_back(order[k]);
+            }
+            chain.pop_back();  // the first point, reached again
+            out.insert(out.end(), chain.begin(), chain.end());
         }
 
-        /// Positions in pts of the extreme points of distinct 2D points.
-        std::vector<std::size_t> extremePoints2(std::vector<CgalPoint2> &pts)
+        /// For distinct points with d[0] != d[1]: the first position not collinear with d[0] and
+        /// d[1], and the first after it not coplanar with the three; d.size() where none.
+        std::array<std::size_t, 2> affineBasis(const std::vector<P3> &d)
         {
-            std::vector<std::size_t> positions = allPositions(pts.size());
-            if (pts.size() <= 2)
-                return positions;
-            // convex_hull_2 returns extreme points only (collinear boundary points are dropped),
-            // and through the adapter it returns them as positions rather than copies.
-            using Traits =
-                CGAL::Convex_hull_traits_adapter_2<Kernel, CGAL::Pointer_property_map<CgalPoint2>::type>;
-            std::vector<std::size_t> hull;
-            CGAL::convex_hull_2(positions.begin(), positions.end(), std::back_inserter(hull),
-                                Traits(CGAL::make_property_map(pts)));
-            return hull;
+            const std::size_t n = d.size();
+            std::size_t third = 2;
+            while (third < n && CGAL::collinear(d[0], d[1], d[third]))
+                ++third;
+            std::size_t fourth = third + 1;
+            while (fourth < n && CGAL::coplanar(d[0], d[1], d[third], d[fourth]))
+                ++fourth;
+            return {third, std::min(fourth, n)};
         }
 
-        /// Input indices, ascending, of the positions into distinct.
-        std::vector<std::size_t> toInputIndices(const std::vector<std::size_t> &positions,
-                                                const std::vector<std::size_t> &distinct)
+        /// Extreme points of distinct coplanar (not collinear) points, as positions in d.
+        void planarExtremes(const std::vector<P3> &d, std::size_t third, HullScratch &s, std::vector<std::size_t> &out)
         {
-            std::vector<std::size_t> indices;
-            indices.reserve(positions.size());
-            for (std::size_t position : positions)
-                indices.push_back(distinct[position]);
-            std::sort(indices.begin(), indices.end());
-            return indices;
+            const auto project = [](const P3 &p, int dropped)
+            {
+                return dropped == 0 ? P2(p.y(), p.z()) : dropped == 1 ? P2(p.x(), p.z()) : P2(p.x(), p.y());
+            };
+            // A coordinate whose dropping keeps the three basis points non-collinear.
+            int dropped = 0;
+            while (CGAL::collinear(project(d[0], dropped), project(d[1], dropped), project(d[third], dropped)))
+                ++dropped;
+            s.projected.clear();
+            for (const P3 &p : d)
+                s.projected.push_back(project(p, dropped));
+            distinctOrder(s.projected, s.projectedOrder);
+            monotoneChain(s.projected, s.projectedOrder, s.chain, out);
         }
 
-        /// True when vertex v of a triangulated hull surface is an extreme point: the
-        /// non-degenerate triangles around it lie in at least three distinct planes. A point inside
-        /// a hull facet sees one plane, a point inside a hull edge two.
-        bool isExtremeVertex(const std::vector<CgalPoint3> &vertices, const std::vector<Triangle> &triangles,
-                             const std::vector<std::size_t> &incident)
+        /// Beneath-beyond over distinct points whose positions 0, 1, third and fourth span a
+        /// tetrahedron; the surface is left in s.faces, counter-clockwise seen from outside.
+        void incrementalHull3(const std::vector<P3> &d, std::size_t third, std::size_t fourth, HullScratch &s)
+        {
+            const std::array<std::size_t, 4> simplex{0, 1, third, fourth};
+            s.faces.clear();
+            for (int skipped = 0; skipped < 4; ++skipped)
+            {
+                Triangle face{};
+                int k = 0;
+                for (int v = 0; v < 4; ++v)
+                    if (v != skipped)
+                        face[k++] = simplex[v];
+                // Outward: the opposite corner on the negative side.
+                if (CGAL::orientation(d[face[0]], d[face[1]], d[face[2]], d[simplex[skipped]]) == CGAL::POSITIVE)
+                    std::swap(face[1], face[2]);
+                s.faces.push_back(face);
+            }
+
+            axisExtremalPositions<3>(d, s.extremal);
+            s.extremalPoints.clear();
+            for (std::size_t position : s.extremal)
+                s.extremalPoints.push_back(d[position]);
+            const ExtremalHullInterior<3> interior(s.extremalPoints);
+            s.queued.assign(d.size(), 0);
+            for (std::size_t position : simplex)
+                s.queued[position] = 1;
+            s.insertion.clear();
+            for (std::size_t position : s.extremal)
+                if (!s.queued[position])
+                {
+                    s.queued[position] = 1;
+                    s.insertion.push_back(position);
+                }
+            for (std::size_t position = 0; position < d.size(); ++position)
+                if (!s.queued[position] && !interior.contains(d[position]))
+                    s.insertion.push_back(position);
+
+            for (std::size_t q : s.insertion)
+            {
+                s.visible.assign(s.faces.size(), 0);
+                bool any = false;
+                for (std::size_t f = 0; f < s.faces.size(); ++f)
+                {
+                    const Triangle &t = s.faces[f];
+                    s.visible[f] = CGAL::orientation(d[t[0]], d[t[1]], d[t[2]], d[q]) == CGAL::POSITIVE;
+                    any |= s.visible[f] != 0;
+                }
+                if (!any)
+                    continue;  // in the closed hull: not a vertex of it
+                // The horizon: edges of visible faces whose opposite edge is on a face not visible.
+                s.horizon.clear();
+                for (std::size_t f = 0; f < s.faces.size(); ++f)
+                {
+                    if (!s.visible[f])
+                        continue;
+                    for (int e = 0; e < 3; ++e)
+                    {
+                        const std::size_t u = s.faces[f][e], v = s.faces[f][(e + 1) % 3];
+                        bool inner = false;
+                        for (std::size_t g = 0; g < s.faces.size() && !inner; ++g)
+                            if (s.visible[g] && g != f)
+                                for (int h = 0; h < 3 && !inner; ++h)
+                                    inner = s.faces[g][h] == v && s.faces[g][(h + 1) % 3] == u;
+                        if (!inner)
+                            s.horizon.push_back({u, v});
+                    }
+                }
+                std::size_t alive = 0;
+                for (std::size_t f = 0; f < s.faces.size(); ++f)
+                    if (!s.visible[f])
+                        s.faces[alive++] = s.faces[f];
+                s.faces.resize(alive);
+                // A visible face u, v, w turned outward; u, v, q keeps its orientation.
+                for (const auto &[u, v] : s.horizon)
+                    s.faces.push_back({u, v, q});
+            }
+        }
+
+        /// True when the non-degenerate triangles around a surface vertex lie in at least three
+        /// distinct planes. A point inside a hull facet sees one plane, a point inside a hull edge
+        /// two.
+        bool isExtremeVertex(const std::vector<P3> &d, const std::vector<Triangle> &faces, const std::size_t *incident,
+                             std::size_t count)
         {
             std::array<const Triangle *, 3> planes{};
             std::size_t planeCount = 0;
-            for (std::size_t t : incident)
+            for (std::size_t i = 0; i < count; ++i)
             {
-                const Triangle &tri = triangles[t];
-                const CgalPoint3 &a = vertices[tri[0]];
-                const CgalPoint3 &b = vertices[tri[1]];
-                const CgalPoint3 &c = vertices[tri[2]];
+                const Triangle &tri = faces[incident[i]];
+                const P3 &a = d[tri[0]], &b = d[tri[1]], &c = d[tri[2]];
                 if (CGAL::collinear(a, b, c))
                     continue;
                 bool known = false;
                 for (std::size_t k = 0; k < planeCount && !known; ++k)
                 {
                     const Triangle &ref = *planes[k];
-                    const CgalPoint3 &r0 = vertices[ref[0]];
-                    const CgalPoint3 &r1 = vertices[ref[1]];
-                    const CgalPoint3 &r2 = vertices[ref[2]];
-                    known = CGAL::coplanar(r0, r1, r2, a) && CGAL::coplanar(r0, r1, r2, b) &&
-                            CGAL::coplanar(r0, r1, r2, c);
+                    const P3 &r0 = d[ref[0]], &r1 = d[ref[1]], &r2 = d[ref[2]];
+                    known = CGAL::coplanar(r0, r1, r2, a) && CGAL::coplanar(r0, r1, r2, b) && CGAL::coplanar(r0, r1, r2, c);
                 }
                 if (!known)
                 {
@@ -156,238 +224,162 @@ namespace aoctomap
             return false;
         }
 
-        /// The position of the first point after `first` that is not collinear with pts[0] and
-        /// pts[1], and of the first after that not coplanar with the three; pts.size() where none.
-        /// pts[0] != pts[1] (the points are distinct).
-        std::array<std::size_t, 2> affineBasis(const std::vector<CgalPoint3> &pts)
+        /// The extreme vertices of the surface in s.faces, ascending positions in d, into out;
+        /// returns whether every surface vertex is extreme.
+        bool extremeSurfaceVertices(const std::vector<P3> &d, HullScratch &s, std::vector<std::size_t> &out)
         {
-            const std::size_t n = pts.size();
-            std::size_t third = 2;
-            while (third < n && CGAL::collinear(pts[0], pts[1], pts[third]))
-                ++third;
-            std::size_t fourth = third + 1;
-            while (fourth < n && CGAL::coplanar(pts[0], pts[1], pts[third], pts[fourth]))
-                ++fourth;
-            return {third, std::min(fourth, n)};
+            // Triangles around each vertex, in compressed rows.
+            s.incidentStart.assign(d.size() + 1, 0);
+            for (const Triangle &t : s.faces)
+                for (std::size_t v : t)
+                    ++s.incidentStart[v + 1];
+            for (std::size_t v = 0; v < d.size(); ++v)
+                s.incidentStart[v + 1] += s.incidentStart[v];
+            s.incident.resize(s.incidentStart.back());
+            s.chain.assign(s.incidentStart.begin(), s.incidentStart.end() - 1);  // fill cursors
+            for (std::size_t f = 0; f < s.faces.size(); ++f)
+                for (std::size_t v : s.faces[f])
+                    s.incident[s.chain[v]++] = f;
+            bool all = true;
+            for (std::size_t v = 0; v < d.size(); ++v)
+            {
+                const std::size_t count = s.incidentStart[v + 1] - s.incidentStart[v];
+                if (count == 0)
+                    continue;
+                if (isExtremeVertex(d, s.faces, s.incident.data() + s.incidentStart[v], count))
+                    out.push_back(v);
+                else
+                    all = false;
+            }
+            return all;
         }
 
-        /// Beneath-beyond hull of distinct points whose positions 0, 1, third and fourth span a
-        /// tetrahedron: triangles over positions in pts, counter-clockwise seen from outside.
-        std::vector<Triangle> incrementalHull3(const std::vector<CgalPoint3> &pts, std::size_t third, std::size_t fourth)
+        /// extremePositions / hullSurface for 3D: extreme positions in pts, ascending, into out,
+        /// and the surface over them when triangles is given.
+        void hull3(const std::vector<P3> &pts, HullScratch &s, std::vector<std::size_t> &out, std::vector<Triangle> *triangles)
         {
-            const std::array<std::size_t, 4> simplex{0, 1, third, fourth};
-            std::vector<Triangle> faces;
-            for (int skipped = 0; skipped < 4; ++skipped)
-            {
-                Triangle face{};
-                int k = 0;
-                for (int v = 0; v < 4; ++v)
-                    if (v != skipped)
-                        face[k++] = simplex[v];
-                // Outward: the opposite corner on the negative side.
-                if (CGAL::orientation(pts[face[0]], pts[face[1]], pts[face[2]], pts[simplex[skipped]]) ==
-                    CGAL::POSITIVE)
-                    std::swap(face[1], face[2]);
-                faces.push_back(face);
-            }
-
-            // Insertion order: the axis-extremal points first, so that the hull soon holds most of
-            // the set and the remaining points are rejected early; points inside the hull of the
-            // extremal points cannot be vertices and are never inserted.
-            std::vector<std::size_t> extremal;
-            geometry_detail::axisExtremalPositions<3>(pts, extremal);
-            std::vector<CgalPoint3> extremalPoints;
-            for (std::size_t position : extremal)
-                extremalPoints.push_back(pts[position]);
-            const geometry_detail::ExtremalHullInterior<3> interior(extremalPoints);
-            std::vector<char> queued(pts.size(), 0);
-            for (std::size_t position : simplex)
-                queued[position] = 1;
-            std::vector<std::size_t> order;
-            order.reserve(pts.size());
-            for (std::size_t position : extremal)
-                if (!queued[position])
-                {
-                    queued[position] = 1;
-                    order.push_back(position);
-                }
-            for (std::size_t position = 0; position < pts.size(); ++position)
-                if (!queued[position] && !interior.contains(pts[position]))
-                    order.push_back(position);
-
-            std::vector<char> visible;
-            std::vector<std::array<std::size_t, 2>> horizon;
-            for (std::size_t q : order)
-            {
-                visible.assign(faces.size(), 0);
-                bool any = false;
-                for (std::size_t f = 0; f < faces.size(); ++f)
-                {
-                    const Triangle &t = faces[f];
-                    visible[f] = CGAL::orientation(pts[t[0]], pts[t[1]], pts[t[2]], pts[q]) == CGAL::POSITIVE;
-                    any |= visible[f] != 0;
-                }
-                if (!any)
-                    continue;  // in the closed hull: not a vertex of it
-                // The horizon: edges of visible faces whose opposite edge is on a face not visible.
-                horizon.clear();
-                for (std::size_t f = 0; f < faces.size(); ++f)
-                {
-                    if (!visible[f])
-                        continue;
-                    for (int e = 0; e < 3; ++e)
-                    {
-                        const std::size_t u = faces[f][e], v = faces[f][(e + 1) % 3];
-                        bool inner = false;
-                        for (std::size_t g = 0; g < faces.size() && !inner; ++g)
-                            if (visible[g] && g != f)
-                                for (int h = 0; h < 3 && !inner; ++h)
-                                    inner = faces[g][h] == v && faces[g][(h + 1) % 3] == u;
-                        if (!inner)
-                            horizon.push_back({u, v});
-                    }
-                }
-                std::size_t alive = 0;
-                for (std::size_t f = 0; f < faces.size(); ++f)
-                    if (!visible[f])
-                        faces[alive++] = faces[f];
-                faces.resize(alive);
-                // A visible face u, v, w turned outward; u, v, q keeps its orientation.
-                for (const auto &[u, v] : horizon)
-                    faces.push_back({u, v, q});
-            }
-            return faces;
-        }
-
-        /// Hull of distinct points spanning 3D, with the affine basis of affineBasis(). Returns the
-        /// positions in pts of the extreme points, ascending, and, if wanted, the triangles over
-        /// exactly those points (as positions in pts).
-        std::vector<std::size_t> extremePoints3(const std::vector<CgalPoint3> &pts, std::size_t third,
-                                                std::size_t fourth, std::vector<Triangle> *mesh)
-        {
-            const std::vector<Triangle> faces = incrementalHull3(pts, third, fourth);
-            std::vector<std::vector<std::size_t>> incident(pts.size());
-            for (std::size_t t = 0; t < faces.size(); ++t)
-                for (std::size_t v : faces[t])
-                    incident[v].push_back(t);
-            std::vector<std::size_t> extreme;
-            for (std::size_t v = 0; v < pts.size(); ++v)
-                if (!incident[v].empty() && isExtremeVertex(pts, faces, incident[v]))
-                    extreme.push_back(v);
-            if (mesh == nullptr)
-                return extreme;
-
-            std::size_t used = 0;
-            for (const auto &list : incident)
-                used += list.empty() ? 0 : 1;
-            if (extreme.size() == used)
-            {
-                *mesh = faces;
-                return extreme;
-            }
-            // Some surface vertices were not extreme: the hull of the extreme points alone has the
-            // same surface and only extreme vertices (no three of them are collinear, so no
-            // triangle is degenerate either).
-            std::vector<CgalPoint3> extremePts;
-            extremePts.reserve(extreme.size());
-            for (std::size_t position : extreme)
-                extremePts.push_back(pts[position]);
-            const auto [t3, t4] = affineBasis(extremePts);
-            std::vector<Triangle> triangles;
-            extremePoints3(extremePts, t3, t4, &triangles);
-            mesh->clear();
-            for (const Triangle &tri : triangles)
-                mesh->push_back({extreme[tri[0]], extreme[tri[1]], extreme[tri[2]]});
-            return extreme;
-        }
-
-        /// The hull of points: input indices of the extreme points, ascending, and, when the points
-        /// span 3D and triangles is given, the surface over those indices' ranks.
-        std::vector<std::size_t> hull3(std::span<const Eigen::Vector3d> points, std::vector<std::array<int, 3>> *triangles,
-                                       const char *function)
-        {
-            requireFinite<3>(points, function);
-            const std::vector<std::size_t> distinct = distinctPoints<3>(points);
-            const std::size_t n = distinct.size();
-            if (n <= 2)
-                return toInputIndices(allPositions(n), distinct);
-
-            std::vector<CgalPoint3> pts;
-            pts.reserve(n);
-            for (std::size_t index : distinct)
-                pts.emplace_back(points[index].x(), points[index].y(), points[index].z());
-
-            // Affine dimension with exact predicates: pts[0] != pts[1] as the points are distinct.
-            const auto [third, fourth] = affineBasis(pts);
-            if (third == n)
-                return toInputIndices({0, n - 1}, distinct);
-
-            if (fourth == n)
-            {
-                // Planar: dropping a coordinate whose projection keeps the three non-collinear
-                // points non-collinear is an affine bijection of the plane, so it keeps exactly the
-                // extreme points, and the projected coordinates are exact copies.
-                const auto project = [](const CgalPoint3 &p, int dropped)
-                {
-                    return dropped == 0 ? CgalPoint2(p.y(), p.z())
-                         : dropped == 1 ? CgalPoint2(p.x(), p.z())
-                                        : CgalPoint2(p.x(), p.y());
-                };
-                int dropped = 0;
-                while (CGAL::collinear(project(pts[0], dropped), project(pts[1], dropped),
-                                       project(pts[third], dropped)))
-                    ++dropped;
-                std::vector<CgalPoint2> planar;
-                planar.reserve(n);
-                for (const CgalPoint3 &p : pts)
-                    planar.push_back(project(p, dropped));
-                return toInputIndices(extremePoints2(planar), distinct);
-            }
-
-            std::vector<Triangle> mesh;
-            const std::vector<std::size_t> extreme =
-                extremePoints3(pts, third, fourth, triangles != nullptr ? &mesh : nullptr);
-            std::vector<std::size_t> indices = toInputIndices(extreme, distinct);
+            out.clear();
             if (triangles != nullptr)
-            {
-                // Triangles refer to the rank of a vertex's input index among the hull vertices.
                 triangles->clear();
-                triangles->reserve(mesh.size());
-                const auto rank = [&](std::size_t position)
+            distinctOrder(pts, s.order);
+            const std::size_t m = s.order.size();
+            s.distinct.clear();
+            for (std::size_t position : s.order)
+                s.distinct.push_back(pts[position]);
+            s.local.clear();
+            std::array<std::size_t, 2> basis{m, m};
+            if (m >= 3)
+                basis = affineBasis(s.distinct);
+            const auto [third, fourth] = basis;
+            if (m <= 2)
+                s.local = {0, 1};
+            else if (third == m)
+                s.local = {0, m - 1};
+            else if (fourth == m)
+                planarExtremes(s.distinct, third, s, s.local);
+            else
+            {
+                incrementalHull3(s.distinct, third, fourth, s);
+                const bool allExtreme = extremeSurfaceVertices(s.distinct, s, s.local);
+                if (triangles != nullptr && allExtreme)
+                    for (const Triangle &t : s.faces)
+                        triangles->push_back({s.order[t[0]], s.order[t[1]], s.order[t[2]]});
+                else if (triangles != nullptr)
                 {
-                    return static_cast<int>(std::lower_bound(indices.begin(), indices.end(), distinct[position]) -
-                                            indices.begin());
-                };
-                for (const Triangle &tri : mesh)
-                    triangles->push_back({rank(tri[0]), rank(tri[1]), rank(tri[2])});
+                    // Some surface vertices were not extreme: the hull of the extreme points alone
+                    // has the same surface and only extreme vertices (no three of them are
+                    // collinear, so no triangle is degenerate either). Rare, so fresh buffers.
+                    std::vector<P3> extremePts;
+                    for (std::size_t position : s.local)
+                        extremePts.push_back(s.distinct[position]);
+                    HullScratch inner;
+                    std::vector<std::size_t> innerOut;
+                    std::vector<Triangle> innerTriangles;
+                    hull3(extremePts, inner, innerOut, &innerTriangles);
+                    for (const Triangle &t : innerTriangles)
+                        triangles->push_back({s.order[s.local[t[0]]], s.order[s.local[t[1]]], s.order[s.local[t[2]]]});
+                }
             }
-            return indices;
+            s.local.resize(std::min(s.local.size(), m));
+            for (std::size_t position : s.local)
+                out.push_back(s.order[position]);
+            std::sort(out.begin(), out.end());
+        }
+    }  // namespace
+
+    void extremePositions(const std::vector<P2> &pts, HullScratch &scratch, std::vector<std::size_t> &out)
+    {
+        out.clear();
+        distinctOrder(pts, scratch.order);
+        monotoneChain(pts, scratch.order, scratch.chain, out);
+        std::sort(out.begin(), out.end());
+    }
+
+    void extremePositions(const std::vector<P3> &pts, HullScratch &scratch, std::vector<std::size_t> &out)
+    {
+        hull3(pts, scratch, out, nullptr);
+    }
+
+    void hullSurface(const std::vector<P3> &pts, HullScratch &scratch, std::vector<std::size_t> &extreme,
+                     std::vector<Triangle> &triangles)
+    {
+        hull3(pts, scratch, extreme, &triangles);
+    }
+}  // namespace aoctomap::geometry_detail
+
+namespace aoctomap
+{
+    namespace
+    {
+        template <int D>
+        std::vector<geometry_detail::CgalPoint<D>> finiteCgalPoints(std::span<const Eigen::Matrix<double, D, 1>> points,
+                                                                     const char *function)
+        {
+            std::vector<geometry_detail::CgalPoint<D>> pts;
+            pts.reserve(points.size());
+            for (std::size_t i = 0; i < points.size(); ++i)
+            {
+                if (!points[i].allFinite())
+                    throw InvalidArgument(std::string(function) + ": point " + std::to_string(i) +
+                                          " has a non-finite coordinate");
+                pts.push_back(geometry_detail::toCgal<D>(points[i]));
+            }
+            return pts;
         }
     }  // namespace
 
     std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector2d> points)
     {
-        requireFinite<2>(points, "convexHullVertices");
-        const std::vector<std::size_t> distinct = distinctPoints<2>(points);
-        std::vector<CgalPoint2> pts;
-        pts.reserve(distinct.size());
-        for (std::size_t index : distinct)
-            pts.emplace_back(points[index].x(), points[index].y());
-        return toInputIndices(extremePoints2(pts), distinct);
+        geometry_detail::HullScratch scratch;
+        std::vector<std::size_t> out;
+        geometry_detail::extremePositions(finiteCgalPoints<2>(points, "convexHullVertices"), scratch, out);
+        return out;
     }
 
     std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector3d> points)
     {
-        return hull3(points, nullptr, "convexHullVertices");
+        geometry_detail::HullScratch scratch;
+        std::vector<std::size_t> out;
+        geometry_detail::extremePositions(finiteCgalPoints<3>(points, "convexHullVertices"), scratch, out);
+        return out;
     }
 
     HullMesh convexHullMesh(std::span<const Eigen::Vector3d> points)
     {
+        geometry_detail::HullScratch scratch;
+        std::vector<std::size_t> extreme;
+        std::vector<geometry_detail::Triangle> triangles;
+        geometry_detail::hullSurface(finiteCgalPoints<3>(points, "convexHullMesh"), scratch, extreme, triangles);
         HullMesh mesh;
-        const std::vector<std::size_t> indices = hull3(points, &mesh.triangles, "convexHullMesh");
-        mesh.vertices.reserve(indices.size());
-        for (std::size_t index : indices)
+        mesh.vertices.reserve(extreme.size());
+        for (std::size_t index : extreme)
             mesh.vertices.push_back(points[index]);
+        // Triangles refer to the rank of a vertex's input index among the hull vertices.
+        const auto rank = [&](std::size_t index)
+        { return static_cast<int>(std::lower_bound(extreme.begin(), extreme.end(), index) - extreme.begin()); };
+        mesh.triangles.reserve(triangles.size());
+        for (const geometry_detail::Triangle &t : triangles)
+            mesh.triangles.push_back({rank(t[0]), rank(t[1]), rank(t[2])});
         return mesh;
     }
 }  // namespace aoctomap

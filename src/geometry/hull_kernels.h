@@ -1,0 +1,41 @@
+#pragma once
+// The hull algorithms behind geometry/convex_hull.h, on CGAL points and with caller-owned
+// buffers, so that a loop over many small sets (the downsampling's leaf groups) allocates nothing
+// per set once the buffers have grown. Internal to aoctomap::cgal (it includes CGAL).
+
+#include "extremal_hull_interior.h"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace aoctomap::geometry_detail
+{
+    using Triangle = std::array<std::size_t, 3>;
+
+    /// Buffers reused from call to call; one per thread.
+    struct HullScratch
+    {
+        std::vector<std::size_t> order, chain, projectedOrder;
+        std::vector<Kernel::Point_2> projected;
+        std::vector<Kernel::Point_3> distinct;
+        std::vector<std::size_t> extremal, insertion;
+        std::vector<char> queued, visible;
+        std::vector<Kernel::Point_3> extremalPoints;
+        std::vector<Triangle> faces;
+        std::vector<std::array<std::size_t, 2>> horizon;
+        std::vector<std::size_t> incidentStart, incident, local;
+    };
+
+    /// Positions in pts of the extreme points of their convex hull, ascending; of identical points
+    /// only the first counts. Collinear and (3D) coplanar sets give the ends and the polygon
+    /// corners. Exact. pts must be finite.
+    void extremePositions(const std::vector<Kernel::Point_2> &pts, HullScratch &scratch, std::vector<std::size_t> &out);
+    void extremePositions(const std::vector<Kernel::Point_3> &pts, HullScratch &scratch, std::vector<std::size_t> &out);
+
+    /// The extreme points as extremePositions() gives them, and, when they span 3D, the hull
+    /// surface over them: triangles of positions in pts, counter-clockwise seen from outside,
+    /// every listed position used. Empty triangles when the points do not span 3D.
+    void hullSurface(const std::vector<Kernel::Point_3> &pts, HullScratch &scratch, std::vector<std::size_t> &extreme,
+                     std::vector<Triangle> &triangles);
+}  // namespace aoctomap::geometry_detail
