@@ -34,12 +34,17 @@ namespace aoctomap
             std::array<std::vector<std::size_t>, (1 << D)> groupPositions;
             geometry_detail::HullScratch hull;
             std::vector<std::size_t> vertices, kept;
+            std::vector<CgalPoint<D>> keptPoints;
+            std::vector<geometry_detail::Triangle> triangles;
         };
 
         template <int D>
         void keepLeafHullPoints(std::span<const Vector<D>> points, const Vector<D> &centre, LeafScratch<D> &scratch)
         {
             scratch.kept.clear();
+            scratch.cgalPoints.clear();
+            for (const Vector<D> &p : points)
+                scratch.cgalPoints.push_back(toCgal<D>(p));
             const std::size_t n = points.size();
             if (n <= 1)
             {
@@ -49,9 +54,6 @@ namespace aoctomap
             }
 
             // Step 1: the extremal points along each axis, the first one on ties.
-            scratch.cgalPoints.clear();
-            for (const Vector<D> &p : points)
-                scratch.cgalPoints.push_back(toCgal<D>(p));
             geometry_detail::axisExtremalPositions<D>(scratch.cgalPoints, scratch.extremalPositions);
             scratch.extremal.clear();
             for (std::size_t position : scratch.extremalPositions)
@@ -104,6 +106,33 @@ namespace aoctomap
             for (const auto &t : part.triangles)
                 mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
         }
+
+        /// Appends the hull surface of the leaf's kept points (scratch.kept, positions into
+        /// scratch.cgalPoints): a solid hull as its surface, a flat one (a wall patch) as a fan
+        /// over its polygon, fewer than three non-collinear points as nothing.
+        void appendLeafMesh(LeafScratch<3> &scratch, TriangleMesh &mesh)
+        {
+            scratch.keptPoints.clear();
+            for (std::size_t position : scratch.kept)
+                scratch.keptPoints.push_back(scratch.cgalPoints[position]);
+            geometry_detail::hullSurface(scratch.keptPoints, scratch.hull, scratch.vertices, scratch.triangles, true);
+            if (scratch.triangles.empty())
+                return;
+            // Vertices: the extreme points, in ascending position; triangles refer to their rank.
+            const int offset = static_cast<int>(mesh.vertices.size());
+            for (std::size_t position : scratch.vertices)
+            {
+                const auto &p = scratch.keptPoints[position];
+                mesh.vertices.emplace_back(p.x(), p.y(), p.z());
+            }
+            const auto rank = [&](std::size_t position)
+            {
+                return offset + static_cast<int>(std::lower_bound(scratch.vertices.begin(), scratch.vertices.end(), position) -
+                                                 scratch.vertices.begin());
+            };
+            for (const auto &t : scratch.triangles)
+                mesh.triangles.push_back({rank(t[0]), rank(t[1]), rank(t[2])});
+        }
     }  // namespace
 
     template <int D>
@@ -137,7 +166,6 @@ namespace aoctomap
         const auto runChunk = [&](std::size_t chunk)
         {
             LeafScratch<D> scratch;
-            std::vector<Eigen::Vector3d> meshPoints;
             ChunkOutput &out = outputs[chunk];
             const std::size_t last = std::min(leaves.size(), (chunk + 1) * kLeavesPerChunk);
             for (std::size_t l = chunk * kLeavesPerChunk; l < last; ++l)
@@ -152,14 +180,7 @@ namespace aoctomap
                 std::sort(out.kept.begin() + static_cast<std::ptrdiff_t>(first), out.kept.end());
                 if constexpr (D == 3)
                     if (options.meshes)
-                    {
-                        meshPoints.clear();
-                        for (std::size_t position : scratch.kept)
-                            meshPoints.push_back(points[position]);
-                        const TriangleMesh hull = convexHullMesh(meshPoints);
-                        if (!hull.triangles.empty())  // a flat hull has no surface to add
-                            appendMesh(hull, out.mesh);
-                    }
+                        appendLeafMesh(scratch, out.mesh);
             }
         };
 

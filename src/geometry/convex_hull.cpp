@@ -256,7 +256,8 @@ namespace aoctomap::geometry_detail
 
         /// extremePositions / hullSurface for 3D: extreme positions in pts, ascending, into out,
         /// and the surface over them when triangles is given.
-        void hull3(const std::vector<P3> &pts, HullScratch &s, std::vector<std::size_t> &out, std::vector<Triangle> *triangles)
+        void hull3(const std::vector<P3> &pts, HullScratch &s, std::vector<std::size_t> &out, std::vector<Triangle> *triangles,
+                   bool fanFlat = false)
         {
             out.clear();
             if (triangles != nullptr)
@@ -276,7 +277,12 @@ namespace aoctomap::geometry_detail
             else if (third == m)
                 s.local = {0, m - 1};
             else if (fourth == m)
-                planarExtremes(s.distinct, third, s, s.local);
+            {
+                planarExtremes(s.distinct, third, s, s.local);  // counter-clockwise in the projection
+                if (triangles != nullptr && fanFlat)
+                    for (std::size_t k = 1; k + 1 < s.local.size(); ++k)
+                        triangles->push_back({s.order[s.local[0]], s.order[s.local[k]], s.order[s.local[k + 1]]});
+            }
             else
             {
                 incrementalHull3(s.distinct, third, fourth, s);
@@ -321,9 +327,9 @@ namespace aoctomap::geometry_detail
     }
 
     void hullSurface(const std::vector<P3> &pts, HullScratch &scratch, std::vector<std::size_t> &extreme,
-                     std::vector<Triangle> &triangles)
+                     std::vector<Triangle> &triangles, bool fanFlat)
     {
-        hull3(pts, scratch, extreme, &triangles);
+        hull3(pts, scratch, extreme, &triangles, fanFlat);
     }
 }  // namespace aoctomap::geometry_detail
 

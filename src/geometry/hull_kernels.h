@@ -35,7 +35,8 @@ namespace aoctomap::geometry_detail
 
     /// The extreme points as extremePositions() gives them, and, when they span 3D, the hull
     /// surface over them: triangles of positions in pts, counter-clockwise seen from outside,
-    /// every listed position used. Empty triangles when the points do not span 3D.
+    /// every listed position used. Points that do not span 3D give no triangles, except that with
+    /// fanFlat a coplanar set (not collinear) gives its hull polygon as a fan of triangles.
     void hullSurface(const std::vector<Kernel::Point_3> &pts, HullScratch &scratch, std::vector<std::size_t> &extreme,
-                     std::vector<Triangle> &triangles);
+                     std::vector<Triangle> &triangles, bool fanFlat = false);
 }  // namespace aoctomap::geometry_detail

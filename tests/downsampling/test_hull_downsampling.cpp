@@ -344,8 +344,28 @@ TEST(HullDownsample, MeshesAreHullsOfKeptPoints)
     for (const auto &t : result.mesh.triangles)
         for (int k : t)
             ASSERT_TRUE(k >= 0 && k < n);
-    // Each leaf's hull is a closed surface: Euler characteristic 2 per leaf with a solid hull.
-    EXPECT_EQ(static_cast<long long>(result.mesh.triangles.size()) % 2, 0);
+
+    // A flat wall: each leaf adds its polygon as a fan, with the wall's corners among the vertices.
+    PointCloud wall;
+    for (int i = 0; i <= 40; ++i)
+        for (int j = 0; j <= 20; ++j)
+            wall.points.emplace_back(0.1 * i, 1.5, 0.1 * j);
+    const AdaptiveTree<3> wallTree(wall, TreeResolution::depth(2));
+    const HullDownsampleResult flat = hullDownsample(wallTree, options);
+    ASSERT_FALSE(flat.mesh.triangles.empty());
+    for (const Eigen::Vector3d &v : flat.mesh.vertices)
+        EXPECT_EQ(v.y(), 1.5);
+    double area = 0;
+    for (const auto &t : flat.mesh.triangles)
+    {
+        const Eigen::Vector3d &a = flat.mesh.vertices[t[0]], &b = flat.mesh.vertices[t[1]], &c = flat.mesh.vertices[t[2]];
+        const double twice = (b - a).cross(c - a).norm();
+        EXPECT_GT(twice, 0) << "degenerate fan triangle";
+        area += twice / 2;
+    }
+    // The fans tile the wall up to the gaps between the leaves' patches, never more than it.
+    EXPECT_LE(area, 4.0 * 2.0 + 1e-9);
+    EXPECT_GT(area, 0.5 * 4.0 * 2.0);
 }
 
 TEST(HullDownsample, BadOptionsThrow)

@@ -35,8 +35,9 @@ namespace aoctomap
         /// Worker threads (oneTBB); 0 uses every core. The output does not depend on it.
         int threads = 0;
         /// Also build the triangulated hull of each leaf's kept points (3D trees only), the
-        /// paper's mesh reconstruction. Leaves whose kept points are flat (fewer than four, or
-        /// coplanar) have no hull surface and add nothing, so every mesh vertex is in a triangle.
+        /// paper's mesh reconstruction. A leaf whose kept points are coplanar (a wall patch) adds
+        /// its hull polygon as a fan of triangles; one with fewer than three non-collinear points
+        /// adds nothing, so every mesh vertex is in a triangle.
         bool meshes = false;
     };
 
