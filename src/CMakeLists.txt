@@ -15,6 +15,7 @@ add_library(aoctomap_core
   render/image.cpp
   render/text.cpp
   render/line_plot.cpp
+  render/mesh_view.cpp
   grid/occupancy_grid.cpp
   grid/grid_mapping.cpp
   grid/adaptive_mapping.cpp

@@ -6,6 +6,7 @@
 #include "aoctomap/downsampling/hull_downsampling.h"
 #include "aoctomap/io/mesh_io.h"
 #include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/render/mesh_view.h"
 
 #include <chrono>
 #include <cmath>
@@ -45,7 +46,8 @@ namespace aoctomap::cli
             }
             HullDownsampleOptions options;
             options.threads = values["threads"].as<int>();
-            options.meshes = values.count("mesh") > 0;
+            // A 3D picture shows the hull surfaces, so --image asks for them too.
+            options.meshes = values.count("mesh") > 0 || (D == 3 && values.count("image") > 0);
             HullDownsampleResult result = hullDownsample(tree, options);
             out.cloud = selectPoints(cloud, result.kept);
             out.mesh = std::move(result.mesh);
@@ -64,11 +66,12 @@ namespace aoctomap::cli
             "seed", po::value<std::uint64_t>()->default_value(1), "random: the seed")(
             "threads", po::value<int>()->default_value(0), "hull: worker threads, 0 for every core")(
             "dim", po::value<int>()->default_value(3), "2 (quadtree, z ignored by the tree) or 3 (octree)")(
-            "mesh", po::value<std::string>(), "hull, 3D: write the hull surface of each leaf's kept points (.ply or .off)");
+            "mesh", po::value<std::string>(), "hull, 3D: write the hull surface of each leaf's kept points (.ply or .off)")(
+            "image", po::value<std::string>(), "PNG: the hull surfaces (hull, 3D) or a top view of the kept points");
         po::variables_map values;
         if (!parseOptions("downsample",
                           "--in FILE --out FILE [--depth D | --leaf S] [--method hull|voxel|random] [--ratio R] "
-                          "[--threads T] [--dim 2|3] [--mesh OUT.ply]",
+                          "[--threads T] [--dim 2|3] [--mesh OUT.ply] [--image PNG]",
                           args, options, values))
             return 0;
         const std::string method = values["method"].as<std::string>();
@@ -109,6 +112,13 @@ namespace aoctomap::cli
         writePointCloud(outPath, result.cloud);
         if (values.count("mesh"))
             writeMesh(values["mesh"].as<std::string>(), result.mesh);
+        if (values.count("image"))
+        {
+            const Image image = !result.mesh.triangles.empty()
+                                    ? renderMeshView(result.mesh)
+                                    : renderCloudTopView(result.cloud, WorldView(result.cloud.bounds(), 1600));
+            image.writePng(values["image"].as<std::string>());
+        }
 
         JsonObject json;
         json.add("method", method)
