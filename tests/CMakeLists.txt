@@ -40,6 +40,8 @@ aoctomap_add_test(test_planning planning/test_path_check.cpp planning/test_parti
 target_link_libraries(test_planning PRIVATE aoctomap::planners)
 aoctomap_add_test(test_ompl_bridge ompl/test_ompl_bridge.cpp)
 target_link_libraries(test_ompl_bridge PRIVATE aoctomap::ompl)
+aoctomap_add_test(test_fcl_robot_checker ompl/test_fcl_robot_checker.cpp)
+target_link_libraries(test_fcl_robot_checker PRIVATE aoctomap::ompl)
 aoctomap_add_test(test_plan_cli planning/test_plan_cli.cpp)
 add_dependencies(test_plan_cli aoctomap)
 aoctomap_add_test(test_search_cli search/test_movingai_cli.cpp)
