@@ -374,6 +374,27 @@ namespace
         EXPECT_GE(tally.clear, 100);
         EXPECT_GE(tally.hit, 100);
     }
+
+    /// clearance() against the exact distance, from random positions: unturned boxes in 3D (the
+    /// brute force's distance is exact only for those), discs at any yaw in 2D.
+    template <int D>
+    void clearanceMatches(const RigidBody &body, double tolerance)
+    {
+        constexpr double extent = 8;
+        const auto tree = treeOf<D>(scatteredScene<D>(5, extent), 0.5, extent);
+        auto si = std::make_shared<ob::SpaceInformation>(space<D>(Vec3::Zero(), Vec3::Constant(extent)));
+        const RigidBodyValidityChecker<D> checker(si, tree, body);
+        const auto boxes = leafBoxes<D>(*tree);
+        std::mt19937_64 rng(4);
+        std::uniform_real_distribution<double> u(0, extent);
+        ob::ScopedState<> state(si);
+        for (int i = 0; i < 200; ++i)
+        {
+            const Vec3 p(u(rng), u(rng), D == 3 ? u(rng) : 0.0);
+            setPose<D>(state.get(), p, D == 2 ? aboutZ(u(rng)) : Eigen::Quaterniond::Identity());
+            EXPECT_NEAR(checker.clearance(state.get()), bruteDistance<D>(boxes, body, poseOf<D>(state.get())), tolerance) << p.transpose();
+        }
+    }
 }  // namespace
 
 TEST(FclRobotChecker, Se2BoxMatchesBruteForce) { randomStatesMatch<2>(kBox); }
@@ -468,38 +489,11 @@ TEST(FclRobotChecker, NearContactCasesOneMillimetreApart)
 
 TEST(FclRobotChecker, ClearanceIsTheExactDistance)
 {
-    constexpr double extent = 8;
-    std::mt19937_64 rng(4);
-    std::uniform_real_distribution<double> u(0, extent);
-    {
-        const auto tree = treeOf<3>(scatteredScene<3>(5, extent), 0.5, extent);
-        auto si = std::make_shared<ob::SpaceInformation>(space<3>(Vec3::Zero(), Vec3::Constant(extent)));
-        const RigidBodyValidityChecker<3> checker(si, tree, kBox);
-        const auto boxes = leafBoxes<3>(*tree);
-        ob::ScopedState<> state(si);
-        for (int i = 0; i < 200; ++i)
-        {
-            const Vec3 p(u(rng), u(rng), u(rng));
-            setPose<3>(state.get(), p, Eigen::Quaterniond::Identity());
-            EXPECT_NEAR(checker.clearance(state.get()), bruteDistance<3>(boxes, kBox, poseOf<3>(state.get())), 1e-6) << p.transpose();
-        }
-    }
-    {
-        const auto tree = treeOf<2>(scatteredScene<2>(5, extent), 0.5, extent);
-        auto si = std::make_shared<ob::SpaceInformation>(space<2>(Vec3::Zero(), Vec3::Constant(extent)));
-        const RigidBodyValidityChecker<2> checker(si, tree, kCylinder);
-        const auto boxes = leafBoxes<2>(*tree);
-        ob::ScopedState<> state(si);
-        for (int i = 0; i < 200; ++i)
-        {
-            const Vec3 p(u(rng), u(rng), 0);
-            setPose<2>(state.get(), p, aboutZ(u(rng)));
-            // GJK on a curved shape stops within about 1e-5 of the distance.
-            EXPECT_NEAR(checker.clearance(state.get()), bruteDistance<2>(boxes, kCylinder, poseOf<2>(state.get())), 2e-5) << p.transpose();
-        }
-    }
+    clearanceMatches<3>(kBox, 1e-6);
+    // GJK on a curved shape stops within about 1e-5 of the distance.
+    clearanceMatches<2>(kCylinder, 2e-5);
     // No points: nothing to meet.
-    auto si = std::make_shared<ob::SpaceInformation>(space<3>(Vec3::Zero(), Vec3::Constant(extent)));
+    auto si = std::make_shared<ob::SpaceInformation>(space<3>(Vec3::Zero(), Vec3::Constant(8)));
     const RigidBodyValidityChecker<3> empty(si, std::make_shared<const AdaptiveTree<3>>(), kBox);
     ob::ScopedState<> state(si);
     setPose<3>(state.get(), Vec3::Constant(1), Eigen::Quaterniond::Identity());
