@@ -139,9 +139,9 @@ namespace
         std::size_t lost = 0, added = 0;
         for (std::size_t i = 0; i < before.cellCount(); ++i)
         {
-            const auto cell = before.cellAt(i);
-            lost += before.occupied(cell) && !after.occupied(cell) ? 1 : 0;
-            added += after.occupied(cell) && !before.occupied(cell) ? 1 : 0;
+            const auto at = before.cellAt(i);
+            lost += before.occupied(at) && !after.occupied(at) ? 1 : 0;
+            added += after.occupied(at) && !before.occupied(at) ? 1 : 0;
         }
         return {lost, added};
     }
@@ -312,8 +312,8 @@ int main(int argc, char **argv)
         const PointCloud voxels =
             voxelGridDownsample(Tree<2>(scene.cloud, TreeResolution::leafSize(quality.front().voxelLeaf)), scene.cloud);
         Box3 window;
-        window.extend(Point3(86, 62, 0));
-        window.extend(Point3(98, 71, 0));
+        window.extend(Point3(82, 62, 0));
+        window.extend(Point3(94, 71, 0));
         char hullTitle[64], voxelTitle[64];
         std::snprintf(voxelTitle, sizeof voxelTitle, "voxel grid %.2f m: %zu points", quality.front().voxelLeaf, voxels.size());
         std::snprintf(hullTitle, sizeof hullTitle, "hull, depth %d: %zu points", kDepth, hull.size());

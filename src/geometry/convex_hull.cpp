@@ -155,33 +155,33 @@ namespace aoctomap::geometry_detail
             for (std::size_t q : s.insertion)
             {
                 s.visible.assign(s.faces.size(), 0);
-                bool any = false;
+                s.visibleFaces.clear();
                 for (std::size_t f = 0; f < s.faces.size(); ++f)
                 {
                     const Triangle &t = s.faces[f];
-                    s.visible[f] = CGAL::orientation(d[t[0]], d[t[1]], d[t[2]], d[q]) == CGAL::POSITIVE;
-                    any |= s.visible[f] != 0;
+                    if (CGAL::orientation(d[t[0]], d[t[1]], d[t[2]], d[q]) == CGAL::POSITIVE)
+                    {
+                        s.visible[f] = 1;
+                        s.visibleFaces.push_back(f);
+                    }
                 }
-                if (!any)
+                if (s.visibleFaces.empty())
                     continue;  // in the closed hull: not a vertex of it
                 // The horizon: edges of visible faces whose opposite edge is on a face not visible.
                 s.horizon.clear();
-                for (std::size_t f = 0; f < s.faces.size(); ++f)
-                {
-                    if (!s.visible[f])
-                        continue;
+                for (std::size_t f : s.visibleFaces)
                     for (int e = 0; e < 3; ++e)
                     {
                         const std::size_t u = s.faces[f][e], v = s.faces[f][(e + 1) % 3];
                         bool inner = false;
-                        for (std::size_t g = 0; g < s.faces.size() && !inner; ++g)
-                            if (s.visible[g] && g != f)
-                                for (int h = 0; h < 3 && !inner; ++h)
-                                    inner = s.faces[g][h] == v && s.faces[g][(h + 1) % 3] == u;
+                        for (std::size_t k = 0; k < s.visibleFaces.size() && !inner; ++k)
+                        {
+                            const Triangle &g = s.faces[s.visibleFaces[k]];
+                            inner = (g[0] == v && g[1] == u) || (g[1] == v && g[2] == u) || (g[2] == v && g[0] == u);
+                        }
                         if (!inner)
                             s.horizon.push_back({u, v});
                     }
-                }
                 std::size_t alive = 0;
                 for (std::size_t f = 0; f < s.faces.size(); ++f)
                     if (!s.visible[f])

@@ -19,7 +19,7 @@ namespace aoctomap::geometry_detail
         std::vector<std::size_t> order, chain, projectedOrder;
         std::vector<Kernel::Point_2> projected;
         std::vector<Kernel::Point_3> distinct;
-        std::vector<std::size_t> extremal, insertion;
+        std::vector<std::size_t> extremal, insertion, visibleFaces;
         std::vector<char> queued, visible;
         std::vector<Kernel::Point_3> extremalPoints;
         std::vector<Triangle> faces;
