@@ -1,0 +1,39 @@
+// The README's downsampling example: a real scan through the paper's Algorithm 3 at depth 7, the
+// kept points and their hull meshes written out, and the voxel grid at the same retention beside
+// it. Usage: downsample_scan [CLOUD] [OUT_DIR]
+
+#include <aoctomap/downsampling/baselines.h>
+#include <aoctomap/downsampling/hull_downsampling.h>
+#include <aoctomap/io/mesh_io.h>
+#include <aoctomap/io/point_cloud_io.h>
+
+#include <iostream>
+#include <string>
+
+int main(int argc, char **argv)
+{
+    const std::string in = argc > 1 ? argv[1] : AOCTOMAP_DATA_DIR "/pointclouds/room_scan1.pcd";
+    const std::string out = argc > 2 ? argv[2] : ".";
+    const aoctomap::PointCloud cloud = aoctomap::readPointCloud(in);
+
+    const aoctomap::AdaptiveTree<3> tree(cloud, aoctomap::TreeResolution::depth(7));
+    aoctomap::HullDownsampleOptions options;
+    options.meshes = true;  // also the hull surface of each leaf's kept points
+    const aoctomap::HullDownsampleResult hull = aoctomap::hullDownsample(tree, options);
+    const aoctomap::PointCloud kept = aoctomap::selectPoints(cloud, hull.kept);  // input points only
+    aoctomap::writePointCloud(out + "/downsampled.pcd", kept);
+    aoctomap::writeMesh(out + "/hulls.ply", hull.mesh);
+
+    // The baseline: one centroid per voxel, voxels of 0.1 m on the world grid.
+    const aoctomap::PointCloud voxels =
+        aoctomap::voxelGridDownsample(aoctomap::AdaptiveTree<3>(cloud, aoctomap::TreeResolution::leafSize(0.1)), cloud);
+    const aoctomap::CloudDistances hullError = aoctomap::cloudDistances(cloud, kept);
+    const aoctomap::CloudDistances voxelError = aoctomap::cloudDistances(cloud, voxels);
+
+    std::cout << in << ": " << cloud.size() << " points\n"
+              << "hull, depth 7: " << kept.size() << " kept, " << hull.mesh.triangles.size() << " mesh triangles, Chamfer "
+              << hullError.chamfer << " m, Hausdorff " << hullError.hausdorff << " m\n"
+              << "voxel grid 0.1 m: " << voxels.size() << " points, Chamfer " << voxelError.chamfer << " m, Hausdorff "
+              << voxelError.hausdorff << " m\n";
+    return 0;
+}
