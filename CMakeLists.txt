@@ -44,3 +44,22 @@ if(AOCTOMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# cmake --install: the libraries, their headers, the command-line tool and a package config, so
+# that an outside project does find_package(aoctomap REQUIRED COMPONENTS ompl) and links
+# aoctomap::ompl (tests/cmake_export is such a project).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(AOCTOMAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aoctomap)
+install(TARGETS aoctomap_core aoctomap_cgal aoctomap_planners aoctomap_ompl EXPORT aoctomapTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS aoctomap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ planners/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT aoctomapTargets NAMESPACE aoctomap:: DESTINATION ${AOCTOMAP_CMAKE_DIR})
+configure_package_config_file(cmake/aoctomapConfig.cmake.in ${CMAKE_BINARY_DIR}/aoctomapConfig.cmake
+                              INSTALL_DESTINATION ${AOCTOMAP_CMAKE_DIR})
+# 0.x: a minor version may break the interface, so only the same minor version is compatible.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/aoctomapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/aoctomapConfig.cmake ${CMAKE_BINARY_DIR}/aoctomapConfigVersion.cmake
+              cmake/aoctomapDependencies.cmake DESTINATION ${AOCTOMAP_CMAKE_DIR})

@@ -13,7 +13,7 @@ add_library(aoctomap::planners ALIAS aoctomap_planners)
 set_target_properties(aoctomap_planners PROPERTIES OUTPUT_NAME aoctomap_planners EXPORT_NAME planners)
 target_include_directories(aoctomap_planners
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(aoctomap_planners PUBLIC aoctomap::core PRIVATE aoctomap_warnings)
+target_link_libraries(aoctomap_planners PUBLIC aoctomap::core PRIVATE $<BUILD_INTERFACE:aoctomap_warnings>)
 
 add_library(aoctomap_ompl
   src/ompl/state_position.cpp
@@ -26,4 +26,4 @@ add_library(aoctomap::ompl ALIAS aoctomap_ompl)
 set_target_properties(aoctomap_ompl PROPERTIES OUTPUT_NAME aoctomap_ompl EXPORT_NAME ompl)
 target_include_directories(aoctomap_ompl
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(aoctomap_ompl PUBLIC aoctomap::planners aoctomap_ompl_imported fcl PRIVATE aoctomap_warnings)
+target_link_libraries(aoctomap_ompl PUBLIC aoctomap::planners aoctomap_ompl_imported fcl PRIVATE $<BUILD_INTERFACE:aoctomap_warnings>)

@@ -32,7 +32,7 @@ target_include_directories(aoctomap_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aoctomap_core
   PUBLIC Eigen3::Eigen
-  PRIVATE aoctomap_warnings liblzf::liblzf PNG::PNG Freetype::Freetype aoctomap_octomap TBB::tbb)
+  PRIVATE $<BUILD_INTERFACE:aoctomap_warnings> liblzf::liblzf PNG::PNG Freetype::Freetype aoctomap_octomap TBB::tbb)
 
 # aoctomap::cgal: convex hulls and the downsampling built on them. CGAL stays in this small library,
 # out of public headers: it is slow to compile and adds -frounding-math to every file of a target
@@ -44,4 +44,4 @@ target_include_directories(aoctomap_cgal
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aoctomap_cgal
   PUBLIC aoctomap_core
-  PRIVATE CGAL::CGAL TBB::tbb aoctomap_warnings)
+  PRIVATE CGAL::CGAL TBB::tbb $<BUILD_INTERFACE:aoctomap_warnings>)

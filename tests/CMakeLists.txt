@@ -57,3 +57,10 @@ if(TARGET ompl_benchmark_perlin AND EXISTS /usr/bin/ompl_benchmark_statistics)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ompl/benchmark_statistics.sh $<TARGET_FILE:ompl_benchmark_perlin>
             ${CMAKE_BINARY_DIR}/test-tmp/ompl_benchmark)
 endif()
+
+# The installed package as an outside project sees it (not under the sanitizers: the installed
+# libraries would carry them and the outside project does not).
+if(NOT AOCTOMAP_SANITIZE)
+  add_test(NAME CmakeExport.OutsideProjectBuildsAgainstTheInstalledPackage
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-tmp/cmake_export)
+endif()

@@ -1,0 +1,11 @@
+# An outside project built against an installed aoctomap: the package config, its version check,
+# its components and the exported targets are what this exercises (tests/CMakeLists.txt runs it).
+cmake_minimum_required(VERSION 3.22)
+project(aoctomap_cmake_export LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+set(AOCTOMAP_WANTED_VERSION 0.1 CACHE STRING "The aoctomap version to ask for")
+find_package(aoctomap ${AOCTOMAP_WANTED_VERSION} REQUIRED COMPONENTS ompl cgal)
+add_executable(outside_app outside_app.cpp)
+target_link_libraries(outside_app PRIVATE aoctomap::ompl aoctomap::cgal)
