@@ -8,3 +8,13 @@ target_compile_definitions(bench_grid_search PRIVATE AOCTOMAP_DATA_DIR="${AOCTOM
 add_executable(bench_downsampling bench_downsampling.cpp)
 target_link_libraries(bench_downsampling PRIVATE aoctomap::cgal aoctomap::core aoctomap_warnings)
 target_compile_definitions(bench_downsampling PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}")
+
+# PCL's VoxelGrid beside ours: optional, as PCL (libpcl-dev) is large and used nowhere else.
+option(AOCTOMAP_BENCH_PCL "Build bench_pcl_voxel against PCL (libpcl-dev)" OFF)
+if(AOCTOMAP_BENCH_PCL)
+  find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
+  add_executable(bench_pcl_voxel bench_pcl_voxel.cpp)
+  target_include_directories(bench_pcl_voxel SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(bench_pcl_voxel PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}" ${PCL_DEFINITIONS})
+  target_link_libraries(bench_pcl_voxel PRIVATE aoctomap::cgal aoctomap::core ${PCL_LIBRARIES} aoctomap_warnings)
+endif()

@@ -38,22 +38,6 @@ namespace
     template <int D>
     using Tree = AdaptiveTree<D>;
 
-    /// The voxel edge whose centroid filter keeps about `target` points (bisection on the edge:
-    /// the count falls as the edge grows).
-    template <int D>
-    double voxelLeafFor(const PointCloud &cloud, std::size_t target)
-    {
-        const Box3 box = cloud.bounds();
-        const double extent = (box.max - box.min).head<D>().maxCoeff();
-        double lo = 1e-4 * extent, hi = extent;
-        for (int step = 0; step < 40 && hi / lo > 1.002; ++step)
-        {
-            const double mid = std::sqrt(lo * hi);
-            (Tree<D>(cloud, TreeResolution::leafSize(mid)).leafCount() > target ? lo : hi) = mid;
-        }
-        return std::sqrt(lo * hi);
-    }
-
     struct ScalingRow
     {
         std::size_t points;
@@ -84,7 +68,7 @@ namespace
                     voxels = voxelGridDownsample(tree, cloud).size();
                 }));
         }
-        row.matchedVoxelLeaf = voxelLeafFor<D>(cloud, kept);
+        row.matchedVoxelLeaf = voxelEdgeForCount<D>(cloud, kept);
         for (int r = 0; r < repeats; ++r)
             matched.push_back(bench::timeMs(
                 [&]
@@ -175,7 +159,7 @@ namespace
         row.hull.ms = bench::timeMs([&] { hull = hullDownsample(Tree<D>(scene.cloud, TreeResolution::depth(kDepth)), options); });
         fillQuality<D>(scene, tree, selectPoints(scene.cloud, hull.kept), row.hull);
 
-        row.voxelLeaf = voxelLeafFor<D>(scene.cloud, hull.kept.size());
+        row.voxelLeaf = voxelEdgeForCount<D>(scene.cloud, hull.kept.size());
         PointCloud voxels;
         row.voxel.ms = bench::timeMs(
             [&] { voxels = voxelGridDownsample(Tree<D>(scene.cloud, TreeResolution::leafSize(row.voxelLeaf)), scene.cloud); });

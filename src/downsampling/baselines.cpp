@@ -40,6 +40,22 @@ namespace aoctomap
         return out;
     }
 
+    template <int D>
+    double voxelEdgeForCount(const PointCloud &cloud, std::size_t target)
+    {
+        if (cloud.empty() || target == 0)
+            throw InvalidArgument("voxelEdgeForCount: needs a non-empty cloud and a target above 0");
+        const Box3 box = cloud.bounds();
+        const double extent = std::max((box.max - box.min).head<D>().maxCoeff(), 1e-9);
+        double lo = 1e-4 * extent, hi = 2 * extent;
+        for (int step = 0; step < 60 && hi / lo > 1.002; ++step)
+        {
+            const double mid = std::sqrt(lo * hi);
+            (AdaptiveTree<D>(cloud, TreeResolution::leafSize(mid)).leafCount() > target ? lo : hi) = mid;
+        }
+        return std::sqrt(lo * hi);
+    }
+
     std::vector<std::uint32_t> randomSample(std::size_t n, std::size_t keep, std::uint64_t seed)
     {
         if (keep > n)
@@ -138,6 +154,8 @@ namespace aoctomap
         return result;
     }
 
+    template double voxelEdgeForCount<2>(const PointCloud &, std::size_t);
+    template double voxelEdgeForCount<3>(const PointCloud &, std::size_t);
     template PointCloud voxelGridDownsample<2>(const AdaptiveTree<2> &, const PointCloud &);
     template PointCloud voxelGridDownsample<3>(const AdaptiveTree<3> &, const PointCloud &);
 }  // namespace aoctomap

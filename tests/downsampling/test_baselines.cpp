@@ -74,6 +74,19 @@ TEST(VoxelGridDownsample, CentroidPerVoxelOnTheWorldGrid)
     EXPECT_THROW(voxelGridDownsample(tree, other), InvalidArgument);
 }
 
+TEST(VoxelEdgeForCount, MatchesTheTargetCount)
+{
+    const PointCloud cloud = randomCloud(6, 20000, 5);
+    for (std::size_t target : {200u, 2000u, 12000u})
+    {
+        const double edge = voxelEdgeForCount<3>(cloud, target);
+        const std::size_t count = AdaptiveTree<3>(cloud, TreeResolution::leafSize(edge)).leafCount();
+        EXPECT_NEAR(static_cast<double>(count), static_cast<double>(target), 0.05 * static_cast<double>(target)) << target;
+    }
+    EXPECT_THROW(voxelEdgeForCount<3>(PointCloud{}, 10), InvalidArgument);
+    EXPECT_THROW(voxelEdgeForCount<2>(cloud, 0), InvalidArgument);
+}
+
 TEST(RandomSample, DistinctAscendingSeeded)
 {
     const std::vector<std::uint32_t> a = randomSample(1000, 300, 42);

@@ -22,6 +22,12 @@ namespace aoctomap
     template <int D>
     PointCloud voxelGridDownsample(const AdaptiveTree<D> &tree, const PointCloud &cloud);
 
+    /// The voxel edge at which voxelGridDownsample keeps about `target` points of the cloud
+    /// (bisection on the edge, to 0.2%): the voxel grid at a matched retention. D = 2 bins x and y
+    /// only. InvalidArgument for an empty cloud or a target of 0.
+    template <int D>
+    double voxelEdgeForCount(const PointCloud &cloud, std::size_t target);
+
     /// keep distinct indices of [0, n) drawn uniformly with a seeded generator (the same on every
     /// platform), ascending. InvalidArgument when keep > n.
     std::vector<std::uint32_t> randomSample(std::size_t n, std::size_t keep, std::uint64_t seed);
@@ -47,6 +53,8 @@ namespace aoctomap
     /// depend on it.
     CloudDistances cloudDistances(const PointCloud &original, const PointCloud &sample, int threads = 0);
 
+    extern template double voxelEdgeForCount<2>(const PointCloud &, std::size_t);
+    extern template double voxelEdgeForCount<3>(const PointCloud &, std::size_t);
     extern template PointCloud voxelGridDownsample<2>(const AdaptiveTree<2> &, const PointCloud &);
     extern template PointCloud voxelGridDownsample<3>(const AdaptiveTree<3> &, const PointCloud &);
 }  // namespace aoctomap
