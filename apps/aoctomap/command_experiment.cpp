@@ -25,6 +25,7 @@ namespace aoctomap::cli
     {
         constexpr int kPartitionLevels = 3;
         constexpr double kReferenceCell = 0.25;
+        constexpr double kPolishCorridor = 2;
 
         struct Method
         {
@@ -32,11 +33,13 @@ namespace aoctomap::cli
             GridMapping mapping;
             int finer;   ///< levels below s the grid starts at
             int refine;  ///< partition levels
+            double corridor = 0;  ///< polish corridor half-width in base cells (0: the paper's method)
         };
         // The order of the table's columns; the last is the solvability reference (s/8).
         const Method kMethods[] = {{"fixed", GridMapping::Fixed, 0, 0},
                                    {"adaptive", GridMapping::Adaptive, 0, 0},
                                    {"adaptive+partition", GridMapping::Adaptive, 0, kPartitionLevels},
+                                   {"adaptive+partition+polish", GridMapping::Adaptive, 0, kPartitionLevels, kPolishCorridor},
                                    {"fixed s/2", GridMapping::Fixed, 1, 0},
                                    {"fixed s/4", GridMapping::Fixed, 2, 0},
                                    {"fixed s/8", GridMapping::Fixed, 3, 0}};
@@ -79,6 +82,7 @@ namespace aoctomap::cli
             options.mapping = method.mapping;
             options.depth = setup.baseDepth + method.finer;
             options.maxRefinements = method.refine;
+            options.corridorCells = method.corridor;
             GridPlanner<2> planner(setup.tree, query.region, options);
             PlanResult<2> result = planner.plan(query.start, query.goal);
             const Outcome outcome = outcomeOf(result, planner.baseGridMs());
@@ -142,8 +146,9 @@ namespace aoctomap::cli
             double gridLengthRatio = 0, lengthRatio = 0;
             /// Maps the fixed grid at s solves and adaptive + partition does not.
             std::size_t partitionMisses = 0;
-            /// adaptive + partition against the 0.25 m reference (final lengths), median and max.
-            double referenceRatioMedian = 0, referenceRatioMax = 0;
+            /// adaptive + partition, without and with polishing, against the 0.25 m reference
+            /// (final lengths), median and max.
+            double referenceRatioMedian = 0, referenceRatioMax = 0, polishedRatioMedian = 0, polishedRatioMax = 0;
         };
 
         CellSummary summarise(const std::vector<MapResult> &maps, std::size_t c, double cell)
@@ -151,8 +156,8 @@ namespace aoctomap::cli
             CellSummary summary;
             summary.cell = cell;
             std::array<std::vector<double>, kMethodCount> times;
-            std::vector<double> gridRatios, ratios, referenceRatios;
-            constexpr std::size_t partition = 2;
+            std::vector<double> gridRatios, ratios, referenceRatios, polishedRatios;
+            constexpr std::size_t partition = 2, polished = 3;
             for (const MapResult &map : maps)
             {
                 const auto &row = map.byCell[c];
@@ -173,6 +178,8 @@ namespace aoctomap::cli
                     ++summary.partitionMisses;
                 if (row[partition].found && map.reference.found)
                     referenceRatios.push_back(row[partition].length / map.reference.length);
+                if (row[polished].found && map.reference.found)
+                    polishedRatios.push_back(row[polished].length / map.reference.length);
             }
             for (std::size_t m = 0; m < kMethodCount; ++m)
                 summary.medianMs[m] = percentile(times[m], 0.5);
@@ -187,6 +194,8 @@ namespace aoctomap::cli
             summary.lengthRatio = mean(ratios);
             summary.referenceRatioMedian = percentile(referenceRatios, 0.5);
             summary.referenceRatioMax = percentile(referenceRatios, 1.0);
+            summary.polishedRatioMedian = percentile(polishedRatios, 0.5);
+            summary.polishedRatioMax = percentile(polishedRatios, 1.0);
             return summary;
         }
 
@@ -201,10 +210,10 @@ namespace aoctomap::cli
         {
             out << "Perlin maps: " << maps << " (" << unsolvable << " without a path at s/8 for the first s; each row leaves out "
                 << "the maps without a path at its own s/8)\n\n";
-            out << "| cell s (m) | solvable | fixed | adaptive | adaptive+partition | fixed s/2 | fixed s/4 | partition misses "
-                   "| grid length vs fixed | length vs fixed | length vs 0.25 m (median / max) | median ms fixed | "
-                   "median ms adaptive+partition |\n";
-            out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+            out << "| cell s (m) | solvable | fixed | adaptive | adaptive+partition | +polish | fixed s/2 | fixed s/4 | partition misses "
+                   "| grid length vs fixed | length vs fixed | length vs 0.25 m (median / max) | +polish vs 0.25 m | median ms fixed | "
+                   "median ms adaptive+partition | median ms +polish |\n";
+            out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
             for (const CellSummary &r : rows)
             {
                 out << "| " << shortestNumber(r.cell) << " | " << r.solvable;
@@ -212,19 +221,20 @@ namespace aoctomap::cli
                     out << " | " << r.successes[m];
                 out << " | " << r.partitionMisses << " | " << fixed(100 * (r.gridLengthRatio - 1), 1) << "% | "
                     << fixed(100 * (r.lengthRatio - 1), 1) << "% | " << fixed(100 * (r.referenceRatioMedian - 1), 1) << "% / "
-                    << fixed(100 * (r.referenceRatioMax - 1), 1) << "% | " << fixed(r.medianMs[0], 3) << " | "
-                    << fixed(r.medianMs[2], 3) << " |\n";
+                    << fixed(100 * (r.referenceRatioMax - 1), 1) << "% | " << fixed(100 * (r.polishedRatioMedian - 1), 1) << "% / "
+                    << fixed(100 * (r.polishedRatioMax - 1), 1) << "% | " << fixed(r.medianMs[0], 3) << " | "
+                    << fixed(r.medianMs[2], 3) << " | " << fixed(r.medianMs[3], 3) << " |\n";
             }
         }
 
-        const Rgb kMethodColours[] = {{200, 60, 50}, {240, 150, 30}, {30, 90, 220}, {120, 170, 90}, {150, 110, 190}};
+        const Rgb kMethodColours[] = {{200, 60, 50}, {240, 150, 30}, {30, 90, 220}, {20, 170, 200}, {120, 170, 90}, {150, 110, 190}};
 
         /// Success rate (of the solvable maps) and length change against the fixed grid, against s.
         void writePlot(const std::string &path, const std::vector<CellSummary> &rows, std::size_t maps)
         {
             std::vector<PlotSeries> success, length;
             // adaptive + partition last, so it is drawn on top where it meets fixed s/4 at 100%.
-            for (const std::size_t m : {0, 1, 3, 4, 2})
+            for (const std::size_t m : {0, 1, 4, 5, 2})
             {
                 PlotSeries series{kMethods[m].name, kMethodColours[m], {}, {}};
                 for (const CellSummary &r : rows)

@@ -48,6 +48,7 @@ namespace aoctomap::cli
                 options.inflation = 0.0;
             options.maxRefinements = levels;
             options.shortcut = !values.count("no-shortcut");
+            options.corridorCells = values["corridor"].as<double>();
             if (values.count("time-limit"))
                 options.timeLimit = values["time-limit"].as<double>();
             const auto buildStart = std::chrono::steady_clock::now();
@@ -96,6 +97,7 @@ namespace aoctomap::cli
                 json.addNull("length").addNull("grid_length");
             json.add("time_ms", result.timeMs)
                 .add("refinements", result.refinements)
+                .add("polished", result.polished)
                 .add("cells", result.cells)
                 .add("cell_size", result.cellSize)
                 .add("refined_units", result.refinedUnits)
@@ -152,13 +154,15 @@ namespace aoctomap::cli
             "inflation", po::value<double>(), "how far the grid grows obstacles (default: the radius; perlin: 0, the paper's mapping)")(
             "time-limit", po::value<double>(), "seconds for the query")(
             "no-shortcut", "keep the path through the cell centres")(
+            "corridor", po::value<double>()->default_value(2.0),
+            "polish: JPS again on the finest level within this many base cells of the path (0: off)")(
             "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
             "image", po::value<std::string>(), "write a PNG top view with the grid and the paths");
         po::variables_map values;
         if (!parseOptions("plan",
                           "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
                           "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
-                          "[--time-limit SEC] [--no-shortcut] [--path OUT.csv] [--image OUT.png]",
+                          "[--time-limit SEC] [--no-shortcut] [--corridor C] [--path OUT.csv] [--image OUT.png]",
                           args, options, values))
             return 0;
         requireOneOf(values, {"cloud", "scene"});

@@ -177,6 +177,16 @@ namespace aoctomap
         return dims_ == other.dims_ && cellSize_ == other.cellSize_ && origin_ == other.origin_ && words_ == other.words_;
     }
 
+    template <int D>
+    OccupancyGrid<D> &OccupancyGrid<D>::operator|=(const OccupancyGrid &other)
+    {
+        if (dims_ != other.dims_ || cellSize_ != other.cellSize_ || origin_ != other.origin_)
+            throw InvalidArgument("OccupancyGrid |=: the grids differ in dims, cell size or origin");
+        for (std::size_t w = 0; w < words_.size(); ++w)
+            words_[w] |= other.words_[w];
+        return *this;
+    }
+
     template class OccupancyGrid<2>;
     template class OccupancyGrid<3>;
 }  // namespace aoctomap

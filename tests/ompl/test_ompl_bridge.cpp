@@ -264,6 +264,10 @@ TEST(OmplBridge, BadProblemsGetTheRightStatus)
     EXPECT_EQ(planner->getMaxRefinements(), 2);
     EXPECT_TRUE(planner->params().setParam("mapping", "fixed"));
     EXPECT_EQ(planner->getMapping(), "fixed");
+    EXPECT_DOUBLE_EQ(planner->getCorridor(), 2.0);
+    EXPECT_TRUE(planner->params().setParam("corridor", "0"));
+    EXPECT_DOUBLE_EQ(planner->getCorridor(), 0.0);
+    EXPECT_THROW(planner->setCorridor(-1), ompl::Exception);
 }
 
 TEST(OmplBridge, KpieceWithTheTreeCellProjectionFindsAValidPath)

@@ -83,6 +83,52 @@ TEST(GridPlanner, PartitionPathsPassBruteForceInflated2d) { reportedPathsPassBru
 TEST(GridPlanner, PartitionPathsPassBruteForce3d) { reportedPathsPassBruteForce<3>(GridMapping::Adaptive, 2, 0.2, 0.0); }
 TEST(GridPlanner, FixedPathsPassBruteForce3d) { reportedPathsPassBruteForce<3>(GridMapping::Fixed, 1, 0.2, 0.2); }
 
+namespace
+{
+    /// Polishing keeps the route's validity and never lengthens it: the same queries with and
+    /// without the corridor, both brute-force checked; some polished paths must come out shorter.
+    template <int D>
+    void polishNeverLengthens()
+    {
+        std::size_t shorter = 0, both = 0;
+        for (unsigned seed = 0; seed < (D == 2 ? 8u : 4u); ++seed)
+        {
+            const double extent = 24;
+            const double r = 0.2;
+            const PointCloud cloud = test::obstacleCloud<D>(seed, extent, D == 2 ? 14 : 10, D == 2 ? 0.15 : 0.3);
+            const Eigen::AlignedBox<double, D> region(Vector<D>::Zero(), Vector<D>::Constant(extent));
+            const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.25), region);
+            GridPlannerOptions options;
+            options.depth = tree.depth() - 3;
+            options.radius = r;
+            options.inflation = 0.0;
+            options.corridorCells = 0;
+            GridPlanner<D> plain(tree, region, options);
+            options.corridorCells = 2;
+            GridPlanner<D> polished(tree, region, options);
+            std::mt19937_64 rng(seed + 100);
+            for (int q = 0; q < 6; ++q)
+            {
+                const Vector<D> start = freePoint<D>(tree, rng, extent, r), goal = freePoint<D>(tree, rng, extent, r);
+                const PlanResult<D> a = plain.plan(start, goal), b = polished.plan(start, goal);
+                ASSERT_EQ(a.found(), b.found()) << "polishing only runs after a path is found";
+                if (!a.found())
+                    continue;
+                ++both;
+                EXPECT_FALSE(a.polished);
+                EXPECT_LE(b.length, a.length + 1e-9) << "seed " << seed << " query " << q;
+                EXPECT_EQ(test::brutePathProblem<D>(cloud, b.path, r, region), "") << "seed " << seed << " query " << q;
+                shorter += b.polished && b.length < a.length - 1e-6 ? 1 : 0;
+            }
+        }
+        EXPECT_GT(both, 10u);
+        EXPECT_GT(shorter, 0u) << "the corridor search should shorten some coarse paths";
+    }
+}  // namespace
+
+TEST(GridPlanner, PolishNeverLengthensAndStaysValid2d) { polishNeverLengthens<2>(); }
+TEST(GridPlanner, PolishNeverLengthensAndStaysValid3d) { polishNeverLengthens<3>(); }
+
 TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
 {
     const PointCloud cloud = test::obstacleCloud<2>(2, 24, 10, 0.15);
@@ -113,6 +159,9 @@ TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
     bad = options;
     bad.timeLimit = 0;
+    EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+    bad = options;
+    bad.corridorCells = -1;
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
 }
 

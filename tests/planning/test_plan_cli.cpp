@@ -125,6 +125,6 @@ TEST(ExperimentCli, ShortRunWritesTheTableAndOneCsvRowPerMapCellAndMethod)
     int rows = 0;
     while (std::getline(in, line))
         ++rows;
-    EXPECT_EQ(rows, 2 * (6 + 1));  // 6 methods at s = 3 and the 0.25 m reference, per map
+    EXPECT_EQ(rows, 2 * (7 + 1));  // 7 methods at s = 3 and the 0.25 m reference, per map
     EXPECT_GT(test::slurp(plot).size(), 1000u);
 }

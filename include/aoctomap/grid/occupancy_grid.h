@@ -68,6 +68,9 @@ namespace aoctomap
         /// Word-level access for row scans. A row is fixed by the cell's coordinates other than x.
         std::size_t wordsPerRow() const { return wordsPerRow_; }
         const std::uint64_t *rowWords(const Cell &cellInRow) const { return words_.data() + rowOffset(cellInRow); }
+        /// For bulk writers (a transposed copy): the caller keeps the bits past the row's last
+        /// cell set, as the constructor leaves them (padding reads as occupied).
+        std::uint64_t *mutableRowWords(const Cell &cellInRow) { return words_.data() + rowOffset(cellInRow); }
         const std::vector<std::uint64_t> &words() const { return words_; }
 
         /// Linear index of a cell, x fastest (for per-cell arrays of searchers): 0 .. cellCount()-1.
@@ -81,6 +84,9 @@ namespace aoctomap
         Cell cellAt(std::size_t linear) const;
 
         bool operator==(const OccupancyGrid &other) const;
+        /// Occupies every cell occupied in other, a word at a time. InvalidArgument unless both
+        /// grids have the same dims, cell size and origin.
+        OccupancyGrid &operator|=(const OccupancyGrid &other);
 
         /// Calls visit(cell) for every cell of the inclusive box [lo, hi] (inside the grid or not),
         /// x fastest.

@@ -2,6 +2,8 @@
 
 #include "aoctomap/error.h"
 
+#include "corridor_grid.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,6 +43,9 @@ namespace aoctomap
                 throw InvalidArgument("max refinements " + std::to_string(options.maxRefinements) + " must be >= 0");
             if (!(options.minCellSize >= 0) || !std::isfinite(options.minCellSize))
                 throw InvalidArgument("minimum cell size " + std::to_string(options.minCellSize) + " must be finite and >= 0");
+            if (!(options.corridorCells >= 0) || !std::isfinite(options.corridorCells))
+                throw InvalidArgument("corridor half-width " + std::to_string(options.corridorCells) +
+                                      " base cells must be finite and >= 0");
             if (!(options.timeLimit > 0))
                 throw InvalidArgument("time limit " + std::to_string(options.timeLimit) + " s must be > 0");
             return options;
@@ -95,6 +100,54 @@ namespace aoctomap
         }()),
         jps_(std::make_unique<JumpPointSearch<D>>())
     {
+        jps_->prepare(base_.grid());
+        if (options_.shortcut && options_.corridorCells > 0)
+        {
+            const auto start = Clock::now();
+            fine_ = planning_detail::inflatedLeafGrid<D>(tree, base_.region(), tree.cellSize(finestDepth()), options_.radius);
+            polishJps_ = std::make_unique<JumpPointSearch<D>>();
+            polishJps_->prepare(*fine_);
+            baseGridMs_ += msSince(start);
+        }
+    }
+
+    template <int D>
+    int GridPlanner<D>::finestDepth() const
+    {
+        int depth = base_.depth() + options_.maxRefinements;
+        while (depth > base_.depth() && tree_->cellSize(depth) < options_.minCellSize)
+            --depth;
+        return depth;
+    }
+
+    template <int D>
+    void GridPlanner<D>::polish(const Vector &start, const Vector &goal, const SearchOptions &searchOptions, PlanResult<D> &result)
+    {
+        const Tree &tree = *tree_;
+        const double r = options_.radius;
+        planning_detail::restrictToCorridor<D>(*fine_, result.path, options_.corridorCells * base_.grid().cellSize(), corridor_);
+        const auto fromStart = planning_detail::visibleFreeCells<D>(tree, corridor_, start, r);
+        const auto fromGoal = planning_detail::visibleFreeCells<D>(tree, corridor_, goal, r);
+        if (fromStart.empty() || fromGoal.empty())
+            return;
+        const SearchResult<D> search = polishJps_->search(corridor_, fromStart.front(), fromGoal.front(), searchOptions);
+        result.expanded += search.expanded;
+        if (!search.found())
+            return;  // also when stopped: the path found first stands
+        WorldPath<D> centres{start};
+        for (const Cell &cell : search.path)
+            centres.push_back(corridor_.cellCentre(cell));
+        centres.push_back(goal);
+        WorldPath<D> shortened;
+        if (shortcutPath(tree, centres, r, shortened))
+            return;  // a step too close to a point: the inflated grid should not give one
+        WorldPath<D> path = tightenPath(tree, std::move(shortened), r, corridor_.cellSize());
+        const double length = pathLength(path);
+        if (length >= result.length || !checkPath(tree, path, r, region()).valid)
+            return;
+        result.path = std::move(path);
+        result.length = length;
+        result.polished = true;
     }
 
     template <int D>
@@ -150,10 +203,7 @@ namespace aoctomap
         SearchOptions searchOptions;
         searchOptions.stop = stopNow;
 
-        // The deepest depth refinement may reach: maxRefinements below the base, cells >= the MCR.
-        int maxDepth = base_.depth() + options_.maxRefinements;
-        while (maxDepth > base_.depth() && tree.cellSize(maxDepth) < options_.minCellSize)
-            --maxDepth;
+        const int maxDepth = finestDepth();
 
         // Refinement works on a copy of the base grid, made when first needed.
         const PartitionedGrid<D> *grid = &base_;
@@ -164,25 +214,7 @@ namespace aoctomap
             return *last_;
         };
 
-        // The free cells around p (its own cell and the ones beside it) whose centres p sees.
-        const auto connections = [&](const Vector &p) {
-            const OccupancyGrid<D> &cells = grid->grid();
-            const Cell home = cells.cellOf(p);
-            Cell lo = home, hi = home;
-            for (int axis = 0; axis < D; ++axis)
-                --lo[axis], ++hi[axis];
-            std::vector<std::pair<double, Cell>> candidates;
-            OccupancyGrid<D>::forEachCellIn(lo, hi, [&](const Cell &cell) {
-                if (cells.free(cell))
-                    candidates.emplace_back((cells.cellCentre(cell) - p).squaredNorm(), cell);
-            });
-            std::sort(candidates.begin(), candidates.end());
-            std::vector<Cell> visible;
-            for (const auto &[distance, cell] : candidates)
-                if (!tree.anyPointNearSegment(p, cells.cellCentre(cell), r))
-                    visible.push_back(cell);
-            return visible;
-        };
+        const auto connections = [&](const Vector &p) { return planning_detail::visibleFreeCells<D>(tree, grid->grid(), p, r); };
         // Leaves whose cells lie around p: refined when p connects to no cell.
         const auto leavesAround = [&](const Vector &p) {
             const double s = grid->grid().cellSize();
@@ -316,6 +348,8 @@ namespace aoctomap
                 return finish(PlanStatus::NoPath, "the path failed its final check: " + check.reason);
             }
             result.length = pathLength(result.path);
+            if (fine_)
+                polish(start, goal, searchOptions, result);
             return finish(PlanStatus::Exact, "");
         }
     }

@@ -7,6 +7,7 @@
 #include "search_workspace.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdlib>
 #include <unordered_map>
@@ -16,6 +17,24 @@ namespace aoctomap
     using search_detail::Directions;
     using search_detail::loadBits;
     using search_detail::rowOf;
+
+    namespace
+    {
+        /// Transposes a 64 x 64 bit matrix in place: row i's bit j (bit 0 the lowest) becomes row
+        /// j's bit i. Six rounds swap the off-diagonal halves of ever smaller blocks.
+        void transposeBits(std::array<std::uint64_t, 64> &rows)
+        {
+            std::uint64_t mask = 0x00000000FFFFFFFFULL;
+            for (int width = 32; width != 0; width >>= 1, mask ^= mask << width)
+                for (int k = 0; k < 64; k = ((k | width) + 1) & ~width)
+                {
+                    // Row k's upper block (columns width..2 width - 1) against row k + width's lower one.
+                    const std::uint64_t swap = ((rows[k] >> width) ^ rows[k | width]) & mask;
+                    rows[k] ^= swap << width;
+                    rows[k | width] ^= swap;
+                }
+        }
+    }  // namespace
 
     template <int D>
     class JumpPointSearch<D>::Impl
@@ -38,6 +57,15 @@ namespace aoctomap
         bool diagonalJumps_ = D == 2;
         int maxJump_ = D == 2 ? 0 : 4;
 
+        /// JumpPointSearch::prepare.
+        void prepare(const OccupancyGrid<D> &grid)
+        {
+            ws_.begin(grid.cellCount());
+            sizeDirectionRecords(grid.cellCount());
+            if constexpr (D == 2)
+                updateTransposed(grid);
+        }
+
     private:
         static constexpr std::uint16_t kUnknown = 0xFFFF;
         static constexpr double kEps = 1e-9;
@@ -50,6 +78,14 @@ namespace aoctomap
         bool jumpDiagonal(Cell &n, int code, int &steps);
         bool jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps);
         void updateTransposed(const OccupancyGrid<D> &grid);
+        void sizeDirectionRecords(std::size_t cells)
+        {
+            if (pending_.size() != cells)
+            {
+                pending_.assign(cells, 0);
+                done_.assign(cells, 0);
+            }
+        }
         std::uint32_t crossSection(const Cell &n, int axis) const;
 
         bool atGoal(const Cell &n) const
@@ -239,23 +275,30 @@ namespace aoctomap
         if constexpr (D == 2)
         {
             // Comparing the words costs about a microsecond on a 512 x 512 grid; rebuilding, done
-            // only when the grid changed, visits each occupied cell once.
+            // only when the grid changed (every partition round, every polish corridor), goes a
+            // 64 x 64 block of bits at a time.
             if (transposedDims_ == grid.dims() && transposedFrom_ == grid.words())
                 return;
             const Cell dims = grid.dims();
             transposed_ = OccupancyGrid<D>({dims[1], dims[0]}, 1.0, OccupancyGrid<D>::Vector::Zero());
-            const std::size_t wpr = grid.wordsPerRow();
-            for (int y = 0; y < dims[1]; ++y)
-            {
-                const std::uint64_t *row = grid.rowWords({0, y});
-                for (std::size_t w = 0; w < wpr; ++w)
-                    for (std::uint64_t bits = row[w]; bits != 0; bits &= bits - 1)
+            std::array<std::uint64_t, 64> block;
+            for (int y0 = 0; y0 < dims[1]; y0 += 64)
+                for (std::size_t w = 0; w < grid.wordsPerRow(); ++w)
+                {
+                    // Rows past the grid give the transposed rows their padding, which reads as
+                    // occupied (OccupancyGrid's convention, which stops the word scans).
+                    for (int i = 0; i < 64; ++i)
+                        block[i] = y0 + i < dims[1] ? grid.rowWords({0, y0 + i})[w] : ~std::uint64_t{0};
+                    transposeBits(block);
+                    // Row x of the transposed grid, word y0 / 64: column x of the block.
+                    for (int j = 0; j < 64; ++j)
                     {
-                        const int x = static_cast<int>(w * 64) + std::countr_zero(bits);
-                        if (x < dims[0])
-                            transposed_.setOccupied({y, x});
+                        const int x = static_cast<int>(w * 64) + j;
+                        if (x >= dims[0])
+                            break;
+                        transposed_.mutableRowWords({0, x})[y0 / 64] = block[j];
                     }
-            }
+                }
             transposedFrom_ = grid.words();
             transposedDims_ = dims;
         }
@@ -412,11 +455,7 @@ namespace aoctomap
         if constexpr (D == 2)
             updateTransposed(grid);
         ws_.begin(grid.cellCount());
-        if (pending_.size() != grid.cellCount())
-        {
-            pending_.assign(grid.cellCount(), 0);
-            done_.assign(grid.cellCount(), 0);
-        }
+        sizeDirectionRecords(grid.cellCount());
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
         ws_.open(startIndex, 0.0, startIndex, octileDistance<D>(start, goal));
@@ -494,6 +533,12 @@ namespace aoctomap
                                                const SearchOptions &options)
     {
         return impl_->search(grid, start, goal, options);
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::prepare(const OccupancyGrid<D> &grid)
+    {
+        impl_->prepare(grid);
     }
 
     template <int D>

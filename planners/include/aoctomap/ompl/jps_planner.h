@@ -12,7 +12,7 @@
 //   unsupported state space.
 // - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth (-1: the tree's depth),
 //   max_refinements, robot_radius (-1: the TreeValidityChecker's), inflation (-1: the robot radius),
-//   shortcut.
+//   shortcut, corridor (the polish corridor in base cells; 0: off, the paper's method).
 // - Benchmark columns: expanded, refinements, cells, grid_length.
 
 #include "aoctomap/ompl/state_position.h"
@@ -20,6 +20,7 @@
 
 #include <ompl/base/Planner.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,6 +54,15 @@ namespace aoctomap::ompl_bridge
         double getInflation() const { return inflation_; }
         void setShortcut(bool shortcut) { options_.shortcut = shortcut, planner_.reset(); }
         bool getShortcut() const { return options_.shortcut; }
+        /// Half-width of the polishing corridor in base cells (GridPlannerOptions::corridorCells);
+        /// 0 turns polishing off.
+        void setCorridor(double cells)
+        {
+            if (!(cells >= 0) || !std::isfinite(cells))
+                throw ::ompl::Exception("JpsPlanner: corridor must be finite and >= 0, not " + std::to_string(cells));
+            options_.corridorCells = cells, planner_.reset();
+        }
+        double getCorridor() const { return options_.corridorCells; }
 
     private:
         /// The GridPlanner for the current parameters (its base grid is built here, once).

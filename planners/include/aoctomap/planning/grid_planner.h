@@ -19,6 +19,8 @@
 //   The leaves near the failing step are then refined, or, at the limit, the cells within the
 //   radius of the points it came too close to are blocked (the grid inflated where it failed), and
 //   the query goes on: a path that fails the check is never reported.
+// - Polishing (GridPlannerOptions::corridorCells): a second JPS on a fine grid restricted to a
+//   corridor around the found path; the shorter checked path wins, so it never makes a path worse.
 // - Each query starts from the base grid; refinements are not kept between queries.
 // Not thread-safe (one JPS workspace per planner); several planners may share one tree.
 
@@ -69,6 +71,13 @@ namespace aoctomap
         /// Seconds per query, partition included.
         double timeLimit = std::numeric_limits<double>::infinity();
         bool shortcut = true;
+        /// Polishing (with shortcut on): once a path is found, JPS runs again on a grid of the
+        /// finest partition level inflated by the radius (built once, with the base grid), free
+        /// only within this many base cells of the path, and the shorter of the two checked paths
+        /// is kept. The coarse grid fixes the
+        /// route; the fine corridor lets it hug the corners and take the narrow gaps near it. 0
+        /// turns it off (the paper's method as published).
+        double corridorCells = 2;
     };
 
     template <int D>
@@ -94,6 +103,8 @@ namespace aoctomap
         double cellSize = 0;
         /// JPS expansions over all rounds.
         std::size_t expanded = 0;
+        /// Whether the corridor polish found the path reported (it is kept only when shorter).
+        bool polished = false;
         double timeMs = 0;
 
         bool found() const { return status == PlanStatus::Exact; }
@@ -127,11 +138,14 @@ namespace aoctomap
         const PartitionedGrid<D> &baseGrid() const { return base_; }
         /// The grid the last query ended on (its refinements included).
         const PartitionedGrid<D> &lastGrid() const;
-        /// Milliseconds the base grid took to build.
+        /// Milliseconds the base grid (and, with polishing, the fine grid) took to build.
         double baseGridMs() const { return baseGridMs_; }
 
     private:
-        class Query;
+        /// The deepest level refinement may reach: maxRefinements below the base, cells >= the MCR.
+        int finestDepth() const;
+        /// The corridor polish of a found path (GridPlannerOptions::corridorCells).
+        void polish(const Vector &start, const Vector &goal, const SearchOptions &searchOptions, PlanResult<D> &result);
 
         const Tree *tree_;
         GridPlannerOptions options_;
@@ -139,6 +153,11 @@ namespace aoctomap
         PartitionedGrid<D> base_;
         std::unique_ptr<PartitionedGrid<D>> last_;
         std::unique_ptr<JumpPointSearch<D>> jps_;
+        // Polishing: the fine grid over the region (built once), the corridor grid of the last
+        // query, and a JPS workspace of their size.
+        std::optional<OccupancyGrid<D>> fine_;
+        OccupancyGrid<D> corridor_;
+        std::unique_ptr<JumpPointSearch<D>> polishJps_;
     };
 
     extern template class GridPlanner<2>;

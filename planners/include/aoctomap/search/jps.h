@@ -62,6 +62,9 @@ namespace aoctomap
 
         SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
                                const SearchOptions &options = {});
+        /// Sizes the per-cell records (and, in 2D, the transposed copy) for grids like this one,
+        /// so that the first search on them does not pay for it: for a planner's setup.
+        void prepare(const OccupancyGrid<D> &grid);
 
         /// Start, jump points and goal of the last path found (empty when none was found).
         const std::vector<Cell> &jumpPoints() const;

@@ -1,0 +1,33 @@
+#pragma once
+// The pieces of GridPlanner that work on plain OccupancyGrids: how a start or goal point joins a
+// grid, and the grids of the corridor polish.
+
+#include "aoctomap/grid/occupancy_grid.h"
+#include "aoctomap/planning/path_check.h"
+#include "aoctomap/tree/adaptive_tree.h"
+
+#include <vector>
+
+namespace aoctomap::planning_detail
+{
+    /// The free cells of p's own cell and the 3^D - 1 around it whose centres p sees (a segment
+    /// clear of the points by r), nearest first.
+    template <int D>
+    std::vector<typename OccupancyGrid<D>::Cell> visibleFreeCells(const AdaptiveTree<D> &tree, const OccupancyGrid<D> &grid,
+                                                                  const Eigen::Matrix<double, D, 1> &p, double r);
+
+    /// The grid of edge `cell` over the region, from its minimum corner (so cells of a tree
+    /// leaf's size coincide with leaves): a cell is occupied iff its centre leaves the region or
+    /// it lies within `inflation` of the NodeBoundary of a leaf. That is a superset of the cells
+    /// within the inflation of a point (a leaf's box is tight around its few points), at one box
+    /// fill per leaf instead of a disc per point. Built once per planner.
+    template <int D>
+    OccupancyGrid<D> inflatedLeafGrid(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double cell,
+                                      double inflation);
+
+    /// out = fine, with every cell outside the corridor around `path` occupied. The corridor is the
+    /// union of the boxes of the path's pieces (at most halfWidth long) grown by halfWidth: a
+    /// word-level fill and one word-level union, so it costs microseconds on any map.
+    template <int D>
+    void restrictToCorridor(const OccupancyGrid<D> &fine, const WorldPath<D> &path, double halfWidth, OccupancyGrid<D> &out);
+}  // namespace aoctomap::planning_detail
