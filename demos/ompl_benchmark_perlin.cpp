@@ -141,7 +141,10 @@ int main(int argc, char **argv)
         auto kpiece = std::make_shared<og::KPIECE1>(si);
         kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<2>>(space.get(), tree, tree->depth() - 3));
         benchmark.addPlanner(kpiece);
-        ompl::tools::Benchmark::Request request(time, 4096.0, runs, 0.05, false, false, true);
+        // No progress sampling (an update period longer than the run): OMPL 1.5 samples BIT*'s
+        // vertex count from another thread without a lock, which crashes now and then in its
+        // nearest-neighbour structure. Final results are unaffected.
+        ompl::tools::Benchmark::Request request(time, 4096.0, runs, 10.0 * time + 60.0, false, false, true);
         benchmark.benchmark(request);
         benchmark.saveResultsToFile((std::filesystem::path(out) / ("perlin_" + std::to_string(options.seed) + ".log")).c_str());
 
