@@ -224,3 +224,27 @@ TEST(GridPlanner, PartitionNeverFailsWhereTheFixedGridSucceeds)
     EXPECT_GT(fixedSolved, 20u);
     EXPECT_GT(partitionSolved, fixedSolved);
 }
+
+TEST(GridPlanner, AlignedCellsAreTheLastResortOfTheAdaptivePartition)
+{
+    // Perlin map 428 at a 3 m base cell: a neck that the fixed grid at s/8 passes and the
+    // staggered adaptive marks at s/8 close. The fixed rule at the finest level opens it.
+    PerlinMapOptions mapOptions;
+    mapOptions.seed = 428;
+    const PerlinMap map(mapOptions);
+    const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d(200, 150));
+    const AdaptiveTree<2> tree(map.samplePoints(), TreeResolution::leafSize(3.0 / 8), region);
+    GridPlannerOptions options;
+    options.depth = tree.depth() - 3;
+    options.radius = 0.2;
+    options.inflation = 0.0;
+    GridPlanner<2> planner(tree, region, options);
+    const PlanResult<2> result = planner.plan(map.start().head<2>(), map.goal().head<2>());
+    ASSERT_TRUE(result.found()) << result.message;
+    EXPECT_EQ(result.cellSize, 3.0 / 8);
+    EXPECT_EQ(test::brutePathProblem<2>(map.samplePoints(), result.path, 0.2, region), "");
+    // Without partition levels there is no finest level to fall back to: adaptive at 3 m fails.
+    options.maxRefinements = 0;
+    GridPlanner<2> coarse(tree, region, options);
+    EXPECT_FALSE(coarse.plan(map.start().head<2>(), map.goal().head<2>()).found());
+}

@@ -222,6 +222,7 @@ namespace aoctomap
         };
 
         std::vector<Cell> queue;
+        bool aligned = false;  // on the fixed-rule grid of the finest level (the last resort)
         while (true)
         {
             if (stopNow())
@@ -285,8 +286,25 @@ namespace aoctomap
                 std::erase(all, Tree::kNone);
                 PartitionedGrid<D> &refined = working();
                 if (refined.refine(between, maxDepth) == 0 && refined.refine(all, maxDepth) == 0)
+                {
+                    // At the finest level the adaptive rule's staggered marks can still close a
+                    // neck that the aligned cells of that level leave open (a mark covers half a
+                    // cell beyond its own on each side). Before giving up, the fixed rule at that
+                    // level, which is exact occupancy, gets its turn.
+                    if (!aligned && options_.mapping == GridMapping::Adaptive && maxDepth > base_.depth())
+                    {
+                        aligned = true;
+                        PartitionedGridOptions fixedOptions = gridOptions(options_);
+                        fixedOptions.mapping = GridMapping::Fixed;
+                        fixedOptions.depth = maxDepth;
+                        last_ = std::make_unique<PartitionedGrid<D>>(tree, region(), fixedOptions);
+                        grid = last_.get();
+                        ++result.refinements;
+                        continue;
+                    }
                     return finish(PlanStatus::NoPath, "no path at the resolution limit (cells of " +
                                                           std::to_string(grid->grid().cellSize()) + " m)");
+                }
                 ++result.refinements;
                 continue;
             }

@@ -13,7 +13,9 @@
 //   bordering either flood are mapped one level deeper (PartitionedGrid::refine); without a
 //   connection, the leaves around that endpoint. Rounds repeat until a path is
 //   found, no blocking leaf can go deeper (maxRefinements levels below the base, and cells no
-//   smaller than minCellSize), or the time limit or stop callback ends the query.
+//   smaller than minCellSize), or the time limit or stop callback ends the query. With the
+//   adaptive mapping, the last resort before "no path" is the fixed rule at the finest level: the
+//   adaptive rule's staggered marks can close a neck there that aligned cells leave open.
 // - A path through cell centres can fail its check where the grid is optimistic: the adaptive
 //   grid on a diagonal step across a cell's centre, or any grid inflated by less than the radius.
 //   The leaves near the failing step are then refined, or, at the limit, the cells within the
