@@ -38,7 +38,7 @@ TEST(CorridorGrid, FreeCellsKeepTheInflationAndStayNearThePath)
 
     const WorldPath<2> path{Eigen::Vector2d(1, 1), Eigen::Vector2d(20, 3), Eigen::Vector2d(22, 18)};
     OccupancyGrid<2> corridor;
-    planning_detail::restrictToCorridor<2>(fine, path, halfWidth, corridor);
+    planning_detail::restrictToCorridor<2>(fine, {&path}, halfWidth, corridor);
     std::size_t open = 0;
     for (std::size_t i = 0; i < corridor.cellCount(); ++i)
     {

@@ -55,7 +55,8 @@ namespace aoctomap::planning_detail
     }
 
     template <int D>
-    void restrictToCorridor(const OccupancyGrid<D> &fine, const WorldPath<D> &path, double halfWidth, OccupancyGrid<D> &out)
+    void restrictToCorridor(const OccupancyGrid<D> &fine, std::initializer_list<const WorldPath<D> *> paths, double halfWidth,
+                            OccupancyGrid<D> &out)
     {
         using Vector = Eigen::Matrix<double, D, 1>;
         using Cell = typename OccupancyGrid<D>::Cell;
@@ -66,9 +67,10 @@ namespace aoctomap::planning_detail
             --top[axis];
         out.fillBox(Cell{}, top);
         const double piece = std::max(halfWidth, fine.cellSize());
-        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        for (const WorldPath<D> *path : paths)
+        for (std::size_t i = 0; i + 1 < path->size(); ++i)
         {
-            const Vector &a = path[i], &b = path[i + 1];
+            const Vector &a = (*path)[i], &b = (*path)[i + 1];
             const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / piece)));
             for (int k = 0; k < pieces; ++k)
             {
@@ -87,6 +89,8 @@ namespace aoctomap::planning_detail
                                                                      const Eigen::Vector3d &, double);
     template OccupancyGrid<2> inflatedLeafGrid<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox2d &, double, double);
     template OccupancyGrid<3> inflatedLeafGrid<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox3d &, double, double);
-    template void restrictToCorridor<2>(const OccupancyGrid<2> &, const WorldPath<2> &, double, OccupancyGrid<2> &);
-    template void restrictToCorridor<3>(const OccupancyGrid<3> &, const WorldPath<3> &, double, OccupancyGrid<3> &);
+    template void restrictToCorridor<2>(const OccupancyGrid<2> &, std::initializer_list<const WorldPath<2> *>, double,
+                                        OccupancyGrid<2> &);
+    template void restrictToCorridor<3>(const OccupancyGrid<3> &, std::initializer_list<const WorldPath<3> *>, double,
+                                        OccupancyGrid<3> &);
 }  // namespace aoctomap::planning_detail

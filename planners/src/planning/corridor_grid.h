@@ -6,6 +6,7 @@
 #include "aoctomap/planning/path_check.h"
 #include "aoctomap/tree/adaptive_tree.h"
 
+#include <initializer_list>
 #include <vector>
 
 namespace aoctomap::planning_detail
@@ -25,9 +26,10 @@ namespace aoctomap::planning_detail
     OccupancyGrid<D> inflatedLeafGrid(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double cell,
                                       double inflation);
 
-    /// out = fine, with every cell outside the corridor around `path` occupied. The corridor is the
-    /// union of the boxes of the path's pieces (at most halfWidth long) grown by halfWidth: a
+    /// out = fine, with every cell outside the corridor around the paths occupied. The corridor is
+    /// the union of the boxes of the paths' pieces (at most halfWidth long) grown by halfWidth: a
     /// word-level fill and one word-level union, so it costs microseconds on any map.
     template <int D>
-    void restrictToCorridor(const OccupancyGrid<D> &fine, const WorldPath<D> &path, double halfWidth, OccupancyGrid<D> &out);
+    void restrictToCorridor(const OccupancyGrid<D> &fine, std::initializer_list<const WorldPath<D> *> paths, double halfWidth,
+                            OccupancyGrid<D> &out);
 }  // namespace aoctomap::planning_detail

@@ -125,7 +125,9 @@ namespace aoctomap
     {
         const Tree &tree = *tree_;
         const double r = options_.radius;
-        planning_detail::restrictToCorridor<D>(*fine_, result.path, options_.corridorCells * base_.grid().cellSize(), corridor_);
+        const WorldPath<D> straight{start, goal};
+        planning_detail::restrictToCorridor<D>(*fine_, {&result.path, &straight}, options_.corridorCells * base_.grid().cellSize(),
+                                               corridor_);
         const auto fromStart = planning_detail::visibleFreeCells<D>(tree, corridor_, start, r);
         const auto fromGoal = planning_detail::visibleFreeCells<D>(tree, corridor_, goal, r);
         if (fromStart.empty() || fromGoal.empty())

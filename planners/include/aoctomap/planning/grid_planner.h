@@ -75,8 +75,8 @@ namespace aoctomap
         bool shortcut = true;
         /// Polishing (with shortcut on): once a path is found, JPS runs again on a grid of the
         /// finest partition level inflated by the radius (built once, with the base grid), free
-        /// only within this many base cells of the path, and the shorter of the two checked paths
-        /// is kept. The coarse grid fixes the
+        /// only within this many base cells of the path or of the straight line from start to
+        /// goal, and the shorter of the two checked paths is kept. The coarse grid fixes the
         /// route; the fine corridor lets it hug the corners and take the narrow gaps near it. 0
         /// turns it off (the paper's method as published).
         double corridorCells = 2;
