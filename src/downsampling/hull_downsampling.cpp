@@ -35,7 +35,7 @@ namespace aoctomap
             geometry_detail::HullScratch hull;
             std::vector<std::size_t> vertices, kept;
             std::vector<CgalPoint<D>> keptPoints;
-            std::vector<geometry_detail::Triangle> triangles;
+            TriangleMesh leafMesh;
         };
 
         template <int D>
@@ -115,23 +115,17 @@ namespace aoctomap
             scratch.keptPoints.clear();
             for (std::size_t position : scratch.kept)
                 scratch.keptPoints.push_back(scratch.cgalPoints[position]);
-            geometry_detail::hullSurface(scratch.keptPoints, scratch.hull, scratch.vertices, scratch.triangles, true);
-            if (scratch.triangles.empty())
+            TriangleMesh &leafMesh = scratch.leafMesh;
+            geometry_detail::hullSurface(scratch.keptPoints, scratch.hull, scratch.vertices, leafMesh.triangles, true);
+            if (leafMesh.triangles.empty())
                 return;
-            // Vertices: the extreme points, in ascending position; triangles refer to their rank.
-            const int offset = static_cast<int>(mesh.vertices.size());
+            leafMesh.vertices.clear();
             for (std::size_t position : scratch.vertices)
             {
                 const auto &p = scratch.keptPoints[position];
-                mesh.vertices.emplace_back(p.x(), p.y(), p.z());
+                leafMesh.vertices.emplace_back(p.x(), p.y(), p.z());
             }
-            const auto rank = [&](std::size_t position)
-            {
-                return offset + static_cast<int>(std::lower_bound(scratch.vertices.begin(), scratch.vertices.end(), position) -
-                                                 scratch.vertices.begin());
-            };
-            for (const auto &t : scratch.triangles)
-                mesh.triangles.push_back({rank(t[0]), rank(t[1]), rank(t[2])});
+            appendMesh(leafMesh, mesh);
         }
     }  // namespace
 

@@ -273,7 +273,8 @@ namespace aoctomap::geometry_detail
                 basis = affineBasis(s.distinct);
             const auto [third, fourth] = basis;
             if (m <= 2)
-                s.local = {0, 1};
+                for (std::size_t k = 0; k < m; ++k)
+                    s.local.push_back(k);
             else if (third == m)
                 s.local = {0, m - 1};
             else if (fourth == m)
@@ -306,7 +307,6 @@ namespace aoctomap::geometry_detail
                         triangles->push_back({s.order[s.local[t[0]]], s.order[s.local[t[1]]], s.order[s.local[t[2]]]});
                 }
             }
-            s.local.resize(std::min(s.local.size(), m));
             for (std::size_t position : s.local)
                 out.push_back(s.order[position]);
             std::sort(out.begin(), out.end());
@@ -327,9 +327,14 @@ namespace aoctomap::geometry_detail
     }
 
     void hullSurface(const std::vector<P3> &pts, HullScratch &scratch, std::vector<std::size_t> &extreme,
-                     std::vector<Triangle> &triangles, bool fanFlat)
+                     std::vector<std::array<int, 3>> &triangles, bool fanFlat)
     {
-        hull3(pts, scratch, extreme, &triangles, fanFlat);
+        hull3(pts, scratch, extreme, &scratch.surface, fanFlat);
+        const auto rank = [&](std::size_t position)
+        { return static_cast<int>(std::lower_bound(extreme.begin(), extreme.end(), position) - extreme.begin()); };
+        triangles.clear();
+        for (const Triangle &t : scratch.surface)
+            triangles.push_back({rank(t[0]), rank(t[1]), rank(t[2])});
     }
 }  // namespace aoctomap::geometry_detail
 
@@ -374,18 +379,11 @@ namespace aoctomap
     {
         geometry_detail::HullScratch scratch;
         std::vector<std::size_t> extreme;
-        std::vector<geometry_detail::Triangle> triangles;
-        geometry_detail::hullSurface(finiteCgalPoints<3>(points, "convexHullMesh"), scratch, extreme, triangles);
         HullMesh mesh;
+        geometry_detail::hullSurface(finiteCgalPoints<3>(points, "convexHullMesh"), scratch, extreme, mesh.triangles);
         mesh.vertices.reserve(extreme.size());
         for (std::size_t index : extreme)
             mesh.vertices.push_back(points[index]);
-        // Triangles refer to the rank of a vertex's input index among the hull vertices.
-        const auto rank = [&](std::size_t index)
-        { return static_cast<int>(std::lower_bound(extreme.begin(), extreme.end(), index) - extreme.begin()); };
-        mesh.triangles.reserve(triangles.size());
-        for (const geometry_detail::Triangle &t : triangles)
-            mesh.triangles.push_back({rank(t[0]), rank(t[1]), rank(t[2])});
         return mesh;
     }
 }  // namespace aoctomap

@@ -22,7 +22,7 @@ namespace aoctomap::geometry_detail
         std::vector<std::size_t> extremal, insertion, visibleFaces;
         std::vector<char> queued, visible;
         std::vector<Kernel::Point_3> extremalPoints;
-        std::vector<Triangle> faces;
+        std::vector<Triangle> faces, surface;
         std::vector<std::array<std::size_t, 2>> horizon;
         std::vector<std::size_t> incidentStart, incident, local;
     };
@@ -34,9 +34,10 @@ namespace aoctomap::geometry_detail
     void extremePositions(const std::vector<Kernel::Point_3> &pts, HullScratch &scratch, std::vector<std::size_t> &out);
 
     /// The extreme points as extremePositions() gives them, and, when they span 3D, the hull
-    /// surface over them: triangles of positions in pts, counter-clockwise seen from outside,
-    /// every listed position used. Points that do not span 3D give no triangles, except that with
-    /// fanFlat a coplanar set (not collinear) gives its hull polygon as a fan of triangles.
+    /// surface over them: triangles of ranks into `extreme` (as a mesh over those vertices wants
+    /// them), counter-clockwise seen from outside, every vertex used. Points that do not span 3D
+    /// give no triangles, except that with fanFlat a coplanar set (not collinear) gives its hull
+    /// polygon as a fan of triangles.
     void hullSurface(const std::vector<Kernel::Point_3> &pts, HullScratch &scratch, std::vector<std::size_t> &extreme,
-                     std::vector<Triangle> &triangles, bool fanFlat = false);
+                     std::vector<std::array<int, 3>> &triangles, bool fanFlat = false);
 }  // namespace aoctomap::geometry_detail
