@@ -93,7 +93,12 @@ TEST(DownsampleCli, BadInputsAreUsageOrFileErrorsAndWriteNothing)
 {
     const std::string out = test::tmpPath("never_written.xyz");
     std::filesystem::remove(out);
-    const std::string in = test::dataPath("pointclouds/room_scan1.pcd");
+    // A cloud of the test's own, so the cases that get as far as reading it do not need the data set.
+    const std::string in = test::tmpPath("downsample_bad_inputs.xyz");
+    PointCloud cloud;
+    for (int i = 0; i < 50; ++i)
+        cloud.points.emplace_back(0.1 * i, 0.05 * (i % 7), 0.02 * (i % 5));
+    writePointCloud(in, cloud);
     struct Case
     {
         std::string args;
