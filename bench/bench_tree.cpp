@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 using namespace aoctomap;
 
@@ -35,32 +36,40 @@ namespace
         std::string scene;
         std::size_t points;
         int depth;
-        double leafSize, buildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, adaptiveMs, adaptiveFromChildrenMs,
+        double leafSize, buildMs, parallelBuildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, adaptiveMs, adaptiveFromChildrenMs,
             partitionMs;
     };
 
     double octomapBuildMs(const PointCloud &cloud, double resolution, double &bytesPerPoint)
     {
-        octomap::OcTree map(resolution);
-        const double ms = bench::timeMs([&] {
-            for (const Point3 &p : cloud.points)
-                map.updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                static_cast<float>(p.z())),
-                               true);
-        });
-        bytesPerPoint = static_cast<double>(map.memoryUsage()) / static_cast<double>(cloud.size());
-        return ms;
+        // The median of three builds, each into a fresh tree (as each of ours is).
+        std::vector<double> ms;
+        for (int run = 0; run < 3; ++run)
+        {
+            octomap::OcTree map(resolution);
+            ms.push_back(bench::timeMs([&] {
+                for (const Point3 &p : cloud.points)
+                    map.updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                    static_cast<float>(p.z())),
+                                   true);
+            }));
+            bytesPerPoint = static_cast<double>(map.memoryUsage()) / static_cast<double>(cloud.size());
+        }
+        return bench::median(ms);
     }
 
     template <int D>
     Row measure(const Scene &scene, int depth, int repeats, bool withOctomap)
     {
-        Row row{scene.name, scene.cloud.size(), depth, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-        std::vector<double> build, mapping, adaptive, fromChildren, partition;
+        Row row{scene.name, scene.cloud.size(), depth, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+        std::vector<double> build, parallelBuild, mapping, adaptive, fromChildren, partition;
         for (int r = 0; r < repeats; ++r)
         {
             std::optional<AdaptiveTree<D>> tree;
-            build.push_back(bench::timeMs([&] { tree.emplace(scene.cloud, TreeResolution::depth(depth)); }));
+            // One core, then every core (the default); both give the same tree.
+            build.push_back(bench::timeMs([&] { tree.emplace(scene.cloud, TreeResolution::depth(depth), std::nullopt, 1); }));
+            tree.reset();
+            parallelBuild.push_back(bench::timeMs([&] { tree.emplace(scene.cloud, TreeResolution::depth(depth)); }));
             row.leafSize = tree->leafSize();
             row.bytesPerPoint = static_cast<double>(tree->memoryBytes()) / static_cast<double>(scene.cloud.size());
             OccupancyGrid<D> grid = emptyGridOver<D>(tree->domain(), tree->leafSize());
@@ -76,6 +85,7 @@ namespace
             partition.push_back(bench::timeMs([&] { tree->subdivide(leaves); }));
         }
         row.buildMs = bench::median(build);
+        row.parallelBuildMs = bench::median(parallelBuild);
         row.mappingMs = bench::median(mapping);
         row.adaptiveMs = bench::median(adaptive);
         row.adaptiveFromChildrenMs = bench::median(fromChildren);
@@ -132,24 +142,30 @@ int main(int argc, char **argv)
     rows.push_back(measure<2>(big, 8, repeats, true));
     std::cerr << "\n";
 
-    std::printf("machine: %s; median of %d builds; octomap: OcTree::updateNode(point, true) per point, once\n",
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    std::printf("machine: %s; median of %d builds; octomap: OcTree::updateNode(point, true) per point, median of 3; "
+                "clouds under 2^17 points build on one core either way\n",
                 bench::machineName().c_str(), repeats);
-    std::printf("| scene | points | depth | leaf (m) | build (ms) | Mpts/s | octomap (ms) | speedup | B/pt | octomap B/pt | "
-                "fixed map (ms) | adaptive map (ms) | adaptive map, depth - 1 (ms) | partition (ms) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | points | depth | leaf (m) | build, 1 core (ms) | Mpts/s | build, %u cores (ms) | octomap (ms) | "
+                "speedup, 1 core | speedup, %u cores | B/pt | octomap B/pt | fixed map (ms) | adaptive map (ms) | "
+                "adaptive map, depth - 1 (ms) | partition (ms) |\n",
+                cores, cores);
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row &r : rows)
-        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.1f | %.1fx | %.1f | %.1f | %.3f | %.2f | %.3f | %.2f |\n",
-                    r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3, r.octomapMs,
-                    r.octomapMs / r.buildMs, r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.adaptiveMs,
-                    r.adaptiveFromChildrenMs, r.partitionMs);
+        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.2f | %.1f | %.1fx | %.1fx | %.1f | %.1f | %.3f | %.2f | %.3f | %.2f |\n",
+                    r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3,
+                    r.parallelBuildMs, r.octomapMs, r.octomapMs / r.buildMs, r.octomapMs / r.parallelBuildMs,
+                    r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.adaptiveMs, r.adaptiveFromChildrenMs,
+                    r.partitionMs);
     if (!csvPath.empty())
     {
         std::ofstream csv(csvPath);
-        csv << "scene,points,depth,leaf_size,build_ms,octomap_ms,speedup,bytes_per_point,octomap_bytes_per_point,mapping_ms,"
+        csv << "scene,points,depth,leaf_size,build_ms,parallel_build_ms,octomap_ms,speedup,parallel_speedup,bytes_per_point,octomap_bytes_per_point,mapping_ms,"
                "adaptive_mapping_ms,adaptive_mapping_from_children_ms,partition_ms\n";
         for (const Row &r : rows)
-            csv << r.scene << ',' << r.points << ',' << r.depth << ',' << r.leafSize << ',' << r.buildMs << ',' << r.octomapMs
-                << ',' << r.octomapMs / r.buildMs << ',' << r.bytesPerPoint << ',' << r.octomapBytesPerPoint << ','
+            csv << r.scene << ',' << r.points << ',' << r.depth << ',' << r.leafSize << ',' << r.buildMs << ','
+                << r.parallelBuildMs << ',' << r.octomapMs << ',' << r.octomapMs / r.buildMs << ','
+                << r.octomapMs / r.parallelBuildMs << ',' << r.bytesPerPoint << ',' << r.octomapBytesPerPoint << ','
                 << r.mappingMs << ',' << r.adaptiveMs << ',' << r.adaptiveFromChildrenMs << ',' << r.partitionMs << '\n';
     }
     return 0;

@@ -4,10 +4,12 @@
 
 #include "aoctomap/error.h"
 
+#include "chunk_runner.h"
 #include "morton.h"
 #include "radix_sort.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -27,6 +29,10 @@ namespace aoctomap
 
     namespace
     {
+        /// The exponent field of a double, and its lowest bit: the sum of the two carries into bit
+        /// 63 exactly when the exponent is all ones (inf or NaN).
+        constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ull, kExponentOne = 0x0010000000000000ull;
+
         /// How many points ahead the gather of the sorted points prefetches.
         constexpr std::size_t kGatherLookahead = 16;
 
@@ -49,7 +55,7 @@ namespace aoctomap
     template <int D>
     typename AdaptiveTree<D>::Key AdaptiveTree<D>::keyOf(const Vector &p) const
     {
-        return tree_detail::keyOfPoint<D, kMaxDepth>(p, origin_, keyScale_);
+        return tree_detail::CellQuantizer<D, Vector>(origin_, keyScale_, kMaxDepth, kMaxDepth).prefix(p);
     }
 
     template <int D>
@@ -59,19 +65,43 @@ namespace aoctomap
 
     template <int D>
     AdaptiveTree<D>::AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution,
-                                  const std::optional<Box> &domain)
+                                  const std::optional<Box> &domain, int threads)
     {
         const std::size_t n = cloud.size();
         if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
             throw InvalidArgument("cloud of " + std::to_string(n) + " points exceeds the 2^31 limit of a tree");
+        tree_detail::ChunkRunner runner(threads, n);
+        // The bounds per chunk, and each chunk's first non-finite point, so the error names the
+        // first one of the cloud whatever the thread count.
+        std::vector<Box> chunkBounds(runner.chunks());
+        std::vector<std::size_t> firstBad(runner.chunks(), n);
+        runner.forEachChunk(n, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+            // Branch-free: a per-point finiteness test and branch cost as much as the rest of
+            // the pass. Bit 63 of nonFinite gets set by any coordinate whose exponent is all
+            // ones (inf or NaN); only then is the chunk searched for the first such point.
+            Vector lo = Vector::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+            std::uint64_t nonFinite = 0;
+            for (std::size_t i = begin; i < end; ++i)
+            {
+                const Vector p = project<D>(cloud.points[i]);
+                for (int axis = 0; axis < D; ++axis)
+                    nonFinite |= (std::bit_cast<std::uint64_t>(p[axis]) & kExponentBits) + kExponentOne;
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+            chunkBounds[chunk] = Box(lo, hi);
+            if (nonFinite >> 63)
+                for (std::size_t i = begin; i < end && firstBad[chunk] == n; ++i)
+                    if (!project<D>(cloud.points[i]).allFinite())
+                        firstBad[chunk] = i;
+        });
         Box bounds;
         bounds.setEmpty();
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t chunk = 0; chunk < runner.chunks(); ++chunk)
         {
-            const Vector p = project<D>(cloud.points[i]);
-            if (!p.allFinite())
-                throw InvalidArgument("point " + std::to_string(i) + " has a non-finite coordinate");
-            bounds.extend(p);
+            if (firstBad[chunk] < n)
+                throw InvalidArgument("point " + std::to_string(firstBad[chunk]) + " has a non-finite coordinate");
+            bounds.extend(chunkBounds[chunk]);
         }
         const bool isDepth = resolution.kind == TreeResolution::Kind::Depth;
         if (!std::isfinite(resolution.value) || (isDepth ? resolution.value < 0 : !(resolution.value > 0)))
@@ -146,9 +176,9 @@ namespace aoctomap
         // Points and input indices in Morton order of their leaves, and the leaves' point ranges.
         LargeArray<LevelNode> leaves;
         if (D * depth_ <= 32)
-            sortIntoLeaves<std::uint32_t>(cloud, leaves);
+            sortIntoLeaves<std::uint32_t>(cloud, runner, leaves);
         else
-            sortIntoLeaves<std::uint64_t>(cloud, leaves);
+            sortIntoLeaves<std::uint64_t>(cloud, runner, leaves);
         livePoints_ = n;
         nextInputIndex_ = static_cast<std::uint32_t>(n);
 
@@ -220,120 +250,144 @@ namespace aoctomap
 
     template <int D>
     template <typename Prefix>
-    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, LargeArray<LevelNode> &leaves)
+    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, tree_detail::ChunkRunner &runner,
+                                         LargeArray<LevelNode> &leaves)
     {
         // Only the top D * depth_ bits of a key, its leaf prefix, decide the leaf, so only they are
-        // sorted, stably (points keep their input order within a leaf).
+        // sorted, stably (points keep their input order within a leaf). Every pass over the input
+        // runs in chunks (see ChunkRunner); counting per chunk keeps the sort stable.
         const std::size_t n = cloud.size();
+        const std::size_t chunks = runner.chunks();
         const int bits = D * depth_;
         // Locals, not members: the stores into points_ and inputIndex_ could alias the members,
         // which would reload them for every point.
-        const Vector origin = origin_;
-        const double scale = keyScale_;
-        const int depth = depth_;
+        const tree_detail::CellQuantizer<D, Vector> quantizer(origin_, keyScale_, kMaxDepth, depth_);
         const Point3 *in = cloud.points.data();
-        const auto prefixOf = [&](std::size_t i) {
-            return static_cast<Prefix>(tree_detail::prefixOfPoint<D, kMaxDepth>(Vector(project<D>(in[i])), origin, scale, depth));
-        };
+        const auto prefixOf = [&](std::size_t i) { return static_cast<Prefix>(quantizer.prefix(Vector(project<D>(in[i])))); };
         points_.resize(n);
         inputIndex_.resize(n);
+        Vector *points = points_.data();
+        std::uint32_t *input = inputIndex_.data();
         const tree_detail::RadixDigits digits(bits);
         if (digits.passes <= 1)
         {
-            // One counting pass (up to 2^16 leaf cells): count the points per cell, then place each
-            // point straight into its slot. The cloud is read in order both times, the only
-            // scratch is each point's cell (2 bytes: cheaper to store than to compute again), and
-            // the nonzero counters are the leaves.
-            std::vector<std::uint32_t> start(std::size_t{1} << bits, 0);
+            // One counting pass (up to 2^16 leaf cells). Each point's cell and its rank among the
+            // chunk's points of that cell are stored while counting; a point's slot is then its
+            // cell's first slot for the chunk plus its rank, with no counter to update (a counter
+            // bumped point after point stalls each store on the previous one: consecutive points
+            // mostly share a cell). The cloud is read in order both times, and the nonzero counts
+            // are the leaves.
+            const std::size_t cellCount = std::size_t{1} << bits;
+            std::vector<std::uint32_t> start(chunks * cellCount, 0);  // chunk-major: counts, then first slots
             LargeArray<std::uint16_t> cells(n);
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                const auto cell = static_cast<std::uint16_t>(prefixOf(i));
-                cells[i] = cell;
-                ++start[cell];
-            }
-            leaves.reserve(static_cast<std::size_t>(start.size() - std::count(start.begin(), start.end(), 0u)));
+            LargeArray<std::uint32_t> ranks(n);
+            leaves.reserve(std::min(cellCount, n));
+            runner.forEachChunk(n, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+                std::uint32_t *count = start.data() + chunk * cellCount;
+                for (std::size_t i = begin; i < end; ++i)
+                {
+                    const auto cell = static_cast<std::uint16_t>(prefixOf(i));
+                    cells[i] = cell;
+                    ranks[i] = count[cell]++;
+                }
+            });
+            // First slots cell by cell, chunk by chunk within a cell: input order within a leaf.
             std::uint32_t sum = 0;
-            for (std::size_t cell = 0; cell < start.size(); ++cell)
+            for (std::size_t cell = 0; cell < cellCount; ++cell)
             {
-                const std::uint32_t count = start[cell];
-                if (count > 0)
-                    leaves.push_back({cell, sum, count, count, 0, Box()});
-                start[cell] = sum;
-                sum += count;
+                const std::uint32_t first = sum;
+                for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+                {
+                    std::uint32_t &slot = start[chunk * cellCount + cell];
+                    const std::uint32_t count = slot;
+                    slot = sum;
+                    sum += count;
+                }
+                if (sum > first)
+                    leaves.push_back({cell, first, sum - first, sum - first, 0, Box()});
             }
-            Vector *points = points_.data();
-            std::uint32_t *input = inputIndex_.data();
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                const std::uint32_t slot = start[cells[i]]++;
-                points[slot] = project<D>(in[i]);
-                input[slot] = static_cast<std::uint32_t>(i);
-            }
-            // The leaves' boxes in a sequential pass over the sorted points (growing them while
-            // counting instead was slower: a point's box update waits on its neighbour's, in
-            // memory). In a local, as a box in memory might alias the points and be reloaded.
-            for (LevelNode &leaf : leaves)
-            {
-                Box box;
-                box.setEmpty();
-                for (std::uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i)
-                    box.extend(points[i]);
-                leaf.box = box;
-            }
+            runner.forEachChunk(n, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+                const std::uint32_t *first = start.data() + chunk * cellCount;
+                for (std::size_t i = begin; i < end; ++i)
+                {
+                    const std::uint32_t slot = first[cells[i]] + ranks[i];
+                    points[slot] = project<D>(in[i]);
+                    input[slot] = static_cast<std::uint32_t>(i);
+                }
+            });
+            // The leaves' boxes in a pass over the sorted points (growing them while counting
+            // instead was slower: a point's box update waits on its neighbour's, in memory).
+            runner.forEachChunk(leaves.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
+                for (std::size_t l = begin; l < end; ++l)
+                {
+                    LevelNode &leaf = leaves[l];
+                    // In a local, as a box in memory might alias the points and be reloaded.
+                    Box box;
+                    box.setEmpty();
+                    for (std::uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i)
+                        box.extend(points[i]);
+                    leaf.box = box;
+                }
+            });
             return;
         }
 
         // Several passes. (1) Each point's prefix, written as a record with the point's index
-        // while every radix digit's histogram is counted. (2) A stable LSD radix sort of the
-        // records. (3) One gather of the points in sorted order, cutting the runs of equal
-        // prefixes into leaves. The records hold the index instead of the point, so the sort moves
-        // 8 bytes per point and pass (with a 32-bit prefix) rather than the point and its index.
-        tree_detail::RadixHistograms histograms(digits);
+        // while every radix digit's histogram is counted (per chunk, then summed). (2) A stable
+        // LSD radix sort of the records. (3) The runs of equal prefixes are the leaves. (4) One
+        // gather of the points in sorted order, leaf by leaf. The records hold the index instead
+        // of the point, so the sort moves 8 bytes per point and pass (with a 32-bit prefix)
+        // rather than the point and its index.
         tree_detail::PrefixRecords<Prefix> records(n), buffer;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const Prefix prefix = prefixOf(i);
-            records[i] = {prefix, static_cast<std::uint32_t>(i)};
-            histograms.add(digits, prefix);
-        }
+        std::vector<tree_detail::RadixHistograms> chunkHistograms(chunks, tree_detail::RadixHistograms(digits));
+        runner.forEachChunk(n, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+            tree_detail::RadixHistograms &histograms = chunkHistograms[chunk];
+            for (std::size_t i = begin; i < end; ++i)
+            {
+                const Prefix prefix = prefixOf(i);
+                records[i] = {prefix, static_cast<std::uint32_t>(i)};
+                histograms.add(digits, prefix);
+            }
+        });
+        tree_detail::RadixHistograms &histograms = chunkHistograms[0];
+        for (std::size_t chunk = 1; chunk < chunks; ++chunk)
+            for (std::size_t d = 0; d < histograms.counts.size(); ++d)
+                histograms.counts[d] += chunkHistograms[chunk].counts[d];
         tree_detail::radixSort(records, buffer, digits, histograms);
         std::size_t leafCount = 1;
         for (std::size_t i = 1; i < n; ++i)
             leafCount += records[i].prefix != records[i - 1].prefix;
         leaves.resize(leafCount);
-        Vector *points = points_.data();
-        std::uint32_t *input = inputIndex_.data();
-        // The running box in two vectors that stay in registers (a Box whose address escapes
-        // into the leaf list would be stored and reloaded for every point).
-        const Vector none = Vector::Constant(std::numeric_limits<double>::infinity());
-        Vector lo = none, hi = -none;
-        std::uint32_t begin = 0;
-        std::size_t leaf = 0;
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t i = 0, leaf = 0; i < n; ++leaf)
         {
-            const tree_detail::PrefixRecord<Prefix> r = records[i];
-            if (i > 0 && r.prefix != records[i - 1].prefix)
-            {
-                const auto count = static_cast<std::uint32_t>(i) - begin;
-                leaves[leaf++] = {records[i - 1].prefix, begin, count, count, 0, Box(lo, hi)};
-                begin = static_cast<std::uint32_t>(i);
-                lo = none;
-                hi = -none;
-            }
-            // The reads of the cloud are random here: ask for them a few points ahead.
-#if defined(__GNUC__)
-            if (i + kGatherLookahead < n)
-                __builtin_prefetch(&in[records[i + kGatherLookahead].index]);
-#endif
-            const Vector p = project<D>(in[r.index]);
-            points[i] = p;
-            input[i] = r.index;
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
+            const std::uint32_t begin = i;
+            while (i < n && records[i].prefix == records[begin].prefix)
+                ++i;
+            leaves[leaf] = {records[begin].prefix, begin, i - begin, i - begin, 0, Box()};
         }
-        const auto count = static_cast<std::uint32_t>(n) - begin;
-        leaves[leaf] = {records[n - 1].prefix, begin, count, count, 0, Box(lo, hi)};
+        runner.forEachChunk(leafCount, [&](std::size_t, std::size_t firstLeaf, std::size_t endLeaf) {
+            for (std::size_t l = firstLeaf; l < endLeaf; ++l)
+            {
+                LevelNode &leaf = leaves[l];
+                // The running box in two vectors that stay in registers (a Box whose address
+                // escapes into the leaf list would be stored and reloaded for every point).
+                Vector lo = Vector::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+                for (std::size_t i = leaf.first; i < leaf.first + leaf.count; ++i)
+                {
+                    // The reads of the cloud are random here: ask for them a few points ahead.
+#if defined(__GNUC__)
+                    if (i + kGatherLookahead < n)
+                        __builtin_prefetch(&in[records[i + kGatherLookahead].index]);
+#endif
+                    const Vector p = project<D>(in[records[i].index]);
+                    points[i] = p;
+                    input[i] = records[i].index;
+                    lo = lo.cwiseMin(p);
+                    hi = hi.cwiseMax(p);
+                }
+                leaf.box = Box(lo, hi);
+            }
+        });
     }
 
     template <int D>

@@ -7,6 +7,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace aoctomap::tree_detail
 {
     /// kSpread<D>[b]: the 8 bits of b moved to bits 0, D, 2D, ... (one byte of one coordinate's
@@ -43,31 +47,60 @@ namespace aoctomap::tree_detail
         return interleaveLow<D>(q, D == 2 ? 31 : 21);
     }
 
-    /// The top `depth` bits of each coordinate of p's full-depth key, interleaved: the prefix that
-    /// names p's cell at that depth, equal to keyOfPoint(p) >> (D * (Bits - depth)). The root cell
-    /// is at origin, scaled by `scale` (= 2^Bits / edge); coordinates outside it are clamped to
-    /// its border cells.
-    template <int D, int Bits, typename Vector>
-    inline std::uint64_t prefixOfPoint(const Vector &p, const Vector &origin, double scale, int depth)
+    /// Cell coordinates of points at one depth: floor((p - origin) * 2^depth / edge) per axis,
+    /// clamped to the border cells, so points outside the root cell land in its border cells.
+    /// The scale is `fullScale` (= 2^Bits / edge) times 2^(depth - Bits), exact in binary, so a
+    /// cell's coordinates are the top `depth` bits of the full-depth ones: every depth agrees.
+    template <int D, typename Vector>
+    class CellQuantizer
     {
-        constexpr double last = static_cast<double>((std::uint64_t{1} << Bits) - 1);
-        std::array<std::uint32_t, D> q;
-        for (int axis = 0; axis < D; ++axis)
+    public:
+        CellQuantizer(const Vector &origin, double fullScale, int bits, int depth)
+            : origin_(origin), scale_(std::ldexp(fullScale, depth - bits)), last_(std::ldexp(1.0, depth) - 1), depth_(depth)
         {
-            const double c = (p[axis] - origin[axis]) * scale;
-            // Clamped to [0, last], where the conversion's truncation is floor (std::floor itself
-            // would be a library call per coordinate on a baseline x86-64 build).
-            q[axis] = static_cast<std::uint32_t>(std::min(std::max(c, 0.0), last)) >> (Bits - depth);
         }
-        return interleaveLow<D>(q, depth);
-    }
 
-    /// The full-depth key of p (see prefixOfPoint).
-    template <int D, int Bits, typename Vector>
-    inline std::uint64_t keyOfPoint(const Vector &p, const Vector &origin, double scale)
-    {
-        return prefixOfPoint<D, Bits>(p, origin, scale, Bits);
-    }
+        std::array<std::uint32_t, D> cell(const Vector &p) const
+        {
+            std::array<std::uint32_t, D> q;
+            int axis = 0;
+#if defined(__SSE2__)
+            // Two axes per instruction, and max/min without branches: this is the build's
+            // per-point arithmetic, and the scalar form compiled to compare-and-branch chains.
+            // max_pd(NaN, 0) is 0, so even a NaN lands in a cell instead of an undefined cast.
+            const __m128d zero = _mm_setzero_pd(), last = _mm_set1_pd(last_), scale = _mm_set1_pd(scale_);
+            for (; axis + 2 <= D; axis += 2)
+            {
+                const __m128d c = _mm_mul_pd(_mm_sub_pd(_mm_set_pd(p[axis + 1], p[axis]),
+                                                        _mm_set_pd(origin_[axis + 1], origin_[axis])),
+                                             scale);
+                const __m128i k = _mm_cvttpd_epi32(_mm_min_pd(_mm_max_pd(c, zero), last));
+                q[axis] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(k));
+                q[axis + 1] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_shuffle_epi32(k, 1)));
+            }
+#endif
+            for (; axis < D; ++axis)
+            {
+                // Written so NaN gives 0 and the compiler may use max/min instructions.
+                double c = (p[axis] - origin_[axis]) * scale_;
+                c = c > 0.0 ? c : 0.0;
+                c = c < last_ ? c : last_;
+                // Truncation is floor on [0, last] (std::floor would be a library call on a
+                // baseline x86-64 build); last < 2^31 fits the signed conversion.
+                q[axis] = static_cast<std::uint32_t>(static_cast<std::int32_t>(c));
+            }
+            return q;
+        }
+
+        /// The cell's coordinates interleaved: the prefix naming p's cell, equal to the top
+        /// D * depth bits of p's full-depth key.
+        std::uint64_t prefix(const Vector &p) const { return interleaveLow<D>(cell(p), depth_); }
+
+    private:
+        Vector origin_;
+        double scale_, last_;
+        int depth_;
+    };
 
     /// The cell coordinates at `depth` of a key whose prefix of D * depth bits names the cell.
     template <int D>

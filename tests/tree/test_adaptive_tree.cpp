@@ -385,3 +385,80 @@ TEST(AdaptiveTree, BadChangesChangeNothing)
     checkInvariants(tree, cloud);
     EXPECT_THROW(tree.nearest(Tree<3>::Vector(std::nan(""), 0, 0)), InvalidArgument);
 }
+
+namespace
+{
+    /// Node by node, field by field, and every leaf's points and input indices.
+    template <int D>
+    void expectSameTree(const Tree<D> &a, const Tree<D> &b)
+    {
+        ASSERT_EQ(a.nodes().size(), b.nodes().size());
+        ASSERT_EQ(a.leafCount(), b.leafCount());
+        for (std::size_t i = 0; i < a.nodes().size(); ++i)
+        {
+            const auto &x = a.nodes()[i];
+            const auto &y = b.nodes()[i];
+            ASSERT_EQ(x.parent, y.parent) << "node " << i;
+            ASSERT_EQ(x.children, y.children) << "node " << i;
+            ASSERT_EQ(x.begin, y.begin) << "node " << i;
+            ASSERT_EQ(x.end, y.end) << "node " << i;
+            ASSERT_EQ(x.count, y.count) << "node " << i;
+            ASSERT_EQ(x.depth, y.depth) << "node " << i;
+            ASSERT_EQ(x.cell, y.cell) << "node " << i;
+            ASSERT_EQ(x.nodeBoundary.min(), y.nodeBoundary.min()) << "node " << i;
+            ASSERT_EQ(x.nodeBoundary.max(), y.nodeBoundary.max()) << "node " << i;
+            if (x.isLeaf())
+            {
+                const auto p = a.leafPoints(static_cast<typename Tree<D>::NodeIndex>(i));
+                const auto q = b.leafPoints(static_cast<typename Tree<D>::NodeIndex>(i));
+                ASSERT_TRUE(std::equal(p.begin(), p.end(), q.begin(), q.end())) << "leaf " << i;
+                const auto u = a.leafInputIndices(static_cast<typename Tree<D>::NodeIndex>(i));
+                const auto v = b.leafInputIndices(static_cast<typename Tree<D>::NodeIndex>(i));
+                ASSERT_TRUE(std::equal(u.begin(), u.end(), v.begin(), v.end())) << "leaf " << i;
+            }
+        }
+    }
+}  // namespace
+
+TEST(AdaptiveTree, ParallelBuildIsTheSerialBuild)
+{
+    // Above the size where the build runs in chunks, with the one-pass sort (2D depth 8, 3D depth
+    // 5) and the record sort (2D depth 12, 3D depth 9). Within a leaf, points keep input order.
+    const std::size_t n = 3 * (std::size_t{1} << 17);
+    const PointCloud cloud2 = randomCloud(n, 21, 0, 10, 2), cloud3 = randomCloud(n, 22);
+    for (int depth : {8, 12})
+    {
+        const Tree<2> serial(cloud2, TreeResolution::depth(depth), {}, 1);
+        checkInvariants(serial, cloud2);
+        for (int threads : {2, 3, 0})
+            expectSameTree(serial, Tree<2>(cloud2, TreeResolution::depth(depth), {}, threads));
+    }
+    for (int depth : {5, 9})
+    {
+        const Tree<3> serial(cloud3, TreeResolution::depth(depth), {}, 1);
+        checkInvariants(serial, cloud3);
+        for (int threads : {2, 0})
+            expectSameTree(serial, Tree<3>(cloud3, TreeResolution::depth(depth), {}, threads));
+    }
+}
+
+TEST(AdaptiveTree, BuildErrorsDoNotDependOnThreads)
+{
+    // Two bad points in different chunks: the message names the first, whatever the threads.
+    PointCloud cloud = randomCloud(3 * (std::size_t{1} << 17), 23);
+    cloud.points[300000].x() = std::numeric_limits<double>::infinity();
+    cloud.points[1000].z() = std::nan("");
+    for (int threads : {1, 2, 0})
+    {
+        try
+        {
+            Tree<3> tree(cloud, TreeResolution::depth(6), {}, threads);
+            ADD_FAILURE() << "a non-finite point was accepted with threads " << threads;
+        }
+        catch (const InvalidArgument &e)
+        {
+            EXPECT_STREQ(e.what(), "point 1000 has a non-finite coordinate") << "threads " << threads;
+        }
+    }
+    EXPECT_THROW(Tree<2>(randomCloud(10, 1), TreeResolution::depth(3), {}, -1), InvalidArgument);
+}

@@ -31,6 +31,11 @@
 
 namespace aoctomap
 {
+    namespace tree_detail
+    {
+        class ChunkRunner;
+    }
+
     /// How deep the tree goes: a fixed depth, the paper's MCR rule, or a leaf edge.
     struct TreeResolution
     {
@@ -111,7 +116,11 @@ namespace aoctomap
         /// becomes L, its minimum corner the origin). Throws InvalidArgument for non-finite points,
         /// points outside the domain, an empty or non-finite domain, or a resolution that is out of
         /// range or deeper than kMaxDepth.
-        AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution, const std::optional<Box> &domain = {});
+        ///
+        /// threads: 0 builds on every core (clouds of 2^17 points and more), else on at most that
+        /// many; the tree is the same for any value. InvalidArgument for threads < 0.
+        AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution, const std::optional<Box> &domain = {},
+                     int threads = 0);
 
         // --- Shape -----------------------------------------------------------------------------
         const Vector &origin() const { return origin_; }
@@ -195,7 +204,7 @@ namespace aoctomap
         /// Fills points_ and inputIndex_ in leaf order and lists the leaves (with their boxes);
         /// Prefix holds D * depth_ bits.
         template <typename Prefix>
-        void sortIntoLeaves(const PointCloud &cloud, LargeArray<LevelNode> &leaves);
+        void sortIntoLeaves(const PointCloud &cloud, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
         void compact();
 
         Vector origin_ = Vector::Zero();

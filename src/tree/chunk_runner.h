@@ -1,0 +1,59 @@
+#pragma once
+// Internal: the tree build's parallel passes. A pass over n items is cut into a fixed number of
+// contiguous chunks, one per thread; each chunk writes only its own outputs, so the result is the
+// same for any thread count. Small inputs run as one chunk on the calling thread, where starting
+// worker threads would cost more than the pass.
+
+#include "aoctomap/error.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace aoctomap::tree_detail
+{
+    class ChunkRunner
+    {
+    public:
+        /// Below this many points a build runs on one thread.
+        static constexpr std::size_t kParallelPoints = std::size_t{1} << 17;
+
+        /// threads: 0 for every core, else at most that many. InvalidArgument for threads < 0.
+        ChunkRunner(int threads, std::size_t n)
+        {
+            if (threads < 0)
+                throw InvalidArgument("tree build: threads " + std::to_string(threads) + " must be >= 0 (0: every core)");
+            if (n < kParallelPoints || threads == 1)
+                return;
+            arena_.emplace(threads == 0 ? tbb::task_arena::automatic : threads);
+            chunks_ = static_cast<std::size_t>(std::max(1, arena_->max_concurrency()));
+        }
+
+        std::size_t chunks() const { return chunks_; }
+
+        /// f(chunk, begin, end) for each of chunks() contiguous parts of [0, n).
+        template <typename F>
+        void forEachChunk(std::size_t n, const F &f)
+        {
+            if (chunks_ == 1)
+            {
+                f(std::size_t{0}, std::size_t{0}, n);
+                return;
+            }
+            arena_->execute([&] {
+                tbb::parallel_for(
+                    std::size_t{0}, chunks_, [&](std::size_t c) { f(c, n * c / chunks_, n * (c + 1) / chunks_); },
+                    tbb::static_partitioner{});
+            });
+        }
+
+    private:
+        std::optional<tbb::task_arena> arena_;
+        std::size_t chunks_ = 1;
+    };
+}  // namespace aoctomap::tree_detail
