@@ -34,7 +34,7 @@ namespace aoctomap::cli
         int buildTree(const po::variables_map &values, const PointCloud &cloud, const TreeResolution &resolution)
         {
             const auto start = std::chrono::steady_clock::now();
-            const AdaptiveTree<D> tree(cloud, resolution);
+            const AdaptiveTree<D> tree(cloud, resolution, std::nullopt, values["threads"].as<int>());
             const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             if (values.count("out"))
             {
@@ -56,6 +56,7 @@ namespace aoctomap::cli
                              .add("leaves", tree.leafCount())
                              .add("nodes", tree.nodes().size())
                              .add("build_ms", buildMs)
+                             .add("threads", values["threads"].as<int>())
                              .add("bytes", tree.memoryBytes())
                              .str()
                       << "\n";
@@ -70,16 +71,19 @@ namespace aoctomap::cli
             "depth", po::value<int>(), "tree depth")("mcr", po::value<double>(), "MCR edge p: depth = ceil(log2(L / (k p)))")(
             "k", po::value<double>()->default_value(2.0), "MCR factor k > 1")("leaf", po::value<double>(), "leaf edge in metres")(
             "dim", po::value<int>()->default_value(3), "2 (quadtree, z ignored) or 3 (octree)")(
+            "threads", po::value<int>()->default_value(0), "build threads, 0 for every core (the tree is the same)")(
             "out", po::value<std::string>(), "write the tree as an OctoMap .bt (3D)")(
             "image", po::value<std::string>(), "write a PNG top view of the points and leaf cells");
         po::variables_map values;
-        if (!parseOptions("tree", "--in FILE (--depth D | --mcr P [--k K] | --leaf S) [--dim 2|3] [--out FILE.bt] [--image PNG]",
+        if (!parseOptions("tree", "--in FILE (--depth D | --mcr P [--k K] | --leaf S) [--dim 2|3] [--threads T] [--out FILE.bt] [--image PNG]",
                           args, options, values))
             return 0;
         requireOneOf(values, {"depth", "mcr", "leaf"});
         const int dim = values["dim"].as<int>();
         if (dim != 2 && dim != 3)
             throw UsageError("--dim " + std::to_string(dim) + ": expected 2 or 3");
+        if (values["threads"].as<int>() < 0)
+            throw UsageError("--threads " + std::to_string(values["threads"].as<int>()) + ": expected 0 or more");
         const TreeResolution resolution = values.count("depth") ? TreeResolution::depth(values["depth"].as<int>())
                                           : values.count("mcr")
                                               ? TreeResolution::mcr(values["mcr"].as<double>(), values["k"].as<double>())

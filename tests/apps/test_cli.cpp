@@ -148,6 +148,13 @@ TEST(Cli, TreeReportsItsShapeAndExportsBt)
     EXPECT_EQ(runTool("tree --in " + in).status, 2);
     EXPECT_EQ(runTool("tree --in " + in + " --depth 3 --leaf 1").status, 2);
     EXPECT_EQ(runTool("tree --in " + in + " --depth 3 --dim 4").status, 2);
+    const ToolRun serial = runTool("tree --in " + in + " --leaf 0.2 --threads 1");
+    ASSERT_EQ(serial.status, 0) << serial.err;
+    EXPECT_EQ(jsonInteger(lastLine(serial.out), "leaves"), jsonInteger(json, "leaves"));
+    EXPECT_EQ(jsonInteger(lastLine(serial.out), "nodes"), jsonInteger(json, "nodes"));
+    const ToolRun negative = runTool("tree --in " + in + " --depth 3 --threads -1");
+    EXPECT_EQ(negative.status, 2);
+    EXPECT_THAT(negative.err, HasSubstr("--threads -1"));
     const ToolRun deep = runTool("tree --in " + in + " --depth 40");
     EXPECT_EQ(deep.status, 1);
     EXPECT_THAT(deep.err, HasSubstr("tree depth 40"));
