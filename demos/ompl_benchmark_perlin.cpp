@@ -62,6 +62,13 @@ namespace
         return fallback;
     }
 
+    /// Benchmark prefixes the planners' names with "geometric_".
+    std::string shownName(const std::string &name)
+    {
+        const auto cut = name.find('_');
+        return cut == std::string::npos ? name : name.substr(cut + 1);
+    }
+
     void writeChart(const std::string &path, const std::vector<std::string> &names, const std::map<std::string, Tally> &tallies,
                     int maps)
     {
@@ -74,8 +81,7 @@ namespace
             const Tally &t = tallies.at(names[i]);
             const int y = 60 + rowHeight * static_cast<int>(i);
             const double rate = t.runs ? static_cast<double>(t.solved) / t.runs : 0;
-            // Benchmark prefixes the planners' names with "geometric_".
-            const std::string shown = names[i].substr(names[i].find('_') == std::string::npos ? 0 : names[i].find('_') + 1);
+            const std::string shown = shownName(names[i]);
             drawText(image, left - 10, y + 26, shown, 18, {20, 20, 20}, TextAlign::Right);
             image.fillRect(left, y + 8, left + static_cast<int>(rate * 500), y + rowHeight - 8,
                            shown == "JPS" ? Rgb{30, 90, 220} : Rgb{150, 150, 160});
@@ -96,14 +102,18 @@ int main(int argc, char **argv)
     const double time = std::stod(argument(argc, argv, "--time", "1.0"));
     const unsigned runs = static_cast<unsigned>(std::stoi(argument(argc, argv, "--runs", "1")));
     const std::string out = argument(argc, argv, "--out", "");
+    // JpsPlanner's polish corridor in base cells (0: off, OMPL's simplification then does all).
+    const double corridor = std::stod(argument(argc, argv, "--corridor", "2"));
     if (out.empty() || maps < 1 || !(time > 0) || runs < 1)
     {
-        std::cerr << "usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--time T] [--runs R] --out DIR\n";
+        std::cerr << "usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--time T] [--runs R] [--corridor C] --out DIR\n";
         return 2;
     }
     std::filesystem::create_directories(out);
     std::vector<std::string> names;
     std::map<std::string, Tally> tallies;
+    // Per map, the first run's length of each planner that solved it: the length race.
+    std::vector<std::map<std::string, double>> mapLengths;
     for (int m = 0; m < maps; ++m)
     {
         PerlinMapOptions options;
@@ -131,8 +141,12 @@ int main(int argc, char **argv)
 
         ompl::tools::Benchmark benchmark(ss, "perlin_" + std::to_string(options.seed));
         auto jps = std::make_shared<ompl_bridge::JpsPlanner<2>>(si, tree);
-        jps->setBaseDepth(tree->depth() - 3);  // 3 m cells, partition down to 3/8 m
-        jps->setInflation(0);                  // the paper's mapping, as in `aoctomap experiment`
+        // 1.5 m cells, partition down to 3/16 m. With the 3 m cells of `aoctomap experiment` the
+        // coarse grid closes necks of the shortest route on 5 of these 17 maps, and the path
+        // found instead is 5-48% longer; at 1.5 m, 1 map.
+        jps->setBaseDepth(tree->depth() - 2);
+        jps->setInflation(0);
+        jps->setCorridor(corridor);                  // the paper's mapping, as in `aoctomap experiment`
         benchmark.addPlanner(jps);
         benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
         benchmark.addPlanner(std::make_shared<og::RRTstar>(si));
@@ -166,6 +180,9 @@ int main(int argc, char **argv)
                 t.times.push_back(std::stod(get("time REAL")));
                 const std::string simplified = get("simplified solution length REAL");
                 t.lengths.push_back(std::stod(simplified.empty() ? get("solution length REAL") : simplified));
+                if (mapLengths.size() <= static_cast<std::size_t>(m))
+                    mapLengths.resize(static_cast<std::size_t>(m) + 1);
+                mapLengths[static_cast<std::size_t>(m)].emplace(shownName(planner.name), t.lengths.back());
             }
         }
         std::cerr << "\rmaps " << m + 1 << "/" << maps << std::flush;
@@ -177,9 +194,33 @@ int main(int argc, char **argv)
     for (const std::string &name : names)
     {
         const Tally &t = tallies[name];
-        std::printf("| %s | %d/%d | %.2f | %.1f |\n", name.c_str(), t.solved, t.runs, 1000 * median(t.times), median(t.lengths));
+        std::printf("| %s | %d/%d | %.2f | %.1f |\n", shownName(name).c_str(), t.solved, t.runs, 1000 * median(t.times),
+                    median(t.lengths));
         csv << name << "," << t.runs << "," << t.solved << "," << median(t.times) << "," << median(t.lengths) << "\n";
     }
+    // JPS against the better of RRT* and BIT* after the full time, map by map.
+    std::vector<double> ratios;
+    int within = 0, worstMap = -1;
+    double worst = 0;
+    for (std::size_t m = 0; m < mapLengths.size(); ++m)
+    {
+        const auto &lengths = mapLengths[m];
+        const auto jps = lengths.find("JPS"), rrt = lengths.find("RRTstar"), bit = lengths.find("kBITstar");
+        if (jps == lengths.end() || (rrt == lengths.end() && bit == lengths.end()))
+            continue;
+        const double best = std::min(rrt == lengths.end() ? INFINITY : rrt->second, bit == lengths.end() ? INFINITY : bit->second);
+        ratios.push_back(jps->second / best);
+        within += ratios.back() <= 1.025;
+        if (ratios.back() > worst)
+        {
+            worst = ratios.back();
+            worstMap = static_cast<int>(seed0 + m);
+        }
+    }
+    if (!ratios.empty())
+        std::printf("JPS length within 2.5%% of the better of RRT* and BIT* on %d of %zu maps; ratio median %.3f, worst %.3f "
+                    "(seed %d)\n",
+                    within, ratios.size(), median(ratios), worst, worstMap);
     writeChart((std::filesystem::path(out) / "summary.png").string(), names, tallies, maps);
     return 0;
 }

@@ -3,6 +3,7 @@
 add_library(aoctomap_planners
   src/search/grid_search.cpp
   src/search/astar.cpp
+  src/search/any_angle.cpp
   src/search/jps_rules.cpp
   src/search/jps.cpp
   src/search/movingai_grid.cpp

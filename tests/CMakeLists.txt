@@ -37,7 +37,8 @@ aoctomap_add_test(test_downsampling downsampling/test_hull_downsampling.cpp down
   downsampling/test_downsample_cli.cpp)
 target_link_libraries(test_downsampling PRIVATE aoctomap::cgal)
 add_dependencies(test_downsampling aoctomap)
-aoctomap_add_test(test_search search/test_grid_search.cpp search/test_jps_rules.cpp search/test_jps_differential.cpp search/test_movingai_optimal.cpp)
+aoctomap_add_test(test_search search/test_grid_search.cpp search/test_jps_rules.cpp search/test_jps_differential.cpp search/test_movingai_optimal.cpp
+  search/test_any_angle.cpp)
 target_link_libraries(test_search PRIVATE aoctomap::planners)
 target_include_directories(test_search PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
 aoctomap_add_test(test_planning planning/test_path_check.cpp planning/test_partitioned_grid.cpp planning/test_grid_planner.cpp

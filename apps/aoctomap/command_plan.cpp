@@ -49,6 +49,7 @@ namespace aoctomap::cli
             options.maxRefinements = levels;
             options.shortcut = !values.count("no-shortcut");
             options.corridorCells = values["corridor"].as<double>();
+            options.anyAngleRoute = values.count("any-angle") > 0;
             if (values.count("time-limit"))
                 options.timeLimit = values["time-limit"].as<double>();
             const auto buildStart = std::chrono::steady_clock::now();
@@ -98,6 +99,7 @@ namespace aoctomap::cli
             json.add("time_ms", result.timeMs)
                 .add("refinements", result.refinements)
                 .add("polished", result.polished)
+                .add("any_angle_route", result.anyAngleRoute)
                 .add("cells", result.cells)
                 .add("cell_size", result.cellSize)
                 .add("refined_units", result.refinedUnits)
@@ -156,13 +158,14 @@ namespace aoctomap::cli
             "no-shortcut", "keep the path through the cell centres")(
             "corridor", po::value<double>()->default_value(2.0),
             "polish: JPS again on the finest level within this many base cells of the path (0: off)")(
+            "any-angle", "polish also along the route of an any-angle search (Lazy Theta*) on the grid")(
             "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
             "image", po::value<std::string>(), "write a PNG top view with the grid and the paths");
         po::variables_map values;
         if (!parseOptions("plan",
                           "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
                           "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
-                          "[--time-limit SEC] [--no-shortcut] [--corridor C] [--path OUT.csv] [--image OUT.png]",
+                          "[--time-limit SEC] [--no-shortcut] [--corridor C] [--any-angle] [--path OUT.csv] [--image OUT.png]",
                           args, options, values))
             return 0;
         requireOneOf(values, {"cloud", "scene"});

@@ -1,6 +1,6 @@
 #pragma once
 // Internal: the tree build's parallel passes. A pass over n items is cut into a fixed number of
-// contiguous chunks, one per thread; each chunk writes only its own outputs, so the result is the
+// contiguous chunks (a few per thread); each chunk writes only its own outputs, so the result is the
 // same for any thread count. Small inputs run as one chunk on the calling thread, where starting
 // worker threads would cost more than the pass.
 
@@ -22,6 +22,7 @@ namespace aoctomap::tree_detail
     public:
         /// Below this many points a build runs on one thread.
         static constexpr std::size_t kParallelPoints = std::size_t{1} << 17;
+        static constexpr std::size_t kChunksPerThread = 4;
 
         /// threads: 0 for every core, else at most that many. InvalidArgument for threads < 0.
         ChunkRunner(int threads, std::size_t n)
@@ -31,7 +32,9 @@ namespace aoctomap::tree_detail
             if (n < kParallelPoints || threads == 1)
                 return;
             arena_.emplace(threads == 0 ? tbb::task_arena::automatic : threads);
-            chunks_ = static_cast<std::size_t>(std::max(1, arena_->max_concurrency()));
+            // A few chunks per thread, taken as threads come free: on a shared machine one slow
+            // core would otherwise hold up every pass.
+            chunks_ = kChunksPerThread * static_cast<std::size_t>(std::max(1, arena_->max_concurrency()));
         }
 
         std::size_t chunks() const { return chunks_; }
@@ -48,7 +51,7 @@ namespace aoctomap::tree_detail
             arena_->execute([&] {
                 tbb::parallel_for(
                     std::size_t{0}, chunks_, [&](std::size_t c) { f(c, n * c / chunks_, n * (c + 1) / chunks_); },
-                    tbb::static_partitioner{});
+                    tbb::simple_partitioner{});
             });
         }
 

@@ -86,7 +86,8 @@ TEST(GridPlanner, FixedPathsPassBruteForce3d) { reportedPathsPassBruteForce<3>(G
 namespace
 {
     /// Polishing keeps the route's validity and never lengthens it: the same queries with and
-    /// without the corridor, both brute-force checked; some polished paths must come out shorter.
+    /// without the corridor, and with the any-angle route too, all brute-force checked; some
+    /// polished paths must come out shorter.
     template <int D>
     void polishNeverLengthens()
     {
@@ -106,6 +107,8 @@ namespace
             GridPlanner<D> plain(tree, region, options);
             options.corridorCells = 2;
             GridPlanner<D> polished(tree, region, options);
+            options.anyAngleRoute = true;
+            GridPlanner<D> anyAngle(tree, region, options);
             std::mt19937_64 rng(seed + 100);
             for (int q = 0; q < 6; ++q)
             {
@@ -119,6 +122,12 @@ namespace
                 EXPECT_LE(b.length, a.length + 1e-9) << "seed " << seed << " query " << q;
                 EXPECT_EQ(test::brutePathProblem<D>(cloud, b.path, r, region), "") << "seed " << seed << " query " << q;
                 shorter += b.polished && b.length < a.length - 1e-6 ? 1 : 0;
+                const PlanResult<D> c = anyAngle.plan(start, goal);
+                ASSERT_TRUE(c.found());
+                EXPECT_LE(c.length, b.length + 1e-9) << "seed " << seed << " query " << q;
+                EXPECT_EQ(c.anyAngleRoute, c.length < b.length - 1e-9) << "seed " << seed << " query " << q;
+                EXPECT_EQ(test::brutePathProblem<D>(cloud, c.path, r, region), "") << "seed " << seed << " query " << q;
+                EXPECT_FALSE(b.anyAngleRoute);
             }
         }
         EXPECT_GT(both, 10u);

@@ -52,6 +52,7 @@ namespace aoctomap::ompl_bridge
         declareParam<double>("inflation", this, &JpsPlanner::setInflation, &JpsPlanner::getInflation, "-1.:0.01:10.");
         declareParam<bool>("shortcut", this, &JpsPlanner::setShortcut, &JpsPlanner::getShortcut, "0,1");
         declareParam<double>("corridor", this, &JpsPlanner::setCorridor, &JpsPlanner::getCorridor, "0.:0.5:10.");
+        declareParam<bool>("any_angle", this, &JpsPlanner::setAnyAngle, &JpsPlanner::getAnyAngle, "0,1");
     }
 
     template <int D>

@@ -1,6 +1,7 @@
 #include "aoctomap/planning/grid_planner.h"
 
 #include "aoctomap/error.h"
+#include "aoctomap/search/any_angle.h"
 
 #include "corridor_grid.h"
 
@@ -123,33 +124,62 @@ namespace aoctomap
     template <int D>
     void GridPlanner<D>::polish(const Vector &start, const Vector &goal, const SearchOptions &searchOptions, PlanResult<D> &result)
     {
+        const WorldPath<D> found = result.path, straight{start, goal};
+        polishAlong(start, goal, {&found, &straight}, searchOptions, result);
+        if (!options_.anyAngleRoute)
+            return;
+        // The route in the plane: Lazy Theta* between the same kind of connection cells on the
+        // grid the path was found on. Its corridor leaves out the straight line, which would let
+        // the fine search wander back to the octile route.
+        const OccupancyGrid<D> &cells = lastGrid().grid();
+        const auto fromStart = planning_detail::visibleFreeCells<D>(*tree_, cells, start, options_.radius);
+        const auto fromGoal = planning_detail::visibleFreeCells<D>(*tree_, cells, goal, options_.radius);
+        if (fromStart.empty() || fromGoal.empty())
+            return;
+        if (!anyAngle_)
+            anyAngle_ = std::make_unique<AnyAngleSearch<D>>();
+        const AnyAngleResult<D> route = anyAngle_->search(cells, fromStart.front(), fromGoal.front(), searchOptions);
+        result.expanded += route.expanded;
+        if (!route.found())
+            return;
+        WorldPath<D> vertices{start};
+        for (const Cell &cell : route.vertices)
+            vertices.push_back(cells.cellCentre(cell));
+        vertices.push_back(goal);
+        if (polishAlong(start, goal, {&vertices}, searchOptions, result))
+            result.anyAngleRoute = true;
+    }
+
+    template <int D>
+    bool GridPlanner<D>::polishAlong(const Vector &start, const Vector &goal, std::initializer_list<const WorldPath<D> *> routes,
+                                     const SearchOptions &searchOptions, PlanResult<D> &result)
+    {
         const Tree &tree = *tree_;
         const double r = options_.radius;
-        const WorldPath<D> straight{start, goal};
-        planning_detail::restrictToCorridor<D>(*fine_, {&result.path, &straight}, options_.corridorCells * base_.grid().cellSize(),
-                                               corridor_);
+        planning_detail::restrictToCorridor<D>(*fine_, routes, options_.corridorCells * base_.grid().cellSize(), corridor_);
         const auto fromStart = planning_detail::visibleFreeCells<D>(tree, corridor_, start, r);
         const auto fromGoal = planning_detail::visibleFreeCells<D>(tree, corridor_, goal, r);
         if (fromStart.empty() || fromGoal.empty())
-            return;
+            return false;
         const SearchResult<D> search = polishJps_->search(corridor_, fromStart.front(), fromGoal.front(), searchOptions);
         result.expanded += search.expanded;
         if (!search.found())
-            return;  // also when stopped: the path found first stands
+            return false;  // also when stopped: the path found first stands
         WorldPath<D> centres{start};
         for (const Cell &cell : search.path)
             centres.push_back(corridor_.cellCentre(cell));
         centres.push_back(goal);
         WorldPath<D> shortened;
         if (shortcutPath(tree, centres, r, shortened))
-            return;  // a step too close to a point: the inflated grid should not give one
+            return false;  // a step too close to a point: the inflated grid should not give one
         WorldPath<D> path = tightenPath(tree, std::move(shortened), r, corridor_.cellSize());
         const double length = pathLength(path);
         if (length >= result.length || !checkPath(tree, path, r, region()).valid)
-            return;
+            return false;
         result.path = std::move(path);
         result.length = length;
         result.polished = true;
+        return true;
     }
 
     template <int D>

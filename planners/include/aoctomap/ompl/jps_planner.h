@@ -63,6 +63,9 @@ namespace aoctomap::ompl_bridge
             options_.corridorCells = cells, planner_.reset();
         }
         double getCorridor() const { return options_.corridorCells; }
+        /// Polish also along the any-angle route (GridPlannerOptions::anyAngleRoute).
+        void setAnyAngle(bool anyAngle) { options_.anyAngleRoute = anyAngle, planner_.reset(); }
+        bool getAnyAngle() const { return options_.anyAngleRoute; }
 
     private:
         /// The GridPlanner for the current parameters (its base grid is built here, once).

@@ -22,7 +22,8 @@
 //   radius of the points it came too close to are blocked (the grid inflated where it failed), and
 //   the query goes on: a path that fails the check is never reported.
 // - Polishing (GridPlannerOptions::corridorCells): a second JPS on a fine grid restricted to a
-//   corridor around the found path; the shorter checked path wins, so it never makes a path worse.
+//   corridor around the found path (optionally another around the route an any-angle search
+//   takes on the same grid); the shortest checked path wins, so it never makes a path worse.
 // - Each query starts from the base grid; refinements are not kept between queries.
 // Not thread-safe (one JPS workspace per planner); several planners may share one tree.
 
@@ -31,6 +32,7 @@
 #include "aoctomap/search/jps.h"
 
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -38,6 +40,9 @@
 
 namespace aoctomap
 {
+    template <int D>
+    class AnyAngleSearch;
+
     enum class PlanStatus
     {
         Exact,
@@ -80,6 +85,13 @@ namespace aoctomap
         /// route; the fine corridor lets it hug the corners and take the narrow gaps near it. 0
         /// turns it off (the paper's method as published).
         double corridorCells = 2;
+        /// Polishing also tries the route of an any-angle search (Lazy Theta*, search/any_angle.h)
+        /// on the grid the path was found on, in a corridor of its own. JPS measures routes in
+        /// octile steps, which overcharge some directions by up to 8%, so where two routes differ
+        /// by less it may take the one that is longer in the plane. The shorter checked path wins.
+        /// Off by default: on the 1.5 m grid of a 200 m Perlin map it costs about 0.7 ms a query
+        /// and took 1.8% off one path in 17; a route the coarse grid closes it cannot find.
+        bool anyAngleRoute = false;
     };
 
     template <int D>
@@ -105,8 +117,10 @@ namespace aoctomap
         double cellSize = 0;
         /// JPS expansions over all rounds.
         std::size_t expanded = 0;
-        /// Whether the corridor polish found the path reported (it is kept only when shorter).
+        /// Whether the corridor polish found the path reported (it is kept only when shorter), and
+        /// whether along the any-angle route (GridPlannerOptions::anyAngleRoute).
         bool polished = false;
+        bool anyAngleRoute = false;
         double timeMs = 0;
 
         bool found() const { return status == PlanStatus::Exact; }
@@ -146,8 +160,12 @@ namespace aoctomap
     private:
         /// The deepest level refinement may reach: maxRefinements below the base, cells >= the MCR.
         int finestDepth() const;
-        /// The corridor polish of a found path (GridPlannerOptions::corridorCells).
+        /// The corridor polish of a found path (GridPlannerOptions::corridorCells and anyAngleRoute).
         void polish(const Vector &start, const Vector &goal, const SearchOptions &searchOptions, PlanResult<D> &result);
+        /// JPS on the fine grid within the corridor around the routes; true when that gave a
+        /// checked path shorter than result's, which then takes it.
+        bool polishAlong(const Vector &start, const Vector &goal, std::initializer_list<const WorldPath<D> *> routes,
+                         const SearchOptions &searchOptions, PlanResult<D> &result);
 
         const Tree *tree_;
         GridPlannerOptions options_;
@@ -160,6 +178,7 @@ namespace aoctomap
         std::optional<OccupancyGrid<D>> fine_;
         OccupancyGrid<D> corridor_;
         std::unique_ptr<JumpPointSearch<D>> polishJps_;
+        std::unique_ptr<AnyAngleSearch<D>> anyAngle_;
     };
 
     extern template class GridPlanner<2>;
