@@ -89,7 +89,7 @@ namespace
     }
 
     template <int D>
-    void solvesAndChecks()
+    void solvesAndChecks(bool anyAngle = false)
     {
         std::size_t solved = 0;
         for (unsigned seed = 0; seed < 6; ++seed)
@@ -97,6 +97,7 @@ namespace
             const Scene<D> s = scene<D>(seed);
             const double r = 0.2;
             og::SimpleSetup ss = setup<D>(s, boxSpace<D>(), r);
+            ASSERT_TRUE(ss.getPlanner()->params().setParam("any_angle", anyAngle ? "1" : "0"));
             std::mt19937_64 rng(seed);
             ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
             randomValid(ss, start, rng, D);
@@ -185,6 +186,8 @@ TEST(OmplBridge, ExactMotionCheckSeesAThinWallTheDiscreteOneSkips)
 
 TEST(OmplBridge, JpsPlannerSolves2d) { solvesAndChecks<2>(); }
 TEST(OmplBridge, JpsPlannerSolves3d) { solvesAndChecks<3>(); }
+TEST(OmplBridge, JpsPlannerWithTheAnyAngleRouteSolves2d) { solvesAndChecks<2>(true); }
+TEST(OmplBridge, JpsPlannerWithTheAnyAngleRouteSolves3d) { solvesAndChecks<3>(true); }
 
 TEST(OmplBridge, JpsPlannerOnSe2KeepsTheStartOrientation)
 {
@@ -268,6 +271,9 @@ TEST(OmplBridge, BadProblemsGetTheRightStatus)
     EXPECT_TRUE(planner->params().setParam("corridor", "0"));
     EXPECT_DOUBLE_EQ(planner->getCorridor(), 0.0);
     EXPECT_THROW(planner->setCorridor(-1), ompl::Exception);
+    EXPECT_FALSE(planner->getAnyAngle());
+    EXPECT_TRUE(planner->params().setParam("any_angle", "1"));
+    EXPECT_TRUE(planner->getAnyAngle());
 }
 
 TEST(OmplBridge, KpieceWithTheTreeCellProjectionFindsAValidPath)
