@@ -31,7 +31,8 @@ namespace aoctomap::tree_detail
                 throw InvalidArgument("tree build: threads " + std::to_string(threads) + " must be >= 0 (0: every core)");
             if (n < kParallelPoints || threads == 1)
                 return;
-            arena_.emplace(threads == 0 ? tbb::task_arena::automatic : threads);
+            // automatic is declared but not defined: read its value, do not bind a reference to it.
+            arena_.emplace(threads == 0 ? int{tbb::task_arena::automatic} : threads);
             // A few chunks per thread, taken as threads come free: on a shared machine one slow
             // core would otherwise hold up every pass.
             chunks_ = kChunksPerThread * static_cast<std::size_t>(std::max(1, arena_->max_concurrency()));
