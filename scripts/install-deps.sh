@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages aoctomap builds against, skipping those already present.
+# Usage: scripts/install-deps.sh [--fuzz]   (--fuzz adds clang and its libFuzzer runtime)
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,9 @@ packages=(
   libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev libcgal-dev libtbb-dev
   liblzf-dev libpng-dev libfreetype-dev fonts-dejavu-core libgtest-dev libgmock-dev libbenchmark-dev
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

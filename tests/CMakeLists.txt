@@ -8,7 +8,8 @@ function(aoctomap_add_test name)
   target_compile_definitions(${name} PRIVATE
     AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}"
     AOCTOMAP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-    AOCTOMAP_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
+    AOCTOMAP_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp"
+    AOCTOMAP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
   # Tests also reach the library's internal headers (src/) to test them directly.
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -26,7 +27,7 @@ target_link_libraries(test_io PRIVATE aoctomap_octomap)
 aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scene.cpp)
 aoctomap_add_test(test_render render/test_image.cpp)
 target_link_libraries(test_render PRIVATE PNG::PNG)
-aoctomap_add_test(test_cli apps/test_cli.cpp)
+aoctomap_add_test(test_cli apps/test_cli.cpp apps/test_determinism.cpp)
 add_dependencies(test_cli aoctomap)
 aoctomap_add_test(test_grid grid/test_occupancy_grid.cpp grid/test_grid_mapping.cpp grid/test_adaptive_mapping.cpp)
 aoctomap_add_test(test_tree tree/test_adaptive_tree.cpp tree/test_tree_octomap.cpp)
@@ -47,6 +48,8 @@ target_link_libraries(test_planning PRIVATE aoctomap::planners)
 target_include_directories(test_planning PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
 aoctomap_add_test(test_ompl_bridge ompl/test_ompl_bridge.cpp)
 target_link_libraries(test_ompl_bridge PRIVATE aoctomap::ompl)
+aoctomap_add_test(test_threads threads/test_thread_safety.cpp)
+target_link_libraries(test_threads PRIVATE aoctomap::ompl)
 aoctomap_add_test(test_fcl_robot_checker ompl/test_fcl_robot_checker.cpp)
 target_link_libraries(test_fcl_robot_checker PRIVATE aoctomap::ompl)
 aoctomap_add_test(test_plan_cli planning/test_plan_cli.cpp)

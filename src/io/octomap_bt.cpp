@@ -19,9 +19,6 @@ namespace aoctomap
     namespace
     {
         constexpr int treeDepth = 16;  // octomap's fixed key depth
-        // A pruned leaf near the root stands for up to 2^45 voxels; past this many the expanded
-        // cloud would not fit in memory anyway.
-        constexpr std::uint64_t maxExpandedVoxels = 200'000'000;
 
         struct BtHeader
         {
@@ -81,8 +78,9 @@ namespace aoctomap
             return header;
         }
 
-        /// 2-bit code of child i in a node's two stream bytes: 0 none, 1 occupied leaf,
-        /// 2 free leaf, 3 inner node whose own bytes follow in the stream.
+        /// 2-bit code of child i in a node's two stream bytes (bit 2i + 1 high, bit 2i low, as
+        /// octomap's writeBinaryNode sets them): 0 none, 1 free leaf, 2 occupied leaf, 3 inner node
+        /// whose own bytes follow in the stream.
         int childCode(const unsigned char node[2], int i)
         {
             return (node[i / 4] >> (2 * (i % 4))) & 3;
@@ -91,7 +89,7 @@ namespace aoctomap
         /// Walks the node stream as octomap's reader does; returns the number of nodes and the
         /// number of voxels in occupied leaves, or throws at the first inconsistency.
         std::pair<std::uint64_t, std::uint64_t> validateStream(std::string_view bytes, std::size_t offset,
-                                                               const std::string &name)
+                                                               const std::string &name, std::uint64_t maxPoints)
         {
             struct Frame
             {
@@ -135,26 +133,27 @@ namespace aoctomap
                     continue;
                 }
                 ++nodes;
-                if (code == 1)
+                if (code == 2)
                 {
                     const std::uint64_t edge = std::uint64_t{1} << (treeDepth - childDepth);
                     occupiedVoxels += edge * edge * edge;
-                    if (occupiedVoxels > maxExpandedVoxels)
+                    if (occupiedVoxels > maxPoints)
                         throw ParseError(name, ParseError::Unit::Byte, pos,
-                                         "more than " + std::to_string(maxExpandedVoxels) + " occupied voxels");
+                                         "the occupied leaves expand to more than " + std::to_string(maxPoints) +
+                                             " voxels, the limit of points read from a .bt");
                 }
             }
             return {nodes, occupiedVoxels};
         }
     }  // namespace
 
-    PointCloud parseOctomapBt(std::string_view bytes, const std::string &name)
+    PointCloud parseOctomapBt(std::string_view bytes, const std::string &name, std::uint64_t maxPoints)
     {
         const BtHeader header = parseHeader(bytes, name);
         PointCloud cloud;
         if (header.size == 0)
             return cloud;
-        const auto [nodes, occupiedVoxels] = validateStream(bytes, header.dataOffset, name);
+        const auto [nodes, occupiedVoxels] = validateStream(bytes, header.dataOffset, name, maxPoints);
         if (nodes != header.size)
             throw ParseError(name, ParseError::Unit::Byte, header.dataOffset,
                              "header says size " + std::to_string(header.size) + " but the stream holds " +

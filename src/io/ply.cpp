@@ -291,6 +291,10 @@ namespace aoctomap
                     // A record takes at least two bytes ("0 "), which bounds an honest count.
                     cloud.points.reserve(std::min<std::uint64_t>(element.count, (bytes.size() - header.bodyOffset) / 2));
                 }
+                // Records of an element without properties hold no words: nothing to read (and a
+                // loop over its count, which may be 10^18, would read nothing for a long time).
+                if (element.properties.empty())
+                    continue;
                 std::vector<double> values(element.properties.size());
                 for (std::uint64_t record = 0; record < element.count; ++record)
                 {

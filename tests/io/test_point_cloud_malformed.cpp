@@ -110,7 +110,7 @@ namespace
             {"bt_type", CloudFormat::OctomapBt, "# Octomap OcTree binary file\nid ColorOcTree\nsize 1\nres 0.1\ndata\n", ParseError::Unit::Line, 2, "'ColorOcTree' is not supported"},
             {"bt_res", CloudFormat::OctomapBt, "# Octomap OcTree binary file\nid OcTree\nsize 1\nres -1\ndata\n", ParseError::Unit::Line, 4, "expected a resolution > 0"},
             {"bt_truncated", CloudFormat::OctomapBt, btHeader + std::string("\x03\x00", 2), ParseError::Unit::Byte, btHeader.size() + 2, "file ends inside the node stream after 1 nodes"},
-            {"bt_size_mismatch", CloudFormat::OctomapBt, btHeader + std::string("\x02\x00", 2), ParseError::Unit::Byte, btHeader.size(), "header says size 3 but the stream holds 2 nodes"},
+            {"bt_size_mismatch", CloudFormat::OctomapBt, btHeader + std::string("\x01\x00", 2), ParseError::Unit::Byte, btHeader.size(), "header says size 3 but the stream holds 2 nodes"},
         };
     }
 
@@ -154,6 +154,39 @@ TEST(Malformed, BtInnerNodeBelowFinestDepth)
         bytes += std::string("\x03\x00", 2);
     EXPECT_THAT([&] { parseOctomapBt(bytes, "deep.bt"); },
                 ::testing::ThrowsMessage<ParseError>(HasSubstr("has children, but depth 16 is the finest")));
+}
+
+TEST(Malformed, BtPrunedLeavesPastThePointLimit)
+{
+    // A pruned occupied leaf at depth 14 (4 x 4 x 4 voxels) below a chain of inner nodes: 64
+    // points, refused under a limit of 63. (A 10-minute fuzzing run found files of a few
+    // kilobytes that expand to 10^8 points: the limit counted free leaves instead of occupied
+    // ones, so it never applied.)
+    std::string chain = "# Octomap OcTree binary file\nid OcTree\nsize 15\nres 0.1\ndata\n";
+    for (int depth = 0; depth < 13; ++depth)
+        chain += std::string("\x03\x00", 2);
+    chain += std::string("\x02\x00", 2);  // child 0: code 2, an occupied leaf (1 would be free)
+    EXPECT_EQ(parseOctomapBt(chain, "chain.bt", 64).size(), 64u);
+    EXPECT_THAT([&] { parseOctomapBt(chain, "chain.bt", 63); },
+                ::testing::ThrowsMessage<ParseError>(HasSubstr("expand to more than 63 voxels")));
+    // Eight occupied children of the root: 2^48 voxels, refused at the default limit at once.
+    const std::string root = "# Octomap OcTree binary file\nid OcTree\nsize 9\nres 0.1\ndata\n" + std::string("\xaa\xaa", 2);
+    EXPECT_THAT([&] { parseOctomapBt(root, "root.bt"); },
+                ::testing::ThrowsMessage<ParseError>(HasSubstr("expand to more than 200000000 voxels")));
+}
+
+TEST(Malformed, FuzzFindingsFailCleanly)
+{
+    // Inputs the fuzz targets found (tests/fuzz/regressions), each with the answer it must get.
+    const std::string dir = AOCTOMAP_FUZZ_REGRESSIONS;
+    EXPECT_THAT([&] { readPointCloud(dir + "/octomapbt-pruned-expansion.bt"); },
+                ::testing::ThrowsMessage<ParseError>(HasSubstr("expand to more than 200000000 voxels")));
+    // An ascii element with a huge count and no properties: its records hold nothing, and the
+    // reader once looped over them all (a 10-minute fuzzing run found it; a relapse hangs here).
+    EXPECT_THROW(readPointCloud(dir + "/ply-ascii-element-without-properties.ply"), ParseError);
+    const std::string empty = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                              "property float z\nelement face 1000000000000000000\nend_header\n1 2 3\n";
+    EXPECT_EQ(parsePly(empty, "empty_faces.ply").size(), 1u);
 }
 
 TEST(Malformed, MissingFileAndUnknownExtension)

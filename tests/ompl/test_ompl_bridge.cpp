@@ -262,7 +262,8 @@ TEST(OmplBridge, BadProblemsGetTheRightStatus)
     }
     auto planner = std::make_shared<JpsPlanner<2>>(std::make_shared<ob::SpaceInformation>(boxSpace<2>()), s.tree);
     EXPECT_THROW(planner->setMapping("voxel"), ompl::Exception);
-    EXPECT_THROW(planner->params().setParam("mapping", "voxel") ? throw ompl::Exception("accepted") : void(), ompl::Exception);
+    EXPECT_THROW(planner->params().setParam("mapping", "voxel"), ompl::Exception);
+    EXPECT_EQ(planner->getMapping(), "adaptive") << "a refused value changes nothing";
     EXPECT_TRUE(planner->params().setParam("max_refinements", "2"));
     EXPECT_EQ(planner->getMaxRefinements(), 2);
     EXPECT_TRUE(planner->params().setParam("mapping", "fixed"));

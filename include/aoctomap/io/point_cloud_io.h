@@ -7,6 +7,7 @@
 #include "aoctomap/error.h"
 #include "aoctomap/point_cloud.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,7 +42,11 @@ namespace aoctomap
     PointCloud parseXyz(std::string_view text, const std::string &name);
     PointCloud parsePly(std::string_view bytes, const std::string &name);
     PointCloud parsePcd(std::string_view bytes, const std::string &name);
-    PointCloud parseOctomapBt(std::string_view bytes, const std::string &name);
+    /// A pruned leaf of a .bt stands for up to 2^45 voxels, and each becomes a point: a file whose
+    /// occupied leaves expand to more than maxPoints voxels is refused (ParseError) before any
+    /// point is made. The default, 2 * 10^8 points (4.8 GB), is past what fits in memory anyway.
+    inline constexpr std::uint64_t kMaxBtPoints = 200'000'000;
+    PointCloud parseOctomapBt(std::string_view bytes, const std::string &name, std::uint64_t maxPoints = kMaxBtPoints);
 
     struct CloudWriteOptions
     {

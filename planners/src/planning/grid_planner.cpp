@@ -261,7 +261,6 @@ namespace aoctomap
                 return finish(PlanStatus::Timeout, "the time limit or stop request ended the query");
             const OccupancyGrid<D> &cells = grid->grid();
             const std::vector<Cell> fromStart = connections(start), fromGoal = connections(goal);
-            std::optional<std::pair<Cell, Cell>> ends;
             SearchResult<D> search;
             if (!fromStart.empty() && !fromGoal.empty())
             {
