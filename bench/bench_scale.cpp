@@ -66,6 +66,9 @@ namespace
         options.depth = tree->depth() - static_cast<int>(std::lround(std::log2(cell / leaf)));
         options.radius = radius;
         options.inflation = 0.0;
+        // In 3D one partition level: the polish grid sits at the finest level, and three levels
+        // below 0.4 m cells over 40 m would be 10^9 cells.
+        options.maxRefinements = D == 3 ? 1 : 3;
         GridPlanner<D> planner(*tree, region, options);
         const PlanResult<D> result = planner.plan(start, goal);
         row.planMs = result.timeMs;
@@ -134,7 +137,7 @@ int main(int argc, char **argv)
     std::cerr << "\n";
 
     std::printf("machine: %s; build on every core, median of 3; map: fixed mapping at the leaf size; plan: one "
-                "GridPlanner query corner to corner (8-leaf base cells, 3 partition levels)\n",
+                "GridPlanner query corner to corner (base cells of 8 leaves in 2D, 4 in 3D; 3 partition levels in 2D, 1 in 3D)\n",
                 bench::machineName().c_str());
     std::printf("| scene | points | depth | build (ms) | build ns/pt | map (ms) | plan (ms) | plan | length (m) | tree B/pt | peak RSS (MB) |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");

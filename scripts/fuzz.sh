@@ -55,6 +55,17 @@ for encoding in ascii binary binary_compressed; do
   "$tool" convert "$seeds/fuzz_xyz/small.xyz" "$seeds/fuzz_pcd/small_$encoding.pcd" --encoding "$encoding" --double >/dev/null
 done
 rm "$seeds/shapes.xyz"
+# Every input a run has found (tests/fuzz/regressions, named after their target) runs first.
+for f in tests/fuzz/regressions/*; do
+  case "$(basename "$f")" in
+    octomapbt-*) cp "$f" "$seeds/fuzz_octomapbt/" ;;
+    ply-*) cp "$f" "$seeds/fuzz_ply/" ;;
+    pcd-*) cp "$f" "$seeds/fuzz_pcd/" ;;
+    xyz-*) cp "$f" "$seeds/fuzz_xyz/" ;;
+    movingai-*) cp "$f" "$seeds/fuzz_movingai/" ;;
+    tree-plan-*) cp "$f" "$seeds/fuzz_tree_plan/" ;;
+  esac
+done
 # Tree and plan: a few byte patterns (2D and 3D, several depths).
 for b in 02 05 0c 13; do { printf "\x$b\x10"; head -c 1200 "$seeds/fuzz_ply/small_binary.ply"; } > "$seeds/fuzz_tree_plan/seed_$b"; done
 

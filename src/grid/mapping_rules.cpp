@@ -16,6 +16,22 @@ namespace aoctomap::detail
         template <int D>
         using NodeIndex = typename AdaptiveTree<D>::NodeIndex;
 
+        /// The cells of the tree's root cell at `depth`, one more on each side (the staggered grid
+        /// reaches half a cell beyond): inflated marks are clipped to it, as no planning grid
+        /// reaches past the root cell, so a radius far larger than the map costs no more than the map.
+        template <int D>
+        struct TreeCells
+        {
+            RuleCell<D> lo, hi;
+
+            explicit TreeCells(int depth)
+            {
+                const auto last = static_cast<int>(std::min<std::int64_t>(std::int64_t{1} << depth, INT32_MAX - 1));
+                lo.fill(-1);
+                hi.fill(last);
+            }
+        };
+
         /// Visits the nodes below `node` (itself included) that sit at `depth`, and the leaves above
         /// `depth` on the way there, with an explicit stack.
         template <int D, typename AtDepth, typename LeafAbove>
@@ -138,6 +154,7 @@ namespace aoctomap::detail
             const double faceLimit = h - inflation;
             // The staggered grid: cell c is centred on corner c, so its corner lies half a cell lower.
             const Vector<D> staggeredOrigin = tree.origin() - Vector<D>::Constant(h);
+            const TreeCells<D> clip(depth);
             const auto &node = tree.node(index);
             if (node.depth == depth && node.isLeaf() && inflation == 0)
             {
@@ -184,7 +201,7 @@ namespace aoctomap::detail
                 else
                     holds.emplace_back(key, static_cast<std::uint8_t>(1u << q));
                 if (offCentre > safeHalfWidth || offCentre >= faceLimit)
-                    OccupancyGrid<D>::forEachCellWithin(staggeredOrigin, s, p, inflation,
+                    OccupancyGrid<D>::forEachCellWithin(staggeredOrigin, s, p, inflation, clip.lo, clip.hi,
                                                         [&](const RuleCell<D> &c) { pushUnlessLast<D>(out, c); });
             });
             std::sort(holds.begin(), holds.end());
@@ -253,13 +270,14 @@ namespace aoctomap::detail
     {
         const std::size_t from = out.size();
         const double s = tree.cellSize(depth);
+        const TreeCells<D> clip(depth);
         const auto fromPoints = [&](NodeIndex<D> node) {
             const CellsAtDepth<D> cellOf(tree, tree.node(node), depth);
             forEachPointBelow(tree, node, [&](const Vector<D> &p) {
                 if (inflation == 0)
                     pushUnlessLast<D>(out, cellOf(p));
                 else
-                    OccupancyGrid<D>::forEachCellWithin(tree.origin(), s, p, inflation,
+                    OccupancyGrid<D>::forEachCellWithin(tree.origin(), s, p, inflation, clip.lo, clip.hi,
                                                         [&](const RuleCell<D> &c) { pushUnlessLast<D>(out, c); });
             });
         };

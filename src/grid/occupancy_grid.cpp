@@ -132,7 +132,10 @@ namespace aoctomap
     template <int D>
     void OccupancyGrid<D>::markCellsWithin(const Vector &p, double r)
     {
-        forEachCellWithin(origin_, cellSize_, p, r, [&](const Cell &cell) { setOccupied(cell); });
+        Cell last;
+        for (int axis = 0; axis < D; ++axis)
+            last[axis] = dims_[axis] - 1;
+        forEachCellWithin(origin_, cellSize_, p, r, Cell{}, last, [&](const Cell &cell) { setOccupied(cell); });
     }
 
     template <int D>

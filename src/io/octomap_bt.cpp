@@ -110,6 +110,12 @@ namespace aoctomap
                 ++nodes;
             };
             push(0);
+            // octomap reads a root without children as one occupied leaf (its binary format keeps
+            // no occupancy for the root itself): the whole tree, 2^48 voxels.
+            if (stack.back().node[0] == 0 && stack.back().node[1] == 0)
+                throw ParseError(name, ParseError::Unit::Byte, offset,
+                                 "the root has no children, which octomap reads as one occupied leaf: it expands to "
+                                 "more than " + std::to_string(maxPoints) + " voxels, the limit of points read from a .bt");
             while (!stack.empty())
             {
                 Frame &frame = stack.back();

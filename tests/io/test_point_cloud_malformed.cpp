@@ -173,6 +173,11 @@ TEST(Malformed, BtPrunedLeavesPastThePointLimit)
     const std::string root = "# Octomap OcTree binary file\nid OcTree\nsize 9\nres 0.1\ndata\n" + std::string("\xaa\xaa", 2);
     EXPECT_THAT([&] { parseOctomapBt(root, "root.bt"); },
                 ::testing::ThrowsMessage<ParseError>(HasSubstr("expand to more than 200000000 voxels")));
+    // A root without children, which octomap reads as one occupied leaf over the whole tree (a
+    // fuzzing run found this one too).
+    const std::string bare = "# Octomap OcTree binary file\nid OcTree\nsize 1\nres 0.1\ndata\n" + std::string("\0\0", 2);
+    EXPECT_THAT([&] { parseOctomapBt(bare, "bare.bt"); },
+                ::testing::ThrowsMessage<ParseError>(HasSubstr("the root has no children")));
 }
 
 TEST(Malformed, FuzzFindingsFailCleanly)
@@ -181,6 +186,8 @@ TEST(Malformed, FuzzFindingsFailCleanly)
     const std::string dir = AOCTOMAP_FUZZ_REGRESSIONS;
     EXPECT_THAT([&] { readPointCloud(dir + "/octomapbt-pruned-expansion.bt"); },
                 ::testing::ThrowsMessage<ParseError>(HasSubstr("expand to more than 200000000 voxels")));
+    EXPECT_THAT([&] { readPointCloud(dir + "/octomapbt-root-without-children.bt"); },
+                ::testing::ThrowsMessage<ParseError>(HasSubstr("the root has no children")));
     // An ascii element with a huge count and no properties: its records hold nothing, and the
     // reader once looped over them all (a 10-minute fuzzing run found it; a relapse hangs here).
     EXPECT_THROW(readPointCloud(dir + "/ply-ascii-element-without-properties.ply"), ParseError);

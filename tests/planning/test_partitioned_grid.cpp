@@ -163,3 +163,28 @@ TEST(PartitionedGrid, BadArgumentsThrowAndChangeNothing)
     EXPECT_EQ(grid.grid(), before);
     EXPECT_EQ(grid.refinedUnitCount(), 0u);
 }
+
+TEST(PartitionedGrid, InflationFarBeyondTheMapStaysBounded)
+{
+    // A fuzzing run found a map 0.1 m across, leaves of 2^-13 of it and an inflation of 2.9 m:
+    // each point marked (2r/s)^2, about 10^7 cells, nearly all off the map, and one query took
+    // minutes. Marks are clipped to the tree's cells now; every cell is occupied, as it must be
+    // (the whole map lies within the inflation of its points).
+    PointCloud cloud;
+    for (int i = 0; i < 9; ++i)
+        cloud.points.emplace_back(-69.27 + 0.01 * (i % 3), -69.27 + 0.03 * (i / 3), 0.0);
+    const AdaptiveTree<2> tree(cloud, TreeResolution::depth(13));
+    for (const GridMapping mapping : {GridMapping::Fixed, GridMapping::Adaptive})
+    {
+        PartitionedGridOptions options;
+        options.mapping = mapping;
+        options.depth = 6;
+        options.inflation = 2.9;
+        const PartitionedGrid<2> grid(tree, tree.domain(), options);
+        EXPECT_EQ(grid.grid().occupiedCount(), grid.grid().cellCount());
+    }
+    // The same through OccupancyGrid::markCellsWithin: a radius far beyond the grid fills it.
+    OccupancyGrid<2> small({8, 8}, 0.01, Eigen::Vector2d::Zero());
+    small.markCellsWithin(Eigen::Vector2d(0.04, 0.04), 1e6);
+    EXPECT_EQ(small.occupiedCount(), small.cellCount());
+}

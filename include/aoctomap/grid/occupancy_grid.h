@@ -116,15 +116,20 @@ namespace aoctomap
         void markCellsWithin(const Vector &p, double r);
 
         /// Calls visit(cell) for every cell of the unbounded grid (corner of cell 0 at origin, edge
-        /// s) whose box lies within distance r of p; with r = 0 only the cell holding p.
+        /// s) whose box lies within distance r of p and whose coordinates lie in [clipLo, clipHi]
+        /// (the cells a caller can use: with a radius far beyond the grid, the work stays bounded by
+        /// the clip box); with r = 0 only the cell holding p, if inside the clip box.
         template <typename Visit>
-        static void forEachCellWithin(const Vector &origin, double s, const Vector &p, double r, Visit &&visit)
+        static void forEachCellWithin(const Vector &origin, double s, const Vector &p, double r, const Cell &clipLo,
+                                      const Cell &clipHi, Visit &&visit)
         {
             Cell lo, hi;
             for (int axis = 0; axis < D; ++axis)
             {
-                lo[axis] = floorCell(p[axis] - r, origin[axis], s);
-                hi[axis] = floorCell(p[axis] + r, origin[axis], s);
+                lo[axis] = std::max(clipLo[axis], floorCell(p[axis] - r, origin[axis], s));
+                hi[axis] = std::min(clipHi[axis], floorCell(p[axis] + r, origin[axis], s));
+                if (lo[axis] > hi[axis])
+                    return;
             }
             if (r == 0)
             {
