@@ -19,14 +19,15 @@ namespace
 
     /// A random free point (more than r from every point) in the box, by rejection.
     template <int D>
-    Vector<D> freePoint(const AdaptiveTree<D> &tree, std::mt19937_64 &rng, double extent, double r)
+    Vector<D> freePoint(const AdaptiveTree<D> &tree, std::mt19937_64 &rng, double extent, double r,
+                        const Vector<D> &offset = Vector<D>::Zero())
     {
         std::uniform_real_distribution<double> u(0.5, extent - 0.5);  // inside the region
         while (true)
         {
             Vector<D> p;
             for (int a = 0; a < D; ++a)
-                p[a] = u(rng);
+                p[a] = offset[a] + u(rng);
             if (!tree.anyPointNear(p, r))
                 return p;
         }
@@ -256,4 +257,49 @@ TEST(GridPlanner, AlignedCellsAreTheLastResortOfTheAdaptivePartition)
     options.maxRefinements = 0;
     GridPlanner<2> coarse(tree, region, options);
     EXPECT_FALSE(coarse.plan(map.start().head<2>(), map.goal().head<2>()).found());
+}
+
+TEST(GridPlanner, FarFromTheOriginAndOnAPlane)
+{
+    // The same obstacles 10^6 m from the origin: paths still pass the brute-force check. And a 3D
+    // cloud that is one flat wall: the plan goes around its edge.
+    const double extent = 24, r = 0.2;
+    PointCloud cloud = test::obstacleCloud<2>(2, extent, 14, 0.15);
+    for (Point3 &p : cloud.points)
+        p += Point3(1e6, -1e6, 0);
+    const Eigen::AlignedBox2d region(Eigen::Vector2d(1e6, -1e6), Eigen::Vector2d(1e6 + extent, -1e6 + extent));
+    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.25), region);
+    GridPlannerOptions options;
+    options.depth = tree.depth() - 3;
+    options.radius = r;
+    options.inflation = 0.0;
+    GridPlanner<2> planner(tree, region, options);
+    std::mt19937_64 rng(5);
+    int found = 0;
+    for (int q = 0; q < 8; ++q)
+    {
+        const Eigen::Vector2d start = freePoint<2>(tree, rng, extent, r, Eigen::Vector2d(1e6, -1e6));
+        const Eigen::Vector2d goal = freePoint<2>(tree, rng, extent, r, Eigen::Vector2d(1e6, -1e6));
+        const PlanResult<2> result = planner.plan(start, goal);
+        if (!result.found())
+            continue;
+        ++found;
+        EXPECT_EQ(test::brutePathProblem<2>(cloud, result.path, r, region), "") << "query " << q;
+    }
+    EXPECT_GT(found, 3);
+
+    PointCloud wall;
+    for (double y = 0; y <= 8; y += 0.1)
+        for (double z = 0; z <= 10; z += 0.1)
+            wall.points.emplace_back(5, y, z);
+    const Eigen::AlignedBox3d box(Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 10, 10));
+    const AdaptiveTree<3> tree3(wall, TreeResolution::leafSize(0.25), box);
+    GridPlannerOptions options3;
+    options3.depth = tree3.depth() - 1;
+    options3.radius = r;
+    GridPlanner<3> planner3(tree3, box, options3);
+    const PlanResult<3> around = planner3.plan(Eigen::Vector3d(2, 2, 5), Eigen::Vector3d(8, 2, 5));
+    ASSERT_TRUE(around.found()) << around.message;
+    EXPECT_EQ(test::brutePathProblem<3>(wall, around.path, r, box), "");
+    EXPECT_GT(around.length, 6.0 + 1.0) << "the wall forces a detour past y = 8";
 }

@@ -6,6 +6,7 @@
 #include "aoctomap/error.h"
 #include "tree/morton.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -461,4 +462,38 @@ TEST(AdaptiveTree, BuildErrorsDoNotDependOnThreads)
         }
     }
     EXPECT_THROW(Tree<2>(randomCloud(10, 1), TreeResolution::depth(3), {}, -1), InvalidArgument);
+}
+
+TEST(AdaptiveTree, DegenerateCloudsAndExtremeResolutions)
+{
+    // All points on a line, and all on a plane (3D), far from the origin too: the domain is a cube
+    // around a flat set, and every query still matches brute force.
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> u(0, 20);
+    PointCloud line, plane, farPlane;
+    for (int i = 0; i < 1500; ++i)
+    {
+        const double t = u(rng), s = u(rng);
+        line.points.emplace_back(1 + 0.5 * t, 2 - 0.25 * t, 3 + t);
+        plane.points.emplace_back(t, s, 0.3 * t - 0.2 * s);
+        farPlane.points.emplace_back(1e6 + t, -1e6 + s, 1e6);
+    }
+    buildAndCheck<3>(line, TreeResolution::mcr(0.1), 1);
+    buildAndCheck<3>(plane, TreeResolution::mcr(0.2), 2);
+    buildAndCheck<3>(farPlane, TreeResolution::leafSize(0.25), 3);
+    buildAndCheck<2>(line, TreeResolution::depth(9), 4);  // in 2D the line's projection
+    // A huge MCR gives the root alone; an MCR below what a key holds is refused, naming the depth.
+    const Tree<3> root(plane, TreeResolution::mcr(1e9));
+    EXPECT_EQ(root.depth(), 0);
+    EXPECT_EQ(root.leafCount(), 1u);
+    checkInvariants(root, plane);
+    try
+    {
+        Tree<3> tooFine(plane, TreeResolution::mcr(1e-12));
+        ADD_FAILURE() << "an MCR of 1e-12 m was accepted";
+    }
+    catch (const InvalidArgument &e)
+    {
+        EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("deeper than the 21 levels"));
+    }
 }
