@@ -25,6 +25,7 @@ aoctomap_add_test(test_io
 )
 target_link_libraries(test_io PRIVATE aoctomap_octomap)
 aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scene.cpp)
+target_link_libraries(test_scenes PRIVATE TBB::tbb)
 aoctomap_add_test(test_render render/test_image.cpp)
 target_link_libraries(test_render PRIVATE PNG::PNG)
 aoctomap_add_test(test_cli apps/test_cli.cpp apps/test_determinism.cpp)

@@ -6,6 +6,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <utility>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace aoctomap
@@ -79,6 +81,18 @@ namespace aoctomap
         EXPECT_TRUE(identical(a.samplePoints(), b.samplePoints()));
         EXPECT_EQ(a.start(), b.start());
         EXPECT_EQ(a.goal(), b.goal());
+    }
+
+    TEST(PerlinMap, OneThreadGivesTheSamePointsAsEvery)
+    {
+        // The noise is evaluated in parallel rows; limited to one thread the map is the same.
+        std::optional<PerlinMap> serial;
+        {
+            const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+            serial.emplace(PerlinMapOptions{});
+        }
+        EXPECT_TRUE(identical(defaultPoints(), serial->samplePoints()));
+        EXPECT_EQ(defaultMap().threshold(), serial->threshold());
     }
 
     TEST(PerlinMap, KnownChecksumPinsTheGenerator)
