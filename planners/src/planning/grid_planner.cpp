@@ -122,23 +122,20 @@ namespace aoctomap
     }
 
     template <int D>
-    void GridPlanner<D>::polish(const Vector &start, const Vector &goal, const SearchOptions &searchOptions, PlanResult<D> &result)
+    void GridPlanner<D>::polish(const Vector &start, const Vector &goal, const Cell &startCell, const Cell &goalCell,
+                                const SearchOptions &searchOptions, PlanResult<D> &result)
     {
         const WorldPath<D> found = result.path, straight{start, goal};
         polishAlong(start, goal, {&found, &straight}, searchOptions, result);
         if (!options_.anyAngleRoute)
             return;
-        // The route in the plane: Lazy Theta* between the same kind of connection cells on the
-        // grid the path was found on. Its corridor leaves out the straight line, which would let
-        // the fine search wander back to the octile route.
+        // The route in the plane: Lazy Theta* between the connection cells on the grid the path
+        // was found on. Its corridor leaves out the straight line, which would let the fine search
+        // wander back to the octile route.
         const OccupancyGrid<D> &cells = lastGrid().grid();
-        const auto fromStart = planning_detail::visibleFreeCells<D>(*tree_, cells, start, options_.radius);
-        const auto fromGoal = planning_detail::visibleFreeCells<D>(*tree_, cells, goal, options_.radius);
-        if (fromStart.empty() || fromGoal.empty())
-            return;
         if (!anyAngle_)
             anyAngle_ = std::make_unique<AnyAngleSearch<D>>();
-        const AnyAngleResult<D> route = anyAngle_->search(cells, fromStart.front(), fromGoal.front(), searchOptions);
+        const AnyAngleResult<D> route = anyAngle_->search(cells, startCell, goalCell, searchOptions);
         result.expanded += route.expanded;
         if (!route.found())
             return;
@@ -398,7 +395,7 @@ namespace aoctomap
             }
             result.length = pathLength(result.path);
             if (fine_)
-                polish(start, goal, searchOptions, result);
+                polish(start, goal, fromStart.front(), fromGoal.front(), searchOptions, result);
             return finish(PlanStatus::Exact, "");
         }
     }

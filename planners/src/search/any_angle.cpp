@@ -176,13 +176,7 @@ namespace aoctomap
             return result;
         }
         result.cost = ws.node(goalIndex).g;
-        for (std::uint32_t index = goalIndex;; index = ws.node(index).parent)
-        {
-            result.vertices.push_back(grid.cellAt(index));
-            if (index == startIndex)
-                break;
-        }
-        std::reverse(result.vertices.begin(), result.vertices.end());
+        ws.parentChain(grid, startIndex, goalIndex, result.vertices);
         return result;
     }
 

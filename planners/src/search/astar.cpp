@@ -93,13 +93,7 @@ namespace aoctomap
         }
         result.status = SearchStatus::Found;
         result.cost = ws.node(goalIndex).g;
-        for (std::uint32_t index = goalIndex;; index = ws.node(index).parent)
-        {
-            result.path.push_back(grid.cellAt(index));
-            if (index == startIndex)
-                break;
-        }
-        std::reverse(result.path.begin(), result.path.end());
+        ws.parentChain(grid, startIndex, goalIndex, result.path);
         return result;
     }
 

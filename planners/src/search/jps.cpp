@@ -504,13 +504,7 @@ namespace aoctomap
             return result;
         }
         result.status = SearchStatus::Found;
-        for (std::uint32_t index = goalIndex;; index = ws_.node(index).parent)
-        {
-            jumpPoints_.push_back(grid.cellAt(index));
-            if (index == startIndex)
-                break;
-        }
-        std::reverse(jumpPoints_.begin(), jumpPoints_.end());
+        ws_.parentChain(grid, startIndex, goalIndex, jumpPoints_);
         result.path = expandJumpPoints<D>(jumpPoints_);
         // Summed along the cells rather than per jump, so both planners round the same way.
         result.cost = pathCost<D>(result.path);

@@ -75,6 +75,20 @@ namespace aoctomap::search_detail
             push(OpenEntry{g + h, g, index});
         }
         void close(std::uint32_t index) { nodes_[index].state = 2 * generation_ + 1; }
+
+        /// Replaces out with the cells of the parent chain from start to goal (both included).
+        template <typename Grid, typename Cell>
+        void parentChain(const Grid &grid, std::uint32_t start, std::uint32_t goal, std::vector<Cell> &out) const
+        {
+            out.clear();
+            for (std::uint32_t index = goal;; index = nodes_[index].parent)
+            {
+                out.push_back(grid.cellAt(index));
+                if (index == start)
+                    break;
+            }
+            std::reverse(out.begin(), out.end());
+        }
         void reopen(std::uint32_t index) { nodes_[index].state = 2 * generation_; }
 
         void push(const OpenEntry &entry)

@@ -160,8 +160,10 @@ namespace aoctomap
     private:
         /// The deepest level refinement may reach: maxRefinements below the base, cells >= the MCR.
         int finestDepth() const;
-        /// The corridor polish of a found path (GridPlannerOptions::corridorCells and anyAngleRoute).
-        void polish(const Vector &start, const Vector &goal, const SearchOptions &searchOptions, PlanResult<D> &result);
+        /// The corridor polish of a found path (GridPlannerOptions::corridorCells and anyAngleRoute);
+        /// startCell and goalCell are where start and goal join the grid the path was found on.
+        void polish(const Vector &start, const Vector &goal, const Cell &startCell, const Cell &goalCell,
+                    const SearchOptions &searchOptions, PlanResult<D> &result);
         /// JPS on the fine grid within the corridor around the routes; true when that gave a
         /// checked path shorter than result's, which then takes it.
         bool polishAlong(const Vector &start, const Vector &goal, std::initializer_list<const WorldPath<D> *> routes,
