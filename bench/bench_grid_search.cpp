@@ -1,9 +1,12 @@
 // bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--every2d K] [--every3d K]
+//                   [--families F,F,...]
 //
 // JPS against the project's own A* on the Moving AI maps (DESIGN.md section 4, "JPS is optimal
 // and fast"): per family (dao, bg512, room, maze, random, street, warframe 3D, and the small
 // "Simple" 3D map) the number of queries, median and p95 time of both planners, median expanded
 // nodes, the speedup of the medians and how many JPS costs match the published optimal lengths.
+// In 2D it also times JPS with precomputed jumps (JPS+): its median, its speedup over A*, and
+// the median per map of the time to build the tables, which the query times leave out.
 // Both planners reuse their workspace across a map's queries; one untimed query per map first
 // pays for allocating it. The table goes to stdout, progress to stderr.
 
@@ -33,8 +36,10 @@ namespace
         std::size_t index;
         double optimal;
         double tolerance;
-        double jpsLength, astarLength;
-        double jpsUs, astarUs;
+        double jpsLength, astarLength, plusLength;
+        double jpsUs, astarUs, plusUs;
+        /// Time to build the JPS+ tables of this query's map (the same for all its queries).
+        double plusPrepMs;
         std::size_t jpsExpanded, astarExpanded;
     };
 
@@ -44,21 +49,38 @@ namespace
     {
         JumpPointSearch<D> jps;
         AStar<D> astar;
+        JumpPointSearch<D> plus;
+        double prepMs = -1;
+        if constexpr (D == 2)
+        {
+            plus.setPrecomputedJumps(true);
+            const auto t0 = std::chrono::steady_clock::now();
+            plus.prepare(grid);
+            prepMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        }
         if (!scenarios.empty())
         {
             const auto [start, goal] = toCells(scenarios.front());
             jps.search(grid, start, goal);
             astar.search(grid, start, goal);
+            if constexpr (D == 2)
+                plus.search(grid, start, goal);
         }
         for (std::size_t i = 0; i < scenarios.size(); i += every)
         {
             const auto [start, goal] = toCells(scenarios[i]);
-            Query q{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, 0, 0, 0, 0};
+            Query q{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, -1, 0, 0, 0, prepMs, 0, 0};
             auto t0 = std::chrono::steady_clock::now();
             const SearchResult<D> fast = jps.search(grid, start, goal);
             auto t1 = std::chrono::steady_clock::now();
             const SearchResult<D> reference = astar.search(grid, start, goal);
             auto t2 = std::chrono::steady_clock::now();
+            if constexpr (D == 2)
+            {
+                const SearchResult<D> precomputed = plus.search(grid, start, goal);
+                q.plusUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t2).count();
+                q.plusLength = precomputed.found() ? precomputed.cost : -1;
+            }
             q.jpsUs = std::chrono::duration<double, std::micro>(t1 - t0).count();
             q.astarUs = std::chrono::duration<double, std::micro>(t2 - t1).count();
             q.jpsLength = fast.found() ? fast.cost : -1;
@@ -93,6 +115,7 @@ int main(int argc, char **argv)
     std::string queriesCsvPath;
     std::size_t every2d = 1;
     std::size_t every3d = 200;
+    std::vector<std::string> families;
     try
     {
         for (int i = 1; i < argc; ++i)
@@ -108,6 +131,13 @@ int main(int argc, char **argv)
                 every2d = std::stoul(argValue(i, argc, argv));
             else if (arg == "--every3d")
                 every3d = std::stoul(argValue(i, argc, argv));
+            else if (arg == "--families")
+            {
+                const std::string list = argValue(i, argc, argv) + ",";
+                for (std::size_t from = 0, comma; (comma = list.find(',', from)) != std::string::npos; from = comma + 1)
+                    if (comma > from)
+                        families.push_back(list.substr(from, comma - from));
+            }
             else
                 throw std::invalid_argument("unknown argument " + arg);
         }
@@ -117,14 +147,19 @@ int main(int argc, char **argv)
     catch (const std::exception &e)
     {
         std::cerr << "bench_grid_search: " << e.what()
-                  << "\nusage: bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--every2d K] [--every3d K]\n";
+                  << "\nusage: bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--every2d K] [--every3d K]"
+                     " [--families F,F,...]\n";
         return 2;
     }
 
     std::vector<Query> queries;
     const std::vector<std::string> families2d{"dao", "bg512", "room", "maze", "random", "street"};
+    const auto wanted = [&](const std::string &family)
+    { return families.empty() || std::find(families.begin(), families.end(), family) != families.end(); };
     for (const std::string &family : families2d)
     {
+        if (!wanted(family))
+            continue;
         const fs::path dir = fs::path(data) / "movingai2d" / family;
         if (!fs::exists(dir))
             continue;
@@ -156,6 +191,8 @@ int main(int argc, char **argv)
         {
             const bool simple = map.stem() == "Simple";
             const std::string family = simple ? "simple 3D" : "warframe 3D";
+            if (!wanted(simple ? "simple3d" : "warframe3d"))
+                continue;
             std::cerr << "3D " << map.filename().string() << "\n";
             const OccupancyGrid<3> grid = toOccupancyGrid(readMovingAi3dMap(map.string()));
             const auto scenarios = readMovingAi3dScenarios(map.string() + ".3dscen");
@@ -175,46 +212,66 @@ int main(int argc, char **argv)
     order.push_back("simple 3D");
     std::ofstream csv(csvPath);
     csv << "family,maps,queries,jps_median_us,jps_p95_us,astar_median_us,astar_p95_us,jps_expanded_median,"
-           "astar_expanded_median,speedup,jps_matches,astar_matches\n";
+           "astar_expanded_median,speedup,jps_matches,astar_matches,jpsplus_median_us,jpsplus_p95_us,jpsplus_speedup,"
+           "jpsplus_prep_ms_median,jpsplus_matches\n";
     std::printf("machine: %s\n", bench::machineName().c_str());
-    std::printf("%-12s %5s %7s %10s %10s %11s %11s %10s %10s %8s %9s\n", "family", "maps", "queries", "JPS med us",
-                "JPS p95 us", "A* med us", "A* p95 us", "JPS exp", "A* exp", "speedup", "matches");
+    std::printf("%-12s %5s %7s %10s %10s %11s %11s %8s %8s %8s %9s | %11s %11s %8s %8s %9s\n", "family", "maps", "queries",
+                "JPS med us", "JPS p95 us", "A* med us", "A* p95 us", "JPS exp", "A* exp", "speedup", "matches",
+                "JPS+ med us", "JPS+ p95 us", "speedup", "prep ms", "matches");
     for (const std::string &family : order)
     {
-        std::vector<double> jt, at, je, ae;
-        std::map<std::string, int> maps;
-        std::size_t jpsMatches = 0, astarMatches = 0;
+        std::vector<double> jt, at, je, ae, pt;
+        std::map<std::string, double> prep;
+        std::size_t jpsMatches = 0, astarMatches = 0, plusMatches = 0;
+        const auto matches = [](const Query &q, double length)
+        { return length >= 0 && std::abs(length - q.optimal) <= q.tolerance; };
         for (const Query &q : queries)
         {
             if (q.family != family)
                 continue;
-            maps[q.map] = 1;
+            prep[q.map] = q.plusPrepMs;
             jt.push_back(q.jpsUs);
             at.push_back(q.astarUs);
             je.push_back(static_cast<double>(q.jpsExpanded));
             ae.push_back(static_cast<double>(q.astarExpanded));
-            jpsMatches += q.jpsLength >= 0 && std::abs(q.jpsLength - q.optimal) <= q.tolerance;
-            astarMatches += q.astarLength >= 0 && std::abs(q.astarLength - q.optimal) <= q.tolerance;
+            jpsMatches += matches(q, q.jpsLength);
+            astarMatches += matches(q, q.astarLength);
+            if (q.plusPrepMs >= 0)
+            {
+                pt.push_back(q.plusUs);
+                plusMatches += matches(q, q.plusLength);
+            }
         }
         if (jt.empty())
             continue;
+        std::vector<double> prepTimes;
+        for (const auto &[map, ms] : prep)
+            prepTimes.push_back(ms);
         const double jm = bench::median(jt), am = bench::median(at);
-        std::printf("%-12s %5zu %7zu %10.1f %10.1f %11.1f %11.1f %10.0f %10.0f %7.1fx %4zu/%zu\n", family.c_str(),
-                    maps.size(), jt.size(), jm, percentile(jt, 0.95), am, percentile(at, 0.95), bench::median(je),
-                    bench::median(ae), am / jm, jpsMatches, jt.size());
-        csv << "\"" << family << "\"," << maps.size() << "," << jt.size() << "," << jm << "," << percentile(jt, 0.95) << ","
+        const double pm = pt.empty() ? -1 : bench::median(pt), pp = pt.empty() ? -1 : percentile(pt, 0.95);
+        const double prepMs = pt.empty() ? -1 : bench::median(prepTimes);
+        std::printf("%-12s %5zu %7zu %10.1f %10.1f %11.1f %11.1f %8.0f %8.0f %7.1fx %4zu/%zu |", family.c_str(), prep.size(),
+                    jt.size(), jm, percentile(jt, 0.95), am, percentile(at, 0.95), bench::median(je), bench::median(ae),
+                    am / jm, jpsMatches, jt.size());
+        if (pt.empty())
+            std::printf(" %11s %11s %8s %8s %9s\n", "-", "-", "-", "-", "-");
+        else
+            std::printf(" %11.1f %11.1f %7.1fx %8.1f %4zu/%zu\n", pm, pp, am / pm, prepMs, plusMatches, pt.size());
+        csv << "\"" << family << "\"," << prep.size() << "," << jt.size() << "," << jm << "," << percentile(jt, 0.95) << ","
             << am << "," << percentile(at, 0.95) << "," << bench::median(je) << "," << bench::median(ae) << "," << am / jm
-            << "," << jpsMatches << "," << astarMatches << "\n";
+            << "," << jpsMatches << "," << astarMatches << "," << pm << "," << pp << "," << (pt.empty() ? -1 : am / pm)
+            << "," << prepMs << "," << (pt.empty() ? -1 : static_cast<double>(plusMatches)) << "\n";
     }
     std::printf("every %zu-th 2D scenario, every %zu-th Warframe scenario; CSV: %s\n", every2d, every3d, csvPath.c_str());
     if (!queriesCsvPath.empty())
     {
         std::ofstream out(queriesCsvPath);
-        out << "family,map,index,optimal,jps_length,astar_length,jps_us,astar_us,jps_expanded,astar_expanded\n";
+        out << "family,map,index,optimal,jps_length,astar_length,jps_us,astar_us,jps_expanded,astar_expanded,"
+               "jpsplus_length,jpsplus_us\n";
         for (const Query &q : queries)
             out << "\"" << q.family << "\"," << q.map << "," << q.index << "," << q.optimal << "," << q.jpsLength << ","
                 << q.astarLength << "," << q.jpsUs << "," << q.astarUs << "," << q.jpsExpanded << "," << q.astarExpanded
-                << "\n";
+                << "," << q.plusLength << "," << q.plusUs << "\n";
     }
     return 0;
 }

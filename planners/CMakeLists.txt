@@ -6,6 +6,7 @@ add_library(aoctomap_planners
   src/search/any_angle.cpp
   src/search/jps_rules.cpp
   src/search/jps.cpp
+  src/search/jump_tables.cpp
   src/search/movingai_grid.cpp
   src/planning/path_check.cpp
   src/planning/grid_planner.cpp

@@ -1,7 +1,8 @@
-// aoctomap movingai --map FILE --scen FILE [--planner jps|astar] [--csv OUT] [--first N] [--every K]:
+// aoctomap movingai --map FILE --scen FILE [--planner jps|jps+|astar] [--csv OUT] [--first N] [--every K]:
 // runs a Moving AI scenario file (2D .map/.map.scen or 3D .3dmap/.3dmap.3dscen, by file name)
 // and compares each cost with the published optimal length. The last stdout line is a JSON
-// summary: problems, solved, matches, median and p95 query time.
+// summary: problems, solved, matches, median and p95 query time, and for jps+ (JPS with
+// precomputed jumps, 2D only) the time to build its tables, which the query times leave out.
 
 #include "cli.h"
 
@@ -46,10 +47,19 @@ namespace aoctomap::cli
         }
 
         template <int D>
-        std::vector<Outcome> runAll(const OccupancyGrid<D> &grid, const std::vector<Problem> &problems, bool useJps)
+        std::vector<Outcome> runAll(const OccupancyGrid<D> &grid, const std::vector<Problem> &problems,
+                                    const std::string &planner, double &prepMs)
         {
+            const bool useJps = planner != "astar";
             JumpPointSearch<D> jps;
             AStar<D> astar;
+            if (planner == "jps+")
+            {
+                jps.setPrecomputedJumps(true);
+                const auto begin = std::chrono::steady_clock::now();
+                jps.prepare(grid);
+                prepMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+            }
             std::vector<Outcome> outcomes;
             outcomes.reserve(problems.size());
             for (const Problem &problem : problems)
@@ -89,20 +99,22 @@ namespace aoctomap::cli
         po::options_description options("options");
         options.add_options()("map", po::value<std::string>()->required(), "Moving AI map (.map or .3dmap)")(
             "scen", po::value<std::string>()->required(), "scenario file (.map.scen or .3dmap.3dscen)")(
-            "planner", po::value<std::string>()->default_value("jps"), "jps or astar")(
+            "planner", po::value<std::string>()->default_value("jps"), "jps, jps+ (2D: precomputed jumps) or astar")(
             "csv", po::value<std::string>(), "write index,length,expanded,time_us per scenario")(
             "first", po::value<std::size_t>(), "only the first N scenarios")(
             "every", po::value<std::size_t>()->default_value(1), "only every K-th scenario (indices stay those of the file)");
         po::variables_map values;
-        if (!parseOptions("movingai", "--map FILE --scen FILE [--planner jps|astar] [--csv OUT] [--first N] [--every K]", args,
+        if (!parseOptions("movingai", "--map FILE --scen FILE [--planner jps|jps+|astar] [--csv OUT] [--first N] [--every K]", args,
                           options, values))
             return 0;
         const std::string mapPath = values["map"].as<std::string>();
         const std::string scenPath = values["scen"].as<std::string>();
         const std::string planner = values["planner"].as<std::string>();
-        if (planner != "jps" && planner != "astar")
-            throw UsageError("--planner must be jps or astar, not '" + planner + "'");
+        if (planner != "jps" && planner != "jps+" && planner != "astar")
+            throw UsageError("--planner must be jps, jps+ or astar, not '" + planner + "'");
         const bool is3d = endsWith(mapPath, ".3dmap");
+        if (is3d && planner == "jps+")
+            throw UsageError("--planner jps+ is 2D only (precomputed jumps would take 52 bytes a cell in 3D): " + mapPath);
         if (!is3d && !endsWith(mapPath, ".map"))
             throw UsageError("--map must name a .map or .3dmap file: " + mapPath);
         if (is3d != endsWith(scenPath, ".3dscen"))
@@ -118,13 +130,14 @@ namespace aoctomap::cli
 
         std::vector<Problem> problems;
         std::vector<Outcome> outcomes;
+        double prepMs = 0;
         if (is3d)
         {
             const OccupancyGrid<3> grid = toOccupancyGrid(readMovingAi3dMap(mapPath));
             for (const Scenario3D &s : readMovingAi3dScenarios(scenPath))
                 problems.push_back({0, {s.startX, s.startY, s.startZ}, {s.goalX, s.goalY, s.goalZ}, s.optimalLength, s.tolerance});
             problems = select(std::move(problems), values);
-            outcomes = runAll<3>(grid, problems, planner == "jps");
+            outcomes = runAll<3>(grid, problems, planner, prepMs);
         }
         else
         {
@@ -132,7 +145,7 @@ namespace aoctomap::cli
             for (const Scenario2D &s : readMovingAiScenarios(scenPath))
                 problems.push_back({0, {s.startX, s.startY}, {s.goalX, s.goalY}, s.optimalLength, s.tolerance});
             problems = select(std::move(problems), values);
-            outcomes = runAll<2>(grid, problems, planner == "jps");
+            outcomes = runAll<2>(grid, problems, planner, prepMs);
         }
 
         std::size_t solved = 0;
@@ -170,6 +183,8 @@ namespace aoctomap::cli
             .add("matches", matches)
             .add("median_us", percentile(times, 0.5))
             .add("p95_us", percentile(times, 0.95));
+        if (planner == "jps+")
+            json.add("prep_ms", prepMs);
         std::cout << json.str() << "\n";
         return 0;
     }

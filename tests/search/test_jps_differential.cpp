@@ -1,6 +1,9 @@
-// JPS (with and without diagonal jumps) against A* (and A* against Dijkstra) on random and corridor grids, 2D and 3D: same status
-// and cost on every query, and every path a valid chain of allowed steps with the reported cost.
+// JPS (with and without diagonal jumps, and in 2D with precomputed jumps) against A* (and A*
+// against Dijkstra) on random and corridor grids, 2D and 3D: same status and cost on every query,
+// and every path a valid chain of allowed steps with the reported cost. JPS with precomputed
+// jumps must also find the very jump points of the scanning JPS.
 
+#include "aoctomap/error.h"
 #include "aoctomap/search/astar.h"
 #include "aoctomap/search/jps.h"
 
@@ -42,6 +45,9 @@ namespace
         JumpPointSearch<D> other;
         other.setDiagonalJumps(!jps.getDiagonalJumps());
         other.setMaxJump(D == 2 ? 3 : 0);
+        JumpPointSearch<D> precomputed;
+        if constexpr (D == 2)
+            precomputed.setPrecomputedJumps(true);
         std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
         int found = 0;
         for (int q = 0; q < queries; ++q)
@@ -72,6 +78,15 @@ namespace
             expectPathMatches<D>(grid, reference, start, goal, "A*");
             expectPathMatches<D>(grid, fast, start, goal, "JPS");
             EXPECT_EQ(expandJumpPoints<D>(jps.jumpPoints()), fast.path);
+            if constexpr (D == 2)
+            {
+                const SearchResult<D> plus = precomputed.search(grid, start, goal);
+                EXPECT_TRUE(plus.found());
+                EXPECT_NEAR(plus.cost, reference.cost, 1e-9);
+                EXPECT_EQ(plus.expanded, fast.expanded);
+                EXPECT_EQ(precomputed.jumpPoints(), jps.jumpPoints());
+                expectPathMatches<D>(grid, plus, start, goal, "JPS (precomputed jumps)");
+            }
         }
         return found;
     }
@@ -154,4 +169,52 @@ TEST(JpsDifferential, StructuredObstacles3D)
         found += compareOnGrid<3>(grid, 15, rng, false, "boxes seed " + std::to_string(seed));
     }
     EXPECT_GT(found, 400);
+}
+
+TEST(JpsDifferential, PrecomputedJumpsFollowGridChanges)
+{
+    // One searcher over grids whose contents change between queries (and a grid of another
+    // size): its tables must be rebuilt, never reused stale.
+    std::mt19937 rng(7);
+    JumpPointSearch<2> precomputed;
+    precomputed.setPrecomputedJumps(true);
+    EXPECT_TRUE(precomputed.getPrecomputedJumps());
+    AStar<2> astar;
+    OccupancyGrid<2> grid = test::randomGrid<2>({48, 40}, 0.2, rng);
+    int compared = 0;
+    for (int round = 0; round < 30; ++round)
+    {
+        if (round == 20)
+            grid = test::randomGrid<2>({33, 70}, 0.25, rng);
+        // Block a few free cells (and so change the words) before each round.
+        auto cells = test::freeCells(grid);
+        std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
+        for (int k = 0; k < 5; ++k)
+            grid.setOccupied(cells[pick(rng)]);
+        cells = test::freeCells(grid);
+        std::uniform_int_distribution<std::size_t> pickFree(0, cells.size() - 1);
+        for (int q = 0; q < 10; ++q)
+        {
+            const auto start = cells[pickFree(rng)];
+            const auto goal = cells[pickFree(rng)];
+            const SearchResult<2> reference = astar.search(grid, start, goal);
+            const SearchResult<2> plus = precomputed.search(grid, start, goal);
+            ASSERT_EQ(plus.status, reference.status) << "round " << round << " query " << q;
+            if (!reference.found())
+                continue;
+            ++compared;
+            EXPECT_NEAR(plus.cost, reference.cost, 1e-9) << "round " << round << " query " << q;
+            std::string reason;
+            EXPECT_TRUE(pathValid<2>(grid, plus.path, &reason)) << reason;
+        }
+    }
+    EXPECT_GT(compared, 150);
+}
+
+TEST(JpsDifferential, PrecomputedJumpsAre2DOnly)
+{
+    JumpPointSearch<3> jps;
+    EXPECT_THROW(jps.setPrecomputedJumps(true), InvalidArgument);
+    EXPECT_FALSE(jps.getPrecomputedJumps());
+    EXPECT_NO_THROW(jps.setPrecomputedJumps(false));
 }

@@ -41,7 +41,7 @@ namespace
 TEST(MovingAiCli, WholeScenarioFileMatchesWithBothPlanners)
 {
     AOCTOMAP_REQUIRE_DATA("movingai2d/dao/arena.map");
-    for (const std::string planner : {"jps", "astar"})
+    for (const std::string planner : {"jps", "jps+", "astar"})
     {
         const std::string csv = aoctomap::test::tmpPath("arena_" + planner + ".csv");
         const ToolRun run = runTool(mapArgs("movingai2d/dao/arena.map", "movingai2d/dao/arena.map.scen") +
@@ -52,6 +52,10 @@ TEST(MovingAiCli, WholeScenarioFileMatchesWithBothPlanners)
         EXPECT_THAT(summary, HasSubstr("\"problems\":160,\"solved\":160,\"matches\":160"));
         EXPECT_THAT(summary, HasSubstr("\"median_us\":"));
         EXPECT_THAT(summary, HasSubstr("\"p95_us\":"));
+        if (planner == "jps+")
+        {
+            EXPECT_THAT(summary, HasSubstr("\"prep_ms\":"));
+        }
         const auto rows = lines(slurp(csv));
         ASSERT_EQ(rows.size(), 161u);
         EXPECT_EQ(rows[0], "index,length,expanded,time_us");
@@ -80,6 +84,9 @@ TEST(MovingAiCli, BadFlagsAreUsageErrors)
     EXPECT_EQ(runTool("--map " + aoctomap::test::dataPath("movingai2d/dao/arena.map")).status, 2);
     EXPECT_EQ(runTool(mapArgs("movingai2d/dao/arena.map", "movingai2d/dao/arena.map.scen") + " --planner rrt").status, 2);
     EXPECT_EQ(runTool(mapArgs("movingai2d/dao/arena.map", "movingai2d/dao/arena.map.scen") + " --every 0").status, 2);
+    const ToolRun plus3d = runTool(mapArgs("movingai3d/Simple.3dmap", "movingai3d/Simple.3dmap.3dscen") + " --planner jps+");
+    EXPECT_EQ(plus3d.status, 2);
+    EXPECT_THAT(plus3d.err, HasSubstr("2D only"));
     const ToolRun mixed = runTool(mapArgs("movingai2d/dao/arena.map", "movingai3d/Simple.3dmap.3dscen"));
     EXPECT_EQ(mixed.status, 2);
     EXPECT_THAT(mixed.err, HasSubstr("does not go with"));

@@ -1,4 +1,4 @@
-// JPS and A* against the published Moving AI optimal lengths (../shared/data; skipped without
+// JPS (2D: also with precomputed jumps) and A* against the published Moving AI optimal lengths (../shared/data; skipped without
 // it). Tolerances come from the printed digits (Scenario*::tolerance). Whole scenario files for
 // three 2D maps (dao, maze, street) and the small 3D map; every 1000th problem of a Warframe map
 // (its hard problems take seconds each on an 89-million-voxel grid), the rest through the CLI
@@ -22,6 +22,8 @@ namespace
         const auto scenarios = readMovingAiScenarios(test::dataPath(name + ".scen"));
         ASSERT_FALSE(scenarios.empty());
         JumpPointSearch<2> jps;
+        JumpPointSearch<2> precomputed;
+        precomputed.setPrecomputedJumps(true);
         AStar<2> astar;
         std::size_t matches = 0;
         for (std::size_t i = 0; i < scenarios.size(); ++i)
@@ -31,6 +33,9 @@ namespace
             ASSERT_TRUE(result.found()) << name << " scenario " << i;
             EXPECT_NEAR(result.cost, s.optimalLength, s.tolerance) << name << " scenario " << i;
             matches += std::abs(result.cost - s.optimalLength) <= s.tolerance;
+            const SearchResult<2> plus = precomputed.search(grid, {s.startX, s.startY}, {s.goalX, s.goalY});
+            EXPECT_EQ(plus.expanded, result.expanded) << name << " scenario " << i;
+            EXPECT_NEAR(plus.cost, result.cost, 1e-9) << name << " scenario " << i;
             if (withAStar)
             {
                 const SearchResult<2> reference = astar.search(grid, {s.startX, s.startY}, {s.goalX, s.goalY});

@@ -4,6 +4,7 @@
 
 #include "grid_access.h"
 #include "jps_rules.h"
+#include "jump_tables.h"
 #include "search_workspace.h"
 
 #include <algorithm>
@@ -55,15 +56,15 @@ namespace aoctomap
 
         std::vector<Cell> jumpPoints_;
         bool diagonalJumps_ = D == 2;
+        bool precomputed_ = false;
         int maxJump_ = D == 2 ? 0 : 4;
 
         /// JumpPointSearch::prepare.
         void prepare(const OccupancyGrid<D> &grid)
         {
             ws_.begin(grid.cellCount());
-            sizeDirectionRecords(grid.cellCount());
             if constexpr (D == 2)
-                updateTransposed(grid);
+                updateCaches(grid);
         }
 
     private:
@@ -77,15 +78,8 @@ namespace aoctomap
         bool jumpFace(Cell &n, int code, int &steps);
         bool jumpDiagonal(Cell &n, int code, int &steps);
         bool jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps);
-        void updateTransposed(const OccupancyGrid<D> &grid);
-        void sizeDirectionRecords(std::size_t cells)
-        {
-            if (pending_.size() != cells)
-            {
-                pending_.assign(cells, 0);
-                done_.assign(cells, 0);
-            }
-        }
+        void updateCaches(const OccupancyGrid<D> &grid);
+        void rebuildTransposed(const OccupancyGrid<D> &grid);
         std::uint32_t crossSection(const Cell &n, int axis) const;
 
         bool atGoal(const Cell &n) const
@@ -98,22 +92,37 @@ namespace aoctomap
 
         static constexpr int kEast = Dirs::kCentre + 1;
         static constexpr int kWest = Dirs::kCentre - 1;
-        void relax(const Cell &cell, int code, double g, std::uint32_t parent);
+        /// A jump's end: the cell, the direction that reached it, its g and linear index.
+        struct Successor
+        {
+            Cell cell;
+            int code;
+            double g;
+            std::uint32_t index;
+        };
+        void relax(const Successor &s, std::uint32_t parent);
 
         const Dirs &dirs_ = Dirs::get();
         std::array<std::uint32_t, Dirs::kCount> properSub_{};
         const OccupancyGrid<D> *grid_ = nullptr;
         Cell goal_{};
-        search_detail::SearchWorkspace ws_;
         /// Directions a cell was reached by at its best cost: still to expand, and expanded.
-        std::vector<std::uint32_t> pending_;
-        std::vector<std::uint32_t> done_;
+        struct Arrivals
+        {
+            std::uint32_t pending = 0;
+            std::uint32_t done = 0;
+        };
+        search_detail::BasicSearchWorkspace<Arrivals> ws_;
         /// Successor masks by (code, window): a full table in 2D (16-bit windows), a cache in 3D.
         std::vector<std::uint16_t> table2_;
-        /// 2D only: the grid with x and y swapped, and the words it was made from.
+        /// 2D only: the grid with x and y swapped, the jump tables when precomputed_ asks for
+        /// them, and the words both were made from.
         OccupancyGrid<D> transposed_;
-        std::vector<std::uint64_t> transposedFrom_;
-        Cell transposedDims_{};
+        search_detail::JumpTables tables_;
+        bool tablesBuilt_ = false;
+        bool useTables_ = false;
+        std::vector<std::uint64_t> cachedFrom_;
+        Cell cachedDims_{};
         std::array<std::unordered_map<std::uint64_t, std::uint32_t>, Dirs::kCount> cache3_;
     };
 
@@ -192,6 +201,9 @@ namespace aoctomap
     template <int D>
     bool JumpPointSearch<D>::Impl::jump(Cell &n, int code, int &steps)
     {
+        if constexpr (D == 2)
+            if (useTables_ && (diagonalJumps_ || dirs_.support[code] == 1))
+                return tables_.jump(n, code, goal_, steps);
         if (!diagonalJumps_ && dirs_.support[code] >= 2)
         {
             // Without diagonal jumps every cell a diagonal step reaches is a node; expanding it
@@ -270,15 +282,37 @@ namespace aoctomap
     }
 
     template <int D>
-    void JumpPointSearch<D>::Impl::updateTransposed(const OccupancyGrid<D> &grid)
+    void JumpPointSearch<D>::Impl::updateCaches(const OccupancyGrid<D> &grid)
     {
         if constexpr (D == 2)
         {
             // Comparing the words costs about a microsecond on a 512 x 512 grid; rebuilding, done
             // only when the grid changed (every partition round, every polish corridor), goes a
             // 64 x 64 block of bits at a time.
-            if (transposedDims_ == grid.dims() && transposedFrom_ == grid.words())
-                return;
+            const Cell dims = grid.dims();
+            if (cachedDims_ != dims || cachedFrom_ != grid.words())
+            {
+                rebuildTransposed(grid);
+                tablesBuilt_ = false;
+                cachedFrom_ = grid.words();
+                cachedDims_ = dims;
+            }
+            if (precomputed_ && !tablesBuilt_ && search_detail::JumpTables::fits(dims))
+            {
+                tables_.build(grid);
+                tablesBuilt_ = true;
+            }
+            useTables_ = precomputed_ && tablesBuilt_;
+        }
+        else
+            (void)grid;
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::Impl::rebuildTransposed(const OccupancyGrid<D> &grid)
+    {
+        if constexpr (D == 2)
+        {
             const Cell dims = grid.dims();
             transposed_ = OccupancyGrid<D>({dims[1], dims[0]}, 1.0, OccupancyGrid<D>::Vector::Zero());
             std::array<std::uint64_t, 64> block;
@@ -299,8 +333,6 @@ namespace aoctomap
                         transposed_.mutableRowWords({0, x})[y0 / 64] = block[j];
                     }
                 }
-            transposedFrom_ = grid.words();
-            transposedDims_ = dims;
         }
         else
             (void)grid;
@@ -409,24 +441,26 @@ namespace aoctomap
     }
 
     template <int D>
-    void JumpPointSearch<D>::Impl::relax(const Cell &cell, int code, double g, std::uint32_t parent)
+    void JumpPointSearch<D>::Impl::relax(const Successor &s, std::uint32_t parent)
     {
-        const auto index = static_cast<std::uint32_t>(grid_->linearIndex(cell));
-        const std::uint32_t bit = 1u << code;
-        search_detail::NodeRecord &record = ws_.node(index);
+        const Cell &cell = s.cell;
+        const double g = s.g;
+        const std::uint32_t index = s.index;
+        const std::uint32_t bit = 1u << s.code;
+        auto &record = ws_.node(index);
+        Arrivals &arrivals = record.payload;
         if (!ws_.seen(index) || g < record.g - kEps)
         {
             ws_.open(index, g, parent, octileDistance<D>(cell, goal_));
-            pending_[index] = bit;
-            done_[index] = 0;
+            arrivals = {bit, 0};
             return;
         }
-        if (g > record.g + kEps || ((pending_[index] | done_[index]) & bit))
+        if (g > record.g + kEps || ((arrivals.pending | arrivals.done) & bit))
             return;
         // Reached again at the same cost from another direction: that direction has its own
         // successors, so the cell is expanded again for it.
-        const bool idle = pending_[index] == 0;
-        pending_[index] |= bit;
+        const bool idle = arrivals.pending == 0;
+        arrivals.pending |= bit;
         if (idle)
         {
             ws_.reopen(index);
@@ -453,22 +487,21 @@ namespace aoctomap
         grid_ = &grid;
         goal_ = goal;
         if constexpr (D == 2)
-            updateTransposed(grid);
+            updateCaches(grid);
         ws_.begin(grid.cellCount());
-        sizeDirectionRecords(grid.cellCount());
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
         ws_.open(startIndex, 0.0, startIndex, octileDistance<D>(start, goal));
-        pending_[startIndex] = 1u << Dirs::kCentre;
-        done_[startIndex] = 0;
+        ws_.node(startIndex).payload = {1u << Dirs::kCentre, 0};
 
         const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);
         bool reached = false;
         while (!ws_.empty())
         {
             const search_detail::OpenEntry top = ws_.pop();
-            const double g = ws_.node(top.index).g;
-            if (top.g > g + kEps || pending_[top.index] == 0)
+            auto &record = ws_.node(top.index);
+            const double g = record.g;
+            if (top.g > g + kEps || record.payload.pending == 0)
                 continue;
             if (top.index == goalIndex)
             {
@@ -481,22 +514,36 @@ namespace aoctomap
                 result.status = SearchStatus::Stopped;
                 return result;
             }
-            const std::uint32_t arrived = pending_[top.index];
-            done_[top.index] |= arrived;
-            pending_[top.index] = 0;
+            const std::uint32_t arrived = record.payload.pending;
+            record.payload.done |= arrived;
+            record.payload.pending = 0;
             ws_.close(top.index);
             const Cell cell = grid.cellAt(top.index);
             std::uint32_t next = 0;
             for (std::uint32_t bits = arrived; bits != 0; bits &= bits - 1)
                 next |= successors(cell, std::countr_zero(bits));
+            // All jumps first, then the relaxations: the successors' records are mostly far
+            // apart and out of cache, so their loads are started together instead of one by one.
+            std::array<Successor, Dirs::kCount> found;
+            int count = 0;
             for (; next != 0; next &= next - 1)
             {
-                const int code = std::countr_zero(next);
-                Cell target = cell;
+                Successor &s = found[count];
+                s.code = std::countr_zero(next);
+                s.cell = cell;
                 int steps = 0;
-                if (jump(target, code, steps))
-                    relax(target, code, g + steps * dirs_.cost[code], top.index);
+                if (!jump(s.cell, s.code, steps))
+                    continue;
+                s.g = g + steps * dirs_.cost[s.code];
+                s.index = static_cast<std::uint32_t>(grid.linearIndex(s.cell));
+                __builtin_prefetch(&ws_.node(s.index));
+                if constexpr (D == 2)
+                    if (useTables_)
+                        tables_.prefetch(s.index);
+                ++count;
             }
+            for (int k = 0; k < count; ++k)
+                relax(found[k], top.index);
         }
         if (!reached)
         {
@@ -539,6 +586,20 @@ namespace aoctomap
     void JumpPointSearch<D>::setDiagonalJumps(bool jump)
     {
         impl_->diagonalJumps_ = jump;
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::setPrecomputedJumps(bool precompute)
+    {
+        if (D != 2 && precompute)
+            throw InvalidArgument("precomputed jumps are 2D only (in 3D the tables would take 52 bytes a cell)");
+        impl_->precomputed_ = precompute;
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::getPrecomputedJumps() const
+    {
+        return impl_->precomputed_;
     }
 
     template <int D>

@@ -6,6 +6,8 @@
 
 #include "aoctomap/error.h"
 
+#include "huge_page_allocator.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -16,13 +18,24 @@
 
 namespace aoctomap::search_detail
 {
-    struct NodeRecord
+    /// Nothing beyond g, parent and state (A*, Lazy Theta*).
+    struct NoPayload
+    {
+    };
+
+    /// Payload is what a search keeps per cell beyond g, parent and state. It lives in the same
+    /// record, so a node costs one cache miss however much the search tracks: JPS touches cells
+    /// far apart on large grids, and three separate arrays made three misses per relaxation.
+    template <typename Payload>
+    struct BasicNodeRecord
     {
         double g = 0.0;
         std::uint32_t parent = 0;
         /// 2 * generation + 1 once expanded, 2 * generation while open.
         std::uint32_t state = 0;
+        [[no_unique_address]] Payload payload{};
     };
+    using NodeRecord = BasicNodeRecord<NoPayload>;
 
     struct OpenEntry
     {
@@ -41,9 +54,12 @@ namespace aoctomap::search_detail
         std::uint32_t index;
     };
 
-    class SearchWorkspace
+    template <typename Payload>
+    class BasicSearchWorkspace
     {
     public:
+        using Record = BasicNodeRecord<Payload>;
+
         /// Prepares for a query on a grid of `cells` cells.
         void begin(std::size_t cells)
         {
@@ -51,12 +67,12 @@ namespace aoctomap::search_detail
                 throw InvalidArgument("grid of " + std::to_string(cells) + " cells is too large to search (limit 2^32 - 1)");
             if (nodes_.size() != cells)
             {
-                nodes_.assign(cells, NodeRecord{});
+                nodes_.assign(cells, Record{});
                 generation_ = 0;
             }
             if (++generation_ >= (1u << 31))
             {
-                std::fill(nodes_.begin(), nodes_.end(), NodeRecord{});
+                std::fill(nodes_.begin(), nodes_.end(), Record{});
                 generation_ = 1;
             }
             open_.clear();
@@ -64,11 +80,11 @@ namespace aoctomap::search_detail
 
         bool seen(std::uint32_t index) const { return (nodes_[index].state >> 1) == generation_; }
         bool closed(std::uint32_t index) const { return nodes_[index].state == 2 * generation_ + 1; }
-        NodeRecord &node(std::uint32_t index) { return nodes_[index]; }
+        Record &node(std::uint32_t index) { return nodes_[index]; }
 
         void open(std::uint32_t index, double g, std::uint32_t parent, double h)
         {
-            NodeRecord &record = nodes_[index];
+            Record &record = nodes_[index];
             record.g = g;
             record.parent = parent;
             record.state = 2 * generation_;
@@ -94,12 +110,12 @@ namespace aoctomap::search_detail
         void push(const OpenEntry &entry)
         {
             open_.push_back(entry);
-            std::push_heap(open_.begin(), open_.end(), worse);
+            std::push_heap(open_.begin(), open_.end(), Worse{});
         }
         bool empty() const { return open_.empty(); }
         OpenEntry pop()
         {
-            std::pop_heap(open_.begin(), open_.end(), worse);
+            std::pop_heap(open_.begin(), open_.end(), Worse{});
             const OpenEntry top = open_.back();
             open_.pop_back();
             return top;
@@ -108,15 +124,24 @@ namespace aoctomap::search_detail
     private:
         /// Smallest f first; among equal f the larger g (deeper node) first, which reaches the
         /// goal with fewer expansions on open ground.
-        static bool worse(const OpenEntry &a, const OpenEntry &b)
+        /// (A function object rather than a function, so the heap operations inline it.)
+        struct Worse
         {
-            if (a.fKey != b.fKey)
-                return a.fKey > b.fKey;
-            return a.g < b.g;
-        }
+            bool operator()(const OpenEntry &a, const OpenEntry &b) const
+            {
+                if (a.fKey != b.fKey)
+                    return a.fKey > b.fKey;
+                return a.g < b.g;
+            }
+        };
 
-        std::vector<NodeRecord> nodes_;
+        std::vector<Record, HugePageAllocator<Record>> nodes_;
         std::vector<OpenEntry> open_;
         std::uint32_t generation_ = 0;
+    };
+
+    /// The workspace of A* and Lazy Theta* (a class, so the public headers can declare it).
+    class SearchWorkspace : public BasicSearchWorkspace<NoPayload>
+    {
     };
 }  // namespace aoctomap::search_detail

@@ -17,9 +17,12 @@
 // - In 3D, diagonal steps do not jump by default (see setDiagonalJumps()).
 // - A cell reached with equal cost from several directions keeps all of them and expands each, so
 //   the tie between parents never loses the canonical path.
-// - No allocation per node: per-cell records sized to the grid (24 bytes a cell: about 2.1 GB
-//   for an 896 x 390 x 255 Warframe map), reset lazily by a generation counter, and a binary heap
-//   in a reused vector. In 3D the successor sets are cached per occupancy pattern around a node,
+// - No allocation per node: per-cell records sized to the grid (24 bytes a cell, g, parent and
+//   the directions a cell was reached by in one record so that a relaxation costs one cache miss:
+//   about 2.1 GB for an 896 x 390 x 255 Warframe map, on huge pages where Linux allows), reset
+//   lazily by a generation counter, and a binary heap in a reused vector.
+// - In 2D, jumps can be precomputed per grid (setPrecomputedJumps(), JPS+) for many queries on
+//   one static grid. In 3D the successor sets are cached per occupancy pattern around a node,
 //   so the cache grows with the patterns a map contains, not with the nodes searched.
 //
 // result.path is the full cell-by-cell path; jumpPoints() gives the turning points of the last
@@ -59,6 +62,16 @@ namespace aoctomap
         /// comes up. Default 4 (measured on the Warframe maps).
         void setMaxJump(int steps);
         int getMaxJump() const;
+
+        /// 2D: precompute, per grid contents, where every jump from every cell ends (JPS+,
+        /// Harabor & Grastien 2014), so a jump costs one table read instead of a scan. The search
+        /// finds the same jump points. The tables take 16 bytes a cell and about 2 ms to build
+        /// for 512 x 512 cells, on the first search of a grid whose contents changed: for many
+        /// queries on one static grid (the Moving AI benchmarks), not for grids redrawn between
+        /// searches (the planner's). Grids over 32767 cells a side are searched without them.
+        /// Default false; true in 3D throws InvalidArgument.
+        void setPrecomputedJumps(bool precompute);
+        bool getPrecomputedJumps() const;
 
         SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
                                const SearchOptions &options = {});
