@@ -9,6 +9,7 @@
 #include "morton.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -16,41 +17,52 @@ namespace aoctomap
 {
     namespace
     {
-        /// Squared distance from p to the segment a-b.
+        /// A segment prepared for many box and point tests: the planners check every path step
+        /// this way, so the divisions of the slab test and of the projection are done once.
         template <typename Vector>
-        double segmentDistanceSquared(const Vector &p, const Vector &a, const Vector &b)
+        struct PreparedSegment
         {
-            const Vector d = b - a;
-            const double length2 = d.squaredNorm();
-            double t = length2 > 0 ? (p - a).dot(d) / length2 : 0.0;
-            t = std::clamp(t, 0.0, 1.0);
-            return (a + t * d - p).squaredNorm();
-        }
-
-        /// Whether the segment a-b meets the closed box [lo, hi] (slab test).
-        template <typename Vector>
-        bool segmentMeetsBox(const Vector &a, const Vector &b, const Vector &lo, const Vector &hi)
-        {
-            double t0 = 0, t1 = 1;
-            for (int axis = 0; axis < a.size(); ++axis)
+            PreparedSegment(const Vector &from, const Vector &to) : a(from), d(to - from)
             {
-                const double d = b[axis] - a[axis];
-                if (d == 0)
-                {
-                    if (a[axis] < lo[axis] || a[axis] > hi[axis])
-                        return false;
-                    continue;
-                }
-                double ta = (lo[axis] - a[axis]) / d, tb = (hi[axis] - a[axis]) / d;
-                if (ta > tb)
-                    std::swap(ta, tb);
-                t0 = std::max(t0, ta);
-                t1 = std::min(t1, tb);
-                if (t0 > t1)
-                    return false;
+                length2_ = d.squaredNorm();
+                for (int axis = 0; axis < a.size(); ++axis)
+                    inverse[axis] = d[axis] != 0 ? 1.0 / d[axis] : 0.0;
             }
-            return true;
-        }
+
+            /// Whether the segment meets the closed box [lo, hi] (slab test), with products by the
+            /// inverse direction for the quotients. A slab bound may differ from the quotient in
+            /// its last bit, so callers give boxes a margin (they grow them anyway).
+            bool meetsBox(const Vector &lo, const Vector &hi) const
+            {
+                double t0 = 0, t1 = 1;
+                for (int axis = 0; axis < a.size(); ++axis)
+                {
+                    if (d[axis] == 0)
+                    {
+                        if (a[axis] < lo[axis] || a[axis] > hi[axis])
+                            return false;
+                        continue;
+                    }
+                    const double ta = (lo[axis] - a[axis]) * inverse[axis], tb = (hi[axis] - a[axis]) * inverse[axis];
+                    t0 = std::max(t0, std::min(ta, tb));
+                    t1 = std::min(t1, std::max(ta, tb));
+                    if (t0 > t1)
+                        return false;
+                }
+                return true;
+            }
+
+            /// Squared distance from p to the segment.
+            double distanceSquared(const Vector &p) const
+            {
+                // A quotient, not a product by 1 / |d|^2: a point at distance exactly r must count.
+                const double t = length2_ > 0 ? std::clamp((p - a).dot(d) / length2_, 0.0, 1.0) : 0.0;
+                return (a + t * d - p).squaredNorm();
+            }
+
+            Vector a, d, inverse;
+            double length2_;
+        };
     }  // namespace
 
     template <int D>
@@ -190,25 +202,31 @@ namespace aoctomap
             if (tree.empty() || tree.pointCount() == 0 || r < 0)
                 return false;
             const double r2 = r * r;
-            // Boxes grow by a hair more than r so rounding never prunes a point at distance exactly r.
-            const Vector grow = Vector::Constant(r * (1 + 1e-12) + 1e-300);
-            std::vector<NodeIndex> stack{0};
-            while (!stack.empty())
+            const PreparedSegment<Vector> segment(a, b);
+            // Boxes grow by a hair more than r (relative to the coordinates too), so rounding in
+            // the slab test never prunes a point at distance exactly r.
+            const double scale = std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());
+            const Vector grow = Vector::Constant(r * (1 + 1e-12) + scale * 1e-15 + 1e-300);
+            // Depth-first, so at most 2^D - 1 siblings wait per level: a fixed stack, no allocation.
+            constexpr std::size_t kStack = AdaptiveTree<D>::kMaxDepth * ((std::size_t{1} << D) - 1) + 1;
+            std::array<NodeIndex, kStack> stack;
+            std::size_t size = 0;
+            stack[size++] = 0;
+            while (size != 0)
             {
-                const auto &n = tree.node(stack.back());
-                stack.pop_back();
-                if (!segmentMeetsBox(a, b, Vector(n.nodeBoundary.min() - grow), Vector(n.nodeBoundary.max() + grow)))
+                const auto &n = tree.node(stack[--size]);
+                if (!segment.meetsBox(Vector(n.nodeBoundary.min() - grow), Vector(n.nodeBoundary.max() + grow)))
                     continue;
                 if (n.isLeaf())
                 {
                     for (std::uint32_t s = n.begin; s < n.end; ++s)
-                        if (segmentDistanceSquared(tree.point(s), a, b) <= r2 && !visit(std::size_t{s}))
+                        if (segment.distanceSquared(tree.point(s)) <= r2 && !visit(std::size_t{s}))
                             return true;
                     continue;
                 }
                 for (NodeIndex child : n.children)
                     if (child != AdaptiveTree<D>::kNone)
-                        stack.push_back(child);
+                        stack[size++] = child;
             }
             return false;
         }

@@ -314,7 +314,10 @@ namespace aoctomap
         if constexpr (D == 2)
         {
             const Cell dims = grid.dims();
-            transposed_ = OccupancyGrid<D>({dims[1], dims[0]}, 1.0, OccupancyGrid<D>::Vector::Zero());
+            // Every word is written below, so a copy of the same shape is reused: a new one would
+            // be fresh pages (the fine grid of a 200 m map is 145 KB), faulted in on every query.
+            if (transposed_.dims() != Cell{dims[1], dims[0]})
+                transposed_ = OccupancyGrid<D>({dims[1], dims[0]}, 1.0, OccupancyGrid<D>::Vector::Zero());
             std::array<std::uint64_t, 64> block;
             for (int y0 = 0; y0 < dims[1]; y0 += 64)
                 for (std::size_t w = 0; w < grid.wordsPerRow(); ++w)
