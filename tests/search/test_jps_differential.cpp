@@ -1,7 +1,8 @@
-// JPS (with and without diagonal jumps, and in 2D with precomputed jumps) against A* (and A*
+// JPS (with and without diagonal jumps; in 2D also with precomputed jumps and with vertical jumps
+// cell by cell instead of on the transposed copy) against A* (and A*
 // against Dijkstra) on random and corridor grids, 2D and 3D: same status and cost on every query,
-// and every path a valid chain of allowed steps with the reported cost. JPS with precomputed
-// jumps must also find the very jump points of the scanning JPS.
+// and every path a valid chain of allowed steps with the reported cost. The 2D variants must also
+// find the very jump points of the default JPS.
 
 #include "aoctomap/error.h"
 #include "aoctomap/search/astar.h"
@@ -46,8 +47,12 @@ namespace
         other.setDiagonalJumps(!jps.getDiagonalJumps());
         other.setMaxJump(D == 2 ? 3 : 0);
         JumpPointSearch<D> precomputed;
+        JumpPointSearch<D> cellByCell;
         if constexpr (D == 2)
+        {
             precomputed.setPrecomputedJumps(true);
+            cellByCell.setTransposedCopy(false);
+        }
         std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
         int found = 0;
         for (int q = 0; q < queries; ++q)
@@ -86,6 +91,10 @@ namespace
                 EXPECT_EQ(plus.expanded, fast.expanded);
                 EXPECT_EQ(precomputed.jumpPoints(), jps.jumpPoints());
                 expectPathMatches<D>(grid, plus, start, goal, "JPS (precomputed jumps)");
+                const SearchResult<D> scanned = cellByCell.search(grid, start, goal);
+                EXPECT_NEAR(scanned.cost, reference.cost, 1e-9);
+                EXPECT_EQ(scanned.expanded, fast.expanded);
+                EXPECT_EQ(cellByCell.jumpPoints(), jps.jumpPoints());
             }
         }
         return found;

@@ -107,6 +107,8 @@ namespace aoctomap
             const auto start = Clock::now();
             fine_ = planning_detail::inflatedLeafGrid<D>(tree, base_.region(), tree.cellSize(finestDepth()), options_.radius);
             polishJps_ = std::make_unique<JumpPointSearch<D>>();
+            // The corridor grid is redrawn before every polish search and mostly blocked.
+            polishJps_->setTransposedCopy(false);
             polishJps_->prepare(*fine_);
             baseGridMs_ += msSince(start);
         }

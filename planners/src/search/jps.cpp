@@ -57,6 +57,7 @@ namespace aoctomap
         std::vector<Cell> jumpPoints_;
         bool diagonalJumps_ = D == 2;
         bool precomputed_ = false;
+        bool transposedCopy_ = true;
         int maxJump_ = D == 2 ? 0 : 4;
 
         /// JumpPointSearch::prepare.
@@ -290,9 +291,18 @@ namespace aoctomap
             // only when the grid changed (every partition round, every polish corridor), goes a
             // 64 x 64 block of bits at a time.
             const Cell dims = grid.dims();
+            if (!transposedCopy_ && !precomputed_)
+            {
+                // Nothing cached is used: skip even the comparison (a planner redraws its grid
+                // before every search, so it would differ anyway).
+                useTables_ = false;
+                cachedDims_ = Cell{};
+                return;
+            }
             if (cachedDims_ != dims || cachedFrom_ != grid.words())
             {
-                rebuildTransposed(grid);
+                if (transposedCopy_)
+                    rebuildTransposed(grid);
                 tablesBuilt_ = false;
                 cachedFrom_ = grid.words();
                 cachedDims_ = dims;
@@ -386,13 +396,17 @@ namespace aoctomap
             return jumpRow(*grid_, goal_, n, d[0], steps);
         if constexpr (D == 2)
         {
-            // Vertical jumps scan the transposed grid, a word at a time like horizontal ones.
-            Cell t{n[1], n[0]};
-            const Cell transposedGoal{goal_[1], goal_[0]};
-            if (!jumpRow(transposed_, transposedGoal, t, d[1], steps))
-                return false;
-            n = {t[1], t[0]};
-            return true;
+            // Vertical jumps scan the transposed grid, a word at a time like horizontal ones
+            // (without the copy, cell by cell as in 3D below).
+            if (transposedCopy_)
+            {
+                Cell t{n[1], n[0]};
+                const Cell transposedGoal{goal_[1], goal_[0]};
+                if (!jumpRow(transposed_, transposedGoal, t, d[1], steps))
+                    return false;
+                n = {t[1], t[0]};
+                return true;
+            }
         }
         const int axis = d[1] != 0 ? 1 : 2;
         constexpr std::uint32_t centre = D == 2 ? 2u : 16u;
@@ -603,6 +617,18 @@ namespace aoctomap
     bool JumpPointSearch<D>::getPrecomputedJumps() const
     {
         return impl_->precomputed_;
+    }
+
+    template <int D>
+    void JumpPointSearch<D>::setTransposedCopy(bool keep)
+    {
+        impl_->transposedCopy_ = keep;
+    }
+
+    template <int D>
+    bool JumpPointSearch<D>::getTransposedCopy() const
+    {
+        return impl_->transposedCopy_;
     }
 
     template <int D>

@@ -73,6 +73,14 @@ namespace aoctomap
         void setPrecomputedJumps(bool precompute);
         bool getPrecomputedJumps() const;
 
+        /// 2D: whether vertical jumps scan a transposed copy of the grid 64 cells a word (true,
+        /// the default) or go cell by cell. The copy is rebuilt, after a comparison and a copy of
+        /// the grid's words, whenever the contents change; for a grid redrawn before every search
+        /// whose free space is narrow (the planner's polish corridor) cell-by-cell is cheaper.
+        /// No effect in 3D. Optimality is unaffected.
+        void setTransposedCopy(bool keep);
+        bool getTransposedCopy() const;
+
         SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
                                const SearchOptions &options = {});
         /// Sizes the per-cell records (and, in 2D, the transposed copy) for grids like this one,
