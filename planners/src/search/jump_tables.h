@@ -13,9 +13,8 @@
 // to build on a 512 x 512 grid: worth it only when many queries share one grid. Distances are
 // int16, so the tables take grids of at most 32767 cells a side.
 
+#include "aoctomap/detail/huge_page_allocator.h"
 #include "aoctomap/grid/occupancy_grid.h"
-
-#include "huge_page_allocator.h"
 
 #include <array>
 #include <cstdint>
@@ -58,7 +57,7 @@ namespace aoctomap::search_detail
             return v > 0 ? v : -v;
         }
 
-        std::vector<std::int16_t, HugePageAllocator<std::int16_t>> entries_;
+        std::vector<std::int16_t, detail::HugePageAllocator<std::int16_t>> entries_;
         std::size_t width_ = 0;
     };
 }  // namespace aoctomap::search_detail

@@ -4,9 +4,8 @@
 // The open list is a binary heap in a vector that keeps its capacity; stale entries (a cell whose
 // g improved after it was pushed) are skipped when popped.
 
+#include "aoctomap/detail/huge_page_allocator.h"
 #include "aoctomap/error.h"
-
-#include "huge_page_allocator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -135,7 +134,7 @@ namespace aoctomap::search_detail
             }
         };
 
-        std::vector<Record, HugePageAllocator<Record>> nodes_;
+        std::vector<Record, detail::HugePageAllocator<Record>> nodes_;
         std::vector<OpenEntry> open_;
         std::uint32_t generation_ = 0;
     };
