@@ -120,6 +120,8 @@ namespace aoctomap
         /// them, and the words both were made from.
         OccupancyGrid<D> transposed_;
         search_detail::JumpTables tables_;
+        /// Whether each cache holds cachedFrom_'s contents (each is built only when first wanted).
+        bool transposedBuilt_ = false;
         bool tablesBuilt_ = false;
         bool useTables_ = false;
         std::vector<std::uint64_t> cachedFrom_;
@@ -291,28 +293,28 @@ namespace aoctomap
             // only when the grid changed (every partition round, every polish corridor), goes a
             // 64 x 64 block of bits at a time.
             const Cell dims = grid.dims();
-            if (!transposedCopy_ && !precomputed_)
-            {
-                // Nothing cached is used: skip even the comparison (a planner redraws its grid
-                // before every search, so it would differ anyway).
-                useTables_ = false;
-                cachedDims_ = Cell{};
-                return;
-            }
+            const bool wantTables = precomputed_ && search_detail::JumpTables::fits(dims);
+            // The tables answer every jump, so the copy is needed only without them.
+            const bool wantTransposed = transposedCopy_ && !wantTables;
+            useTables_ = wantTables;
+            if (!wantTables && !wantTransposed)
+                return;  // nothing cached is read: not even the comparison
             if (cachedDims_ != dims || cachedFrom_ != grid.words())
             {
-                if (transposedCopy_)
-                    rebuildTransposed(grid);
-                tablesBuilt_ = false;
+                transposedBuilt_ = tablesBuilt_ = false;
                 cachedFrom_ = grid.words();
                 cachedDims_ = dims;
             }
-            if (precomputed_ && !tablesBuilt_ && search_detail::JumpTables::fits(dims))
+            if (wantTables && !tablesBuilt_)
             {
                 tables_.build(grid);
                 tablesBuilt_ = true;
             }
-            useTables_ = precomputed_ && tablesBuilt_;
+            if (wantTransposed && !transposedBuilt_)
+            {
+                rebuildTransposed(grid);
+                transposedBuilt_ = true;
+            }
         }
         else
             (void)grid;
