@@ -1,6 +1,7 @@
 // AdaptiveTree queries. All are exact: the tree only prunes subtrees that cannot hold an answer
 // (by their NodeBoundary, or their SplitBoundary for cell queries); leaves are tested point by
-// point. Traversals use an explicit stack, so their depth does not grow the call stack.
+// point. Traversals use an explicit stack of fixed capacity (WalkStack), so their depth does not
+// grow the call stack and a query allocates nothing.
 
 #include "aoctomap/tree/adaptive_tree.h"
 
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <string>
 
@@ -17,6 +19,27 @@ namespace aoctomap
 {
     namespace
     {
+        /// The stack of a depth-first walk that pushes a node's children when it pops the node:
+        /// at most 2^D - 1 siblings wait on each level above, so kMaxDepth levels bound it.
+        template <typename T, int D>
+        class WalkStack
+        {
+        public:
+            explicit WalkStack(const T &root) { push(root); }
+            bool empty() const { return size_ == 0; }
+            void push(const T &item)
+            {
+                assert(size_ < kCapacity);
+                items_[size_++] = item;
+            }
+            T pop() { return items_[--size_]; }
+
+        private:
+            static constexpr std::size_t kCapacity = AdaptiveTree<D>::kMaxDepth * ((std::size_t{1} << D) - 1) + 1;
+            std::array<T, kCapacity> items_;
+            std::size_t size_ = 0;
+        };
+
         /// A segment prepared for many box and point tests: the planners check every path step
         /// this way, so the divisions of the slab test and of the projection are done once.
         template <typename Vector>
@@ -24,7 +47,7 @@ namespace aoctomap
         {
             PreparedSegment(const Vector &from, const Vector &to) : a(from), d(to - from)
             {
-                length2_ = d.squaredNorm();
+                length2 = d.squaredNorm();
                 for (int axis = 0; axis < a.size(); ++axis)
                     inverse[axis] = d[axis] != 0 ? 1.0 / d[axis] : 0.0;
             }
@@ -56,12 +79,12 @@ namespace aoctomap
             double distanceSquared(const Vector &p) const
             {
                 // A quotient, not a product by 1 / |d|^2: a point at distance exactly r must count.
-                const double t = length2_ > 0 ? std::clamp((p - a).dot(d) / length2_, 0.0, 1.0) : 0.0;
+                const double t = length2 > 0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
                 return (a + t * d - p).squaredNorm();
             }
 
             Vector a, d, inverse;
-            double length2_;
+            double length2;
         };
     }  // namespace
 
@@ -86,17 +109,16 @@ namespace aoctomap
     {
         if (nodes_.empty() || !splitBoundary(0).intersects(box))
             return;
-        std::vector<NodeIndex> stack{0};
+        WalkStack<NodeIndex, D> stack(0);
         while (!stack.empty())
         {
-            const NodeIndex current = stack.back();
-            stack.pop_back();
+            const NodeIndex current = stack.pop();
             if (!visit(current))
                 continue;
             const Node &n = node(current);
             for (int c = kChildren - 1; c >= 0; --c)
                 if (n.children[c] != kNone && splitBoundary(n.children[c]).intersects(box))
-                    stack.push_back(n.children[c]);
+                    stack.push(n.children[c]);
         }
     }
 
@@ -117,11 +139,10 @@ namespace aoctomap
     {
         if (nodes_.empty())
             return;
-        std::vector<NodeIndex> stack{0};
+        WalkStack<NodeIndex, D> stack(0);
         while (!stack.empty())
         {
-            const NodeIndex current = stack.back();
-            stack.pop_back();
+            const NodeIndex current = stack.pop();
             const Node &n = node(current);
             if (n.isLeaf())
             {
@@ -130,7 +151,7 @@ namespace aoctomap
             }
             for (int c = kChildren - 1; c >= 0; --c)
                 if (n.children[c] != kNone)
-                    stack.push_back(n.children[c]);
+                    stack.push(n.children[c]);
         }
     }
 
@@ -148,12 +169,11 @@ namespace aoctomap
             NodeIndex index;
             double distance2;
         };
-        std::vector<Entry> stack{{0, node(0).nodeBoundary.squaredExteriorDistance(p)}};
+        WalkStack<Entry, D> stack({0, node(0).nodeBoundary.squaredExteriorDistance(p)});
         std::array<Entry, kChildren> children;
         while (!stack.empty())
         {
-            const Entry entry = stack.back();
-            stack.pop_back();
+            const Entry entry = stack.pop();
             if (entry.distance2 > best2)
                 continue;
             const Node &n = node(entry.index);
@@ -181,7 +201,7 @@ namespace aoctomap
                     std::swap(children[j - 1], children[j]);
             for (int c = 0; c < count; ++c)
                 if (children[c].distance2 <= best2)
-                    stack.push_back(children[c]);
+                    stack.push(children[c]);
         }
         best.distance = std::sqrt(best2);
         return best;
@@ -207,14 +227,10 @@ namespace aoctomap
             // the slab test never prunes a point at distance exactly r.
             const double scale = std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());
             const Vector grow = Vector::Constant(r * (1 + 1e-12) + scale * 1e-15 + 1e-300);
-            // Depth-first, so at most 2^D - 1 siblings wait per level: a fixed stack, no allocation.
-            constexpr std::size_t kStack = AdaptiveTree<D>::kMaxDepth * ((std::size_t{1} << D) - 1) + 1;
-            std::array<NodeIndex, kStack> stack;
-            std::size_t size = 0;
-            stack[size++] = 0;
-            while (size != 0)
+            WalkStack<NodeIndex, D> stack(0);
+            while (!stack.empty())
             {
-                const auto &n = tree.node(stack[--size]);
+                const auto &n = tree.node(stack.pop());
                 if (!segment.meetsBox(Vector(n.nodeBoundary.min() - grow), Vector(n.nodeBoundary.max() + grow)))
                     continue;
                 if (n.isLeaf())
@@ -226,7 +242,7 @@ namespace aoctomap
                 }
                 for (NodeIndex child : n.children)
                     if (child != AdaptiveTree<D>::kNone)
-                        stack[size++] = child;
+                        stack.push(child);
             }
             return false;
         }
