@@ -16,6 +16,7 @@
 
 #include "bench_common.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -100,6 +101,9 @@ namespace
         return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
     }
 
+    /// The 2D families (directories under movingai2d), then the two 3D ones as --families names them.
+    const std::array<std::string, 8> kFamilyNames{"dao", "bg512", "room", "maze", "random", "street", "warframe3d", "simple3d"};
+
     std::string argValue(int &i, int argc, char **argv)
     {
         if (i + 1 >= argc)
@@ -141,6 +145,10 @@ int main(int argc, char **argv)
             else
                 throw std::invalid_argument("unknown argument " + arg);
         }
+        for (const std::string &family : families)
+            if (std::find(kFamilyNames.begin(), kFamilyNames.end(), family) == kFamilyNames.end())
+                throw std::invalid_argument("--families: unknown family '" + family +
+                                            "' (known: dao, bg512, room, maze, random, street, warframe3d, simple3d)");
         if (every2d == 0 || every3d == 0)
             throw std::invalid_argument("--every2d and --every3d must be at least 1");
     }
@@ -153,7 +161,7 @@ int main(int argc, char **argv)
     }
 
     std::vector<Query> queries;
-    const std::vector<std::string> families2d{"dao", "bg512", "room", "maze", "random", "street"};
+    const std::vector<std::string> families2d(kFamilyNames.begin(), kFamilyNames.begin() + 6);
     const auto wanted = [&](const std::string &family)
     { return families.empty() || std::find(families.begin(), families.end(), family) != families.end(); };
     for (const std::string &family : families2d)
