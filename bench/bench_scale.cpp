@@ -66,8 +66,7 @@ namespace
         options.depth = tree->depth() - static_cast<int>(std::lround(std::log2(cell / leaf)));
         options.radius = radius;
         options.inflation = 0.0;
-        // In 3D one partition level: the polish grid sits at the finest level, and three levels
-        // below 0.4 m cells over 40 m would be 10^9 cells.
+        // In 3D one partition level: three levels below 0.4 m cells over 40 m would be 10^9 cells.
         options.maxRefinements = D == 3 ? 1 : 3;
         GridPlanner<D> planner(*tree, region, options);
         const PlanResult<D> result = planner.plan(start, goal);

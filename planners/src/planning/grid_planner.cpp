@@ -105,7 +105,12 @@ namespace aoctomap
         if (options_.shortcut && options_.corridorCells > 0)
         {
             const auto start = Clock::now();
-            fine_ = planning_detail::inflatedLeafGrid<D>(tree, base_.region(), tree.cellSize(finestDepth()), options_.radius);
+            // No finer than the leaves: the polish grid marks whole (inflated) leaf boxes, so finer
+            // cells show no more free space than leaf-sized ones, and in 2D cost 4x the cells to
+            // fill, compare and search per halving (on a 200 m Perlin map, 0.55 -> 0.33 ms a
+            // first query).
+            const int polishDepth = std::min(finestDepth(), tree.depth());
+            fine_ = planning_detail::inflatedLeafGrid<D>(tree, base_.region(), tree.cellSize(polishDepth), options_.radius);
             polishJps_ = std::make_unique<JumpPointSearch<D>>();
             // The corridor grid is redrawn before every polish search and mostly blocked.
             polishJps_->setTransposedCopy(false);

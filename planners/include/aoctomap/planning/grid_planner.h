@@ -79,7 +79,8 @@ namespace aoctomap
         double timeLimit = std::numeric_limits<double>::infinity();
         bool shortcut = true;
         /// Polishing (with shortcut on): once a path is found, JPS runs again on a grid of the
-        /// finest partition level inflated by the radius (built once, with the base grid), free
+        /// finest partition level (no finer than the tree's leaves, whose boxes it marks) inflated
+        /// by the radius (built once, with the base grid), free
         /// only within this many base cells of the path or of the straight line from start to
         /// goal, and the shorter of the two checked paths is kept. The coarse grid fixes the
         /// route; the fine corridor lets it hug the corners and take the narrow gaps near it. 0
