@@ -147,14 +147,21 @@ int main(int argc, char **argv)
         jps->setBaseDepth(tree->depth() - 2);
         jps->setInflation(0);
         jps->setCorridor(corridor);                  // the paper's mapping, as in `aoctomap experiment`
-        benchmark.addPlanner(jps);
-        benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
-        benchmark.addPlanner(std::make_shared<og::RRTstar>(si));
-        benchmark.addPlanner(std::make_shared<og::PRM>(si));
-        benchmark.addPlanner(std::make_shared<og::BITstar>(si));
         auto kpiece = std::make_shared<og::KPIECE1>(si);
         kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<2>>(space.get(), tree, tree->depth() - 3));
-        benchmark.addPlanner(kpiece);
+        std::vector<ob::PlannerPtr> planners{jps,
+                                             std::make_shared<og::RRTConnect>(si),
+                                             std::make_shared<og::RRTstar>(si),
+                                             std::make_shared<og::PRM>(si),
+                                             std::make_shared<og::BITstar>(si),
+                                             kpiece};
+        // The order rotates from map to map. Whichever planner runs first in a Benchmark pays for
+        // it in OMPL 1.5: two identical JpsPlanners, one run each on the 17 solvable maps of 20,
+        // take a median 1.55 ms first and 1.43 ms second (over 5 repeats; 0.05-0.17 ms apart in
+        // each), as much as the whole race against RRTConnect.
+        std::rotate(planners.begin(), planners.begin() + m % static_cast<int>(planners.size()), planners.end());
+        for (const ob::PlannerPtr &planner : planners)
+            benchmark.addPlanner(planner);
         // No progress sampling (an update period longer than the run): OMPL 1.5 samples BIT*'s
         // vertex count from another thread without a lock, which crashes now and then in its
         // nearest-neighbour structure. Final results are unaffected.
