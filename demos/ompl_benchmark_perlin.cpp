@@ -1,9 +1,10 @@
-// ompl::tools::Benchmark on Perlin maps: JpsPlanner against RRTConnect, RRT*, PRM, BIT* and KPIECE1
-// under the same validity checker and exact motion validator (a disc robot of radius 0.2 m).
-// Writes one OMPL .log per map into DIR (ompl_benchmark_statistics turns them into a database),
-// prints a summary (success, median time, median simplified length per planner), writes it as CSV
-// and as a PNG.
-// Usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--time T] [--runs R] --out DIR
+// ompl::tools::Benchmark on Perlin maps and on the 3D shapes scene: JpsPlanner against RRTConnect,
+// RRT*, PRM, BIT* and KPIECE1 under the same validity checker and exact motion validator (a
+// disc/sphere robot of radius 0.2 m). Writes one OMPL .log per problem into DIR
+// (ompl_benchmark_statistics turns them into a database), prints a summary per scene kind
+// (success, median time, median simplified length per planner), writes it as CSV and as PNGs.
+// Usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--shapes K] [--time T] [--runs R]
+//        [--corridor C] --out DIR   (K shapes scenes, seeds 1..K; 0 leaves the 3D part out)
 
 #include <aoctomap/ompl/jps_planner.h>
 #include <aoctomap/ompl/tree_checkers.h>
@@ -11,6 +12,7 @@
 #include <aoctomap/render/image.h>
 #include <aoctomap/render/text.h>
 #include <aoctomap/scenes/perlin_map.h>
+#include <aoctomap/scenes/shapes_scene.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -30,7 +32,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -69,13 +74,12 @@ namespace
         return cut == std::string::npos ? name : name.substr(cut + 1);
     }
 
-    void writeChart(const std::string &path, const std::vector<std::string> &names, const std::map<std::string, Tally> &tallies,
-                    int maps)
+    void writeChart(const std::string &path, const std::string &title, const std::vector<std::string> &names,
+                    const std::map<std::string, Tally> &tallies)
     {
         const int rowHeight = 44, left = 170, width = 1200;
         Image image(width, 90 + rowHeight * static_cast<int>(names.size()));
-        drawText(image, 20, 30, "Perlin maps: " + std::to_string(maps) + ", robot radius 0.2 m (bar: success %; text: median time and length)",
-                 18, {20, 20, 20});
+        drawText(image, 20, 30, title + ", robot radius 0.2 m (bar: success %; text: median time and length)", 18, {20, 20, 20});
         for (std::size_t i = 0; i < names.size(); ++i)
         {
             const Tally &t = tallies.at(names[i]);
@@ -91,85 +95,79 @@ namespace
         }
         image.writePng(path);
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    ompl::RNG::setSeed(1);  // first OMPL call: reproducible sampling planners
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const int maps = std::stoi(argument(argc, argv, "--maps", "10"));
-    const std::uint64_t seed0 = std::stoull(argument(argc, argv, "--seed0", "0"));
-    const double time = std::stod(argument(argc, argv, "--time", "1.0"));
-    const unsigned runs = static_cast<unsigned>(std::stoi(argument(argc, argv, "--runs", "1")));
-    const std::string out = argument(argc, argv, "--out", "");
-    // JpsPlanner's polish corridor in base cells (0: off, OMPL's simplification then does all).
-    const double corridor = std::stod(argument(argc, argv, "--corridor", "2"));
-    if (out.empty() || maps < 1 || !(time > 0) || runs < 1)
+    /// One problem for the Benchmark: the tree, the box the states live in, start and goal, and how
+    /// coarse JpsPlanner's base cells and KPIECE1's projection cells are (tree depths).
+    template <int D>
+    struct Problem
     {
-        std::cerr << "usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--time T] [--runs R] [--corridor C] --out DIR\n";
-        return 2;
-    }
-    std::filesystem::create_directories(out);
-    std::vector<std::string> names;
-    std::map<std::string, Tally> tallies;
-    // Per map, the first run's length of each planner that solved it: the length race.
-    std::vector<std::map<std::string, double>> mapLengths;
-    for (int m = 0; m < maps; ++m)
-    {
-        PerlinMapOptions options;
-        options.seed = seed0 + static_cast<std::uint64_t>(m);
-        const PerlinMap map(options);
-        const Eigen::AlignedBox2d region(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
-        auto tree = std::make_shared<const AdaptiveTree<2>>(map.samplePoints(), TreeResolution::leafSize(kCell / 8), region);
+        using Vector = Eigen::Matrix<double, D, 1>;
+        std::string name;
+        std::shared_ptr<const AdaptiveTree<D>> tree;
+        Eigen::AlignedBox<double, D> bounds;
+        Vector start, goal;
+        int jpsBaseDepth = 0, jpsRefinements = 3, projectionDepth = 0;
+    };
 
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-        ob::RealVectorBounds bounds(2);
-        bounds.setLow(0);
-        bounds.setHigh(0, 200);
-        bounds.setHigh(1, 150);
+    /// Runs JpsPlanner, RRTConnect, RRT*, PRM, BIT* and KPIECE1 on `problem` under the same checkers,
+    /// writes OUT/NAME.log and returns what Benchmark recorded.
+    template <int D>
+    ompl::tools::Benchmark::CompleteExperiment benchmarkProblem(const Problem<D> &problem, double corridor, std::size_t rotation,
+                                                               const ompl::tools::Benchmark::Request &request,
+                                                               const std::string &out)
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(D);
+        ob::RealVectorBounds bounds(D);
+        for (int a = 0; a < D; ++a)
+        {
+            bounds.setLow(static_cast<unsigned>(a), problem.bounds.min()[a]);
+            bounds.setHigh(static_cast<unsigned>(a), problem.bounds.max()[a]);
+        }
         space->setBounds(bounds);
         og::SimpleSetup ss(space);
         const auto si = ss.getSpaceInformation();
-        ss.setStateValidityChecker(std::make_shared<ompl_bridge::TreeValidityChecker<2>>(si, tree, kRadius));
-        si->setMotionValidator(std::make_shared<ompl_bridge::TreeMotionValidator<2>>(si, tree, kRadius));
+        ss.setStateValidityChecker(std::make_shared<ompl_bridge::TreeValidityChecker<D>>(si, problem.tree, kRadius));
+        si->setMotionValidator(std::make_shared<ompl_bridge::TreeMotionValidator<D>>(si, problem.tree, kRadius));
         ob::ScopedState<> start(space), goal(space);
-        start[0] = map.start().x();
-        start[1] = map.start().y();
-        goal[0] = map.goal().x();
-        goal[1] = map.goal().y();
+        for (unsigned a = 0; a < D; ++a)
+        {
+            start[a] = problem.start[a];
+            goal[a] = problem.goal[a];
+        }
         ss.setStartAndGoalStates(start, goal);
 
-        ompl::tools::Benchmark benchmark(ss, "perlin_" + std::to_string(options.seed));
-        auto jps = std::make_shared<ompl_bridge::JpsPlanner<2>>(si, tree);
-        // 1.5 m cells, partition down to 3/16 m. With the 3 m cells of `aoctomap experiment` the
-        // coarse grid closes necks of the shortest route on 5 of these 17 maps, and the path
-        // found instead is 5-48% longer; at 1.5 m, 1 map.
-        jps->setBaseDepth(tree->depth() - 2);
-        jps->setInflation(0);
-        jps->setCorridor(corridor);                  // the paper's mapping, as in `aoctomap experiment`
+        ompl::tools::Benchmark benchmark(ss, problem.name);
+        auto jps = std::make_shared<ompl_bridge::JpsPlanner<D>>(si, problem.tree);
+        jps->setBaseDepth(problem.jpsBaseDepth);
+        jps->setMaxRefinements(problem.jpsRefinements);
+        jps->setInflation(0);  // the paper's mapping, as in `aoctomap experiment`
+        jps->setCorridor(corridor);
         auto kpiece = std::make_shared<og::KPIECE1>(si);
-        kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<2>>(space.get(), tree, tree->depth() - 3));
+        kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<D>>(space.get(), problem.tree, problem.projectionDepth));
         std::vector<ob::PlannerPtr> planners{jps,
                                              std::make_shared<og::RRTConnect>(si),
                                              std::make_shared<og::RRTstar>(si),
                                              std::make_shared<og::PRM>(si),
                                              std::make_shared<og::BITstar>(si),
                                              kpiece};
-        // The order rotates from map to map. Whichever planner runs first in a Benchmark pays for
-        // it in OMPL 1.5: two identical JpsPlanners, one run each on the 17 solvable maps of 20,
-        // take a median 1.55 ms first and 1.43 ms second (over 5 repeats; 0.05-0.17 ms apart in
-        // each), as much as the whole race against RRTConnect.
-        std::rotate(planners.begin(), planners.begin() + m % static_cast<int>(planners.size()), planners.end());
+        // The order rotates from problem to problem. Whichever planner runs first in a Benchmark
+        // pays for it in OMPL 1.5: two identical JpsPlanners, one run each on the 17 solvable
+        // Perlin maps of 20, take a median 1.55 ms first and 1.43 ms second (over 5 repeats;
+        // 0.05-0.17 ms apart in each), as much as the whole race against RRTConnect.
+        std::rotate(planners.begin(), planners.begin() + static_cast<std::ptrdiff_t>(rotation % planners.size()), planners.end());
         for (const ob::PlannerPtr &planner : planners)
             benchmark.addPlanner(planner);
-        // No progress sampling (an update period longer than the run): OMPL 1.5 samples BIT*'s
-        // vertex count from another thread without a lock, which crashes now and then in its
-        // nearest-neighbour structure. Final results are unaffected.
-        ompl::tools::Benchmark::Request request(time, 4096.0, runs, 10.0 * time + 60.0, false, false, true);
         benchmark.benchmark(request);
-        benchmark.saveResultsToFile((std::filesystem::path(out) / ("perlin_" + std::to_string(options.seed) + ".log")).c_str());
+        benchmark.saveResultsToFile((std::filesystem::path(out) / (problem.name + ".log")).c_str());
+        return benchmark.getRecordedExperimentData();
+    }
 
-        for (const auto &planner : benchmark.getRecordedExperimentData().planners)
+    /// Adds the runs of `experiment` to the tallies (names in first-seen order) and, per planner,
+    /// the length of its first exact solution to `firstLengths`.
+    void tally(const ompl::tools::Benchmark::CompleteExperiment &experiment, std::vector<std::string> &names,
+               std::map<std::string, Tally> &tallies, std::map<std::string, double> &firstLengths)
+    {
+        for (const auto &planner : experiment.planners)
         {
             if (std::find(names.begin(), names.end(), planner.name) == names.end())
                 names.push_back(planner.name);
@@ -187,24 +185,106 @@ int main(int argc, char **argv)
                 t.times.push_back(std::stod(get("time REAL")));
                 const std::string simplified = get("simplified solution length REAL");
                 t.lengths.push_back(std::stod(simplified.empty() ? get("solution length REAL") : simplified));
-                if (mapLengths.size() <= static_cast<std::size_t>(m))
-                    mapLengths.resize(static_cast<std::size_t>(m) + 1);
-                mapLengths[static_cast<std::size_t>(m)].emplace(shownName(planner.name), t.lengths.back());
+                firstLengths.emplace(shownName(planner.name), t.lengths.back());
             }
         }
+    }
+
+    /// Prints the summary table and appends its rows to the CSV.
+    void report(const std::string &scene, const std::vector<std::string> &names, const std::map<std::string, Tally> &tallies,
+                std::ofstream &csv)
+    {
+        std::cout << "| planner | solved | median time (ms) | median length (m) |\n|---|---|---|---|\n";
+        for (const std::string &name : names)
+        {
+            const Tally &t = tallies.at(name);
+            std::printf("| %s | %d/%d | %.2f | %.1f |\n", shownName(name).c_str(), t.solved, t.runs, 1000 * median(t.times),
+                        median(t.lengths));
+            csv << scene << "," << name << "," << t.runs << "," << t.solved << "," << median(t.times) << "," << median(t.lengths)
+                << "\n";
+        }
+        std::fflush(stdout);
+    }
+
+    /// The free point nearest to `target` on a lattice of `step` around it: no point of the tree
+    /// within the robot radius plus one step, inside `bounds` by as much.
+    Eigen::Vector3d freePointNear(const AdaptiveTree<3> &tree, const Eigen::AlignedBox3d &bounds, const Eigen::Vector3d &target,
+                                  double step)
+    {
+        const double keep = kRadius + step;
+        for (int ring = 0; ring < 64; ++ring)
+        {
+            std::optional<Eigen::Vector3d> best;
+            for (int i = -ring; i <= ring; ++i)
+                for (int j = -ring; j <= ring; ++j)
+                    for (int k = -ring; k <= ring; ++k)
+                    {
+                        if (std::max({std::abs(i), std::abs(j), std::abs(k)}) != ring)
+                            continue;
+                        const Eigen::Vector3d p = target + step * Eigen::Vector3d(i, j, k);
+                        const bool inside = (p.array() - keep >= bounds.min().array()).all() && (p.array() + keep <= bounds.max().array()).all();
+                        if (inside && !tree.anyPointNear(p, keep) && (!best || (p - target).norm() < (*best - target).norm()))
+                            best = p;
+                    }
+            if (best)
+                return *best;
+        }
+        throw std::runtime_error("no free point near the requested start or goal");
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::RNG::setSeed(1);  // first OMPL call: reproducible sampling planners
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const int maps = std::stoi(argument(argc, argv, "--maps", "10"));
+    const std::uint64_t seed0 = std::stoull(argument(argc, argv, "--seed0", "0"));
+    const int shapes = std::stoi(argument(argc, argv, "--shapes", "1"));
+    const double time = std::stod(argument(argc, argv, "--time", "1.0"));
+    const unsigned runs = static_cast<unsigned>(std::stoi(argument(argc, argv, "--runs", "1")));
+    const std::string out = argument(argc, argv, "--out", "");
+    // JpsPlanner's polish corridor in base cells (0: off, OMPL's simplification then does all).
+    const double corridor = std::stod(argument(argc, argv, "--corridor", "2"));
+    if (out.empty() || maps < 1 || shapes < 0 || !(time > 0) || runs < 1)
+    {
+        std::cerr << "usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--shapes K] [--time T] [--runs R] [--corridor C] "
+                     "--out DIR\n";
+        return 2;
+    }
+    std::filesystem::create_directories(out);
+    // No progress sampling (an update period longer than the run): OMPL 1.5 samples BIT*'s vertex
+    // count from another thread without a lock, which crashes now and then in its
+    // nearest-neighbour structure. Final results are unaffected.
+    const ompl::tools::Benchmark::Request request(time, 4096.0, runs, 10.0 * time + 60.0, false, false, true);
+
+    std::vector<std::string> names;
+    std::map<std::string, Tally> tallies;
+    // Per map, the first run's length of each planner that solved it: the length race.
+    std::vector<std::map<std::string, double>> mapLengths(static_cast<std::size_t>(maps));
+    for (int m = 0; m < maps; ++m)
+    {
+        PerlinMapOptions options;
+        options.seed = seed0 + static_cast<std::uint64_t>(m);
+        const PerlinMap map(options);
+        Problem<2> problem;
+        problem.name = "perlin_" + std::to_string(options.seed);
+        problem.bounds = Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
+        problem.tree = std::make_shared<const AdaptiveTree<2>>(map.samplePoints(), TreeResolution::leafSize(kCell / 8), problem.bounds);
+        problem.start = map.start().head<2>();
+        problem.goal = map.goal().head<2>();
+        // 1.5 m cells, partition down to 3/16 m. With the 3 m cells of `aoctomap experiment` the
+        // coarse grid closes necks of the shortest route on 5 of these 17 maps, and the path
+        // found instead is 5-48% longer; at 1.5 m, 1 map.
+        problem.jpsBaseDepth = problem.tree->depth() - 2;
+        problem.projectionDepth = problem.tree->depth() - 3;
+        tally(benchmarkProblem(problem, corridor, static_cast<std::size_t>(m), request, out), names, tallies,
+              mapLengths[static_cast<std::size_t>(m)]);
         std::cerr << "\rmaps " << m + 1 << "/" << maps << std::flush;
     }
     std::cerr << "\n";
     std::ofstream csv(std::filesystem::path(out) / "summary.csv");
-    csv << "planner,runs,solved,median_time_s,median_length_m\n";
-    std::cout << "| planner | solved | median time (ms) | median length (m) |\n|---|---|---|---|\n";
-    for (const std::string &name : names)
-    {
-        const Tally &t = tallies[name];
-        std::printf("| %s | %d/%d | %.2f | %.1f |\n", shownName(name).c_str(), t.solved, t.runs, 1000 * median(t.times),
-                    median(t.lengths));
-        csv << name << "," << t.runs << "," << t.solved << "," << median(t.times) << "," << median(t.lengths) << "\n";
-    }
+    csv << "scene,planner,runs,solved,median_time_s,median_length_m\n";
+    report("perlin", names, tallies, csv);
     // JPS against the better of RRT* and BIT* after the full time, map by map.
     std::vector<double> ratios;
     int within = 0, worstMap = -1;
@@ -228,6 +308,37 @@ int main(int argc, char **argv)
         std::printf("JPS length within 2.5%% of the better of RRT* and BIT* on %d of %zu maps; ratio median %.3f, worst %.3f "
                     "(seed %d)\n",
                     within, ratios.size(), median(ratios), worst, worstMap);
-    writeChart((std::filesystem::path(out) / "summary.png").string(), names, tallies, maps);
+    writeChart((std::filesystem::path(out) / "summary.png").string(), "Perlin maps: " + std::to_string(maps), names, tallies);
+
+    // The 3D part: the shapes scene (arches, helices, cylinders, cuboids over 40 x 40 x 10 m), from
+    // near one floor corner to near the opposite one at 1.5 m.
+    std::vector<std::string> names3;
+    std::map<std::string, Tally> tallies3;
+    for (int k = 0; k < shapes; ++k)
+    {
+        ShapesSceneOptions options;
+        options.seed = static_cast<std::uint64_t>(k + 1);
+        Problem<3> problem;
+        problem.name = "shapes_" + std::to_string(options.seed);
+        problem.bounds = Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(options.width, options.depth, options.height));
+        problem.tree = std::make_shared<const AdaptiveTree<3>>(generateShapesScene(options), TreeResolution::leafSize(0.25), problem.bounds);
+        problem.start = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(2, 2, 1.5), 0.25);
+        problem.goal = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(options.width - 2, options.depth - 2, 1.5), 0.25);
+        // 1 m cells, partition and polish down to the 0.25 m leaves.
+        problem.jpsBaseDepth = problem.tree->depth() - 2;
+        problem.jpsRefinements = 2;
+        problem.projectionDepth = problem.tree->depth() - 2;
+        std::map<std::string, double> lengths;
+        tally(benchmarkProblem(problem, corridor, static_cast<std::size_t>(k), request, out), names3, tallies3, lengths);
+        std::cerr << "\rshapes scenes " << k + 1 << "/" << shapes << std::flush;
+    }
+    if (shapes > 0)
+    {
+        std::cerr << "\n";
+        std::cout << "\nshapes scene (3D), " << shapes << " scene(s):\n";
+        report("shapes", names3, tallies3, csv);
+        writeChart((std::filesystem::path(out) / "summary_shapes.png").string(), "Shapes scenes (3D): " + std::to_string(shapes),
+                   names3, tallies3);
+    }
     return 0;
 }
