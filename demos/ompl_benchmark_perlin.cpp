@@ -243,8 +243,10 @@ int main(int argc, char **argv)
     const double time = std::stod(argument(argc, argv, "--time", "1.0"));
     const unsigned runs = static_cast<unsigned>(std::stoi(argument(argc, argv, "--runs", "1")));
     const std::string out = argument(argc, argv, "--out", "");
-    // JpsPlanner's polish corridor in base cells (0: off, OMPL's simplification then does all).
-    const double corridor = std::stod(argument(argc, argv, "--corridor", "2"));
+    // JpsPlanner's polish corridor in base cells: by default the whole fine grid, which reaches
+    // the neck of map 19's shortest route (the library's default corridor of 2 cells leaves that
+    // map 3.9% longer than RRT*); 0: off, OMPL's simplification then does all.
+    const double corridor = std::stod(argument(argc, argv, "--corridor", "inf"));
     if (out.empty() || maps < 1 || shapes < 0 || !(time > 0) || runs < 1)
     {
         std::cerr << "usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--shapes K] [--time T] [--runs R] [--corridor C] "

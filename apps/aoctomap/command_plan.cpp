@@ -157,7 +157,7 @@ namespace aoctomap::cli
             "time-limit", po::value<double>(), "seconds for the query")(
             "no-shortcut", "keep the path through the cell centres")(
             "corridor", po::value<double>()->default_value(2.0),
-            "polish: JPS again on the finest level (at most leaf size) within this many base cells of the path (0: off)")(
+            "polish: JPS again on the finest level within this many base cells of the path (0: off, inf: the whole grid)")(
             "any-angle", "polish also along the route of an any-angle search (Lazy Theta*) on the grid")(
             "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
             "image", po::value<std::string>(), "write a PNG top view with the grid and the paths");

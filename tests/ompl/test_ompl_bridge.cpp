@@ -19,6 +19,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 using namespace aoctomap;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -272,6 +275,12 @@ TEST(OmplBridge, BadProblemsGetTheRightStatus)
     EXPECT_TRUE(planner->params().setParam("corridor", "0"));
     EXPECT_DOUBLE_EQ(planner->getCorridor(), 0.0);
     EXPECT_THROW(planner->setCorridor(-1), ompl::Exception);
+    EXPECT_THROW(planner->setCorridor(std::nan("")), ompl::Exception);
+    EXPECT_DOUBLE_EQ(planner->getCorridor(), 0.0) << "a refused value changes nothing";
+    EXPECT_TRUE(planner->params().setParam("corridor", "1e9")) << "wider than the map: the whole fine grid";
+    EXPECT_DOUBLE_EQ(planner->getCorridor(), 1e9);
+    planner->setCorridor(std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(std::isinf(planner->getCorridor()));
     EXPECT_FALSE(planner->getAnyAngle());
     EXPECT_TRUE(planner->params().setParam("any_angle", "1"));
     EXPECT_TRUE(planner->getAnyAngle());

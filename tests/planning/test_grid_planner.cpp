@@ -8,6 +8,9 @@
 #include "aoctomap/planning/grid_planner.h"
 #include "aoctomap/scenes/perlin_map.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 using namespace aoctomap;
@@ -92,7 +95,7 @@ namespace
     template <int D>
     void polishNeverLengthens()
     {
-        std::size_t shorter = 0, both = 0;
+        std::size_t shorter = 0, wholeShorter = 0, both = 0;
         for (unsigned seed = 0; seed < (D == 2 ? 8u : 4u); ++seed)
         {
             const double extent = 24;
@@ -110,6 +113,9 @@ namespace
             GridPlanner<D> polished(tree, region, options);
             options.anyAngleRoute = true;
             GridPlanner<D> anyAngle(tree, region, options);
+            options.anyAngleRoute = false;
+            options.corridorCells = std::numeric_limits<double>::infinity();
+            GridPlanner<D> whole(tree, region, options);
             std::mt19937_64 rng(seed + 100);
             for (int q = 0; q < 6; ++q)
             {
@@ -129,10 +135,16 @@ namespace
                 EXPECT_EQ(c.anyAngleRoute, c.length < b.length - 1e-9) << "seed " << seed << " query " << q;
                 EXPECT_EQ(test::brutePathProblem<D>(cloud, c.path, r, region), "") << "seed " << seed << " query " << q;
                 EXPECT_FALSE(b.anyAngleRoute);
+                const PlanResult<D> w = whole.plan(start, goal);
+                ASSERT_TRUE(w.found());
+                EXPECT_LE(w.length, a.length + 1e-9) << "seed " << seed << " query " << q;
+                EXPECT_EQ(test::brutePathProblem<D>(cloud, w.path, r, region), "") << "seed " << seed << " query " << q;
+                wholeShorter += w.polished && w.length < a.length - 1e-6 ? 1 : 0;
             }
         }
         EXPECT_GT(both, 10u);
         EXPECT_GT(shorter, 0u) << "the corridor search should shorten some coarse paths";
+        EXPECT_GT(wholeShorter, 0u) << "so should the search of the whole fine grid";
     }
 }  // namespace
 
@@ -173,6 +185,35 @@ TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
     bad = options;
     bad.corridorCells = -1;
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+    bad.corridorCells = std::nan("");
+    EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+}
+
+TEST(GridPlanner, WholeGridPolishTakesANeckTheCorridorMisses)
+{
+    // Perlin map 19 with the OMPL benchmark's setup (1.5 m cells, partition and polish at 3/16 m):
+    // the shortest route passes a neck the coarse grid closes, away from both the coarse route and
+    // the straight line, so the corridor polish cannot reach it (213.7 m) and the whole fine grid
+    // can (206.4 m; RRT* and BIT* after 1 s: 205.6-206.3 m).
+    PerlinMapOptions mapOptions;
+    mapOptions.seed = 19;
+    const PerlinMap map(mapOptions);
+    const PointCloud cloud = map.samplePoints();
+    const Eigen::AlignedBox2d region(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
+    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.375), region);
+    GridPlannerOptions options;
+    options.radius = 0.2;
+    options.inflation = 0.0;
+    options.depth = tree.depth() - 2;
+    const Eigen::Vector2d start = map.start().head<2>(), goal = map.goal().head<2>();
+    const PlanResult<2> corridor = GridPlanner<2>(tree, region, options).plan(start, goal);
+    options.corridorCells = std::numeric_limits<double>::infinity();
+    const PlanResult<2> whole = GridPlanner<2>(tree, region, options).plan(start, goal);
+    ASSERT_TRUE(corridor.found());
+    ASSERT_TRUE(whole.found());
+    EXPECT_LT(whole.length, 0.98 * corridor.length);
+    EXPECT_GT(whole.length, (goal - start).norm());
+    EXPECT_EQ(test::brutePathProblem<2>(cloud, whole.path, options.radius, region), "");
 }
 
 TEST(GridPlanner, EnclosedGoalIsNoPathAtTheResolutionLimit)

@@ -44,9 +44,9 @@ namespace aoctomap
                 throw InvalidArgument("max refinements " + std::to_string(options.maxRefinements) + " must be >= 0");
             if (!(options.minCellSize >= 0) || !std::isfinite(options.minCellSize))
                 throw InvalidArgument("minimum cell size " + std::to_string(options.minCellSize) + " must be finite and >= 0");
-            if (!(options.corridorCells >= 0) || !std::isfinite(options.corridorCells))
+            if (!(options.corridorCells >= 0))
                 throw InvalidArgument("corridor half-width " + std::to_string(options.corridorCells) +
-                                      " base cells must be finite and >= 0");
+                                      " base cells must be >= 0 (infinity: the whole fine grid)");
             if (!(options.timeLimit > 0))
                 throw InvalidArgument("time limit " + std::to_string(options.timeLimit) + " s must be > 0");
             return options;
@@ -105,16 +105,20 @@ namespace aoctomap
         if (options_.shortcut && options_.corridorCells > 0)
         {
             const auto start = Clock::now();
-            // No finer than the leaves: the polish grid marks whole (inflated) leaf boxes, so finer
-            // cells show no more free space than leaf-sized ones, and in 2D cost 4x the cells to
-            // fill, compare and search per halving (on a 200 m Perlin map, 0.55 -> 0.33 ms a
-            // first query).
-            const int polishDepth = std::min(finestDepth(), tree.depth());
-            fine_ = planning_detail::inflatedLeafGrid<D>(tree, base_.region(), tree.cellSize(polishDepth), options_.radius);
-            corridor_ = OccupancyGrid<D>(fine_->dims(), fine_->cellSize(), fine_->origin());  // redrawn, not reallocated, per query
+            // At the finest level, even below the leaves: the leaves' boxes need not line up with
+            // the cells, and finer cells lose less free space around them (Perlin map 19 has a neck
+            // that 3/16 m cells open and the 3/8 m leaf size closes).
+            fine_ = planning_detail::inflatedLeafGrid<D>(tree, base_.region(), tree.cellSize(finestDepth()), options_.radius);
             polishJps_ = std::make_unique<JumpPointSearch<D>>();
-            // The corridor grid is redrawn before every polish search and mostly blocked.
-            polishJps_->setTransposedCopy(false);
+            wholeGrid_ = options_.corridorCells * base_.grid().cellSize() >= base_.region().diagonal().norm();
+            if (!wholeGrid_)
+            {
+                corridor_ = OccupancyGrid<D>(fine_->dims(), fine_->cellSize(), fine_->origin());  // redrawn, not reallocated, per query
+                // The corridor grid is redrawn before every polish search and mostly blocked.
+                polishJps_->setTransposedCopy(false);
+            }
+            else if constexpr (D == 2)
+                polishJps_->setPrecomputedJumps(true);  // the whole fine grid: static, so its jumps are tabled once
             polishJps_->prepare(*fine_);
             baseGridMs_ += msSince(start);
         }
@@ -135,8 +139,8 @@ namespace aoctomap
     {
         const WorldPath<D> found = result.path, straight{start, goal};
         polishAlong(start, goal, {&found, &straight}, searchOptions, result);
-        if (!options_.anyAngleRoute)
-            return;
+        if (!options_.anyAngleRoute || wholeGrid_)
+            return;  // the whole fine grid holds every route already
         // The route in the plane: Lazy Theta* between the connection cells on the grid the path
         // was found on. Its corridor leaves out the straight line, which would let the fine search
         // wander back to the octile route.
@@ -161,23 +165,25 @@ namespace aoctomap
     {
         const Tree &tree = *tree_;
         const double r = options_.radius;
-        planning_detail::restrictToCorridor<D>(*fine_, routes, options_.corridorCells * base_.grid().cellSize(), corridor_);
-        const auto fromStart = planning_detail::visibleFreeCells<D>(tree, corridor_, start, r);
-        const auto fromGoal = planning_detail::visibleFreeCells<D>(tree, corridor_, goal, r);
+        if (!wholeGrid_)
+            planning_detail::restrictToCorridor<D>(*fine_, routes, options_.corridorCells * base_.grid().cellSize(), corridor_);
+        const OccupancyGrid<D> &grid = wholeGrid_ ? *fine_ : corridor_;
+        const auto fromStart = planning_detail::visibleFreeCells<D>(tree, grid, start, r);
+        const auto fromGoal = planning_detail::visibleFreeCells<D>(tree, grid, goal, r);
         if (fromStart.empty() || fromGoal.empty())
             return false;
-        const SearchResult<D> search = polishJps_->search(corridor_, fromStart.front(), fromGoal.front(), searchOptions);
+        const SearchResult<D> search = polishJps_->search(grid, fromStart.front(), fromGoal.front(), searchOptions);
         result.expanded += search.expanded;
         if (!search.found())
             return false;  // also when stopped: the path found first stands
         WorldPath<D> centres{start};
         for (const Cell &cell : search.path)
-            centres.push_back(corridor_.cellCentre(cell));
+            centres.push_back(grid.cellCentre(cell));
         centres.push_back(goal);
         WorldPath<D> shortened;
         if (shortcutPath(tree, centres, r, shortened))
             return false;  // a step too close to a point: the inflated grid should not give one
-        WorldPath<D> path = tightenPath(tree, std::move(shortened), r, corridor_.cellSize());
+        WorldPath<D> path = tightenPath(tree, std::move(shortened), r, grid.cellSize());
         const double length = pathLength(path);
         if (length >= result.length || !checkPath(tree, path, r, region()).valid)
             return false;

@@ -55,11 +55,11 @@ namespace aoctomap::ompl_bridge
         void setShortcut(bool shortcut) { options_.shortcut = shortcut, planner_.reset(); }
         bool getShortcut() const { return options_.shortcut; }
         /// Half-width of the polishing corridor in base cells (GridPlannerOptions::corridorCells);
-        /// 0 turns polishing off.
+        /// 0 turns polishing off, infinity polishes on the whole fine grid.
         void setCorridor(double cells)
         {
-            if (!(cells >= 0) || !std::isfinite(cells))
-                throw ::ompl::Exception("JpsPlanner: corridor must be finite and >= 0, not " + std::to_string(cells));
+            if (!(cells >= 0))
+                throw ::ompl::Exception("JpsPlanner: corridor must be >= 0 (inf: the whole fine grid), not " + std::to_string(cells));
             options_.corridorCells = cells, planner_.reset();
         }
         double getCorridor() const { return options_.corridorCells; }

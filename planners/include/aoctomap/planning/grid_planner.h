@@ -23,7 +23,8 @@
 //   the query goes on: a path that fails the check is never reported.
 // - Polishing (GridPlannerOptions::corridorCells): a second JPS on a fine grid restricted to a
 //   corridor around the found path (optionally another around the route an any-angle search
-//   takes on the same grid); the shortest checked path wins, so it never makes a path worse.
+//   takes on the same grid), or on the whole fine grid; the shortest checked path wins, so it
+//   never makes a path worse.
 // - Each query starts from the base grid; refinements are not kept between queries.
 // Not thread-safe (one JPS workspace per planner); several planners may share one tree.
 
@@ -79,12 +80,15 @@ namespace aoctomap
         double timeLimit = std::numeric_limits<double>::infinity();
         bool shortcut = true;
         /// Polishing (with shortcut on): once a path is found, JPS runs again on a grid of the
-        /// finest partition level (no finer than the tree's leaves, whose boxes it marks) inflated
-        /// by the radius (built once, with the base grid), free
+        /// finest partition level inflated by the radius (built once, with the base grid), free
         /// only within this many base cells of the path or of the straight line from start to
         /// goal, and the shorter of the two checked paths is kept. The coarse grid fixes the
         /// route; the fine corridor lets it hug the corners and take the narrow gaps near it. 0
-        /// turns it off (the paper's method as published).
+        /// turns it off (the paper's method as published). A corridor at least as wide as the
+        /// region (infinity, or from OMPL's string parameters any large value such as 1e9) is the
+        /// whole fine grid: a route the coarse grid closes can win too. That grid never changes, so in 2D its jumps
+        /// are tabled when the planner is built (JPS+; on a 200 x 150 m map at 3/16 m, about 20 ms
+        /// and 14 MB), and a query costs about 0.1 ms more than the corridor's.
         double corridorCells = 2;
         /// Polishing also tries the route of an any-angle search (Lazy Theta*, search/any_angle.h)
         /// on the grid the path was found on, in a corridor of its own. JPS measures routes in
@@ -179,6 +183,7 @@ namespace aoctomap
         // Polishing: the fine grid over the region (built once), the corridor grid of the last
         // query, and a JPS workspace of their size.
         std::optional<OccupancyGrid<D>> fine_;
+        bool wholeGrid_ = false;  // the corridor covers the region: polish on fine_ itself
         OccupancyGrid<D> corridor_;
         std::unique_ptr<JumpPointSearch<D>> polishJps_;
         std::unique_ptr<AnyAngleSearch<D>> anyAngle_;
