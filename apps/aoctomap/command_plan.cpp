@@ -133,6 +133,9 @@ namespace aoctomap::cli
                 throw UsageError("--cell must be finite and > 0");
             if (values.count("time-limit") && !(values["time-limit"].as<double>() > 0))
                 throw UsageError("--time-limit must be > 0 seconds");
+            if (!(values["corridor"].as<double>() >= 0))
+                throw UsageError("--corridor must be >= 0 base cells (0: no polish, inf: the whole fine grid), not " +
+                                 std::to_string(values["corridor"].as<double>()));
             if (values.count("start") != values.count("goal"))
                 throw UsageError("give both --start and --goal, or neither");
         }

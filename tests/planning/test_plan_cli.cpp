@@ -91,6 +91,29 @@ TEST(PlanCli, QueriesThePlannerCannotAnswerAreStatuses)
     EXPECT_THAT(test::lastLine(run.out), HasSubstr("\"length\":null"));
 }
 
+TEST(PlanCli, CorridorInfPolishesOnTheWholeFineGrid)
+{
+    // Perlin map 19 at 1.5 m: the shortest route passes a neck the coarse grid closes, away from
+    // the 2-cell corridor; the whole fine grid reaches it (about 214 -> 206 m).
+    const std::string csv = test::tmpPath("plan_perlin19.csv");
+    const test::ToolRun corridor = test::runTool("plan --scene perlin:19 --cell 1.5");
+    const test::ToolRun whole = test::runTool("plan --scene perlin:19 --cell 1.5 --corridor inf --path " + csv);
+    ASSERT_EQ(corridor.status, 0) << corridor.err;
+    ASSERT_EQ(whole.status, 0) << whole.err;
+    const auto length = [](const std::string &json) {
+        const std::size_t at = json.find("\"length\":");
+        return at == std::string::npos ? -1.0 : std::stod(json.substr(at + 9));
+    };
+    const double corridorLength = length(test::lastLine(corridor.out)), wholeLength = length(test::lastLine(whole.out));
+    ASSERT_GT(corridorLength, 0) << corridor.out;
+    EXPECT_LT(wholeLength, 0.98 * corridorLength);
+    PerlinMapOptions options;
+    options.seed = 19;
+    const PerlinMap map(options);
+    const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d(200, 150));
+    EXPECT_EQ(test::brutePathProblem<2>(map.samplePoints(), readPathCsv<2>(csv, "x,y"), 0.2, region), "");
+}
+
 TEST(PlanCli, BadFlagsAreUsageErrors)
 {
     for (const std::string &args :
@@ -99,7 +122,8 @@ TEST(PlanCli, BadFlagsAreUsageErrors)
           std::string("plan --scene shapes:1 --cell 1"), std::string("plan --scene perlin:1 --cell 3 --mapping foo"),
           std::string("plan --scene perlin:1 --cell 3 --mcr 1"), std::string("plan --scene perlin:1"),
           std::string("plan --scene perlin:1 --cell 3 --start 1,2"), std::string("plan --scene perlin:1 --cell 3 --radius -1"),
-          std::string("plan --scene perlin:1 --cell 3 --time-limit 0"), std::string("experiment moon"),
+          std::string("plan --scene perlin:1 --cell 3 --time-limit 0"), std::string("plan --scene perlin:1 --cell 3 --corridor -1"),
+          std::string("plan --scene perlin:1 --cell 3 --corridor nan"), std::string("experiment moon"),
           std::string("experiment perlin --maps 1 --cells 3,x"), std::string("experiment perlin --maps 0")})
     {
         const test::ToolRun run = test::runTool(args);
