@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -237,22 +238,45 @@ int main(int argc, char **argv)
 {
     ompl::RNG::setSeed(1);  // first OMPL call: reproducible sampling planners
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const int maps = std::stoi(argument(argc, argv, "--maps", "10"));
-    const std::uint64_t seed0 = std::stoull(argument(argc, argv, "--seed0", "0"));
-    const int shapes = std::stoi(argument(argc, argv, "--shapes", "1"));
-    const double time = std::stod(argument(argc, argv, "--time", "1.0"));
-    const unsigned runs = static_cast<unsigned>(std::stoi(argument(argc, argv, "--runs", "1")));
+    const char *usage = "usage: ompl_benchmark_perlin [--maps N >= 1] [--seed0 S] [--shapes K >= 0] [--time T > 0] "
+                        "[--runs R >= 1] [--corridor C >= 0 | inf] --out DIR\n";
+    // A flag's value as a number: a bad one ends the program with exit 2, naming flag and value.
+    const auto number = [&](const char *flag, const char *fallback) {
+        const std::string text = argument(argc, argv, flag, fallback);
+        std::size_t used = 0;
+        double value = std::nan("");
+        try
+        {
+            value = std::stod(text, &used);
+        }
+        catch (const std::logic_error &)  // not a number, or out of range
+        {
+            used = 0;
+        }
+        if (used != text.size() || used == 0)
+        {
+            std::cerr << "ompl_benchmark_perlin: " << flag << " needs a number, not '" << text << "'\n" << usage;
+            std::exit(2);
+        }
+        return value;
+    };
+    const double mapsArg = number("--maps", "10"), seedArg = number("--seed0", "0"), shapesArg = number("--shapes", "1"),
+                 time = number("--time", "1.0"), runsArg = number("--runs", "1");
+    // JpsPlanner's polish corridor in base cells: by default the whole fine grid, which reaches the
+    // neck of map 19's shortest route (the library's default corridor of 2 cells leaves that map
+    // 3.9% longer than RRT*); 0: off, OMPL's simplification then does all.
+    const double corridor = number("--corridor", "inf");
     const std::string out = argument(argc, argv, "--out", "");
-    // JpsPlanner's polish corridor in base cells: by default the whole fine grid, which reaches
-    // the neck of map 19's shortest route (the library's default corridor of 2 cells leaves that
-    // map 3.9% longer than RRT*); 0: off, OMPL's simplification then does all.
-    const double corridor = std::stod(argument(argc, argv, "--corridor", "inf"));
-    if (out.empty() || maps < 1 || shapes < 0 || !(time > 0) || runs < 1)
+    const auto count = [](double v, double least) { return v >= least && v == std::floor(v) && v < 1e9; };
+    if (out.empty() || !count(mapsArg, 1) || !count(seedArg, 0) || !count(shapesArg, 0) || !(time > 0) || !count(runsArg, 1) ||
+        !(corridor >= 0))
     {
-        std::cerr << "usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--shapes K] [--time T] [--runs R] [--corridor C] "
-                     "--out DIR\n";
+        std::cerr << usage;
         return 2;
     }
+    const int maps = static_cast<int>(mapsArg), shapes = static_cast<int>(shapesArg);
+    const auto seed0 = static_cast<std::uint64_t>(seedArg);
+    const auto runs = static_cast<unsigned>(runsArg);
     std::filesystem::create_directories(out);
     // No progress sampling (an update period longer than the run): OMPL 1.5 samples BIT*'s vertex
     // count from another thread without a lock, which crashes now and then in its

@@ -7,6 +7,20 @@ bench="$1"
 dir="$2"
 rm -rf "$dir"
 mkdir -p "$dir"
+# Bad flags: exit 2, naming the flag, and no run.
+for args in "--maps x" "--maps 0" "--time 1s" "--corridor -1" "--runs 1.5"; do
+  status=0
+  "$bench" $args --out "$dir" > /dev/null 2> "$dir/bad.txt" || status=$?
+  if [ "$status" != 2 ] || ! grep -q "usage" "$dir/bad.txt"; then
+    echo "ompl_benchmark_perlin $args: exit $status, expected 2 with the usage" >&2
+    exit 1
+  fi
+done
+"$bench" --maps x --out "$dir" > /dev/null 2> "$dir/bad.txt" || true
+if ! grep -q -- "--maps needs a number, not 'x'" "$dir/bad.txt"; then
+  echo "ompl_benchmark_perlin --maps x: the message does not name the flag and value" >&2
+  exit 1
+fi
 "$bench" --maps 2 --shapes 1 --time 0.2 --out "$dir" > "$dir/table.txt" 2> "$dir/stderr.txt"
 /usr/bin/python3 /usr/bin/ompl_benchmark_statistics "$dir"/perlin_*.log "$dir"/shapes_*.log -d "$dir/benchmark.db" > /dev/null
 /usr/bin/python3 - "$dir/benchmark.db" <<'PY'
