@@ -280,82 +280,80 @@ namespace aoctomap
                 if (search.status == SearchStatus::Stopped)
                     return finish(PlanStatus::Timeout, "the time limit or stop request ended the search");
             }
+            // The floods' grids, sized only when the search failed: a found path allocates none.
+            OccupancyGrid<D> reached, startFrontier, goalFrontier;
             if (!search.found())
             {
-                // Grids for the floods, only on this path: a found path allocates nothing here.
-                OccupancyGrid<D> reached(cells.dims(), cells.cellSize(), cells.origin());
-                OccupancyGrid<D> startFrontier = reached, goalFrontier = reached;
-                if (!fromStart.empty() && !fromGoal.empty())
+                reached = OccupancyGrid<D>(cells.dims(), cells.cellSize(), cells.origin());
+                startFrontier = goalFrontier = reached;
+            }
+            if (!search.found() && !fromStart.empty() && !fromGoal.empty())
+            {
+                // Another pair of connection cells may still be joined: flood from each start
+                // connection and take the first goal connection it reaches.
+                for (const Cell &from : fromStart)
                 {
-                    // Another pair of connection cells may still be joined: flood from each start
-                    // connection and take the first goal connection it reaches.
-                    for (const Cell &from : fromStart)
+                    if (reached.occupied(from))
+                        continue;
+                    flood(cells, from, reached, startFrontier, queue);
+                    const auto to = std::find_if(fromGoal.begin(), fromGoal.end(), [&](const Cell &c) { return reached.occupied(c); });
+                    if (to != fromGoal.end())
                     {
-                        if (reached.occupied(from))
-                            continue;
-                        flood(cells, from, reached, startFrontier, queue);
-                        const auto to =
-                            std::find_if(fromGoal.begin(), fromGoal.end(), [&](const Cell &c) { return reached.occupied(c); });
-                        if (to != fromGoal.end())
-                        {
-                            search = jps_->search(cells, from, *to, searchOptions);
-                            result.expanded += search.expanded;
-                            if (search.status == SearchStatus::Stopped)
-                                return finish(PlanStatus::Timeout, "the time limit or stop request ended the search");
-                            break;
-                        }
+                        search = jps_->search(cells, from, *to, searchOptions);
+                        result.expanded += search.expanded;
+                        if (search.status == SearchStatus::Stopped)
+                            return finish(PlanStatus::Timeout, "the time limit or stop request ended the search");
+                        break;
                     }
                 }
-                if (!search.found())
+            }
+            if (!search.found())
+            {
+                // Dynamic partition: the units that block the border of the region reached from the
+                // start, and of the one reached from the goal. Units on both borders (between the two
+                // regions) go first; only when none of them can go deeper are all refined.
+                const auto blockingUnits = [&](const Vector &side, const std::vector<Cell> &connected, OccupancyGrid<D> &frontier) {
+                    for (const Cell &from : connected)
+                        flood(cells, from, reached, frontier, queue);
+                    std::vector<typename Tree::NodeIndex> units = grid->unitsMarking(frontier);
+                    if (connected.empty())
+                        for (const auto leaf : leavesAround(side))
+                            units.push_back(grid->unitOf(leaf));
+                    std::sort(units.begin(), units.end());
+                    units.erase(std::unique(units.begin(), units.end()), units.end());
+                    return units;
+                };
+                const auto startUnits = blockingUnits(start, fromStart, startFrontier);
+                const auto goalUnits = blockingUnits(goal, fromGoal, goalFrontier);
+                std::vector<typename Tree::NodeIndex> between, all;
+                std::set_intersection(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(),
+                                      std::back_inserter(between));
+                std::set_union(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(), std::back_inserter(all));
+                std::erase(between, Tree::kNone);
+                std::erase(all, Tree::kNone);
+                PartitionedGrid<D> &refined = working();
+                if (refined.refine(between, maxDepth) == 0 && refined.refine(all, maxDepth) == 0)
                 {
-                    // Dynamic partition: the units that block the border of the region reached from
-                    // the start, and of the one reached from the goal. Units on both borders (between
-                    // the two regions) go first; only when none of them can go deeper are all refined.
-                    const auto blockingUnits = [&](const Vector &side, const std::vector<Cell> &connected,
-                                                   OccupancyGrid<D> &frontier) {
-                        for (const Cell &from : connected)
-                            flood(cells, from, reached, frontier, queue);
-                        std::vector<typename Tree::NodeIndex> units = grid->unitsMarking(frontier);
-                        if (connected.empty())
-                            for (const auto leaf : leavesAround(side))
-                                units.push_back(grid->unitOf(leaf));
-                        std::sort(units.begin(), units.end());
-                        units.erase(std::unique(units.begin(), units.end()), units.end());
-                        return units;
-                    };
-                    const auto startUnits = blockingUnits(start, fromStart, startFrontier);
-                    const auto goalUnits = blockingUnits(goal, fromGoal, goalFrontier);
-                    std::vector<typename Tree::NodeIndex> between, all;
-                    std::set_intersection(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(),
-                                          std::back_inserter(between));
-                    std::set_union(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(),
-                                   std::back_inserter(all));
-                    std::erase(between, Tree::kNone);
-                    std::erase(all, Tree::kNone);
-                    PartitionedGrid<D> &refined = working();
-                    if (refined.refine(between, maxDepth) == 0 && refined.refine(all, maxDepth) == 0)
+                    // At the finest level the adaptive rule's staggered marks can still close a
+                    // neck that the aligned cells of that level leave open (a mark covers half a
+                    // cell beyond its own on each side). Before giving up, the fixed rule at that
+                    // level, which is exact occupancy, gets its turn.
+                    if (!aligned && options_.mapping == GridMapping::Adaptive && maxDepth > base_.depth())
                     {
-                        // At the finest level the adaptive rule's staggered marks can still close a
-                        // neck that the aligned cells of that level leave open (a mark covers half a
-                        // cell beyond its own on each side). Before giving up, the fixed rule at that
-                        // level, which is exact occupancy, gets its turn.
-                        if (!aligned && options_.mapping == GridMapping::Adaptive && maxDepth > base_.depth())
-                        {
-                            aligned = true;
-                            PartitionedGridOptions fixedOptions = gridOptions(options_);
-                            fixedOptions.mapping = GridMapping::Fixed;
-                            fixedOptions.depth = maxDepth;
-                            last_ = std::make_unique<PartitionedGrid<D>>(tree, region(), fixedOptions);
-                            grid = last_.get();
-                            ++result.refinements;
-                            continue;
-                        }
-                        return finish(PlanStatus::NoPath, "no path at the resolution limit (cells of " +
-                                                              std::to_string(grid->grid().cellSize()) + " m)");
+                        aligned = true;
+                        PartitionedGridOptions fixedOptions = gridOptions(options_);
+                        fixedOptions.mapping = GridMapping::Fixed;
+                        fixedOptions.depth = maxDepth;
+                        last_ = std::make_unique<PartitionedGrid<D>>(tree, region(), fixedOptions);
+                        grid = last_.get();
+                        ++result.refinements;
+                        continue;
                     }
-                    ++result.refinements;
-                    continue;
+                    return finish(PlanStatus::NoPath, "no path at the resolution limit (cells of " +
+                                                          std::to_string(grid->grid().cellSize()) + " m)");
                 }
+                ++result.refinements;
+                continue;
             }
 
             // A path through cell centres; check it against the points (and shortcut it).

@@ -86,9 +86,9 @@ namespace aoctomap
         /// route; the fine corridor lets it hug the corners and take the narrow gaps near it. 0
         /// turns it off (the paper's method as published). A corridor at least as wide as the
         /// region (infinity, or from OMPL's string parameters any large value such as 1e9) is the
-        /// whole fine grid: a route the coarse grid closes can win too. That grid never changes, so in 2D its jumps
-        /// are tabled when the planner is built (JPS+; on a 200 x 150 m map at 3/16 m, about 20 ms
-        /// and 14 MB), and a query costs about 0.1 ms more than the corridor's.
+        /// whole fine grid: a route the coarse grid closes can win too. That grid never changes,
+        /// so in 2D its jumps are tabled when the planner is built (JPS+; on a 200 x 150 m map at
+        /// 3/16 m, about 20 ms and 14 MB), and a query costs about 0.1 ms more than the corridor's.
         double corridorCells = 2;
         /// Polishing also tries the route of an any-angle search (Lazy Theta*, search/any_angle.h)
         /// on the grid the path was found on, in a corridor of its own. JPS measures routes in
