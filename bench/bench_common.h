@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -25,6 +26,16 @@ namespace aoctomap::bench
         std::sort(values.begin(), values.end());
         const std::size_t n = values.size();
         return n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+    }
+
+    /// The nearest-rank q-quantile (q in [0, 1]; 0.5 the median, 0.95 the p95); 0 for no values.
+    inline double percentile(std::vector<double> values, double q)
+    {
+        if (values.empty())
+            return 0;
+        std::sort(values.begin(), values.end());
+        const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+        return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
     }
 
     /// The CPU model from /proc/cpuinfo and the core count, for the tables.

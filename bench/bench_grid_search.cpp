@@ -92,15 +92,6 @@ namespace
         }
     }
 
-    double percentile(std::vector<double> values, double q)
-    {
-        if (values.empty())
-            return 0;
-        std::sort(values.begin(), values.end());
-        const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-        return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-    }
-
     /// The 2D families (directories under movingai2d), then the two 3D ones as --families names them.
     const std::array<std::string, 8> kFamilyNames{"dao", "bg512", "room", "maze", "random", "street", "warframe3d", "simple3d"};
 
@@ -256,17 +247,17 @@ int main(int argc, char **argv)
         for (const auto &[map, ms] : prep)
             prepTimes.push_back(ms);
         const double jm = bench::median(jt), am = bench::median(at);
-        const double pm = pt.empty() ? -1 : bench::median(pt), pp = pt.empty() ? -1 : percentile(pt, 0.95);
+        const double pm = pt.empty() ? -1 : bench::median(pt), pp = pt.empty() ? -1 : bench::percentile(pt, 0.95);
         const double prepMs = pt.empty() ? -1 : bench::median(prepTimes);
         std::printf("%-12s %5zu %7zu %10.1f %10.1f %11.1f %11.1f %8.0f %8.0f %7.1fx %4zu/%zu |", family.c_str(), prep.size(),
-                    jt.size(), jm, percentile(jt, 0.95), am, percentile(at, 0.95), bench::median(je), bench::median(ae),
+                    jt.size(), jm, bench::percentile(jt, 0.95), am, bench::percentile(at, 0.95), bench::median(je), bench::median(ae),
                     am / jm, jpsMatches, jt.size());
         if (pt.empty())
             std::printf(" %11s %11s %8s %8s %9s\n", "-", "-", "-", "-", "-");
         else
             std::printf(" %11.1f %11.1f %7.1fx %8.1f %4zu/%zu\n", pm, pp, am / pm, prepMs, plusMatches, pt.size());
-        csv << "\"" << family << "\"," << prep.size() << "," << jt.size() << "," << jm << "," << percentile(jt, 0.95) << ","
-            << am << "," << percentile(at, 0.95) << "," << bench::median(je) << "," << bench::median(ae) << "," << am / jm
+        csv << "\"" << family << "\"," << prep.size() << "," << jt.size() << "," << jm << "," << bench::percentile(jt, 0.95) << ","
+            << am << "," << bench::percentile(at, 0.95) << "," << bench::median(je) << "," << bench::median(ae) << "," << am / jm
             << "," << jpsMatches << "," << astarMatches << "," << pm << "," << pp << "," << (pt.empty() ? -1 : am / pm)
             << "," << prepMs << "," << (pt.empty() ? -1 : static_cast<double>(plusMatches)) << "\n";
     }

@@ -6,6 +6,8 @@
 // ompl_benchmark_perlin sits on this floor unless it is faster than the thread's start.
 // Usage: bench_ompl_floor [--runs R] [--csv OUT]   (R runs per solve time, default 40)
 
+#include "bench_common.h"
+
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -13,14 +15,15 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
+using namespace aoctomap;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -49,30 +52,32 @@ namespace
     private:
         double solveMs_;
     };
-
-    std::string argument(int argc, char **argv, const std::string &flag, const std::string &fallback)
-    {
-        for (int i = 1; i + 1 < argc; ++i)
-            if (argv[i] == flag)
-                return argv[i + 1];
-        return fallback;
-    }
-
-    double quantile(std::vector<double> v, double q)
-    {
-        std::sort(v.begin(), v.end());
-        return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    const int runs = std::stoi(argument(argc, argv, "--runs", "40"));
-    const std::string csvPath = argument(argc, argv, "--csv", "");
-    if (runs < 1)
-    {
-        std::cerr << "usage: bench_ompl_floor [--runs R] [--csv OUT]\n";
+    const auto usage = [] {
+        std::cerr << "usage: bench_ompl_floor [--runs R >= 1] [--csv OUT]\n";
         return 2;
+    };
+    int runs = 40;
+    std::string csvPath;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string flag = argv[i];
+        if (i + 1 >= argc || (flag != "--runs" && flag != "--csv"))
+            return usage();
+        const std::string value = argv[++i];
+        if (flag == "--csv")
+            csvPath = value;
+        else
+        {
+            char *end = nullptr;
+            const long parsed = std::strtol(value.c_str(), &end, 10);
+            if (value.empty() || *end != '\0' || parsed < 1 || parsed > 100000)
+                return usage();
+            runs = static_cast<int>(parsed);
+        }
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -104,10 +109,12 @@ int main(int argc, char **argv)
         std::vector<double> times;
         for (const auto &run : planners[i].runs)
             times.push_back(1000 * std::stod(run.at("time REAL")));
-        std::printf("| %.1f | %.3f | %.3f | %.3f |\n", solveMs[i], quantile(times, 0.5), quantile(times, 0.1), quantile(times, 0.9));
+        // Nearest-rank median: the runs fall in two modes (escaped or on the floor), and the mean of
+        // the middle two would be a time no run took.
+        const double median = bench::percentile(times, 0.5), p10 = bench::percentile(times, 0.1), p90 = bench::percentile(times, 0.9);
+        std::printf("| %.1f | %.3f | %.3f | %.3f |\n", solveMs[i], median, p10, p90);
         if (csv.is_open())
-            csv << solveMs[i] << "," << times.size() << "," << quantile(times, 0.5) << "," << quantile(times, 0.1) << ","
-                << quantile(times, 0.9) << "\n";
+            csv << solveMs[i] << "," << times.size() << "," << median << "," << p10 << "," << p90 << "\n";
     }
     return 0;
 }
