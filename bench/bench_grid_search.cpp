@@ -138,8 +138,12 @@ int main(int argc, char **argv)
         }
         for (const std::string &family : families)
             if (std::find(kFamilyNames.begin(), kFamilyNames.end(), family) == kFamilyNames.end())
-                throw std::invalid_argument("--families: unknown family '" + family +
-                                            "' (known: dao, bg512, room, maze, random, street, warframe3d, simple3d)");
+            {
+                std::string known;
+                for (const std::string &name : kFamilyNames)
+                    known += (known.empty() ? "" : ", ") + name;
+                throw std::invalid_argument("--families: unknown family '" + family + "' (known: " + known + ")");
+            }
         if (every2d == 0 || every3d == 0)
             throw std::invalid_argument("--every2d and --every3d must be at least 1");
     }
