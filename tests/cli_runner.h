@@ -51,4 +51,26 @@ namespace aoctomap::test
                 last = line;
         return last;
     }
+
+    /// What follows "key": in a one-line JSON summary, or "" when the key is missing.
+    inline std::string jsonValueText(const std::string &json, const std::string &key)
+    {
+        const std::string needle = "\"" + key + "\":";
+        const std::size_t at = json.find(needle);
+        return at == std::string::npos ? std::string() : json.substr(at + needle.size());
+    }
+
+    /// The integer value of `key` in a JSON summary, -1 when missing.
+    inline long long jsonInteger(const std::string &json, const std::string &key)
+    {
+        const std::string text = jsonValueText(json, key);
+        return text.empty() ? -1 : std::stoll(text);
+    }
+
+    /// The number value of `key` in a JSON summary, -1 when missing.
+    inline double jsonNumber(const std::string &json, const std::string &key)
+    {
+        const std::string text = jsonValueText(json, key);
+        return text.empty() ? -1 : std::stod(text);
+    }
 }  // namespace aoctomap::test

@@ -19,15 +19,7 @@ namespace
     using aoctomap::test::lastLine;
     using aoctomap::test::runTool;
     using aoctomap::test::ToolRun;
-
-    long long jsonInteger(const std::string &json, const std::string &key)
-    {
-        const std::string needle = "\"" + key + "\":";
-        const std::size_t at = json.find(needle);
-        if (at == std::string::npos)
-            return -1;
-        return std::stoll(json.substr(at + needle.size()));
-    }
+    using aoctomap::test::jsonInteger;
 }  // namespace
 
 TEST(Cli, UsageErrorsExitTwo)

@@ -100,11 +100,8 @@ TEST(PlanCli, CorridorInfPolishesOnTheWholeFineGrid)
     const test::ToolRun whole = test::runTool("plan --scene perlin:19 --cell 1.5 --corridor inf --path " + csv);
     ASSERT_EQ(corridor.status, 0) << corridor.err;
     ASSERT_EQ(whole.status, 0) << whole.err;
-    const auto length = [](const std::string &json) {
-        const std::size_t at = json.find("\"length\":");
-        return at == std::string::npos ? -1.0 : std::stod(json.substr(at + 9));
-    };
-    const double corridorLength = length(test::lastLine(corridor.out)), wholeLength = length(test::lastLine(whole.out));
+    const double corridorLength = test::jsonNumber(test::lastLine(corridor.out), "length");
+    const double wholeLength = test::jsonNumber(test::lastLine(whole.out), "length");
     ASSERT_GT(corridorLength, 0) << corridor.out;
     EXPECT_LT(wholeLength, 0.98 * corridorLength);
     PerlinMapOptions options;
