@@ -7,8 +7,8 @@
 // nodes, the speedup of the medians and how many JPS costs match the published optimal lengths.
 // In 2D it also times JPS with precomputed jumps (JPS+): its median, its speedup over A*, and
 // the median per map of the time to build the tables, which the query times leave out.
-// Both planners reuse their workspace across a map's queries; one untimed query per map first
-// pays for allocating it. The table goes to stdout, progress to stderr.
+// Each planner runs all of a map's queries in one pass (so none runs in the cache state another
+// left) and reuses its workspace across them; one untimed query first pays for allocating it. The table goes to stdout, progress to stderr.
 
 #include "aoctomap/search/astar.h"
 #include "aoctomap/search/jps.h"
@@ -59,37 +59,50 @@ namespace
             plus.prepare(grid);
             prepMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         }
-        if (!scenarios.empty())
-        {
-            const auto [start, goal] = toCells(scenarios.front());
-            jps.search(grid, start, goal);
-            astar.search(grid, start, goal);
-            if constexpr (D == 2)
-                plus.search(grid, start, goal);
-        }
+        const std::size_t first = out.size();
         for (std::size_t i = 0; i < scenarios.size(); i += every)
+            out.push_back(Query{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, -1, 0, 0, 0,
+                                prepMs, 0, 0});
+        // One pass over the map's queries per planner, so that each runs in the cache state its
+        // own last query left: interleaved, a JPS query (a few MB touched) ran after an A* query
+        // had swept its records (1.4 GB on a Warframe map) through the caches, and read 2-3x
+        // slower than in a pass of its own, while A* read the same either way.
+        const auto pass = [&](auto &planner, auto record)
         {
-            const auto [start, goal] = toCells(scenarios[i]);
-            Query q{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, -1, 0, 0, 0, prepMs, 0, 0};
-            auto t0 = std::chrono::steady_clock::now();
-            const SearchResult<D> fast = jps.search(grid, start, goal);
-            auto t1 = std::chrono::steady_clock::now();
-            const SearchResult<D> reference = astar.search(grid, start, goal);
-            auto t2 = std::chrono::steady_clock::now();
-            if constexpr (D == 2)
+            if (scenarios.empty())
+                return;
+            const auto [start, goal] = toCells(scenarios.front());
+            planner.search(grid, start, goal);  // sizes the workspace, untimed
+            for (std::size_t k = first; k < out.size(); ++k)
             {
-                const SearchResult<D> precomputed = plus.search(grid, start, goal);
-                q.plusUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t2).count();
-                q.plusLength = precomputed.found() ? precomputed.cost : -1;
+                const auto [s, g] = toCells(scenarios[out[k].index]);
+                const auto t0 = std::chrono::steady_clock::now();
+                const SearchResult<D> result = planner.search(grid, s, g);
+                const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+                record(out[k], result, us);
             }
-            q.jpsUs = std::chrono::duration<double, std::micro>(t1 - t0).count();
-            q.astarUs = std::chrono::duration<double, std::micro>(t2 - t1).count();
-            q.jpsLength = fast.found() ? fast.cost : -1;
-            q.astarLength = reference.found() ? reference.cost : -1;
-            q.jpsExpanded = fast.expanded;
-            q.astarExpanded = reference.expanded;
-            out.push_back(q);
-        }
+        };
+        pass(jps,
+             [](Query &q, const SearchResult<D> &r, double us)
+             {
+                 q.jpsUs = us;
+                 q.jpsLength = r.found() ? r.cost : -1;
+                 q.jpsExpanded = r.expanded;
+             });
+        pass(astar,
+             [](Query &q, const SearchResult<D> &r, double us)
+             {
+                 q.astarUs = us;
+                 q.astarLength = r.found() ? r.cost : -1;
+                 q.astarExpanded = r.expanded;
+             });
+        if constexpr (D == 2)
+            pass(plus,
+                 [](Query &q, const SearchResult<D> &r, double us)
+                 {
+                     q.plusUs = us;
+                     q.plusLength = r.found() ? r.cost : -1;
+                 });
     }
 
     /// The 2D families (directories under movingai2d), then the two 3D ones as --families names them.

@@ -40,6 +40,7 @@ aoctomap_add_test(test_downsampling downsampling/test_hull_downsampling.cpp down
 target_link_libraries(test_downsampling PRIVATE aoctomap::cgal)
 add_dependencies(test_downsampling aoctomap)
 aoctomap_add_test(test_search search/test_grid_search.cpp search/test_jps_rules.cpp search/test_jps_differential.cpp search/test_movingai_optimal.cpp
+  search/test_hashed_workspace.cpp
   search/test_any_angle.cpp)
 target_link_libraries(test_search PRIVATE aoctomap::planners)
 target_include_directories(test_search PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)

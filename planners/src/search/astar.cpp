@@ -50,16 +50,18 @@ namespace aoctomap
         ws.begin(grid.cellCount());
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
-        ws.open(startIndex, 0.0, startIndex, heuristic(start));
+        ws.open(ws.node(startIndex), 0.0, startIndex);
+        ws.push(search_detail::OpenEntry{heuristic(start), 0.0, startIndex});
 
         const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);
         bool reached = false;
         while (!ws.empty())
         {
             const search_detail::OpenEntry top = ws.pop();
-            if (ws.closed(top.index) || top.g > ws.node(top.index).g)
+            auto &record = ws.node(top.index);
+            if (ws.closed(record) || top.g > record.g)
                 continue;
-            ws.close(top.index);
+            ws.close(record);
             if (top.index == goalIndex)
             {
                 reached = true;
@@ -78,12 +80,14 @@ namespace aoctomap
                 const int code = std::countr_zero(bits);
                 const auto next = static_cast<std::uint32_t>(static_cast<long>(top.index) + indexStep[code]);
                 const double g = top.g + dirs.cost[code];
-                if (ws.seen(next) && (ws.closed(next) || ws.node(next).g <= g))
+                auto &neighbour = ws.node(next);
+                if (ws.seen(neighbour) && (ws.closed(neighbour) || neighbour.g <= g))
                     continue;
                 Cell nextCell = cell;
                 for (int axis = 0; axis < D; ++axis)
                     nextCell[axis] += dirs.offset[code][axis];
-                ws.open(next, g, top.index, heuristic(nextCell));
+                ws.open(neighbour, g, top.index);
+                ws.push(search_detail::OpenEntry{g + heuristic(nextCell), g, next});
             }
         }
         if (!reached)

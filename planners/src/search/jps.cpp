@@ -5,7 +5,7 @@
 #include "grid_access.h"
 #include "jps_rules.h"
 #include "jump_tables.h"
-#include "search_workspace.h"
+#include "hashed_workspace.h"
 
 #include <algorithm>
 #include <array>
@@ -113,7 +113,11 @@ namespace aoctomap
             std::uint32_t pending = 0;
             std::uint32_t done = 0;
         };
-        search_detail::BasicSearchWorkspace<Arrivals> ws_;
+        /// 3D: a hash table (a Warframe map's array of records would be 2.1 GB, each record a cache and
+        /// TLB miss; hashed, the median query ran 0-33% faster per map). 2D: the array, whose 6 MB
+        /// for a 512 x 512 map stay mostly in cache and which was as fast or faster (maze512-1,
+        /// 14,000 expansions a query: 2.0 against 2.7 ms hashed, in one run).
+        std::conditional_t<D == 3, search_detail::HashedSearchWorkspace<Arrivals>, search_detail::BasicSearchWorkspace<Arrivals>> ws_;
         /// Successor masks by (code, window): a full table in 2D (16-bit windows), a cache in 3D.
         std::vector<std::uint16_t> table2_;
         /// 2D only: the grid with x and y swapped, the jump tables when precomputed_ asks for
@@ -468,9 +472,10 @@ namespace aoctomap
         const std::uint32_t bit = 1u << s.code;
         auto &record = ws_.node(index);
         Arrivals &arrivals = record.payload;
-        if (!ws_.seen(index) || g < record.g - kEps)
+        if (!ws_.seen(record) || g < record.g - kEps)
         {
-            ws_.open(index, g, parent, octileDistance<D>(cell, goal_));
+            ws_.open(record, g, parent);
+            ws_.push(search_detail::OpenEntry{g + octileDistance<D>(cell, goal_), g, index});
             arrivals = {bit, 0};
             return;
         }
@@ -482,7 +487,7 @@ namespace aoctomap
         arrivals.pending |= bit;
         if (idle)
         {
-            ws_.reopen(index);
+            ws_.reopen(record);
             ws_.push(search_detail::OpenEntry{record.g + octileDistance<D>(cell, goal_), record.g, index});
         }
     }
@@ -510,14 +515,17 @@ namespace aoctomap
         ws_.begin(grid.cellCount());
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
-        ws_.open(startIndex, 0.0, startIndex, octileDistance<D>(start, goal));
-        ws_.node(startIndex).payload = {1u << Dirs::kCentre, 0};
+        auto &startRecord = ws_.node(startIndex);
+        ws_.open(startRecord, 0.0, startIndex);
+        startRecord.payload = {1u << Dirs::kCentre, 0};
+        ws_.push(search_detail::OpenEntry{octileDistance<D>(start, goal), 0.0, startIndex});
 
         const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);
         bool reached = false;
         while (!ws_.empty())
         {
             const search_detail::OpenEntry top = ws_.pop();
+            // Not used after the relaxations below, which may move the records (3D).
             auto &record = ws_.node(top.index);
             const double g = record.g;
             if (top.g > g + kEps || record.payload.pending == 0)
@@ -536,7 +544,7 @@ namespace aoctomap
             const std::uint32_t arrived = record.payload.pending;
             record.payload.done |= arrived;
             record.payload.pending = 0;
-            ws_.close(top.index);
+            ws_.close(record);
             const Cell cell = grid.cellAt(top.index);
             std::uint32_t next = 0;
             for (std::uint32_t bits = arrived; bits != 0; bits &= bits - 1)
@@ -555,7 +563,7 @@ namespace aoctomap
                     continue;
                 s.g = g + steps * dirs_.cost[s.code];
                 s.index = static_cast<std::uint32_t>(grid.linearIndex(s.cell));
-                __builtin_prefetch(&ws_.node(s.index));
+                ws_.prefetch(s.index);
                 if constexpr (D == 2)
                     if (useTables_)
                         tables_.prefetch(s.index);

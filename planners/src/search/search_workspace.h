@@ -2,7 +2,8 @@
 // Per-cell search records sized to the grid and reused across queries. A record belongs to the
 // current query only when its generation matches, so starting a query costs O(1), not O(cells).
 // The open list is a binary heap in a vector that keeps its capacity; stale entries (a cell whose
-// g improved after it was pushed) are skipped when popped.
+// g improved after it was pushed) are skipped when popped. (hashed_workspace.h keeps the same
+// records in a hash table instead, for searches that touch few cells of a large grid.)
 
 #include "aoctomap/detail/huge_page_allocator.h"
 #include "aoctomap/error.h"
@@ -53,65 +54,17 @@ namespace aoctomap::search_detail
         std::uint32_t index;
     };
 
-    template <typename Payload>
-    class BasicSearchWorkspace
+    /// The open list: a binary heap in a vector that keeps its capacity.
+    class OpenList
     {
     public:
-        using Record = BasicNodeRecord<Payload>;
-
-        /// Prepares for a query on a grid of `cells` cells.
-        void begin(std::size_t cells)
-        {
-            if (cells >= std::numeric_limits<std::uint32_t>::max())
-                throw InvalidArgument("grid of " + std::to_string(cells) + " cells is too large to search (limit 2^32 - 1)");
-            if (nodes_.size() != cells)
-            {
-                nodes_.assign(cells, Record{});
-                generation_ = 0;
-            }
-            if (++generation_ >= (1u << 31))
-            {
-                std::fill(nodes_.begin(), nodes_.end(), Record{});
-                generation_ = 1;
-            }
-            open_.clear();
-        }
-
-        bool seen(std::uint32_t index) const { return (nodes_[index].state >> 1) == generation_; }
-        bool closed(std::uint32_t index) const { return nodes_[index].state == 2 * generation_ + 1; }
-        Record &node(std::uint32_t index) { return nodes_[index]; }
-
-        void open(std::uint32_t index, double g, std::uint32_t parent, double h)
-        {
-            Record &record = nodes_[index];
-            record.g = g;
-            record.parent = parent;
-            record.state = 2 * generation_;
-            push(OpenEntry{g + h, g, index});
-        }
-        void close(std::uint32_t index) { nodes_[index].state = 2 * generation_ + 1; }
-
-        /// Replaces out with the cells of the parent chain from start to goal (both included).
-        template <typename Grid, typename Cell>
-        void parentChain(const Grid &grid, std::uint32_t start, std::uint32_t goal, std::vector<Cell> &out) const
-        {
-            out.clear();
-            for (std::uint32_t index = goal;; index = nodes_[index].parent)
-            {
-                out.push_back(grid.cellAt(index));
-                if (index == start)
-                    break;
-            }
-            std::reverse(out.begin(), out.end());
-        }
-        void reopen(std::uint32_t index) { nodes_[index].state = 2 * generation_; }
-
+        void clear() { open_.clear(); }
+        bool empty() const { return open_.empty(); }
         void push(const OpenEntry &entry)
         {
             open_.push_back(entry);
             std::push_heap(open_.begin(), open_.end(), Worse{});
         }
-        bool empty() const { return open_.empty(); }
         OpenEntry pop()
         {
             std::pop_heap(open_.begin(), open_.end(), Worse{});
@@ -133,10 +86,117 @@ namespace aoctomap::search_detail
                 return a.g < b.g;
             }
         };
-
-        std::vector<Record, detail::HugePageAllocator<Record>> nodes_;
         std::vector<OpenEntry> open_;
+    };
+
+    /// Record states shared by both workspaces: 2 * generation while open, 2 * generation + 1
+    /// once expanded; any other value is a record of an earlier query.
+    class RecordStates
+    {
+    public:
+        template <typename Record>
+        bool seen(const Record &record) const
+        {
+            return (record.state >> 1) == generation_;
+        }
+        template <typename Record>
+        bool closed(const Record &record) const
+        {
+            return record.state == 2 * generation_ + 1;
+        }
+        template <typename Record>
+        void open(Record &record, double g, std::uint32_t parent)
+        {
+            record.g = g;
+            record.parent = parent;
+            record.state = 2 * generation_;
+        }
+        template <typename Record>
+        void close(Record &record) const
+        {
+            record.state = 2 * generation_ + 1;
+        }
+        template <typename Record>
+        void reopen(Record &record) const
+        {
+            record.state = 2 * generation_;
+        }
+
+    protected:
+        /// Starts the next query; true when the counter wrapped and every record must be reset.
+        bool nextGeneration()
+        {
+            if (++generation_ < (1u << 31))
+                return false;
+            generation_ = 1;
+            return true;
+        }
         std::uint32_t generation_ = 0;
+    };
+
+    /// The cells of the parent chain from start to goal (both included), in that order.
+    template <typename Workspace, typename Grid, typename Cell>
+    void chainParents(Workspace &ws, const Grid &grid, std::uint32_t start, std::uint32_t goal, std::vector<Cell> &out)
+    {
+        out.clear();
+        for (std::uint32_t index = goal;; index = ws.node(index).parent)
+        {
+            out.push_back(grid.cellAt(index));
+            if (index == start)
+                break;
+        }
+        std::reverse(out.begin(), out.end());
+    }
+
+    /// Records in one array indexed by cell: a lookup is one load, the memory is the grid's size.
+    template <typename Payload>
+    class BasicSearchWorkspace : public RecordStates, public OpenList
+    {
+    public:
+        using Record = BasicNodeRecord<Payload>;
+        using RecordStates::close;
+        using RecordStates::closed;
+        using RecordStates::open;
+        using RecordStates::reopen;
+        using RecordStates::seen;
+
+        /// Prepares for a query on a grid of `cells` cells.
+        void begin(std::size_t cells)
+        {
+            if (cells >= std::numeric_limits<std::uint32_t>::max())
+                throw InvalidArgument("grid of " + std::to_string(cells) + " cells is too large to search (limit 2^32 - 1)");
+            if (nodes_.size() != cells)
+            {
+                nodes_.assign(cells, Record{});
+                generation_ = 0;
+            }
+            if (nextGeneration())
+                std::fill(nodes_.begin(), nodes_.end(), Record{});
+            clear();
+        }
+
+        bool seen(std::uint32_t index) const { return seen(nodes_[index]); }
+        bool closed(std::uint32_t index) const { return closed(nodes_[index]); }
+        Record &node(std::uint32_t index) { return nodes_[index]; }
+        void prefetch(std::uint32_t index) const { __builtin_prefetch(&nodes_[index]); }
+
+        void open(std::uint32_t index, double g, std::uint32_t parent, double h)
+        {
+            open(nodes_[index], g, parent);
+            push(OpenEntry{g + h, g, index});
+        }
+        void close(std::uint32_t index) { close(nodes_[index]); }
+        void reopen(std::uint32_t index) { reopen(nodes_[index]); }
+
+        /// Replaces out with the cells of the parent chain from start to goal (both included).
+        template <typename Grid, typename Cell>
+        void parentChain(const Grid &grid, std::uint32_t start, std::uint32_t goal, std::vector<Cell> &out)
+        {
+            chainParents(*this, grid, start, goal, out);
+        }
+
+    private:
+        std::vector<Record, detail::HugePageAllocator<Record>> nodes_;
     };
 
     /// The workspace of A* and Lazy Theta* (a class, so the public headers can declare it).

@@ -17,10 +17,12 @@
 // - In 3D, diagonal steps do not jump by default (see setDiagonalJumps()).
 // - A cell reached with equal cost from several directions keeps all of them and expands each, so
 //   the tie between parents never loses the canonical path.
-// - No allocation per node: per-cell records sized to the grid (24 bytes a cell, g, parent and
-//   the directions a cell was reached by in one record so that a relaxation costs one cache miss:
-//   about 2.1 GB for an 896 x 390 x 255 Warframe map, on huge pages where Linux allows), reset
-//   lazily by a generation counter, and a binary heap in a reused vector.
+// - No allocation per node. In 2D the records (g, parent and the directions a cell was reached by,
+//   24 bytes in one record so that a relaxation costs one cache miss) are an array sized to the
+//   grid, reset lazily by a generation counter. In 3D they are a hash table keyed by cell that
+//   grows with the cells a query touches and keeps its capacity across queries: JPS touches a few
+//   thousand cells of a Warframe map's 89 million, and an array for all of them (2.1 GB) made
+//   each record a cache and TLB miss. The open list is a binary heap in a reused vector.
 // - In 2D, jumps can be precomputed per grid (setPrecomputedJumps(), JPS+) for many queries on
 //   one static grid. In 3D the successor sets are cached per occupancy pattern around a node,
 //   so the cache grows with the patterns a map contains, not with the nodes searched.

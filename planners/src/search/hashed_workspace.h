@@ -1,0 +1,105 @@
+#pragma once
+// The per-cell search records of search_workspace.h in an open-addressing hash table keyed by
+// cell index, for searches that touch few cells of a large grid (JPS). A dense array has a record
+// for every cell: 2.1 GB for a Warframe map, where JPS touches a few thousand cells, each a cache
+// and TLB miss far from the last. Here the records of one query sit together, in a table that
+// grows with the cells touched (load at most one half) and keeps its capacity across queries. A
+// slot belongs to the current query only when its stamp matches, so starting a query is O(1) and
+// no slot is ever deleted within one (linear probing needs no tombstones).
+//
+// node() may insert and so move every record: a reference to a record is valid until the next
+// node() call.
+
+#include "search_workspace.h"
+
+#include <bit>
+
+namespace aoctomap::search_detail
+{
+    template <typename Payload>
+    class HashedSearchWorkspace : public RecordStates, public OpenList
+    {
+    public:
+        using Record = BasicNodeRecord<Payload>;
+
+        /// Prepares for a query on a grid of `cells` cells.
+        void begin(std::size_t cells)
+        {
+            if (cells >= std::numeric_limits<std::uint32_t>::max())
+                throw InvalidArgument("grid of " + std::to_string(cells) + " cells is too large to search (limit 2^32 - 1)");
+            if (slots_.empty())
+                resize(kInitialSlots);
+            if (nextGeneration())
+                std::fill(slots_.begin(), slots_.end(), Slot{});
+            used_ = 0;
+            clear();
+        }
+
+        /// The record of `index`; a cell not yet touched in this query gets one that is not seen().
+        Record &node(std::uint32_t index)
+        {
+            std::size_t at = home(index);
+            while (slots_[at].stamp == generation_)
+            {
+                if (slots_[at].key == index)
+                    return slots_[at].record;
+                at = (at + 1) & mask_;
+            }
+            if (2 * (used_ + 1) > slots_.size())
+            {
+                resize(2 * slots_.size());
+                return node(index);  // one level deep: the table now has room
+            }
+            ++used_;
+            slots_[at] = Slot{index, generation_, Record{}};
+            return slots_[at].record;
+        }
+
+        void prefetch(std::uint32_t index) const { __builtin_prefetch(&slots_[home(index)]); }
+
+        template <typename Grid, typename Cell>
+        void parentChain(const Grid &grid, std::uint32_t start, std::uint32_t goal, std::vector<Cell> &out)
+        {
+            chainParents(*this, grid, start, goal, out);
+        }
+
+    private:
+        static constexpr std::size_t kInitialSlots = 1u << 12;
+
+        struct Slot
+        {
+            std::uint32_t key = 0;
+            /// The query the slot belongs to; 0 is no query's (generations start at 1).
+            std::uint32_t stamp = 0;
+            Record record{};
+        };
+
+        std::size_t home(std::uint32_t index) const
+        {
+            // Fibonacci hashing: neighbouring cells land far apart, so runs stay short.
+            return static_cast<std::size_t>((index * 0x9E3779B97F4A7C15ULL) >> shift_);
+        }
+
+        void resize(std::size_t count)
+        {
+            Slots old = std::move(slots_);
+            slots_.assign(count, Slot{});
+            mask_ = count - 1;
+            shift_ = 64 - std::countr_zero(count);
+            for (const Slot &slot : old)
+                if (slot.stamp == generation_ && generation_ != 0)
+                {
+                    std::size_t at = home(slot.key);
+                    while (slots_[at].stamp == generation_)
+                        at = (at + 1) & mask_;
+                    slots_[at] = slot;
+                }
+        }
+
+        using Slots = std::vector<Slot, detail::HugePageAllocator<Slot>>;
+        Slots slots_;
+        std::size_t mask_ = 0;
+        int shift_ = 64;
+        std::size_t used_ = 0;
+    };
+}  // namespace aoctomap::search_detail
