@@ -74,6 +74,7 @@ namespace aoctomap
     {
         if (!inside(cell))
             return;
+        stamp_.changed();
         const std::size_t bit = bitIndex(cell);
         const std::uint64_t mask = std::uint64_t{1} << (bit & 63);
         if (value)
@@ -116,6 +117,7 @@ namespace aoctomap
     template <int D>
     void OccupancyGrid<D>::fillBox(Cell lo, Cell hi, bool value)
     {
+        stamp_.changed();
         forEachWordIn(lo, hi, [&](std::size_t word, std::uint64_t mask) {
             words_[word] = value ? words_[word] | mask : words_[word] & ~mask;
         });
@@ -185,6 +187,7 @@ namespace aoctomap
     {
         if (dims_ != other.dims_ || cellSize_ != other.cellSize_ || origin_ != other.origin_)
             throw InvalidArgument("OccupancyGrid |=: the grids differ in dims, cell size or origin");
+        stamp_.changed();
         for (std::size_t w = 0; w < words_.size(); ++w)
             words_[w] |= other.words_[w];
         return *this;

@@ -65,3 +65,53 @@ TEST(OccupancyGrid, RejectsBadSizes)
     EXPECT_THROW(OccupancyGrid<2>({3, 3}, std::nan(""), Eigen::Vector2d::Zero()), InvalidArgument);
     EXPECT_THROW(OccupancyGrid<3>({100000, 100000, 100000}, 1.0, Eigen::Vector3d::Zero()), InvalidArgument);
 }
+
+TEST(OccupancyGrid, ContentStampChangesWithTheContents)
+{
+    OccupancyGrid<3> grid({70, 5, 4}, 1.0, Eigen::Vector3d::Zero());
+    const OccupancyGrid<3> untouched({70, 5, 4}, 1.0, Eigen::Vector3d::Zero());
+    // Each grid names its own contents, even when they are equal.
+    EXPECT_NE(grid.contentStamp(), untouched.contentStamp());
+    ContentStamp last = grid.contentStamp();
+    const auto expectChanged = [&](const char *what)
+    {
+        EXPECT_NE(grid.contentStamp(), last) << what;
+        last = grid.contentStamp();
+    };
+    EXPECT_TRUE(grid.occupied({-1, 0, 0}));  // reads change nothing
+    (void)grid.anyOccupiedIn({0, 0, 0}, {69, 4, 3});
+    EXPECT_EQ(grid.contentStamp(), last);
+    grid.setOccupied({3, 2, 1});
+    expectChanged("setOccupied");
+    grid.setOccupied({3, 2, 1}, false);
+    expectChanged("setOccupied(false)");
+    grid.fillBox({0, 0, 0}, {2, 2, 2});
+    expectChanged("fillBox");
+    grid.markCellsWithin(Eigen::Vector3d(10.5, 2.5, 2.5), 0.3);
+    expectChanged("markCellsWithin");
+    grid |= untouched;
+    expectChanged("|=");
+    grid.mutableRowWords({0, 1, 1})[0] = 0;
+    expectChanged("mutableRowWords");
+
+    // A copy has equal contents but a stamp of its own, so a change to one never leaves the
+    // other's stamp naming stale contents.
+    OccupancyGrid<3> copy = grid;
+    EXPECT_TRUE(copy == grid);
+    EXPECT_NE(copy.contentStamp(), grid.contentStamp());
+    const ContentStamp copyStamp = copy.contentStamp();
+    copy = untouched;
+    EXPECT_NE(copy.contentStamp(), copyStamp);
+    // Moves: neither side keeps the stamp of the contents before.
+    const ContentStamp before = grid.contentStamp();
+    OccupancyGrid<3> moved = std::move(grid);
+    EXPECT_NE(moved.contentStamp(), before);
+    EXPECT_NE(grid.contentStamp(), before);
+    OccupancyGrid<3> target({2, 2, 2}, 1.0, Eigen::Vector3d::Zero());
+    const ContentStamp targetBefore = target.contentStamp();
+    const ContentStamp movedBefore = moved.contentStamp();
+    target = std::move(moved);
+    EXPECT_NE(target.contentStamp(), targetBefore);
+    EXPECT_NE(target.contentStamp(), movedBefore);
+    EXPECT_NE(moved.contentStamp(), movedBefore);
+}

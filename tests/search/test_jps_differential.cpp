@@ -47,12 +47,15 @@ namespace
         other.setDiagonalJumps(!jps.getDiagonalJumps());
         other.setMaxJump(D == 2 ? 3 : 0);
         JumpPointSearch<D> precomputed;
-        JumpPointSearch<D> cellByCell;
         if constexpr (D == 2)
-        {
             precomputed.setPrecomputedJumps(true);
-            cellByCell.setTransposedCopy(false);
-        }
+        // Jumps along y (and z) cell by cell instead of on the swapped copies: unlimited, they must
+        // find the very same jump points; in 3D also with the default limit of 4 steps.
+        JumpPointSearch<D> cellByCell;
+        cellByCell.setTransposedCopy(false);
+        cellByCell.setMaxJump(0);
+        JumpPointSearch<D> limited;
+        limited.setTransposedCopy(false);
         std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
         int found = 0;
         for (int q = 0; q < queries; ++q)
@@ -91,11 +94,14 @@ namespace
                 EXPECT_EQ(plus.expanded, fast.expanded);
                 EXPECT_EQ(precomputed.jumpPoints(), jps.jumpPoints());
                 expectPathMatches<D>(grid, plus, start, goal, "JPS (precomputed jumps)");
-                const SearchResult<D> scanned = cellByCell.search(grid, start, goal);
-                EXPECT_NEAR(scanned.cost, reference.cost, 1e-9);
-                EXPECT_EQ(scanned.expanded, fast.expanded);
-                EXPECT_EQ(cellByCell.jumpPoints(), jps.jumpPoints());
             }
+            const SearchResult<D> scanned = cellByCell.search(grid, start, goal);
+            EXPECT_NEAR(scanned.cost, reference.cost, 1e-9);
+            EXPECT_EQ(scanned.expanded, fast.expanded);
+            EXPECT_EQ(cellByCell.jumpPoints(), jps.jumpPoints());
+            const SearchResult<D> shortJumps = limited.search(grid, start, goal);
+            EXPECT_NEAR(shortJumps.cost, reference.cost, 1e-9);
+            expectPathMatches<D>(grid, shortJumps, start, goal, "JPS (cell by cell, jump limit)");
         }
         return found;
     }
@@ -218,6 +224,60 @@ TEST(JpsDifferential, PrecomputedJumpsFollowGridChanges)
         }
     }
     EXPECT_GT(compared, 150);
+}
+
+TEST(JpsDifferential, SwappedCopiesFollowGridChanges3D)
+{
+    // One 3D searcher over a grid changed between rounds (cell writes, a box, a copy assigned
+    // over it, a grid of another size): the swapped copies must follow, never be reused stale.
+    std::mt19937 rng(11);
+    JumpPointSearch<3> jps;
+    AStar<3> astar;
+    OccupancyGrid<3> grid = test::randomGrid<3>({20, 17, 12}, 0.2, rng);
+    const OccupancyGrid<3> other = test::randomGrid<3>({20, 17, 12}, 0.3, rng);
+    int compared = 0;
+    for (int round = 0; round < 24; ++round)
+    {
+        if (round == 8)
+            grid = other;
+        else if (round == 16)
+            grid = test::randomGrid<3>({13, 22, 9}, 0.25, rng);
+        auto cells = test::freeCells(grid);
+        std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
+        if (round % 4 == 3)
+        {
+            const auto corner = cells[pick(rng)];
+            grid.fillBox(corner, {corner[0] + 2, corner[1] + 2, corner[2] + 2});
+        }
+        else
+        {
+            // Block some free cells and free as many random ones, so routes open and close.
+            std::uniform_int_distribution<int> coordinate(0, 1 << 20);
+            for (int k = 0; k < 60; ++k)
+            {
+                grid.setOccupied(cells[pick(rng)]);
+                const auto dims = grid.dims();
+                grid.setOccupied({coordinate(rng) % dims[0], coordinate(rng) % dims[1], coordinate(rng) % dims[2]}, false);
+            }
+        }
+        cells = test::freeCells(grid);
+        std::uniform_int_distribution<std::size_t> pickFree(0, cells.size() - 1);
+        for (int q = 0; q < 8; ++q)
+        {
+            const auto start = cells[pickFree(rng)];
+            const auto goal = cells[pickFree(rng)];
+            const SearchResult<3> reference = astar.search(grid, start, goal);
+            const SearchResult<3> fast = jps.search(grid, start, goal);
+            ASSERT_EQ(fast.status, reference.status) << "round " << round << " query " << q;
+            if (!reference.found())
+                continue;
+            ++compared;
+            EXPECT_NEAR(fast.cost, reference.cost, 1e-9) << "round " << round << " query " << q;
+            std::string reason;
+            EXPECT_TRUE(pathValid<3>(grid, fast.path, &reason)) << reason;
+        }
+    }
+    EXPECT_GT(compared, 100);
 }
 
 TEST(JpsDifferential, PrecomputedJumpsAre2DOnly)

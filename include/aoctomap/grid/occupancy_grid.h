@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +16,52 @@
 
 namespace aoctomap
 {
+    /// Names a grid's contents: two stamps are equal only if the grids' contents are equal (the
+    /// same grid object, unchanged in between). For caches derived from a grid (a searcher's
+    /// transposed copies) that must not compare the whole grid on every query.
+    struct ContentStamp
+    {
+        /// Unique per grid object: drawn afresh when a grid is made, copied or moved.
+        std::uint64_t owner = 0;
+        /// Counts the grid's changes.
+        std::uint64_t revision = 0;
+        bool operator==(const ContentStamp &) const = default;
+    };
+
+    namespace detail
+    {
+        /// The stamp as a member: copies and moves take a fresh owner (for both sides of a move),
+        /// so a stamp never outlives the contents it named.
+        class StampKeeper
+        {
+        public:
+            StampKeeper() : stamp_{freshOwner(), 0} {}
+            StampKeeper(const StampKeeper &) : StampKeeper() {}
+            StampKeeper(StampKeeper &&other) noexcept : StampKeeper() { other.stamp_.owner = freshOwner(); }
+            StampKeeper &operator=(const StampKeeper &)
+            {
+                stamp_ = {freshOwner(), 0};
+                return *this;
+            }
+            StampKeeper &operator=(StampKeeper &&other) noexcept
+            {
+                stamp_ = {freshOwner(), 0};
+                other.stamp_.owner = freshOwner();
+                return *this;
+            }
+            void changed() { ++stamp_.revision; }
+            const ContentStamp &stamp() const { return stamp_; }
+
+        private:
+            static std::uint64_t freshOwner()
+            {
+                static std::atomic<std::uint64_t> next{1};
+                return next.fetch_add(1, std::memory_order_relaxed);
+            }
+            ContentStamp stamp_;
+        };
+    }  // namespace detail
+
     template <int D>
     class OccupancyGrid
     {
@@ -70,8 +117,16 @@ namespace aoctomap
         const std::uint64_t *rowWords(const Cell &cellInRow) const { return words_.data() + rowOffset(cellInRow); }
         /// For bulk writers (a transposed copy): the caller keeps the bits past the row's last
         /// cell set, as the constructor leaves them (padding reads as occupied).
-        std::uint64_t *mutableRowWords(const Cell &cellInRow) { return words_.data() + rowOffset(cellInRow); }
+        /// Counts as a change of the contents; writes through the pointer after a search has read
+        /// the grid need another call.
+        std::uint64_t *mutableRowWords(const Cell &cellInRow)
+        {
+            stamp_.changed();
+            return words_.data() + rowOffset(cellInRow);
+        }
         const std::vector<std::uint64_t> &words() const { return words_; }
+        /// Changes whenever the contents may have changed (see ContentStamp).
+        const ContentStamp &contentStamp() const { return stamp_.stamp(); }
 
         /// Linear index of a cell, x fastest (for per-cell arrays of searchers): 0 .. cellCount()-1.
         std::size_t linearIndex(const Cell &cell) const
@@ -175,6 +230,7 @@ namespace aoctomap
         Vector origin_ = Vector::Zero();
         std::size_t wordsPerRow_ = 0;
         std::vector<std::uint64_t> words_;
+        detail::StampKeeper stamp_;
     };
 
     extern template class OccupancyGrid<2>;

@@ -64,8 +64,7 @@ namespace aoctomap
         void prepare(const OccupancyGrid<D> &grid)
         {
             ws_.begin(grid.cellCount());
-            if constexpr (D == 2)
-                updateCaches(grid);
+            updateCaches(grid);
         }
 
     private:
@@ -78,9 +77,9 @@ namespace aoctomap
         bool jump(Cell &n, int code, int &steps);
         bool jumpFace(Cell &n, int code, int &steps);
         bool jumpDiagonal(Cell &n, int code, int &steps);
-        bool jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps);
+        bool jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps, int axis);
         void updateCaches(const OccupancyGrid<D> &grid);
-        void rebuildTransposed(const OccupancyGrid<D> &grid);
+        void rebuildSwapped(const OccupancyGrid<D> &grid);
         std::uint32_t crossSection(const Cell &n, int axis) const;
 
         bool atGoal(const Cell &n) const
@@ -91,8 +90,8 @@ namespace aoctomap
             return same;
         }
 
-        static constexpr int kEast = Dirs::kCentre + 1;
-        static constexpr int kWest = Dirs::kCentre - 1;
+        /// The code of the unit step +1 along each axis, less the centre's.
+        static constexpr std::array<int, 3> kAxisStride{1, 3, 9};
         /// A jump's end: the cell, the direction that reached it, its g and linear index.
         struct Successor
         {
@@ -122,7 +121,9 @@ namespace aoctomap
         std::vector<std::uint16_t> table2_;
         /// 2D only: the grid with x and y swapped, the jump tables when precomputed_ asks for
         /// them, and the words both were made from.
-        OccupancyGrid<D> transposed_;
+        /// swapped_[a - 1]: the grid with x and axis a swapped, so that jumps along y (and z)
+        /// scan 64 cells a word as jumps along x do.
+        std::array<OccupancyGrid<D>, D - 1> swapped_;
         search_detail::JumpTables tables_;
         /// Whether each cache holds cachedFrom_'s contents (each is built only when first wanted).
         bool transposedBuilt_ = false;
@@ -130,6 +131,9 @@ namespace aoctomap
         bool useTables_ = false;
         std::vector<std::uint64_t> cachedFrom_;
         Cell cachedDims_{};
+        /// 3D: the stamp of the grid the swapped copies were made from (a Warframe map's 11 MB
+        /// are too many to compare on every query, as 2D compares cachedFrom_).
+        ContentStamp cachedStamp_{};
         std::array<std::unordered_map<std::uint64_t, std::uint32_t>, Dirs::kCount> cache3_;
     };
 
@@ -226,7 +230,8 @@ namespace aoctomap
     }
 
     template <int D>
-    bool JumpPointSearch<D>::Impl::jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps)
+    bool JumpPointSearch<D>::Impl::jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps,
+                                           int axis)
     {
         // Bit j of each word is the cell j places ahead. A cell can only have a forced neighbour
         // where a cell beside the node is free and the one behind it, beside the parent, is
@@ -251,8 +256,8 @@ namespace aoctomap
                 laterals[count++] = rowOf<D>(grid, rowCell);
             }
         bool goalInRow = true;
-        for (int axis = 1; axis < D; ++axis)
-            goalInRow &= goal[axis] == n[axis];
+        for (int other = 1; other < D; ++other)
+            goalInRow &= goal[other] == n[other];
         const long start = n[0];
         long x = n[0];
         while (true)
@@ -278,9 +283,16 @@ namespace aoctomap
                 return false;
             x = base + j;
             n[0] = static_cast<int>(x);
-            // In 2D the candidate test is the forced-neighbour rule itself (and `grid` may be the
-            // transposed copy, which hasForced() does not know).
-            if (D == 2 || ((goalBit >> j) & 1u) || hasForced(n, dx > 0 ? kEast : kWest))
+            // In 2D the candidate test is the forced-neighbour rule itself. In 3D hasForced()
+            // decides, on the grid itself: `grid` may be a swapped copy, whose x is `axis`.
+            bool stops = D == 2 || ((goalBit >> j) & 1u);
+            if (!stops)
+            {
+                Cell original = n;
+                std::swap(original[0], original[axis]);
+                stops = hasForced(original, Dirs::kCentre + dx * kAxisStride[axis]);
+            }
+            if (stops)
             {
                 steps += static_cast<int>(std::labs(x - start));
                 return true;
@@ -316,45 +328,65 @@ namespace aoctomap
             }
             if (wantTransposed && !transposedBuilt_)
             {
-                rebuildTransposed(grid);
+                rebuildSwapped(grid);
                 transposedBuilt_ = true;
             }
         }
         else
-            (void)grid;
+        {
+            if (!transposedCopy_ || (transposedBuilt_ && cachedStamp_ == grid.contentStamp()))
+                return;
+            rebuildSwapped(grid);
+            cachedStamp_ = grid.contentStamp();
+            transposedBuilt_ = true;
+        }
     }
 
     template <int D>
-    void JumpPointSearch<D>::Impl::rebuildTransposed(const OccupancyGrid<D> &grid)
+    void JumpPointSearch<D>::Impl::rebuildSwapped(const OccupancyGrid<D> &grid)
     {
-        if constexpr (D == 2)
+        const Cell dims = grid.dims();
+        for (int axis = 1; axis < D; ++axis)
         {
-            const Cell dims = grid.dims();
+            OccupancyGrid<D> &swapped = swapped_[axis - 1];
+            Cell swappedDims = dims;
+            std::swap(swappedDims[0], swappedDims[axis]);
             // Every word is written below, so a copy of the same shape is reused: a new one would
             // be fresh pages (the fine grid of a 200 m map is 145 KB), faulted in on every query.
-            if (transposed_.dims() != Cell{dims[1], dims[0]})
-                transposed_ = OccupancyGrid<D>({dims[1], dims[0]}, 1.0, OccupancyGrid<D>::Vector::Zero());
+            if (swapped.dims() != swappedDims)
+                swapped = OccupancyGrid<D>(swappedDims, 1.0, OccupancyGrid<D>::Vector::Zero());
+            // In 3D the axis left alone; each of its planes is transposed on its own.
+            const int other = D == 3 ? 3 - axis : 0;
+            const int planes = D == 3 ? dims[other] : 1;
             std::array<std::uint64_t, 64> block;
-            for (int y0 = 0; y0 < dims[1]; y0 += 64)
-                for (std::size_t w = 0; w < grid.wordsPerRow(); ++w)
-                {
-                    // Rows past the grid give the transposed rows their padding, which reads as
-                    // occupied (OccupancyGrid's convention, which stops the word scans).
-                    for (int i = 0; i < 64; ++i)
-                        block[i] = y0 + i < dims[1] ? grid.rowWords({0, y0 + i})[w] : ~std::uint64_t{0};
-                    transposeBits(block);
-                    // Row x of the transposed grid, word y0 / 64: column x of the block.
-                    for (int j = 0; j < 64; ++j)
+            Cell row{};
+            for (int plane = 0; plane < planes; ++plane)
+            {
+                if constexpr (D == 3)
+                    row[other] = plane;
+                for (int a0 = 0; a0 < dims[axis]; a0 += 64)
+                    for (std::size_t w = 0; w < grid.wordsPerRow(); ++w)
                     {
-                        const int x = static_cast<int>(w * 64) + j;
-                        if (x >= dims[0])
-                            break;
-                        transposed_.mutableRowWords({0, x})[y0 / 64] = block[j];
+                        // Rows past the grid give the swapped rows their padding, which reads as
+                        // occupied (OccupancyGrid's convention, which stops the word scans).
+                        for (int i = 0; i < 64; ++i)
+                        {
+                            row[axis] = a0 + i;
+                            block[i] = a0 + i < dims[axis] ? grid.rowWords(row)[w] : ~std::uint64_t{0};
+                        }
+                        transposeBits(block);
+                        // Column x of the block is word a0 / 64 of the swapped row at x.
+                        for (int j = 0; j < 64; ++j)
+                        {
+                            const int x = static_cast<int>(w * 64) + j;
+                            if (x >= dims[0])
+                                break;
+                            row[axis] = x;
+                            swapped.mutableRowWords(row)[a0 / 64] = block[j];
+                        }
                     }
-                }
+            }
         }
-        else
-            (void)grid;
     }
 
     template <int D>
@@ -399,22 +431,22 @@ namespace aoctomap
     {
         const Cell &d = dirs_.offset[code];
         if (d[0] != 0)
-            return jumpRow(*grid_, goal_, n, d[0], steps);
-        if constexpr (D == 2)
-        {
-            // Vertical jumps scan the transposed grid, a word at a time like horizontal ones
-            // (without the copy, cell by cell as in 3D below).
-            if (transposedCopy_)
-            {
-                Cell t{n[1], n[0]};
-                const Cell transposedGoal{goal_[1], goal_[0]};
-                if (!jumpRow(transposed_, transposedGoal, t, d[1], steps))
-                    return false;
-                n = {t[1], t[0]};
-                return true;
-            }
-        }
+            return jumpRow(*grid_, goal_, n, d[0], steps, 0);
         const int axis = d[1] != 0 ? 1 : 2;
+        if (transposedCopy_)
+        {
+            // Along the swapped copy's x, a word at a time like a jump along x.
+            Cell t = n;
+            std::swap(t[0], t[axis]);
+            Cell swappedGoal = goal_;
+            std::swap(swappedGoal[0], swappedGoal[axis]);
+            if (!jumpRow(swapped_[axis - 1], swappedGoal, t, d[axis], steps, axis))
+                return false;
+            std::swap(t[0], t[axis]);
+            n = t;
+            return true;
+        }
+        // Without the copies, cell by cell:
         constexpr std::uint32_t centre = D == 2 ? 2u : 16u;
         // Same necessary condition as in jumpRow, on the cross-sections of parent and node.
         std::uint32_t previous = crossSection(n, axis);
@@ -510,8 +542,7 @@ namespace aoctomap
         }
         grid_ = &grid;
         goal_ = goal;
-        if constexpr (D == 2)
-            updateCaches(grid);
+        updateCaches(grid);
         ws_.begin(grid.cellCount());
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));

@@ -13,7 +13,7 @@
 // - Jumps along x test 64 cells per word (block-based jumping, Harabor & Grastien 2014); in 3D
 //   the word test is a necessary condition for a forced neighbour, confirmed cell by cell. In 2D
 //   vertical jumps do the same on a transposed copy of the grid, kept per searcher and rebuilt
-//   when the grid's contents change.
+//   when the grid's contents change; in 3D jumps along y and z do the same on two swapped copies.
 // - In 3D, diagonal steps do not jump by default (see setDiagonalJumps()).
 // - A cell reached with equal cost from several directions keeps all of them and expands each, so
 //   the tie between parents never loses the canonical path.
@@ -57,11 +57,12 @@ namespace aoctomap
         void setDiagonalJumps(bool jump);
         bool getDiagonalJumps() const;
 
-        /// Longest straight jump along y or z in 3D (axes whose cells are not scanned a word at
-        /// a time; in 2D every straight jump is a word scan and this has no effect) before the cell reached becomes a node anyway; 0 = unlimited. Optimality is
-        /// unaffected. In open 3D space most such jumps run to a far wall and find nothing; a
-        /// short limit leaves that work to the open list, where it is only done if the node's f
-        /// comes up. Default 4 (measured on the Warframe maps).
+        /// Longest jump along y or z, in cells, when those jumps go cell by cell (transposed copy
+        /// off, below; with the copies every straight jump is a word scan and this has no effect)
+        /// before the cell reached becomes a node anyway; 0 = unlimited. Optimality is
+        /// unaffected. Cell by cell, in open 3D space most such jumps run to a far wall and find
+        /// nothing; a short limit leaves that work to the open list, where it is only done if the
+        /// node's f comes up. Default 0 in 2D, 4 in 3D (measured on the Warframe maps).
         void setMaxJump(int steps);
         int getMaxJump() const;
 
@@ -75,11 +76,14 @@ namespace aoctomap
         void setPrecomputedJumps(bool precompute);
         bool getPrecomputedJumps() const;
 
-        /// 2D: whether vertical jumps scan a transposed copy of the grid 64 cells a word (true,
-        /// the default) or go cell by cell. The copy is rebuilt, after a comparison and a copy of
-        /// the grid's words, whenever the contents change; for a grid redrawn before every search
-        /// whose free space is narrow (the planner's polish corridor) cell-by-cell is cheaper.
-        /// No effect in 3D. Optimality is unaffected.
+        /// Whether jumps along y (and z) scan copies of the grid with x and that axis swapped, 64
+        /// cells a word like jumps along x (true, the default), or go cell by cell. Both find the
+        /// same jump points when the cell-by-cell jumps are unlimited. The copies are rebuilt when
+        /// the contents change: in 2D after comparing the grid's words with those the copy was
+        /// made from; in 3D (two copies, 2 x 11 MB for a Warframe map, built in about 0.1 s) when
+        /// the grid's contentStamp() differs, since comparing would cost a query's time. For a
+        /// grid redrawn before every search whose free space is narrow (the planner's 2D polish
+        /// corridor) cell-by-cell is cheaper. Optimality is unaffected.
         void setTransposedCopy(bool keep);
         bool getTransposedCopy() const;
 
