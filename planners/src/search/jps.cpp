@@ -260,28 +260,47 @@ namespace aoctomap
             goalInRow &= goal[other] == n[other];
         const long start = n[0];
         long x = n[0];
+        // Each lateral row's cell at x (bit 0), the predecessor on the ray of the first cell the
+        // next word examines: with it, the word of predecessors is the word itself shifted by one,
+        // so a lateral costs one load per word, not two.
+        std::array<std::uint64_t, kLaterals> atX{};
+        for (int k = 0; k < kLaterals; ++k)
+            atX[k] = loadBits(laterals[k], wpr, x) & 1u;
+        std::array<std::uint64_t, kLaterals> words{};
         while (true)
         {
-            // Cells base .. base + 63 are examined; `behind` is each one's predecessor on the ray.
+            // Cells base .. base + 63 are examined (bit j: cell base + j); x lies just outside,
+            // behind the first of them on the ray.
             const long base = dx > 0 ? x + 1 : x - 64;
-            const long behind = dx > 0 ? x : x - 63;
             const std::uint64_t blocked = loadBits(row, wpr, base);
             std::uint64_t candidate = 0;
-            for (const std::uint64_t *lateral : laterals)
-                candidate |= loadBits(lateral, wpr, behind) & ~loadBits(lateral, wpr, base);
+            for (int k = 0; k < kLaterals; ++k)
+            {
+                words[k] = loadBits(laterals[k], wpr, base);
+                const std::uint64_t behind = dx > 0 ? (words[k] << 1) | atX[k] : (words[k] >> 1) | (atX[k] << 63);
+                candidate |= behind & ~words[k];
+            }
+            // The next word starts behind a cell of this one (x + 64 is base + 63 going east,
+            // x - 64 is base going west; a candidate that is not a jump point is base + j).
+            const auto advance = [&](long next)
+            {
+                x = next;
+                for (int k = 0; k < kLaterals; ++k)
+                    atX[k] = (words[k] >> (x - base)) & 1u;
+            };
             std::uint64_t goalBit = 0;
             if (goalInRow && goal[0] >= base && goal[0] < base + 64)
                 goalBit = std::uint64_t{1} << (goal[0] - base);
             const std::uint64_t stop = blocked | candidate | goalBit;
             if (stop == 0)
             {
-                x += dx > 0 ? 64 : -64;
+                advance(dx > 0 ? x + 64 : x - 64);
                 continue;
             }
             const int j = dx > 0 ? std::countr_zero(stop) : 63 - std::countl_zero(stop);
             if ((blocked >> j) & 1u)
                 return false;
-            x = base + j;
+            advance(base + j);
             n[0] = static_cast<int>(x);
             // In 2D the candidate test is the forced-neighbour rule itself. In 3D hasForced()
             // decides, on the grid itself: `grid` may be a swapped copy, whose x is `axis`.
