@@ -1,5 +1,5 @@
-// bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--every2d K] [--every3d K]
-//                   [--families F,F,...]
+// bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--png PATH] [--every2d K]
+//                   [--every3d K] [--families F,F,...]
 //
 // JPS against the project's own A* on the Moving AI maps (DESIGN.md section 4, "JPS is optimal
 // and fast"): per family (dao, bg512, room, maze, random, street, warframe 3D, and the small
@@ -8,11 +8,14 @@
 // In 2D it also times JPS with precomputed jumps (JPS+): its median, its speedup over A*, and
 // the median per map of the time to build the tables, which the query times leave out.
 // Each planner runs all of a map's queries in one pass (so none runs in the cache state another
-// left) and reuses its workspace across them; one untimed query first pays for allocating it. The table goes to stdout, progress to stderr.
+// left) and reuses its workspace across them; one untimed query first pays for allocating it.
+// The table goes to stdout, progress to stderr; --png draws each family's median speedup against
+// the problem's size (A*'s expansions).
 
 #include "aoctomap/search/astar.h"
 #include "aoctomap/search/jps.h"
 #include "aoctomap/search/movingai_grid.h"
+#include "aoctomap/render/line_plot.h"
 
 #include "bench_common.h"
 
@@ -105,6 +108,39 @@ namespace
                  });
     }
 
+    /// Per family, the median of A* time / JPS time over the queries of each half decade of A*
+    /// expansions (buckets of fewer than 5 queries left out), both axes in log10.
+    void drawSpeedups(const std::vector<Query> &queries, const std::vector<std::string> &families, const std::string &path)
+    {
+        const Rgb colours[] = {{30, 90, 220}, {220, 90, 30}, {40, 160, 60},   {170, 50, 170},
+                               {200, 40, 40}, {0, 150, 160}, {120, 120, 120}, {0, 0, 0}};
+        std::vector<PlotSeries> series;
+        for (std::size_t f = 0; f < families.size(); ++f)
+        {
+            std::map<int, std::vector<double>> buckets;
+            for (const Query &q : queries)
+                if (q.family == families[f] && q.astarExpanded > 0 && q.jpsUs > 0)
+                    buckets[static_cast<int>(std::floor(2 * std::log10(static_cast<double>(q.astarExpanded))))].push_back(
+                        q.astarUs / q.jpsUs);
+            PlotSeries s{families[f], colours[f % 8], {}, {}};
+            for (const auto &[bucket, ratios] : buckets)
+                if (ratios.size() >= 5)
+                {
+                    s.x.push_back(0.5 * bucket + 0.25);
+                    s.y.push_back(std::log10(bench::median(ratios)));
+                }
+            if (!s.x.empty())
+                series.push_back(s);
+        }
+        Image image(900, 560);
+        LinePlotOptions options;
+        options.title = "JPS speedup over A* by problem size (median per half decade; 1 = 10x)";
+        options.xLabel = "log10(A* expanded nodes)";
+        options.yLabel = "log10(A* time / JPS time)";
+        drawLinePlot(image, 0, 0, 900, 560, options, series);
+        image.writePng(path);
+    }
+
     /// The 2D families (directories under movingai2d), then the two 3D ones as --families names them.
     const std::array<std::string, 8> kFamilyNames{"dao", "bg512", "room", "maze", "random", "street", "warframe3d", "simple3d"};
 
@@ -121,6 +157,7 @@ int main(int argc, char **argv)
     std::string data = AOCTOMAP_DATA_DIR;
     std::string csvPath = "bench_grid_search.csv";
     std::string queriesCsvPath;
+    std::string pngPath;
     std::size_t every2d = 1;
     std::size_t every3d = 200;
     std::vector<std::string> families;
@@ -135,6 +172,8 @@ int main(int argc, char **argv)
                 csvPath = argValue(i, argc, argv);
             else if (arg == "--queries-csv")
                 queriesCsvPath = argValue(i, argc, argv);
+            else if (arg == "--png")
+                pngPath = argValue(i, argc, argv);
             else if (arg == "--every2d")
                 every2d = std::stoul(argValue(i, argc, argv));
             else if (arg == "--every3d")
@@ -163,7 +202,7 @@ int main(int argc, char **argv)
     catch (const std::exception &e)
     {
         std::cerr << "bench_grid_search: " << e.what()
-                  << "\nusage: bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--every2d K] [--every3d K]"
+                  << "\nusage: bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--png PATH] [--every2d K] [--every3d K]"
                      " [--families F,F,...]\n";
         return 2;
     }
@@ -289,5 +328,7 @@ int main(int argc, char **argv)
                 << q.astarLength << "," << q.jpsUs << "," << q.astarUs << "," << q.jpsExpanded << "," << q.astarExpanded
                 << "," << q.plusLength << "," << q.plusUs << "\n";
     }
+    if (!pngPath.empty())
+        drawSpeedups(queries, order, pngPath);
     return 0;
 }

@@ -105,7 +105,7 @@ namespace aoctomap::search_detail
             return record.state == 2 * generation_ + 1;
         }
         template <typename Record>
-        void open(Record &record, double g, std::uint32_t parent)
+        void open(Record &record, double g, std::uint32_t parent) const
         {
             record.g = g;
             record.parent = parent;
