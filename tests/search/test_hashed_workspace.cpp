@@ -36,7 +36,7 @@ TEST(HashedWorkspace, RecordsSurviveGrowthAndMatchAMap)
             auto &record = ws.node(cell);
             if (!ws.seen(record))
             {
-                ws.open(record, 0.5 * i, cell ^ 1u);
+                ws.open(record, cell, 0.5 * i, cell ^ 1u, 0.0);
                 record.payload.tag = static_cast<std::uint32_t>(i);
                 expected[cell] = static_cast<std::uint32_t>(i);
             }
@@ -62,7 +62,7 @@ TEST(HashedWorkspace, ANewQuerySeesNoRecordOfTheLast)
     for (std::uint32_t cell = 0; cell < 100; ++cell)
     {
         auto &record = ws.node(cell);
-        ws.open(record, cell, cell);
+        ws.open(record, cell, cell, cell, 0.0);
         ws.close(record);
         EXPECT_TRUE(ws.closed(ws.node(cell)));
     }
@@ -84,7 +84,7 @@ TEST(HashedWorkspace, ParentChainFollowsTheRecords)
     ws.begin(1000);
     // 900 <- 600 <- 300 <- 0: the chain from the start (0) to the goal (900).
     for (std::uint32_t cell = 0; cell <= 900; cell += 300)
-        ws.open(ws.node(cell), cell, cell == 0 ? 0 : cell - 300);
+        ws.open(ws.node(cell), cell, cell, cell == 0 ? 0 : cell - 300, 0.0);
     std::vector<std::array<int, 1>> chain;
     ws.parentChain(LineGrid{}, 0, 900, chain);
     const std::vector<std::array<int, 1>> expected{{0}, {300}, {600}, {900}};

@@ -50,8 +50,7 @@ namespace aoctomap
         ws.begin(grid.cellCount());
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
-        ws.open(ws.node(startIndex), 0.0, startIndex);
-        ws.push(search_detail::OpenEntry{heuristic(start), 0.0, startIndex});
+        ws.open(startIndex, 0.0, startIndex, heuristic(start));
 
         const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);
         bool reached = false;
@@ -86,8 +85,7 @@ namespace aoctomap
                 Cell nextCell = cell;
                 for (int axis = 0; axis < D; ++axis)
                     nextCell[axis] += dirs.offset[code][axis];
-                ws.open(neighbour, g, top.index);
-                ws.push(search_detail::OpenEntry{g + heuristic(nextCell), g, next});
+                ws.open(neighbour, next, g, top.index, heuristic(nextCell));
             }
         }
         if (!reached)

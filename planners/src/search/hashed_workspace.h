@@ -17,7 +17,7 @@
 namespace aoctomap::search_detail
 {
     template <typename Payload>
-    class HashedSearchWorkspace : public RecordStates, public OpenList
+    class HashedSearchWorkspace : public SearchState
     {
     public:
         using Record = BasicNodeRecord<Payload>;

@@ -119,20 +119,17 @@ namespace aoctomap
         std::conditional_t<D == 3, search_detail::HashedSearchWorkspace<Arrivals>, search_detail::BasicSearchWorkspace<Arrivals>> ws_;
         /// Successor masks by (code, window): a full table in 2D (16-bit windows), a cache in 3D.
         std::vector<std::uint16_t> table2_;
-        /// 2D only: the grid with x and y swapped, the jump tables when precomputed_ asks for
-        /// them, and the words both were made from.
         /// swapped_[a - 1]: the grid with x and axis a swapped, so that jumps along y (and z)
         /// scan 64 cells a word as jumps along x do.
         std::array<OccupancyGrid<D>, D - 1> swapped_;
+        /// 2D only: the jump tables, when precomputed_ asks for them.
         search_detail::JumpTables tables_;
-        /// Whether each cache holds cachedFrom_'s contents (each is built only when first wanted).
-        bool transposedBuilt_ = false;
+        /// Whether each cache holds the contents cachedStamp_ names (each is built only when first
+        /// wanted). A stamp, not a copy of the words: comparing a Warframe map's 11 MB would cost
+        /// about a query's time.
+        bool swappedBuilt_ = false;
         bool tablesBuilt_ = false;
         bool useTables_ = false;
-        std::vector<std::uint64_t> cachedFrom_;
-        Cell cachedDims_{};
-        /// 3D: the stamp of the grid the swapped copies were made from (a Warframe map's 11 MB
-        /// are too many to compare on every query, as 2D compares cachedFrom_).
         ContentStamp cachedStamp_{};
         std::array<std::unordered_map<std::uint64_t, std::uint32_t>, Dirs::kCount> cache3_;
     };
@@ -322,42 +319,32 @@ namespace aoctomap
     template <int D>
     void JumpPointSearch<D>::Impl::updateCaches(const OccupancyGrid<D> &grid)
     {
+        // Rebuilding, done only when the grid changed (every partition round, every polish
+        // corridor), goes a 64 x 64 block of bits at a time.
+        const Cell dims = grid.dims();
+        bool wantTables = false;
         if constexpr (D == 2)
+            wantTables = precomputed_ && search_detail::JumpTables::fits(dims);
+        // The tables answer every jump, so the copies are needed only without them.
+        const bool wantSwapped = transposedCopy_ && !wantTables;
+        useTables_ = wantTables;
+        if (!wantTables && !wantSwapped)
+            return;  // nothing cached is read
+        if (cachedStamp_ != grid.contentStamp())
         {
-            // Comparing the words costs about a microsecond on a 512 x 512 grid; rebuilding, done
-            // only when the grid changed (every partition round, every polish corridor), goes a
-            // 64 x 64 block of bits at a time.
-            const Cell dims = grid.dims();
-            const bool wantTables = precomputed_ && search_detail::JumpTables::fits(dims);
-            // The tables answer every jump, so the copy is needed only without them.
-            const bool wantTransposed = transposedCopy_ && !wantTables;
-            useTables_ = wantTables;
-            if (!wantTables && !wantTransposed)
-                return;  // nothing cached is read: not even the comparison
-            if (cachedDims_ != dims || cachedFrom_ != grid.words())
-            {
-                transposedBuilt_ = tablesBuilt_ = false;
-                cachedFrom_ = grid.words();
-                cachedDims_ = dims;
-            }
+            swappedBuilt_ = tablesBuilt_ = false;
+            cachedStamp_ = grid.contentStamp();
+        }
+        if constexpr (D == 2)
             if (wantTables && !tablesBuilt_)
             {
                 tables_.build(grid);
                 tablesBuilt_ = true;
             }
-            if (wantTransposed && !transposedBuilt_)
-            {
-                rebuildSwapped(grid);
-                transposedBuilt_ = true;
-            }
-        }
-        else
+        if (wantSwapped && !swappedBuilt_)
         {
-            if (!transposedCopy_ || (transposedBuilt_ && cachedStamp_ == grid.contentStamp()))
-                return;
             rebuildSwapped(grid);
-            cachedStamp_ = grid.contentStamp();
-            transposedBuilt_ = true;
+            swappedBuilt_ = true;
         }
     }
 
@@ -525,8 +512,7 @@ namespace aoctomap
         Arrivals &arrivals = record.payload;
         if (!ws_.seen(record) || g < record.g - kEps)
         {
-            ws_.open(record, g, parent);
-            ws_.push(search_detail::OpenEntry{g + octileDistance<D>(cell, goal_), g, index});
+            ws_.open(record, index, g, parent, octileDistance<D>(cell, goal_));
             arrivals = {bit, 0};
             return;
         }
@@ -566,9 +552,8 @@ namespace aoctomap
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
         auto &startRecord = ws_.node(startIndex);
-        ws_.open(startRecord, 0.0, startIndex);
+        ws_.open(startRecord, startIndex, 0.0, startIndex, octileDistance<D>(start, goal));
         startRecord.payload = {1u << Dirs::kCentre, 0};
-        ws_.push(search_detail::OpenEntry{octileDistance<D>(start, goal), 0.0, startIndex});
 
         const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);
         bool reached = false;

@@ -89,9 +89,9 @@ namespace aoctomap::search_detail
         std::vector<OpenEntry> open_;
     };
 
-    /// Record states shared by both workspaces: 2 * generation while open, 2 * generation + 1
-    /// once expanded; any other value is a record of an earlier query.
-    class RecordStates
+    /// What both workspaces share: the open list and the record states, 2 * generation while
+    /// open, 2 * generation + 1 once expanded; any other value is a record of an earlier query.
+    class SearchState : public OpenList
     {
     public:
         template <typename Record>
@@ -104,12 +104,14 @@ namespace aoctomap::search_detail
         {
             return record.state == 2 * generation_ + 1;
         }
+        /// Opens the record of cell `index` at cost g from parent, and pushes it with f = g + h.
         template <typename Record>
-        void open(Record &record, double g, std::uint32_t parent) const
+        void open(Record &record, std::uint32_t index, double g, std::uint32_t parent, double h)
         {
             record.g = g;
             record.parent = parent;
             record.state = 2 * generation_;
+            push(OpenEntry{g + h, g, index});
         }
         template <typename Record>
         void close(Record &record) const
@@ -150,15 +152,15 @@ namespace aoctomap::search_detail
 
     /// Records in one array indexed by cell: a lookup is one load, the memory is the grid's size.
     template <typename Payload>
-    class BasicSearchWorkspace : public RecordStates, public OpenList
+    class BasicSearchWorkspace : public SearchState
     {
     public:
         using Record = BasicNodeRecord<Payload>;
-        using RecordStates::close;
-        using RecordStates::closed;
-        using RecordStates::open;
-        using RecordStates::reopen;
-        using RecordStates::seen;
+        using SearchState::close;
+        using SearchState::closed;
+        using SearchState::open;
+        using SearchState::reopen;
+        using SearchState::seen;
 
         /// Prepares for a query on a grid of `cells` cells.
         void begin(std::size_t cells)
@@ -180,11 +182,7 @@ namespace aoctomap::search_detail
         Record &node(std::uint32_t index) { return nodes_[index]; }
         void prefetch(std::uint32_t index) const { __builtin_prefetch(&nodes_[index]); }
 
-        void open(std::uint32_t index, double g, std::uint32_t parent, double h)
-        {
-            open(nodes_[index], g, parent);
-            push(OpenEntry{g + h, g, index});
-        }
+        void open(std::uint32_t index, double g, std::uint32_t parent, double h) { open(nodes_[index], index, g, parent, h); }
         void close(std::uint32_t index) { close(nodes_[index]); }
         void reopen(std::uint32_t index) { reopen(nodes_[index]); }
 

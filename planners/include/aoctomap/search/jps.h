@@ -13,7 +13,8 @@
 // - Jumps along x test 64 cells per word (block-based jumping, Harabor & Grastien 2014); in 3D
 //   the word test is a necessary condition for a forced neighbour, confirmed cell by cell. In 2D
 //   vertical jumps do the same on a transposed copy of the grid, kept per searcher and rebuilt
-//   when the grid's contents change; in 3D jumps along y and z do the same on two swapped copies.
+//   when the grid's contentStamp() changes; in 3D jumps along y and z do the same on two swapped
+//   copies.
 // - In 3D, diagonal steps do not jump by default (see setDiagonalJumps()).
 // - A cell reached with equal cost from several directions keeps all of them and expands each, so
 //   the tie between parents never loses the canonical path.
@@ -78,12 +79,11 @@ namespace aoctomap
 
         /// Whether jumps along y (and z) scan copies of the grid with x and that axis swapped, 64
         /// cells a word like jumps along x (true, the default), or go cell by cell. Both find the
-        /// same jump points when the cell-by-cell jumps are unlimited. The copies are rebuilt when
-        /// the contents change: in 2D after comparing the grid's words with those the copy was
-        /// made from; in 3D (two copies, 2 x 11 MB for a Warframe map, built in about 0.1 s) when
-        /// the grid's contentStamp() differs, since comparing would cost a query's time. For a
-        /// grid redrawn before every search whose free space is narrow (the planner's 2D polish
-        /// corridor) cell-by-cell is cheaper. Optimality is unaffected.
+        /// same jump points when the cell-by-cell jumps are unlimited. The copies (in 3D two, 2 x
+        /// 11 MB for a Warframe map) are rebuilt on the first search after the grid's
+        /// contentStamp() changed, as the JPS+ tables are. For a grid redrawn before every search
+        /// whose free space is narrow (the planner's polish corridor) cell-by-cell is cheaper.
+        /// Optimality is unaffected.
         void setTransposedCopy(bool keep);
         bool getTransposedCopy() const;
 
