@@ -105,6 +105,33 @@ namespace
         }
         return found;
     }
+
+    /// For the tests of searchers over grids changed between rounds: `queries` random free
+    /// start/goal pairs, the searcher's status, cost and path against A*'s; returns how many had
+    /// a path.
+    template <int D>
+    int compareAfterChange(JumpPointSearch<D> &jps, AStar<D> &astar, const OccupancyGrid<D> &grid, int queries,
+                           std::mt19937 &rng, int round)
+    {
+        const auto cells = test::freeCells(grid);
+        std::uniform_int_distribution<std::size_t> pickFree(0, cells.size() - 1);
+        int compared = 0;
+        for (int q = 0; q < queries; ++q)
+        {
+            const auto start = cells[pickFree(rng)];
+            const auto goal = cells[pickFree(rng)];
+            const SearchResult<D> reference = astar.search(grid, start, goal);
+            const SearchResult<D> fast = jps.search(grid, start, goal);
+            EXPECT_EQ(fast.status, reference.status) << "round " << round << " query " << q;
+            if (fast.status != reference.status || !reference.found())
+                continue;
+            ++compared;
+            EXPECT_NEAR(fast.cost, reference.cost, 1e-9) << "round " << round << " query " << q;
+            std::string reason;
+            EXPECT_TRUE(pathValid<D>(grid, fast.path, &reason)) << reason;
+        }
+        return compared;
+    }
 }  // namespace
 
 TEST(JpsDifferential, RandomGrids2D)
@@ -206,22 +233,7 @@ TEST(JpsDifferential, PrecomputedJumpsFollowGridChanges)
         std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
         for (int k = 0; k < 5; ++k)
             grid.setOccupied(cells[pick(rng)]);
-        cells = test::freeCells(grid);
-        std::uniform_int_distribution<std::size_t> pickFree(0, cells.size() - 1);
-        for (int q = 0; q < 10; ++q)
-        {
-            const auto start = cells[pickFree(rng)];
-            const auto goal = cells[pickFree(rng)];
-            const SearchResult<2> reference = astar.search(grid, start, goal);
-            const SearchResult<2> plus = precomputed.search(grid, start, goal);
-            ASSERT_EQ(plus.status, reference.status) << "round " << round << " query " << q;
-            if (!reference.found())
-                continue;
-            ++compared;
-            EXPECT_NEAR(plus.cost, reference.cost, 1e-9) << "round " << round << " query " << q;
-            std::string reason;
-            EXPECT_TRUE(pathValid<2>(grid, plus.path, &reason)) << reason;
-        }
+        compared += compareAfterChange<2>(precomputed, astar, grid, 10, rng, round);
     }
     EXPECT_GT(compared, 150);
 }
@@ -260,22 +272,7 @@ TEST(JpsDifferential, SwappedCopiesFollowGridChanges3D)
                 grid.setOccupied({coordinate(rng) % dims[0], coordinate(rng) % dims[1], coordinate(rng) % dims[2]}, false);
             }
         }
-        cells = test::freeCells(grid);
-        std::uniform_int_distribution<std::size_t> pickFree(0, cells.size() - 1);
-        for (int q = 0; q < 8; ++q)
-        {
-            const auto start = cells[pickFree(rng)];
-            const auto goal = cells[pickFree(rng)];
-            const SearchResult<3> reference = astar.search(grid, start, goal);
-            const SearchResult<3> fast = jps.search(grid, start, goal);
-            ASSERT_EQ(fast.status, reference.status) << "round " << round << " query " << q;
-            if (!reference.found())
-                continue;
-            ++compared;
-            EXPECT_NEAR(fast.cost, reference.cost, 1e-9) << "round " << round << " query " << q;
-            std::string reason;
-            EXPECT_TRUE(pathValid<3>(grid, fast.path, &reason)) << reason;
-        }
+        compared += compareAfterChange<3>(jps, astar, grid, 8, rng, round);
     }
     EXPECT_GT(compared, 100);
 }
