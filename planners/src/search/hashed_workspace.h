@@ -3,9 +3,12 @@
 // cell index, for searches that touch few cells of a large grid (JPS). A dense array has a record
 // for every cell: 2.1 GB for a Warframe map, where JPS touches a few thousand cells, each a cache
 // and TLB miss far from the last. Here the records of one query sit together, in a table that
-// grows with the cells touched (load at most one half) and keeps its capacity across queries. A
-// slot belongs to the current query only when its stamp matches, so starting a query is O(1) and
-// no slot is ever deleted within one (linear probing needs no tombstones).
+// grows with the cells touched (load at most one half). Each query starts on the first
+// kInitialSlots slots again: the memory is kept, but a small query after a large one does not
+// spread its records over the large one's table (a p95 Warframe query grows it to tens of MB,
+// where every lookup of the following queries was a cache miss). A slot belongs to the current
+// query only when its stamp matches, so starting a query is O(1) and no slot is ever deleted
+// within one (linear probing needs no tombstones).
 //
 // node() may insert and so move every record: a reference to a record is valid until the next
 // node() call.
@@ -28,9 +31,10 @@ namespace aoctomap::search_detail
             if (cells >= std::numeric_limits<std::uint32_t>::max())
                 throw InvalidArgument("grid of " + std::to_string(cells) + " cells is too large to search (limit 2^32 - 1)");
             if (slots_.empty())
-                resize(kInitialSlots);
+                slots_.assign(kInitialSlots, Slot{});
             if (nextGeneration())
                 std::fill(slots_.begin(), slots_.end(), Slot{});
+            setCapacity(kInitialSlots);
             used_ = 0;
             clear();
         }
@@ -45,9 +49,9 @@ namespace aoctomap::search_detail
                     return slots_[at].record;
                 at = (at + 1) & mask_;
             }
-            if (2 * (used_ + 1) > slots_.size())
+            if (2 * (used_ + 1) > mask_ + 1)
             {
-                resize(2 * slots_.size());
+                grow();
                 return node(index);  // one level deep: the table now has room
             }
             ++used_;
@@ -80,24 +84,42 @@ namespace aoctomap::search_detail
             return static_cast<std::size_t>((index * 0x9E3779B97F4A7C15ULL) >> shift_);
         }
 
-        void resize(std::size_t count)
+        void setCapacity(std::size_t count)
         {
-            Slots old = std::move(slots_);
-            slots_.assign(count, Slot{});
             mask_ = count - 1;
             shift_ = 64 - std::countr_zero(count);
-            for (const Slot &slot : old)
-                if (slot.stamp == generation_ && generation_ != 0)
+        }
+
+        /// Doubles the capacity: the live records (all in the first mask_ + 1 slots) are taken
+        /// out and put back under the new hash. The slots past the old capacity hold no record
+        /// of this query, so they are free.
+        void grow()
+        {
+            const std::size_t capacity = mask_ + 1;
+            moved_.clear();
+            for (std::size_t at = 0; at < capacity; ++at)
+                if (slots_[at].stamp == generation_)
                 {
-                    std::size_t at = home(slot.key);
-                    while (slots_[at].stamp == generation_)
-                        at = (at + 1) & mask_;
-                    slots_[at] = slot;
+                    moved_.push_back(slots_[at]);
+                    slots_[at].stamp = 0;
                 }
+            if (slots_.size() < 2 * capacity)
+                slots_.resize(2 * capacity, Slot{});
+            setCapacity(2 * capacity);
+            for (const Slot &slot : moved_)
+            {
+                std::size_t at = home(slot.key);
+                while (slots_[at].stamp == generation_)
+                    at = (at + 1) & mask_;
+                slots_[at] = slot;
+            }
         }
 
         using Slots = std::vector<Slot, detail::HugePageAllocator<Slot>>;
+        /// All slots ever allocated; the query uses the first mask_ + 1.
         Slots slots_;
+        /// The live records while grow() rehashes them (kept to reuse its memory).
+        std::vector<Slot> moved_;
         std::size_t mask_ = 0;
         int shift_ = 64;
         std::size_t used_ = 0;
