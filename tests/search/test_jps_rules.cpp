@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <random>
 
 using namespace aoctomap;
 using namespace aoctomap::search_detail;
@@ -105,4 +106,69 @@ TEST(JpsRules, BlockedBesideParentForcesTurns3D)
     EXPECT_TRUE(kept & (1u << Directions<3>::codeOf({1, 1, 0})));
     EXPECT_FALSE(kept & (1u << Directions<3>::codeOf({0, -1, 0})));
     EXPECT_TRUE(kept & dirs.natural[code]);
+}
+
+namespace
+{
+    /// jpsWindow read cell by cell: bit w_0 + 4 w_1 (+ 16 w_2) is the cell lo + w, cells outside
+    /// the grid blocked.
+    template <int D>
+    std::uint64_t windowCellByCell(const OccupancyGrid<D> &grid, const std::array<int, D> &n, int code)
+    {
+        const std::array<int, D> &a = Directions<D>::get().offset[code];
+        std::array<int, D> lo, extent;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            lo[axis] = n[axis] - 1 - (a[axis] > 0 ? 1 : 0);
+            extent[axis] = 3 + (a[axis] != 0 ? 1 : 0);
+        }
+        std::uint64_t window = 0;
+        const int depth = D == 3 ? extent[2] : 1;
+        for (int w2 = 0; w2 < depth; ++w2)
+            for (int w1 = 0; w1 < extent[1]; ++w1)
+                for (int w0 = 0; w0 < extent[0]; ++w0)
+                {
+                    std::array<int, D> cell = lo;
+                    cell[0] += w0;
+                    cell[1] += w1;
+                    if constexpr (D == 3)
+                        cell[2] += w2;
+                    if (grid.occupied(cell))
+                        window |= std::uint64_t{1} << (w0 + 4 * w1 + 16 * w2);
+                }
+        return window;
+    }
+
+    template <int D>
+    void checkEveryWindow(const std::array<int, D> &dims, unsigned seed)
+    {
+        OccupancyGrid<D> grid(dims, 1.0, OccupancyGrid<D>::Vector::Zero());
+        std::mt19937 rng(seed);
+        std::bernoulli_distribution occupied(0.3);
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            if (occupied(rng))
+                grid.setOccupied(grid.cellAt(i));
+        for (std::size_t i = 0; i < grid.cellCount(); ++i)
+        {
+            const std::array<int, D> n = grid.cellAt(i);
+            for (int code = 0; code < Directions<D>::kCount; ++code)
+                if (code != Directions<D>::kCentre)
+                {
+                    ASSERT_EQ(jpsWindow<D>(grid, n, code), windowCellByCell<D>(grid, n, code))
+                        << "cell index " << i << ", direction " << code;
+                    ++count;
+                }
+        }
+        EXPECT_EQ(count, grid.cellCount() * (Directions<D>::kCount - 1));
+    }
+}  // namespace
+
+TEST(JpsRules, WindowMatchesCellByCellReads)
+{
+    // Rows of 130 cells put windows across word boundaries and into the padding of the last
+    // word; the small other axes put many of them across the grid's border.
+    checkEveryWindow<2>({130, 9}, 3);
+    checkEveryWindow<3>({130, 5, 4}, 4);
+    checkEveryWindow<3>({64, 3, 3}, 5);
 }

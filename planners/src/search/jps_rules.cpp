@@ -56,6 +56,23 @@ namespace aoctomap::search_detail
         const std::uint64_t rowMask = (std::uint64_t{1} << extent[0]) - 1;
         const std::size_t wordsPerRow = grid.wordsPerRow();
         std::uint64_t window = 0;
+        // The common case first: every row of the window inside the grid and its bits in one
+        // word of each, so the rows are addressed by their strides (the window is read at every
+        // node expanded, in 3D 16 rows for a corner step).
+        bool inside = lo[0] >= 0 && (lo[0] & 63) + extent[0] <= 64;
+        for (int axis = 1; axis < D; ++axis)
+            inside &= lo[axis] >= 0 && lo[axis] + extent[axis] <= grid.dims()[axis];
+        if (inside)
+        {
+            const std::uint64_t *words = grid.rowWords(lo) + (lo[0] >> 6);
+            const unsigned shift = static_cast<unsigned>(lo[0] & 63);
+            const std::size_t planeStride = D == 3 ? static_cast<std::size_t>(grid.dims()[1]) * wordsPerRow : 0;
+            const int planes = D == 3 ? extent[D - 1] : 1;
+            for (int w2 = 0; w2 < planes; ++w2)
+                for (int w1 = 0; w1 < extent[1]; ++w1)
+                    window |= ((words[w1 * wordsPerRow + w2 * planeStride] >> shift) & rowMask) << (4 * w1 + 16 * w2);
+            return window;
+        }
         std::array<int, D> row = n;
         const int depth = D == 3 ? extent[D - 1] : 1;
         for (int w2 = 0; w2 < depth; ++w2)
