@@ -6,12 +6,12 @@
 #include "jps_rules.h"
 #include "jump_tables.h"
 #include "hashed_workspace.h"
+#include "successor_cache.h"
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdlib>
-#include <unordered_map>
 
 namespace aoctomap
 {
@@ -122,6 +122,8 @@ namespace aoctomap
         /// swapped_[a - 1]: the grid with x and axis a swapped, so that jumps along y (and z)
         /// scan 64 cells a word as jumps along x do.
         std::array<OccupancyGrid<D>, D - 1> swapped_;
+        /// A row of blocked cells, read for the rows beside a jump that lie outside the grid.
+        std::vector<std::uint64_t> border_;
         /// 2D only: the jump tables, when precomputed_ asks for them.
         search_detail::JumpTables tables_;
         /// Whether each cache holds the contents cachedStamp_ names (each is built only when first
@@ -131,7 +133,7 @@ namespace aoctomap
         bool tablesBuilt_ = false;
         bool useTables_ = false;
         ContentStamp cachedStamp_{};
-        std::array<std::unordered_map<std::uint64_t, std::uint32_t>, Dirs::kCount> cache3_;
+        search_detail::SuccessorCache cache3_;
     };
 
     template <int D>
@@ -151,10 +153,7 @@ namespace aoctomap
         }
         else
         {
-            auto [it, inserted] = cache3_[code].try_emplace(window, 0u);
-            if (inserted)
-                it->second = search_detail::jpsSuccessors<D>(window, code);
-            return it->second;
+            return cache3_.get(window, code, [&] { return search_detail::jpsSuccessors<D>(window, code); });
         }
     }
 
@@ -230,89 +229,96 @@ namespace aoctomap
     bool JumpPointSearch<D>::Impl::jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps,
                                            int axis)
     {
-        // Bit j of each word is the cell j places ahead. A cell can only have a forced neighbour
-        // where a cell beside the node is free and the one behind it, beside the parent, is
-        // blocked (in 2D that is the rule itself, in 3D a necessary condition that hasForced()
-        // then decides), so `candidate` marks every cell that needs a closer look. The first set
-        // bit of blocked | candidate | goal ends the scan of this word.
-        const std::size_t wpr = grid.wordsPerRow();
+        // Bit j of each word is cell 64 w + j. A cell can only have a forced neighbour where a
+        // cell beside the node is free and the one behind it, beside the parent, is blocked (in
+        // 2D that is the rule itself, in 3D a necessary condition that hasForced() then decides),
+        // so `candidate` marks every cell that needs a closer look. The first set bit of
+        // blocked | candidate | goal on the ray ends the scan. The words are read aligned, one
+        // load per row and word; the rows beside that lie outside the grid read as blocked.
+        const long wpr = static_cast<long>(grid.wordsPerRow());
+        if (border_.size() < static_cast<std::size_t>(wpr))
+            border_.assign(static_cast<std::size_t>(wpr), ~std::uint64_t{0});
+        const long start = n[0];
+        const long first = start + dx;
+        if (first < 0 || first >= grid.dims()[0])
+            return false;
         constexpr int kLaterals = D == 2 ? 2 : 8;
-        std::array<const std::uint64_t *, kLaterals> laterals{};
-        int count = 0;
-        Cell rowCell = n;
-        const std::uint64_t *row = rowOf<D>(grid, rowCell);
-        const int depth = D == 3 ? 1 : 0;
-        for (int dz = -depth; dz <= depth; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-            {
-                if (dy == 0 && dz == 0)
-                    continue;
-                rowCell[1] = n[1] + dy;
-                if constexpr (D == 3)
-                    rowCell[2] = n[2] + dz;
-                laterals[count++] = rowOf<D>(grid, rowCell);
-            }
+        std::array<const std::uint64_t *, kLaterals> laterals;
+        {
+            int count = 0;
+            Cell rowCell = n;
+            const int depth = D == 3 ? 1 : 0;
+            for (int dz = -depth; dz <= depth; ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                {
+                    if (dy == 0 && dz == 0)
+                        continue;
+                    rowCell[1] = n[1] + dy;
+                    if constexpr (D == 3)
+                        rowCell[2] = n[2] + dz;
+                    const std::uint64_t *lateral = rowOf<D>(grid, rowCell);
+                    laterals[count++] = lateral != nullptr ? lateral : border_.data();
+                }
+        }
+        const std::uint64_t *row = grid.rowWords(n);
+        long w = first >> 6;
+        const int bit = static_cast<int>(first & 63);
+        // The cells of the first word that lie ahead on the ray.
+        std::uint64_t ahead = dx > 0 ? ~std::uint64_t{0} << bit : ~std::uint64_t{0} >> (63 - bit);
+        // Each lateral row's cell behind the current word on the ray (east: bit 63 of the word
+        // before; west: bit 0 of the word after), the predecessor of the word's first cell. It
+        // matters for the first word only when the ray enters at the word's edge.
+        std::array<std::uint64_t, kLaterals> carry{};
+        if (bit == (dx > 0 ? 0 : 63))
+        {
+            const long behind = w - dx;
+            for (int k = 0; k < kLaterals; ++k)
+                carry[k] = behind < 0 || behind >= wpr ? 1u : dx > 0 ? laterals[k][behind] >> 63 : laterals[k][behind] & 1u;
+        }
         bool goalInRow = true;
         for (int other = 1; other < D; ++other)
             goalInRow &= goal[other] == n[other];
-        const long start = n[0];
-        long x = n[0];
-        // Each lateral row's cell at x (bit 0), the predecessor on the ray of the first cell the
-        // next word examines: with it, the word of predecessors is the word itself shifted by one,
-        // so a lateral costs one load per word, not two.
-        std::array<std::uint64_t, kLaterals> atX{};
-        for (int k = 0; k < kLaterals; ++k)
-            atX[k] = loadBits(laterals[k], wpr, x) & 1u;
-        std::array<std::uint64_t, kLaterals> words{};
+        const long goalWord = goalInRow ? goal[0] >> 6 : -1;
         while (true)
         {
-            // Cells base .. base + 63 are examined (bit j: cell base + j); x lies just outside,
-            // behind the first of them on the ray.
-            const long base = dx > 0 ? x + 1 : x - 64;
-            const std::uint64_t blocked = loadBits(row, wpr, base);
+            // Past the last word lies the border (a row with a multiple of 64 cells has no padding bits).
+            if (w < 0 || w >= wpr)
+                return false;
+            const std::uint64_t blocked = row[w];
             std::uint64_t candidate = 0;
             for (int k = 0; k < kLaterals; ++k)
             {
-                words[k] = loadBits(laterals[k], wpr, base);
-                const std::uint64_t behind = dx > 0 ? (words[k] << 1) | atX[k] : (words[k] >> 1) | (atX[k] << 63);
-                candidate |= behind & ~words[k];
+                const std::uint64_t cells = laterals[k][w];
+                const std::uint64_t behind = dx > 0 ? (cells << 1) | carry[k] : (cells >> 1) | (carry[k] << 63);
+                candidate |= behind & ~cells;
+                carry[k] = dx > 0 ? cells >> 63 : cells & 1u;
             }
-            // The next word starts behind a cell of this one (x + 64 is base + 63 going east,
-            // x - 64 is base going west; a candidate that is not a jump point is base + j).
-            const auto advance = [&](long next)
+            const std::uint64_t goalBit = w == goalWord ? std::uint64_t{1} << (goal[0] & 63) : 0;
+            for (std::uint64_t stop = (blocked | candidate | goalBit) & ahead; stop != 0;)
             {
-                x = next;
-                for (int k = 0; k < kLaterals; ++k)
-                    atX[k] = (words[k] >> (x - base)) & 1u;
-            };
-            std::uint64_t goalBit = 0;
-            if (goalInRow && goal[0] >= base && goal[0] < base + 64)
-                goalBit = std::uint64_t{1} << (goal[0] - base);
-            const std::uint64_t stop = blocked | candidate | goalBit;
-            if (stop == 0)
-            {
-                advance(dx > 0 ? x + 64 : x - 64);
-                continue;
+                const int j = dx > 0 ? std::countr_zero(stop) : 63 - std::countl_zero(stop);
+                const std::uint64_t at = std::uint64_t{1} << j;
+                if (blocked & at)
+                    return false;
+                n[0] = static_cast<int>(w * 64 + j);
+                // In 2D the candidate test is the forced-neighbour rule itself. In 3D hasForced()
+                // decides, on the grid itself: `grid` may be a swapped copy, whose x is `axis`.
+                bool stops = D == 2 || (goalBit & at) != 0;
+                if (!stops)
+                {
+                    Cell original = n;
+                    std::swap(original[0], original[axis]);
+                    stops = hasForced(original, Dirs::kCentre + dx * kAxisStride[axis]);
+                }
+                if (stops)
+                {
+                    steps += static_cast<int>(std::labs(n[0] - start));
+                    return true;
+                }
+                stop &= ~at;
             }
-            const int j = dx > 0 ? std::countr_zero(stop) : 63 - std::countl_zero(stop);
-            if ((blocked >> j) & 1u)
-                return false;
-            advance(base + j);
-            n[0] = static_cast<int>(x);
-            // In 2D the candidate test is the forced-neighbour rule itself. In 3D hasForced()
-            // decides, on the grid itself: `grid` may be a swapped copy, whose x is `axis`.
-            bool stops = D == 2 || ((goalBit >> j) & 1u);
-            if (!stops)
-            {
-                Cell original = n;
-                std::swap(original[0], original[axis]);
-                stops = hasForced(original, Dirs::kCentre + dx * kAxisStride[axis]);
-            }
-            if (stops)
-            {
-                steps += static_cast<int>(std::labs(x - start));
-                return true;
-            }
+            ahead = ~std::uint64_t{0};
+            w += dx;
         }
     }
 
