@@ -1,10 +1,14 @@
 // The hashed search records (src/search/hashed_workspace.h) against a std::unordered_map that
-// holds what each record must contain, through growth and across queries.
+// holds what each record must contain, through growth and across queries; and the 3D JPS
+// successor cache (src/search/successor_cache.h) likewise.
 
 #include "search/hashed_workspace.h"
+#include "search/successor_cache.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <map>
 #include <random>
 #include <unordered_map>
 
@@ -23,6 +27,9 @@ TEST(HashedWorkspace, RecordsSurviveGrowthAndMatchAMap)
 {
     Workspace ws;
     std::mt19937 rng(7);
+    // Queries of changing size: each starts on a small table again, over the stale slots of
+    // the larger ones before it.
+    const std::array<int, 4> touches{60000, 500, 20000, 60000};
     for (int query = 0; query < 4; ++query)
     {
         ws.begin(std::size_t{1} << 30);
@@ -30,7 +37,7 @@ TEST(HashedWorkspace, RecordsSurviveGrowthAndMatchAMap)
         // Far more cells than the first table holds, so it doubles several times in one query;
         // neighbouring cells (the hash keeps runs of x together) and far ones alike.
         std::uniform_int_distribution<std::uint32_t> far(0, (1u << 30) - 1);
-        for (int i = 0; i < 60000; ++i)
+        for (int i = 0; i < touches[query]; ++i)
         {
             const std::uint32_t cell = i % 3 == 0 ? far(rng) : static_cast<std::uint32_t>(1000 * query + i / 3);
             auto &record = ws.node(cell);
@@ -53,6 +60,21 @@ TEST(HashedWorkspace, RecordsSurviveGrowthAndMatchAMap)
             EXPECT_FALSE(ws.closed(record));
         }
     }
+}
+
+TEST(HashedWorkspace, ASmallQueryAfterALargeOneUsesASmallTable)
+{
+    // The records of a small query must sit together, not spread over the table a large query
+    // before it grew (every lookup would be a cache miss).
+    Workspace ws;
+    ws.begin(std::size_t{1} << 30);
+    for (std::uint32_t cell = 0; cell < 100000; ++cell)
+        ws.open(ws.node(cell * 7919u), cell * 7919u, 1.0, 0, 0.0);
+    EXPECT_GE(ws.capacity(), 200000u);
+    ws.begin(std::size_t{1} << 30);
+    for (std::uint32_t cell = 0; cell < 100; ++cell)
+        ws.open(ws.node(cell), cell, 1.0, 0, 0.0);
+    EXPECT_LE(ws.capacity(), 4096u);
 }
 
 TEST(HashedWorkspace, ANewQuerySeesNoRecordOfTheLast)
@@ -95,4 +117,29 @@ TEST(HashedWorkspace, TooLargeGridIsRejected)
 {
     Workspace ws;
     EXPECT_THROW(ws.begin(std::size_t{1} << 32), aoctomap::InvalidArgument);
+}
+
+TEST(SuccessorCache, ComputesEachKeyOnceAndMatchesAMap)
+{
+    // Windows that differ in one bit or only in their direction, through several doublings.
+    SuccessorCache cache;
+    std::map<std::pair<std::uint64_t, int>, std::uint32_t> expected;
+    std::mt19937_64 rng(11);
+    int computed = 0;
+    for (int i = 0; i < 50000; ++i)
+    {
+        const std::uint64_t window = i % 2 == 0 ? rng() : std::uint64_t{1} << (i % 64);
+        const int code = static_cast<int>(rng() % 27);
+        const std::uint32_t value = static_cast<std::uint32_t>(rng());
+        const std::uint32_t got = cache.get(window, code,
+                                            [&]
+                                            {
+                                                ++computed;
+                                                return value;
+                                            });
+        const auto [it, inserted] = expected.try_emplace({window, code}, value);
+        ASSERT_EQ(got, it->second) << "window " << window << ", direction " << code;
+    }
+    EXPECT_EQ(static_cast<std::size_t>(computed), expected.size());
+    EXPECT_EQ(cache.size(), expected.size());
 }

@@ -61,6 +61,9 @@ namespace aoctomap::search_detail
 
         void prefetch(std::uint32_t index) const { __builtin_prefetch(&slots_[home(index)]); }
 
+        /// The slots this query's table spans (at least twice the records in it).
+        std::size_t capacity() const { return mask_ + 1; }
+
         template <typename Grid, typename Cell>
         void parentChain(const Grid &grid, std::uint32_t start, std::uint32_t goal, std::vector<Cell> &out)
         {
