@@ -1,5 +1,5 @@
 // bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--png PATH] [--every2d K]
-//                   [--every3d K] [--families F,F,...]
+//                   [--every3d K] [--repeats R] [--families F,F,...]
 //
 // JPS against the project's own A* on the Moving AI maps (DESIGN.md section 4, "JPS is optimal
 // and fast"): per family (dao, bg512, room, maze, random, street, warframe 3D, and the small
@@ -9,6 +9,7 @@
 // the median per map of the time to build the tables, which the query times leave out.
 // Each planner runs all of a map's queries in one pass (so none runs in the cache state another
 // left) and reuses its workspace across them; one untimed query first pays for allocating it.
+// With --repeats R each planner makes R passes and each query keeps its fastest time.
 // The table goes to stdout, progress to stderr; --png draws each family's median speedup against
 // the problem's size (A*'s expansions).
 
@@ -24,7 +25,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -45,11 +48,13 @@ namespace
         /// Time to build the JPS+ tables of this query's map (the same for all its queries).
         double plusPrepMs;
         std::size_t jpsExpanded, astarExpanded;
+        /// Whether the map is 512 x 512 (the issue's per-query time floor is set on those).
+        bool square512;
     };
 
     template <int D, typename Scenario, typename ToCells>
     void runMap(const OccupancyGrid<D> &grid, const std::vector<Scenario> &scenarios, std::size_t every,
-                const std::string &family, const std::string &name, ToCells toCells, std::vector<Query> &out)
+                std::size_t repeats, const std::string &family, const std::string &name, ToCells toCells, std::vector<Query> &out)
     {
         JumpPointSearch<D> jps;
         AStar<D> astar;
@@ -65,7 +70,7 @@ namespace
         const std::size_t first = out.size();
         for (std::size_t i = 0; i < scenarios.size(); i += every)
             out.push_back(Query{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, -1, 0, 0, 0,
-                                prepMs, 0, 0});
+                                prepMs, 0, 0, D == 2 && grid.dims()[0] == 512 && grid.dims()[1] == 512});
         // One pass over the map's queries per planner, so that each runs in the cache state its
         // own last query left: interleaved, a JPS query (a few MB touched) ran after an A* query
         // had swept its records (1.4 GB on a Warframe map) through the caches, and read 2-3x
@@ -76,14 +81,22 @@ namespace
                 return;
             const auto [start, goal] = toCells(scenarios.front());
             planner.search(grid, start, goal);  // sizes the workspace, untimed
+            // Each query's fastest of `repeats` passes: on a noisy machine the minimum is the
+            // reading least disturbed by other work (the same binary read up to 2x apart
+            // between single passes).
+            std::vector<double> fastest(out.size() - first, std::numeric_limits<double>::infinity());
+            std::vector<SearchResult<D>> results(out.size() - first);
+            for (std::size_t round = 0; round < repeats; ++round)
+                for (std::size_t k = first; k < out.size(); ++k)
+                {
+                    const auto [s, g] = toCells(scenarios[out[k].index]);
+                    const auto t0 = std::chrono::steady_clock::now();
+                    results[k - first] = planner.search(grid, s, g);
+                    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+                    fastest[k - first] = std::min(fastest[k - first], us);
+                }
             for (std::size_t k = first; k < out.size(); ++k)
-            {
-                const auto [s, g] = toCells(scenarios[out[k].index]);
-                const auto t0 = std::chrono::steady_clock::now();
-                const SearchResult<D> result = planner.search(grid, s, g);
-                const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-                record(out[k], result, us);
-            }
+                record(out[k], results[k - first], fastest[k - first]);
         };
         pass(jps,
              [](Query &q, const SearchResult<D> &r, double us)
@@ -160,6 +173,7 @@ int main(int argc, char **argv)
     std::string pngPath;
     std::size_t every2d = 1;
     std::size_t every3d = 200;
+    std::size_t repeats = 1;
     std::vector<std::string> families;
     try
     {
@@ -178,6 +192,8 @@ int main(int argc, char **argv)
                 every2d = std::stoul(argValue(i, argc, argv));
             else if (arg == "--every3d")
                 every3d = std::stoul(argValue(i, argc, argv));
+            else if (arg == "--repeats")
+                repeats = std::stoul(argValue(i, argc, argv));
             else if (arg == "--families")
             {
                 const std::string list = argValue(i, argc, argv) + ",";
@@ -196,14 +212,14 @@ int main(int argc, char **argv)
                     known += (known.empty() ? "" : ", ") + name;
                 throw std::invalid_argument("--families: unknown family '" + family + "' (known: " + known + ")");
             }
-        if (every2d == 0 || every3d == 0)
-            throw std::invalid_argument("--every2d and --every3d must be at least 1");
+        if (every2d == 0 || every3d == 0 || repeats == 0)
+            throw std::invalid_argument("--every2d, --every3d and --repeats must be at least 1");
     }
     catch (const std::exception &e)
     {
         std::cerr << "bench_grid_search: " << e.what()
                   << "\nusage: bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--png PATH] [--every2d K] [--every3d K]"
-                     " [--families F,F,...]\n";
+                     " [--repeats R] [--families F,F,...]\n";
         return 2;
     }
 
@@ -228,7 +244,7 @@ int main(int argc, char **argv)
             std::cerr << "2D " << family << " " << map.filename().string() << "\n";
             const OccupancyGrid<2> grid = toOccupancyGrid(readMovingAiMap(map.string()));
             const auto scenarios = readMovingAiScenarios(map.string() + ".scen");
-            runMap<2>(grid, scenarios, every2d, family, map.filename().string(),
+            runMap<2>(grid, scenarios, every2d, repeats, family, map.filename().string(),
                       [](const Scenario2D &s)
                       { return std::pair{std::array<int, 2>{s.startX, s.startY}, std::array<int, 2>{s.goalX, s.goalY}}; },
                       queries);
@@ -251,7 +267,7 @@ int main(int argc, char **argv)
             std::cerr << "3D " << map.filename().string() << "\n";
             const OccupancyGrid<3> grid = toOccupancyGrid(readMovingAi3dMap(map.string()));
             const auto scenarios = readMovingAi3dScenarios(map.string() + ".3dscen");
-            runMap<3>(grid, scenarios, simple ? std::max<std::size_t>(1, every3d / 20) : every3d, family,
+            runMap<3>(grid, scenarios, simple ? std::max<std::size_t>(1, every3d / 20) : every3d, repeats, family,
                       map.filename().string(),
                       [](const Scenario3D &s)
                       {
@@ -273,7 +289,15 @@ int main(int argc, char **argv)
     std::printf("%-12s %5s %7s %10s %10s %11s %11s %8s %8s %8s %9s | %11s %11s %8s %8s %9s\n", "family", "maps", "queries",
                 "JPS med us", "JPS p95 us", "A* med us", "A* p95 us", "JPS exp", "A* exp", "speedup", "matches",
                 "JPS+ med us", "JPS+ p95 us", "speedup", "prep ms", "matches");
+    // The families, then two pooled rows: every 2D query, and every query on a 512 x 512 map
+    // (bg512, room, maze, random and one street map).
+    std::vector<std::pair<std::string, std::function<bool(const Query &)>>> rows;
     for (const std::string &family : order)
+        rows.emplace_back(family, [family](const Query &q) { return q.family == family; });
+    rows.emplace_back("all 2D", [&](const Query &q)
+                      { return std::find(families2d.begin(), families2d.end(), q.family) != families2d.end(); });
+    rows.emplace_back("512 x 512", [](const Query &q) { return q.square512; });
+    for (const auto &[family, inRow] : rows)
     {
         std::vector<double> jt, at, je, ae, pt;
         std::map<std::string, double> prep;
@@ -282,7 +306,7 @@ int main(int argc, char **argv)
         { return length >= 0 && std::abs(length - q.optimal) <= q.tolerance; };
         for (const Query &q : queries)
         {
-            if (q.family != family)
+            if (!inRow(q))
                 continue;
             prep[q.map] = q.plusPrepMs;
             jt.push_back(q.jpsUs);
@@ -317,7 +341,8 @@ int main(int argc, char **argv)
             << "," << jpsMatches << "," << astarMatches << "," << pm << "," << pp << "," << (pt.empty() ? -1 : am / pm)
             << "," << prepMs << "," << (pt.empty() ? -1 : static_cast<double>(plusMatches)) << "\n";
     }
-    std::printf("every %zu-th 2D scenario, every %zu-th Warframe scenario; CSV: %s\n", every2d, every3d, csvPath.c_str());
+    std::printf("every %zu-th 2D scenario, every %zu-th Warframe scenario, each query's fastest of %zu passes; CSV: %s\n",
+                every2d, every3d, repeats, csvPath.c_str());
     if (!queriesCsvPath.empty())
     {
         std::ofstream out(queriesCsvPath);

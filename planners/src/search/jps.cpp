@@ -113,9 +113,9 @@ namespace aoctomap
             std::uint32_t done = 0;
         };
         /// 3D: a hash table (a Warframe map's array of records would be 2.1 GB, each record a cache and
-        /// TLB miss; hashed, the median query ran 0-33% faster per map). 2D: the array, whose 6 MB
-        /// for a 512 x 512 map stay mostly in cache and which was as fast or faster (maze512-1,
-        /// 14,000 expansions a query: 2.0 against 2.7 ms hashed, in one run).
+        /// TLB miss). 2D: the array, whose 6 MB for a 512 x 512 map stay mostly in cache and which
+        /// was as fast or faster (room, maze and random maps, every 8th query: hashed, the medians
+        /// read 0.9-1.4x and the p95 1.2-1.6x the array's).
         std::conditional_t<D == 3, search_detail::HashedSearchWorkspace<Arrivals>, search_detail::BasicSearchWorkspace<Arrivals>> ws_;
         /// Successor masks by (code, window): a full table in 2D (16-bit windows), a cache in 3D.
         std::vector<std::uint16_t> table2_;
