@@ -48,7 +48,7 @@ namespace
         /// Time to build the JPS+ tables of this query's map (the same for all its queries).
         double plusPrepMs;
         std::size_t jpsExpanded, astarExpanded;
-        /// Whether the map is 512 x 512 (the per-query time floor is set on those).
+        /// Whether the map is 512 x 512 (those are pooled in a row of their own).
         bool square512;
     };
 
