@@ -36,14 +36,17 @@ namespace aoctomap
             throw InvalidArgument("mapAdaptive needs the grid of adaptiveGridFor(tree, " + std::to_string(depth) + ")");
 
         std::vector<detail::RuleCell<D>> marks;
+        std::vector<detail::RuleBox<D>> grown;
         for (std::size_t i = 0; i < tree.nodes().size(); ++i)
             if (tree.nodes()[i].depth == depth)
             {
                 marks.clear();
-                detail::adaptiveRuleMarks<D>(tree, static_cast<NodeIndex>(i), depth, options.ratio, options.inflation, marks);
+                detail::adaptiveRuleMarks<D>(tree, static_cast<NodeIndex>(i), depth, options.ratio, options.inflation, marks, &grown);
                 for (const auto &cell : marks)
                     grid.setOccupied(cell);
             }
+        for (const auto &box : grown)
+            grid.markCellsNearBox(box.min(), box.max(), options.inflation);
     }
 
     template OccupancyGrid<2> adaptiveGridFor<2>(const AdaptiveTree<2> &, int);

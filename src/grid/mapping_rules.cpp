@@ -16,49 +16,6 @@ namespace aoctomap::detail
         template <int D>
         using NodeIndex = typename AdaptiveTree<D>::NodeIndex;
 
-        /// The cells of the tree's root cell at `depth`, one more on each side (the staggered grid
-        /// reaches half a cell beyond): inflated marks are clipped to it, as no planning grid
-        /// reaches past the root cell, so a radius far larger than the map costs no more than the map.
-        template <int D>
-        struct TreeCells
-        {
-            RuleCell<D> lo, hi;
-
-            explicit TreeCells(int depth)
-            {
-                const auto last = static_cast<int>(std::min<std::int64_t>(std::int64_t{1} << depth, INT32_MAX - 1));
-                lo.fill(-1);
-                hi.fill(last);
-            }
-        };
-
-        /// Visits the nodes below `node` (itself included) that sit at `depth`, and the leaves above
-        /// `depth` on the way there, with an explicit stack.
-        template <int D, typename AtDepth, typename LeafAbove>
-        void forEachNodeAt(const AdaptiveTree<D> &tree, NodeIndex<D> node, int depth, AtDepth &&atDepth, LeafAbove &&leafAbove)
-        {
-            if (tree.node(node).depth >= depth)
-            {
-                atDepth(node);  // the common case, without a stack
-                return;
-            }
-            std::vector<NodeIndex<D>> stack{node};
-            while (!stack.empty())
-            {
-                const NodeIndex<D> current = stack.back();
-                stack.pop_back();
-                const auto &n = tree.node(current);
-                if (n.depth >= depth)
-                    atDepth(current);
-                else if (n.isLeaf())
-                    leafAbove(current);
-                else
-                    for (const auto child : n.children)
-                        if (child != AdaptiveTree<D>::kNone)
-                            stack.push_back(child);
-            }
-        }
-
         /// The cells of one depth a node's points fall in, clamped into the node's own cells (points
         /// on a node's far face belong to it).
         template <int D>
@@ -130,88 +87,127 @@ namespace aoctomap::detail
         }
 
         template <int D>
-        void pushUnlessLast(std::vector<RuleCell<D>> &cells, const RuleCell<D> &cell)
-        {
-            if (cells.empty() || cells.back() != cell)
-                cells.push_back(cell);
-        }
-
-        template <int D>
         void sortUnique(std::vector<RuleCell<D>> &cells, std::size_t from)
         {
             std::sort(cells.begin() + static_cast<std::ptrdiff_t>(from), cells.end());
             cells.erase(std::unique(cells.begin() + static_cast<std::ptrdiff_t>(from), cells.end()), cells.end());
         }
 
+        /// Levels below a mark's cell at which its points are boxed for the inflation: boxes of
+        /// at most a quarter cell keep the grown region within about half a cell of the points'
+        /// own, and each mark cell has at most 4^D of them (fewer than its leaves, when the tree is
+        /// built finer than the grid).
+        constexpr int kBoxLevels = 2;
+
+        /// The boxes a marked node's points grow by: the NodeBoundaries of its descendants
+        /// kBoxLevels below `depth` (the mark's), or of its leaves above that.
+        template <int D>
+        void appendBoxes(const AdaptiveTree<D> &tree, NodeIndex<D> node, int depth, std::vector<RuleBox<D>> *grown)
+        {
+            const auto push = [&](NodeIndex<D> n) { grown->push_back(tree.node(n).nodeBoundary); };
+            forEachNodeAt<D>(tree, node, depth + kBoxLevels, push, push);
+        }
+
+        /// Whether p lies outside the central box of half-width `safe` around `centre` (a negative
+        /// width: every point does), and the quadrant of the cell holding p.
+        template <int D>
+        std::pair<int, bool> quadrantOf(const Vector<D> &p, const Vector<D> &centre, double safe)
+        {
+            int q = 0;
+            for (int axis = 0; axis < D; ++axis)
+                q |= (p[axis] >= centre[axis] ? 1 : 0) << axis;
+            return {q, (p - centre).cwiseAbs().maxCoeff() > safe};
+        }
+
+        /// The half-width of the central box whose points block nothing: ratio h, and less where
+        /// the inflation reaches a face from inside it.
+        double safeHalfWidth(double ratio, double h, double inflation)
+        {
+            return std::min(ratio * h, h - inflation);
+        }
+
         /// The adaptive rule from a node's points, grouped by the cells of `depth` they fall in.
         template <int D>
         void adaptiveFromPoints(const AdaptiveTree<D> &tree, NodeIndex<D> index, int depth, double ratio, double inflation,
-                                std::vector<RuleCell<D>> &out)
+                                std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown)
         {
+            constexpr int kChildren = AdaptiveTree<D>::kChildren;
             const double s = tree.cellSize(depth), h = s / 2;
-            const double safeHalfWidth = ratio * h;
-            // At or past this distance from the centre a point is within the inflation of a face.
-            const double faceLimit = h - inflation;
-            // The staggered grid: cell c is centred on corner c, so its corner lies half a cell lower.
-            const Vector<D> staggeredOrigin = tree.origin() - Vector<D>::Constant(h);
-            const TreeCells<D> clip(depth);
+            const double safe = safeHalfWidth(ratio, h, inflation);
             const auto &node = tree.node(index);
-            if (node.depth == depth && node.isLeaf() && inflation == 0)
+            if (node.depth == depth && node.isLeaf())
             {
-                // A leaf of that very depth, uninflated (the common case): one cell, whose unsafe
-                // points mark their quadrants' corners; no list of cells needed.
+                // A leaf of that very depth (the common case): one cell, no list of cells needed.
                 const Vector<D> centre = tree.splitBoundary(index).center();
                 unsigned quadrants = 0, unsafe = 0;
+                std::array<RuleBox<D>, kChildren> boxes;
                 for (const Vector<D> &p : tree.leafPoints(index))
                 {
-                    int q = 0;
-                    for (int axis = 0; axis < D; ++axis)
-                        q |= (p[axis] >= centre[axis] ? 1 : 0) << axis;
+                    const auto [q, outside] = quadrantOf<D>(p, centre, safe);
                     quadrants |= 1u << q;
-                    if ((p - centre).cwiseAbs().maxCoeff() > safeHalfWidth)
-                        unsafe |= 1u << q;
+                    unsafe |= (outside ? 1u : 0u) << q;
+                    boxes[static_cast<std::size_t>(q)].extend(p);
                 }
                 RuleCell<D> cell;
                 for (int axis = 0; axis < D; ++axis)
                     cell[axis] = static_cast<int>(node.cell[axis]);
-                for (int q = 0; q < AdaptiveTree<D>::kChildren; ++q)
+                for (int q = 0; q < kChildren; ++q)
                     if (unsafe >> q & 1u)
+                    {
                         out.push_back(cornerOf<D>(cell, q));
+                        if (grown && inflation > 0)
+                            grown->push_back(boxes[static_cast<std::size_t>(q)]);
+                    }
                 markDiagonalPairs<D>(cell, quadrants, out);
                 return;
             }
+            // A node cut virtually below its depth: its points grouped by (cell, quadrant).
+            struct Hold
+            {
+                std::uint64_t cell;
+                int quadrant;
+                bool unsafe;
+                RuleBox<D> box;
+            };
             const CellsAtDepth<D> cellOf(tree, node, depth);
-            // (cell of `depth`, quadrant holding a point) per point, merged per cell below.
-            std::vector<std::pair<std::uint64_t, std::uint8_t>> holds;
-            holds.reserve(node.count);
+            std::vector<Hold> holds;
             forEachPointBelow(tree, index, [&](const Vector<D> &p) {
                 const RuleCell<D> cell = cellOf(p);
-                int q = 0;
-                double offCentre = 0;
+                Vector<D> centre;
                 for (int axis = 0; axis < D; ++axis)
-                {
-                    const double centre = tree.origin()[axis] + (cell[axis] + 0.5) * s;
-                    q |= (p[axis] >= centre ? 1 : 0) << axis;
-                    offCentre = std::max(offCentre, std::abs(p[axis] - centre));
-                }
-                // Points come grouped by leaf, so repeats are mostly consecutive: drop those here.
+                    centre[axis] = tree.origin()[axis] + (cell[axis] + 0.5) * s;
+                const auto [q, outside] = quadrantOf<D>(p, centre, safe);
+                // Points come grouped by leaf, so repeats are mostly consecutive: merge those here.
                 const std::uint64_t key = packCell<D>(cell);
-                if (!holds.empty() && holds.back().first == key)
-                    holds.back().second |= static_cast<std::uint8_t>(1u << q);
-                else
-                    holds.emplace_back(key, static_cast<std::uint8_t>(1u << q));
-                if (offCentre > safeHalfWidth || offCentre >= faceLimit)
-                    OccupancyGrid<D>::forEachCellWithin(staggeredOrigin, s, p, inflation, clip.lo, clip.hi,
-                                                        [&](const RuleCell<D> &c) { pushUnlessLast<D>(out, c); });
+                if (holds.empty() || holds.back().cell != key || holds.back().quadrant != q)
+                    holds.push_back({key, q, false, RuleBox<D>(p)});
+                holds.back().unsafe = holds.back().unsafe || outside;
+                holds.back().box.extend(p);
             });
-            std::sort(holds.begin(), holds.end());
+            std::sort(holds.begin(), holds.end(),
+                      [](const Hold &a, const Hold &b) { return a.cell != b.cell ? a.cell < b.cell : a.quadrant < b.quadrant; });
             for (std::size_t i = 0; i < holds.size();)
             {
+                const RuleCell<D> cell = unpackCell<D>(holds[i].cell);
                 unsigned quadrants = 0;
                 std::size_t j = i;
-                for (; j < holds.size() && holds[j].first == holds[i].first; ++j)
-                    quadrants |= holds[j].second;
-                markDiagonalPairs<D>(unpackCell<D>(holds[i].first), quadrants, out);
+                for (; j < holds.size() && holds[j].cell == holds[i].cell; ++j)
+                {
+                    quadrants |= 1u << holds[j].quadrant;
+                    bool unsafe = holds[j].unsafe;
+                    RuleBox<D> box = holds[j].box;
+                    for (; j + 1 < holds.size() && holds[j + 1].cell == holds[j].cell && holds[j + 1].quadrant == holds[j].quadrant; ++j)
+                    {
+                        unsafe = unsafe || holds[j + 1].unsafe;
+                        box.extend(holds[j + 1].box);
+                    }
+                    if (!unsafe)
+                        continue;
+                    out.push_back(cornerOf<D>(cell, holds[j].quadrant));
+                    if (grown && inflation > 0)
+                        grown->push_back(box);
+                }
+                markDiagonalPairs<D>(cell, quadrants, out);
                 i = j;
             }
         }
@@ -219,15 +215,15 @@ namespace aoctomap::detail
         /// The adaptive rule for an inner node at `depth`, answered by its children without a look
         /// at the points: a quadrant holds points iff its child exists, and holds an unsafe point
         /// iff the child's NodeBoundary leaves the central box (each face of that box is some
-        /// point's coordinate); such a point's staggered cell is the quadrant's corner.
+        /// point's coordinate); such a point's staggered cell is the quadrant's corner, and the
+        /// child's NodeBoundary is the box of the quadrant's points.
         template <int D>
-        void adaptiveFromChildren(const AdaptiveTree<D> &tree, NodeIndex<D> index, double ratio, std::vector<RuleCell<D>> &out)
+        void adaptiveFromChildren(const AdaptiveTree<D> &tree, NodeIndex<D> index, double ratio, double inflation,
+                                  std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown)
         {
             const auto &node = tree.node(index);
             const Vector<D> centre = tree.splitBoundary(index).center();
-            const double safeHalfWidth = ratio * tree.cellSize(node.depth) / 2;
-            const Eigen::AlignedBox<double, D> central(Vector<D>(centre.array() - safeHalfWidth),
-                                                       Vector<D>(centre.array() + safeHalfWidth));
+            const double safe = safeHalfWidth(ratio, tree.cellSize(node.depth) / 2, inflation);
             RuleCell<D> cell;
             for (int axis = 0; axis < D; ++axis)
                 cell[axis] = static_cast<int>(node.cell[axis]);
@@ -238,8 +234,13 @@ namespace aoctomap::detail
                 if (child == AdaptiveTree<D>::kNone)
                     continue;
                 quadrants |= 1u << q;
-                if (!central.contains(tree.node(child).nodeBoundary))
+                const RuleBox<D> &box = tree.node(child).nodeBoundary;
+                if ((box.min() - centre).cwiseAbs().maxCoeff() > safe || (box.max() - centre).cwiseAbs().maxCoeff() > safe)
+                {
                     out.push_back(cornerOf<D>(cell, q));
+                    if (grown && inflation > 0)
+                        appendBoxes<D>(tree, child, node.depth, grown);
+                }
             }
             markDiagonalPairs<D>(cell, quadrants, out);
         }
@@ -247,16 +248,15 @@ namespace aoctomap::detail
 
     template <int D>
     void adaptiveRuleMarks(const AdaptiveTree<D> &tree, NodeIndex<D> index, int depth, double ratio, double inflation,
-                           std::vector<RuleCell<D>> &out)
+                           std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown)
     {
         const std::size_t from = out.size();
-        const auto fromPoints = [&](NodeIndex<D> node) { adaptiveFromPoints<D>(tree, node, depth, ratio, inflation, out); };
+        const auto fromPoints = [&](NodeIndex<D> node) { adaptiveFromPoints<D>(tree, node, depth, ratio, inflation, out, grown); };
         forEachNodeAt<D>(
             tree, index, depth,
             [&](NodeIndex<D> node) {
-                // Inflated marks depend on where each unsafe point lies: those need the points.
-                if (inflation == 0 && !tree.node(node).isLeaf() && tree.node(node).depth == depth)
-                    adaptiveFromChildren<D>(tree, node, ratio, out);
+                if (!tree.node(node).isLeaf() && tree.node(node).depth == depth)
+                    adaptiveFromChildren<D>(tree, node, ratio, inflation, out, grown);
                 else
                     fromPoints(node);
             },
@@ -266,46 +266,56 @@ namespace aoctomap::detail
 
     template <int D>
     void fixedRuleMarks(const AdaptiveTree<D> &tree, NodeIndex<D> index, int depth, double inflation,
-                        std::vector<RuleCell<D>> &out)
+                        std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown)
     {
         const std::size_t from = out.size();
-        const double s = tree.cellSize(depth);
-        const TreeCells<D> clip(depth);
         const auto fromPoints = [&](NodeIndex<D> node) {
+            // The points grouped by the cell they fall in, with each cell's box.
             const CellsAtDepth<D> cellOf(tree, tree.node(node), depth);
+            std::vector<std::pair<std::uint64_t, RuleBox<D>>> holds;
             forEachPointBelow(tree, node, [&](const Vector<D> &p) {
-                if (inflation == 0)
-                    pushUnlessLast<D>(out, cellOf(p));
-                else
-                    OccupancyGrid<D>::forEachCellWithin(tree.origin(), s, p, inflation, clip.lo, clip.hi,
-                                                        [&](const RuleCell<D> &c) { pushUnlessLast<D>(out, c); });
+                const std::uint64_t key = packCell<D>(cellOf(p));
+                if (holds.empty() || holds.back().first != key)
+                    holds.emplace_back(key, RuleBox<D>(p));
+                holds.back().second.extend(p);
             });
+            std::sort(holds.begin(), holds.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+            for (std::size_t i = 0; i < holds.size();)
+            {
+                RuleBox<D> box = holds[i].second;
+                std::size_t j = i + 1;
+                for (; j < holds.size() && holds[j].first == holds[i].first; ++j)
+                    box.extend(holds[j].second);
+                out.push_back(unpackCell<D>(holds[i].first));
+                if (grown && inflation > 0)
+                    grown->push_back(box);
+                i = j;
+            }
         };
         forEachNodeAt<D>(
             tree, index, depth,
             [&](NodeIndex<D> node) {
                 const auto &n = tree.node(node);
-                if (inflation == 0 && n.depth == depth)
-                {
-                    // A node of that depth is exactly one cell, holding points.
-                    RuleCell<D> cell;
-                    for (int axis = 0; axis < D; ++axis)
-                        cell[axis] = static_cast<int>(n.cell[axis]);
-                    out.push_back(cell);
-                }
-                else
-                    fromPoints(node);
+                if (n.depth != depth)
+                    return fromPoints(node);
+                // A node of that depth is exactly one cell, holding points, boxed by its leaves.
+                RuleCell<D> cell;
+                for (int axis = 0; axis < D; ++axis)
+                    cell[axis] = static_cast<int>(n.cell[axis]);
+                out.push_back(cell);
+                if (grown && inflation > 0)
+                    appendBoxes<D>(tree, node, depth, grown);
             },
             fromPoints);
         sortUnique<D>(out, from);
     }
 
     template void adaptiveRuleMarks<2>(const AdaptiveTree<2> &, AdaptiveTree<2>::NodeIndex, int, double, double,
-                                       std::vector<RuleCell<2>> &);
+                                       std::vector<RuleCell<2>> &, std::vector<RuleBox<2>> *);
     template void adaptiveRuleMarks<3>(const AdaptiveTree<3> &, AdaptiveTree<3>::NodeIndex, int, double, double,
-                                       std::vector<RuleCell<3>> &);
+                                       std::vector<RuleCell<3>> &, std::vector<RuleBox<3>> *);
     template void fixedRuleMarks<2>(const AdaptiveTree<2> &, AdaptiveTree<2>::NodeIndex, int, double,
-                                    std::vector<RuleCell<2>> &);
+                                    std::vector<RuleCell<2>> &, std::vector<RuleBox<2>> *);
     template void fixedRuleMarks<3>(const AdaptiveTree<3> &, AdaptiveTree<3>::NodeIndex, int, double,
-                                    std::vector<RuleCell<3>> &);
+                                    std::vector<RuleCell<3>> &, std::vector<RuleBox<3>> *);
 }  // namespace aoctomap::detail

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 
 namespace aoctomap
@@ -36,17 +38,18 @@ namespace aoctomap
                                   std::to_string(limit));
         if (!region.min().allFinite() || !region.max().allFinite() || region_.isEmpty())
             throw InvalidArgument("planning region must be a finite box that overlaps the tree's domain");
+        if (options.maxCells == 0)
+            throw InvalidArgument("the cell budget (maxCells) must be > 0");
         depth_ = baseDepth_;
-        // Units: nodes at the base depth, and leaves above it.
-        slotOfNode_.assign(tree.nodes().size(), -1);
+        // Refused before any marks are made: a base grid over the budget costs nothing.
+        if (cellsAt(baseDepth_) > static_cast<double>(options.maxCells))
+            throw InvalidArgument(budgetMessage(baseDepth_));
+        // Units: nodes at the base depth, and leaves above it, in node order (unitSlot searches).
         for (std::size_t i = 0; i < tree.nodes().size(); ++i)
         {
             const auto &node = tree.nodes()[i];
             if (node.depth == baseDepth_ || (node.depth < baseDepth_ && node.isLeaf()))
-            {
-                slotOfNode_[i] = static_cast<std::int32_t>(units_.size());
                 units_.push_back({static_cast<NodeIndex>(i), 0, 0, 0});
-            }
         }
         for (UnitMarks &unit : units_)
             mapUnit(unit, baseDepth_);
@@ -59,12 +62,18 @@ namespace aoctomap
         liveMarks_ -= unit.end - unit.begin;
         unit.depth = depth;
         unit.begin = static_cast<std::uint32_t>(marks_.size());
-        if (options_.mapping == GridMapping::Adaptive)
-            detail::adaptiveRuleMarks<D>(*tree_, unit.node, depth, options_.ratio, options_.inflation, marks_);
-        else
-            detail::fixedRuleMarks<D>(*tree_, unit.node, depth, options_.inflation, marks_);
+        applyRule(unit, marks_, nullptr);
         unit.end = static_cast<std::uint32_t>(marks_.size());
         liveMarks_ += unit.end - unit.begin;
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const
+    {
+        if (options_.mapping == GridMapping::Adaptive)
+            detail::adaptiveRuleMarks<D>(*tree_, unit.node, unit.depth, options_.ratio, options_.inflation, marks, grown);
+        else
+            detail::fixedRuleMarks<D>(*tree_, unit.node, unit.depth, options_.inflation, marks, grown);
     }
 
     template <int D>
@@ -82,27 +91,60 @@ namespace aoctomap
     }
 
     template <int D>
-    void PartitionedGrid<D>::rebuild()
+    double PartitionedGrid<D>::windowAt(int depth, Cell &dims, Vector &origin, std::array<std::int64_t, D> &first) const
     {
         // The window of the depth's full-domain grid whose cell centres lie in the region. Fixed
         // cell j is centred at origin + s (j + 1/2), adaptive cell j at origin + s j.
-        const double s = tree_->cellSize(depth_);
+        const double s = tree_->cellSize(depth);
         const double shift = options_.mapping == GridMapping::Adaptive ? 0.0 : 0.5;
-        const double lastIndex = std::ldexp(1.0, depth_) - (options_.mapping == GridMapping::Adaptive ? 0 : 1);
-        Cell dims;
-        Vector origin;
+        const double lastIndex = std::ldexp(1.0, depth) - (options_.mapping == GridMapping::Adaptive ? 0 : 1);
+        double cells = 1;
         for (int axis = 0; axis < D; ++axis)
         {
             const double o = tree_->origin()[axis];
             const double lo = std::max(0.0, std::ceil((region_.min()[axis] - o) / s - shift));
             const double hi = std::min(lastIndex, std::floor((region_.max()[axis] - o) / s - shift));
-            if (lo > hi || hi - lo + 1 > 2e9)
-                throw InvalidArgument("planning region holds no cell centre on axis " + std::to_string(axis) +
-                                      " at cell size " + std::to_string(s) + ", or too many");
-            windowLo_[axis] = static_cast<std::int64_t>(lo);
+            if (lo > hi)
+                return 0;
+            if (hi - lo + 1 > 2e9)
+                return std::numeric_limits<double>::infinity();  // over any budget: no such grid is made
+            cells *= hi - lo + 1;
+            first[axis] = static_cast<std::int64_t>(lo);
             dims[axis] = static_cast<int>(hi - lo + 1);
             origin[axis] = o + s * (lo + shift - 0.5);
         }
+        return cells;
+    }
+
+    template <int D>
+    double PartitionedGrid<D>::cellsAt(int depth) const
+    {
+        Cell dims;
+        Vector origin;
+        std::array<std::int64_t, D> first;
+        return windowAt(depth, dims, origin, first);
+    }
+
+    template <int D>
+    int PartitionedGrid<D>::deepestDepthInBudget() const
+    {
+        int depth = baseDepth_;
+        while (depth < std::min(Tree::kMaxDepth, kDeepestGrid) && cellsAt(depth + 1) <= static_cast<double>(options_.maxCells))
+            ++depth;
+        return depth;
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::rebuild()
+    {
+        Cell dims;
+        Vector origin;
+        const double cells = windowAt(depth_, dims, origin, windowLo_);
+        const double s = tree_->cellSize(depth_);
+        if (cells == 0)
+            throw InvalidArgument("planning region holds no cell centre at cell size " + std::to_string(s));
+        if (cells > static_cast<double>(options_.maxCells))
+            throw InvalidArgument(budgetMessage(depth_));
         grid_ = OccupancyGrid<D>(dims, s, origin);
         Cell lo, hi;
         for (const UnitMarks &unit : units_)
@@ -111,25 +153,60 @@ namespace aoctomap
                 coveredCells(marks_[i], unit.depth, lo, hi);
                 grid_.fillBox(lo, hi);
             }
+        if (options_.inflation > 0)
+        {
+            // The grown boxes are made again per unit rather than kept: a few per marked cell,
+            // they would take more memory than the marks, and fresh memory is slow to touch.
+            std::vector<Cell> scratchMarks;
+            std::vector<Box> boxes;
+            for (const UnitMarks &unit : units_)
+            {
+                scratchMarks.clear();
+                boxes.clear();
+                applyRule(unit, scratchMarks, &boxes);
+                for (const Box &box : boxes)
+                    grid_.markCellsNearBox(box.min(), box.max(), options_.inflation);
+            }
+        }
         for (const auto &[p, r] : blocked_)
             grid_.markCellsWithin(p, r);
     }
 
     template <int D>
-    typename PartitionedGrid<D>::NodeIndex PartitionedGrid<D>::unitOf(NodeIndex node) const
+    std::string PartitionedGrid<D>::budgetMessage(int depth) const
     {
-        if (node < 0 || static_cast<std::size_t>(node) >= slotOfNode_.size())
-            return Tree::kNone;
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "the grid at depth %d (cells of %.4g m) over the region would take %.4g cells, over the budget of %zu "
+                      "(maxCells); use coarser cells (a smaller depth) or a larger budget",
+                      depth, tree_->cellSize(depth), cellsAt(depth), options_.maxCells);
+        return text;
+    }
+
+    template <int D>
+    std::int64_t PartitionedGrid<D>::unitSlot(NodeIndex node) const
+    {
+        if (node < 0 || static_cast<std::size_t>(node) >= tree_->nodes().size())
+            return -1;
         while (node != Tree::kNone && tree_->node(node).depth > baseDepth_)
             node = tree_->node(node).parent;
-        return node != Tree::kNone && slotOfNode_[static_cast<std::size_t>(node)] >= 0 ? node : Tree::kNone;
+        const auto it = std::lower_bound(units_.begin(), units_.end(), node,
+                                         [](const UnitMarks &unit, NodeIndex n) { return unit.node < n; });
+        return it != units_.end() && it->node == node ? it - units_.begin() : -1;
+    }
+
+    template <int D>
+    typename PartitionedGrid<D>::NodeIndex PartitionedGrid<D>::unitOf(NodeIndex node) const
+    {
+        const std::int64_t slot = unitSlot(node);
+        return slot < 0 ? Tree::kNone : units_[static_cast<std::size_t>(slot)].node;
     }
 
     template <int D>
     int PartitionedGrid<D>::mappedDepth(NodeIndex node) const
     {
-        const NodeIndex unit = unitOf(node);
-        return unit == Tree::kNone ? -1 : units_[static_cast<std::size_t>(slotOfNode_[static_cast<std::size_t>(unit)])].depth;
+        const std::int64_t slot = unitSlot(node);
+        return slot < 0 ? -1 : units_[static_cast<std::size_t>(slot)].depth;
     }
 
     template <int D>
@@ -162,21 +239,21 @@ namespace aoctomap
     template <int D>
     std::size_t PartitionedGrid<D>::refine(std::span<const NodeIndex> nodes, int maxDepth)
     {
-        std::vector<std::int32_t> slots;
+        std::vector<std::int64_t> slots;
         slots.reserve(nodes.size());
         for (const NodeIndex node : nodes)
         {
-            const NodeIndex unit = unitOf(node);
-            if (unit == Tree::kNone)
+            const std::int64_t slot = unitSlot(node);
+            if (slot < 0)
                 throw InvalidArgument("refine: node " + std::to_string(node) + " is not at or below the grid's base depth " +
                                       std::to_string(baseDepth_));
-            slots.push_back(slotOfNode_[static_cast<std::size_t>(unit)]);
+            slots.push_back(slot);
         }
         std::sort(slots.begin(), slots.end());
         slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
-        maxDepth = std::min({maxDepth, Tree::kMaxDepth, kDeepestGrid});
+        maxDepth = std::min({maxDepth, Tree::kMaxDepth, kDeepestGrid, deepestDepthInBudget()});
         std::size_t refined = 0;
-        for (const std::int32_t slot : slots)
+        for (const std::int64_t slot : slots)
         {
             UnitMarks &unit = units_[static_cast<std::size_t>(slot)];
             if (unit.depth >= maxDepth)

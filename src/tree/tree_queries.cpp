@@ -8,10 +8,10 @@
 #include "aoctomap/error.h"
 
 #include "morton.h"
+#include "walk_stack.h"
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <string>
 
@@ -19,26 +19,7 @@ namespace aoctomap
 {
     namespace
     {
-        /// The stack of a depth-first walk that pushes a node's children when it pops the node:
-        /// at most 2^D - 1 siblings wait on each level above, so kMaxDepth levels bound it.
-        template <typename T, int D>
-        class WalkStack
-        {
-        public:
-            explicit WalkStack(const T &root) { push(root); }
-            bool empty() const { return size_ == 0; }
-            void push(const T &item)
-            {
-                assert(size_ < kCapacity);
-                items_[size_++] = item;
-            }
-            T pop() { return items_[--size_]; }
-
-        private:
-            static constexpr std::size_t kCapacity = AdaptiveTree<D>::kMaxDepth * ((std::size_t{1} << D) - 1) + 1;
-            std::array<T, kCapacity> items_;
-            std::size_t size_ = 0;
-        };
+        using tree_detail::WalkStack;
 
         /// A segment prepared for many box and point tests: the planners check every path step
         /// this way, so the divisions of the slab test and of the projection are done once.

@@ -54,6 +54,9 @@ namespace
             for (int a = 0; a < D; ++a)
                 centre[a] = tree.origin()[a] + (c[a] + 0.5) * s;
             std::vector<bool> holds(1 << D);
+            std::vector<Eigen::AlignedBox<double, D>> boxes(1 << D);
+            std::vector<bool> unsafe(1 << D);
+            const double safe = std::min(ratio * h, h - inflation);
             for (const Vector &p : points)
             {
                 int q = 0;
@@ -61,26 +64,32 @@ namespace
                     if (p[a] >= centre[a])
                         q += 1 << a;
                 holds[q] = true;
+                boxes[q].extend(p);
                 double off = 0;
                 for (int a = 0; a < D; ++a)
                     off = std::max(off, std::abs(p[a] - centre[a]));
-                if (off > ratio * h || off >= h - inflation)
+                if (off > safe)
+                {
+                    unsafe[q] = true;
+                    grid.setOccupied(grid.cellOf(p));
+                }
+            }
+            for (int q = 0; q < (1 << D) && inflation > 0; ++q)
+                if (unsafe[q])
                     for (std::size_t k = 0; k < grid.cellCount(); ++k)
                     {
-                        // Every cell within the inflation of the unsafe point (all cells tried).
+                        // Every cell within the inflation of the quadrant's box (all cells tried).
                         const auto cell = grid.cellAt(k);
                         const Vector lo = grid.cellMin(cell);
                         double d2 = 0;
                         for (int a = 0; a < D; ++a)
                         {
-                            const double gap = std::max({lo[a] - p[a], 0.0, p[a] - lo[a] - s});
+                            const double gap = std::max({lo[a] - boxes[q].max()[a], 0.0, boxes[q].min()[a] - lo[a] - s});
                             d2 += gap * gap;
                         }
-                        const bool holdsP = inflation == 0 ? grid.cellOf(p) == cell : d2 <= inflation * inflation;
-                        if (holdsP)
+                        if (d2 <= inflation * inflation)
                             grid.setOccupied(cell);
                     }
-            }
             for (int q = 0; q < (1 << D); ++q)
             {
                 const int o = (1 << D) - 1 - q;

@@ -2,6 +2,7 @@
 
 #include "aoctomap/error.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -115,3 +116,49 @@ TEST(OccupancyGrid, ContentStampChangesWithTheContents)
     EXPECT_NE(target.contentStamp(), movedBefore);
     EXPECT_NE(moved.contentStamp(), movedBefore);
 }
+
+namespace
+{
+    /// markCellsNearBox against every cell's box distance, boxes inside, across and beyond the grid.
+    template <int D>
+    void nearBoxAgainstBruteForce()
+    {
+        using Grid = OccupancyGrid<D>;
+        using Vector = typename Grid::Vector;
+        typename Grid::Cell dims;
+        dims.fill(9);
+        dims[0] = 130;  // rows of several words
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> u(-2, 9), size(0, 1.5), radius(0, 2.5);
+        for (int trial = 0; trial < 60; ++trial)
+        {
+            Grid grid(dims, 0.37, Vector::Constant(-0.4));
+            Vector lo, hi;
+            for (int a = 0; a < D; ++a)
+            {
+                lo[a] = u(rng) * (a == 0 ? 6 : 0.5);
+                hi[a] = lo[a] + (trial % 5 == 0 ? 0.0 : size(rng));
+            }
+            const double r = trial % 7 == 0 ? 0.0 : radius(rng);
+            grid.markCellsNearBox(lo, hi, r);
+            const Eigen::AlignedBox<double, D> box(lo, hi);
+            std::size_t mismatches = 0;
+            for (std::size_t i = 0; i < grid.cellCount(); ++i)
+            {
+                const auto cell = grid.cellAt(i);
+                const Vector min = grid.cellMin(cell);
+                const Eigen::AlignedBox<double, D> cellBox(min, Vector(min.array() + grid.cellSize()));
+                // r = 0: the cells holding a point of the box (half-open cells, as cellOf).
+                bool expected = box.squaredExteriorDistance(cellBox) <= r * r;
+                if (r == 0)
+                    for (int a = 0; a < D; ++a)
+                        expected = expected && lo[a] < cellBox.max()[a] && hi[a] >= cellBox.min()[a];
+                mismatches += grid.occupied(cell) != expected ? 1 : 0;
+            }
+            EXPECT_EQ(mismatches, 0u) << "trial " << trial << " r " << r;
+        }
+    }
+}  // namespace
+
+TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce2D) { nearBoxAgainstBruteForce<2>(); }
+TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce3D) { nearBoxAgainstBruteForce<3>(); }

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+
 using namespace aoctomap;
 
 namespace
@@ -17,32 +20,59 @@ namespace
     template <int D>
     using Box = Eigen::AlignedBox<double, D>;
 
-    /// Fixed rule by brute force: the cell is occupied iff some point lies within r of its box.
+    /// Fixed rule by brute force, at the grid's own depth: with r = 0 a cell is occupied iff it
+    /// holds a point; with r > 0 iff it lies within r of the bounding box of the points of some
+    /// cell two levels below the grid's, or of the leaves' where those are coarser (the rule of
+    /// PartitionedGridOptions::inflation), which must hold every cell within r of a point.
     template <int D>
-    void expectFixedByBruteForce(const OccupancyGrid<D> &grid, const PointCloud &cloud, double r, const std::string &what)
+    void expectFixedByBruteForce(const OccupancyGrid<D> &grid, const AdaptiveTree<D> &tree, const PointCloud &cloud, double r,
+                                 const std::string &what)
     {
-        std::size_t mismatches = 0;
+        using Vector = Eigen::Matrix<double, D, 1>;
+        const double s = grid.cellSize();
+        const int gridDepth = static_cast<int>(std::lround(std::log2(tree.cellSize(0) / s)));
+        const int depth = std::max(gridDepth, std::min(tree.depth(), gridDepth + 2));
+        std::map<std::array<long, D>, Box<D>> boxes;  // per cell of the full-domain grid
+        for (const Point3 &p3 : cloud.points)
+        {
+            const Vector q = p3.head<D>();
+            // The tree's cell of the point, quantised as the tree does (at its deepest keys, so a
+            // point on a cell face lands where the tree puts it).
+            const int kMax = AdaptiveTree<D>::kMaxDepth;
+            const double keyScale = std::ldexp(1.0, kMax) / tree.cellSize(0);
+            std::array<long, D> c;
+            for (int a = 0; a < D; ++a)
+                c[a] = std::clamp<long>(static_cast<long>(std::floor((q[a] - tree.origin()[a]) * keyScale)) >> (kMax - depth), 0,
+                                        (1L << depth) - 1);
+            boxes[c].extend(q);
+        }
+        std::size_t mismatches = 0, uncovered = 0;
         for (std::size_t i = 0; i < grid.cellCount(); ++i)
         {
             const auto cell = grid.cellAt(i);
             const auto lo = grid.cellMin(cell);
-            const Box<D> box(lo, lo + Eigen::Matrix<double, D, 1>::Constant(grid.cellSize()));
+            const Box<D> box(lo, lo + Vector::Constant(s));
             bool expected = false;
-            for (const Point3 &p : cloud.points)
-            {
-                const Eigen::Matrix<double, D, 1> q = p.head<D>();
-                // Cells are half-open: with r = 0 a point on the upper face belongs to the next cell.
-                const bool inside = r == 0 ? (box.contains(q) && (q.array() < box.max().array()).all())
-                                           : box.squaredExteriorDistance(q) <= r * r;
-                if (inside)
+            if (r == 0)
+                for (const Point3 &p : cloud.points)
                 {
-                    expected = true;
+                    // Cells are half-open: a point on the upper face belongs to the next cell.
+                    const Vector q = p.head<D>();
+                    expected = expected || (box.contains(q) && (q.array() < box.max().array()).all());
+                }
+            else
+                for (const auto &[c, points] : boxes)
+                    expected = expected || box.squaredExteriorDistance(points) <= r * r;
+            mismatches += grid.occupied(cell) != expected ? 1 : 0;
+            for (const Point3 &p : cloud.points)
+                if (box.squaredExteriorDistance(Vector(p.head<D>())) <= r * r && r > 0 && !grid.occupied(cell))
+                {
+                    ++uncovered;
                     break;
                 }
-            }
-            mismatches += grid.occupied(cell) != expected ? 1 : 0;
         }
         EXPECT_EQ(mismatches, 0u) << what;
+        EXPECT_EQ(uncovered, 0u) << what << ": cells within r of a point left free";
     }
 
     template <int D>
@@ -72,7 +102,7 @@ namespace
                     --last[a];
                 EXPECT_TRUE(region.contains(g.cellCentre(last)));
                 EXPECT_DOUBLE_EQ(g.cellSize(), tree.cellSize(tree.depth() - 3 + level));
-                expectFixedByBruteForce<D>(g, cloud, r, "seed " + std::to_string(seed) + " level " + std::to_string(level));
+                expectFixedByBruteForce<D>(g, tree, cloud, r, "seed " + std::to_string(seed) + " level " + std::to_string(level));
                 if (level < 3)
                 {
                     EXPECT_GT(grid.refine(allNodes(tree), tree.depth()), 0u);

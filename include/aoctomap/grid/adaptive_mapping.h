@@ -14,15 +14,18 @@
 //   across a tree cell, so points deep inside a tree cell need not block its corners.
 // - Per tree node N at `depth` (holding points P, centre m, half edge h = s/2):
 //     quadrant(p) = the child of N that holds p (bit a set iff p_a >= m_a);
-//     a point is "unsafe" when it lies outside the central box |p - m|_inf <= ratio * h, or
-//       when |p - m|_inf >= h - inflation (within the inflation of a face);
-//     an unsafe point marks every grid cell within `inflation` of it (with inflation 0: the cell
-//     holding it, which is its quadrant's corner); and for each of the 2^(D-1) diagonal pairs
-//     (q, q xor (2^D - 1)), both corners are marked when both quadrants hold points (an obstacle
-//     that spans the node's centre separates the other corners).
+//     a point is "unsafe" when it lies outside the central box |p - m|_inf <= min(ratio h,
+//       h - inflation) (so a point within the inflation of a face is always unsafe);
+//     an unsafe point marks the grid cell holding it, its quadrant's corner, and with an
+//     inflation every grid cell within the inflation of the box of the quadrant's points that
+//     holds it: the NodeBoundary of the tree node below the quadrant one level further down, or
+//     of its leaf where that is coarser (a leaf that the quadrants cut is boxed per quadrant). So
+//     every cell within the inflation of an unsafe point is marked; and for each of
+//     the 2^(D-1) diagonal pairs (q, q xor (2^D - 1)), both corners are marked when both
+//     quadrants hold points (an obstacle that spans the node's centre separates the other corners).
 //   So points near a node's centre block nothing: a straight move between free neighbouring
-//   cells runs along tree-cell edges and keeps more than the inflation from every point. A diagonal move that crosses N through its centre may still pass
-//   near them: the grid is optimistic there, and planners verify their paths against the points.
+//   cells runs along tree-cell edges and keeps more than the inflation from every point. A
+//   diagonal move that crosses N through its centre may still pass near them: the grid is optimistic there, and planners verify their paths against the points.
 
 #include "aoctomap/grid/occupancy_grid.h"
 #include "aoctomap/tree/adaptive_tree.h"

@@ -169,6 +169,11 @@ namespace aoctomap
 
         /// Marks every cell whose box lies within distance r of p; with r = 0 the cell holding p.
         void markCellsWithin(const Vector &p, double r);
+        /// Marks every cell whose box lies within distance r (Euclidean, r >= 0) of the closed box
+        /// [lo, hi]; with r = 0 the cells holding a point of it. A row of x at a time: each row
+        /// within reach gets the one interval of cells within the distance left, so the cost is
+        /// the rows the grown box spans, not its cells.
+        void markCellsNearBox(const Vector &lo, const Vector &hi, double r);
 
         /// Calls visit(cell) for every cell of the unbounded grid (corner of cell 0 at origin, edge
         /// s) whose box lies within distance r of p and whose coordinates lie in [clipLo, clipHi]

@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace aoctomap
@@ -47,8 +48,21 @@ namespace aoctomap
         int depth = -1;
         /// Adaptive rule: half-width of the central safe box as a fraction of the half edge, [0, 1).
         double ratio = 0.5;
-        /// Robot radius: cells within it of a point are marked (adaptive: of an unsafe point).
+        /// How far obstacles grow (the robot radius), >= 0. The points grow as boxes: a cell is
+        /// marked when it lies within the inflation of the box of some points below one of the
+        /// unit's marks (fixed rule: a cell holding points; adaptive rule: a quadrant holding an
+        /// unsafe point). The boxes are the NodeBoundaries of the tree's nodes two levels below
+        /// the mark's cell (a quarter of its edge), or of its leaves where those are coarser; a
+        /// leaf that the mapped depth cuts is boxed per piece. So every cell within the inflation
+        /// of a point is marked, and a few more (within about half a cell of the disc a point
+        /// would mark), at one row interval per row a grown box spans instead of a disc of cells
+        /// per point.
         double inflation = 0;
+        /// The cell budget: no grid of more cells is made (a bit each, and a planner's search
+        /// records). A base grid over it is refused (InvalidArgument naming the size); refinement
+        /// stops at the deepest level within it. The default, 2^24, is 2 MB of bits: 4096^2 cells
+        /// in 2D, 256^3 in 3D.
+        std::size_t maxCells = std::size_t{1} << 24;
     };
 
     template <int D>
@@ -80,6 +94,10 @@ namespace aoctomap
         int mappedDepth(NodeIndex node) const;
         /// Units mapped deeper than the base depth.
         std::size_t refinedUnitCount() const;
+        /// Cells of the grid of a depth over the region (0: none; may exceed any budget).
+        double cellsAt(int depth) const;
+        /// The deepest depth (>= the base) whose grid over the region fits the cell budget.
+        int deepestDepthInBudget() const;
 
         /// Units with a mark covering an occupied cell of `cells`, a grid of grid()'s shape.
         std::vector<NodeIndex> unitsMarking(const OccupancyGrid<D> &cells) const;
@@ -104,7 +122,15 @@ namespace aoctomap
         };
 
         void mapUnit(UnitMarks &unit, int depth);
+        /// The unit's rule at its depth: appends its marks, and with `grown` its grown boxes.
+        void applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const;
+        /// Index into units_ of the unit a node belongs to, or -1.
+        std::int64_t unitSlot(NodeIndex node) const;
         void rebuild();
+        /// The window of the depth's grid over the region: its dims, origin and first full-domain
+        /// index; returns its cells (0 when the region holds no cell centre).
+        double windowAt(int depth, Cell &dims, Vector &origin, std::array<std::int64_t, D> &first) const;
+        std::string budgetMessage(int depth) const;
         /// The inclusive range of grid() cells a mark of the given depth covers.
         void coveredCells(const Cell &mark, int markDepth, Cell &lo, Cell &hi) const;
 
@@ -112,8 +138,7 @@ namespace aoctomap
         Box region_;
         PartitionedGridOptions options_;
         int baseDepth_ = 0, depth_ = 0;
-        std::vector<UnitMarks> units_;
-        std::vector<std::int32_t> slotOfNode_;  ///< index into units_ per unit node, -1 for others
+        std::vector<UnitMarks> units_;  ///< in node order
         std::vector<Cell> marks_;
         std::size_t liveMarks_ = 0;
         std::vector<std::pair<Vector, double>> blocked_;
