@@ -9,6 +9,7 @@
 #include "aoctomap/ompl/tree_projection.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -314,4 +315,222 @@ TEST(OmplBridge, KpieceWithTheTreeCellProjectionFindsAValidPath)
     ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(ss.getSolutionPath().check());
     EXPECT_THROW(ompl_bridge::TreeCellProjection<2>(space.get(), nullptr), ompl::Exception);
+}
+
+namespace
+{
+    /// A validity checker that is the tree's and also forbids a box (a zone the points do not show).
+    template <int D>
+    class ZoneChecker : public TreeValidityChecker<D>
+    {
+    public:
+        ZoneChecker(const ob::SpaceInformationPtr &si, std::shared_ptr<const AdaptiveTree<D>> tree, double r,
+                    const Eigen::AlignedBox<double, D> &zone)
+          : TreeValidityChecker<D>(si, std::move(tree), r), zone_(zone)
+        {
+        }
+        bool isValid(const ob::State *state) const override
+        {
+            return !zone_.contains(positionOf<D>(state)) && TreeValidityChecker<D>::isValid(state);
+        }
+
+    private:
+        Eigen::AlignedBox<double, D> zone_;
+    };
+
+    /// A plain function checker: the tree's answer and a forbidden zone, not a TreeValidityChecker.
+    template <int D>
+    ob::StateValidityCheckerFn zoneFunction(const og::SimpleSetup &ss, const Scene<D> &s, double r, const Eigen::AlignedBox<double, D> &zone)
+    {
+        auto tree = std::make_shared<TreeValidityChecker<D>>(ss.getSpaceInformation(), s.tree, r);
+        return [tree, zone](const ob::State *state) { return !zone.contains(positionOf<D>(state)) && tree->isValid(state); };
+    }
+
+    double solutionLength(og::SimpleSetup &ss)
+    {
+        return ss.getSolutionPath().length();
+    }
+}  // namespace
+
+TEST(OmplBridge, RepeatedSolvesAnswerAlike)
+{
+    // OMPL planners answer every solve(); JpsPlanner takes the problem's start states each time.
+    const Scene<2> s = scene<2>(1);
+    og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.2);
+    std::mt19937_64 rng(4);
+    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+    randomValid(ss, start, rng, 2);
+    randomValid(ss, goal, rng, 2);
+    ss.setStartAndGoalStates(start, goal);
+    ASSERT_EQ(ss.solve(2.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = solutionLength(ss);
+    for (int again = 0; again < 3; ++again)
+    {
+        ASSERT_EQ(ss.getPlanner()->solve(2.0), ob::PlannerStatus::EXACT_SOLUTION) << "solve " << again + 2;
+        EXPECT_DOUBLE_EQ(solutionLength(ss), first);
+    }
+    // A goal region sampled afresh each time (GoalStates hands out its states in turn).
+    auto goals = std::make_shared<ob::GoalStates>(ss.getSpaceInformation());
+    goals->addState(goal);
+    ss.setGoal(goals);
+    for (int again = 0; again < 2; ++again)
+        EXPECT_EQ(ss.solve(2.0), ob::PlannerStatus::EXACT_SOLUTION) << "goal region, solve " << again + 1;
+}
+
+TEST(OmplBridge, APathThroughStatesTheCheckerForbidsIsNeverReturned)
+{
+    // The zone lies across the straight line between start and goal in open space: the tree
+    // sees nothing there, so the planner's straight answer crosses it; through si the path is
+    // refused (ABORT), never returned as an exact solution that fails path.check().
+    const Scene<2> s{PointCloud{}, std::make_shared<const AdaptiveTree<2>>(
+                                       test::obstacleCloud<2>(0, 2, 1, 0.2), TreeResolution::leafSize(0.25),
+                                       Eigen::AlignedBox2d(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent)))};
+    const Eigen::AlignedBox2d zone(Eigen::Vector2d(11, 5), Eigen::Vector2d(13, 19));
+    for (const bool subclass : {true, false})
+    {
+        og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.2);
+        if (subclass)
+            ss.setStateValidityChecker(std::make_shared<ZoneChecker<2>>(ss.getSpaceInformation(), s.tree, 0.2, zone));
+        else
+            ss.setStateValidityChecker(zoneFunction<2>(ss, s, 0.2, zone));
+        ss.getSpaceInformation()->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(ss.getSpaceInformation()));
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        start[0] = 6;
+        start[1] = 12;
+        goal[0] = 18;
+        goal[1] = 12;
+        ss.setStartAndGoalStates(start, goal);
+        const ob::PlannerStatus status = ss.solve(2.0);
+        EXPECT_EQ(status, ob::PlannerStatus::ABORT) << (subclass ? "subclass" : "function");
+        if (status == ob::PlannerStatus::EXACT_SOLUTION)
+            EXPECT_TRUE(ss.getSolutionPath().check());
+    }
+}
+
+TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
+{
+    const Scene<2> s = scene<2>(0);
+    auto planner = std::make_shared<JpsPlanner<2>>(std::make_shared<ob::SpaceInformation>(boxSpace<2>()), s.tree);
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {"base_depth", "99"},   {"base_depth", "-5"}, {"max_refinements", "-5"}, {"max_refinements", "40"},
+        {"robot_radius", "-5"}, {"inflation", "-2"},  {"corridor", "-1"},        {"max_cells", "0"},
+        {"max_cells", "-3"}};
+    for (const auto &[name, value] : bad)
+    {
+        const std::string before = planner->params()[name].getValue();
+        EXPECT_THROW(planner->params().setParam(name, value), ompl::Exception) << name << " = " << value;
+        EXPECT_EQ(planner->params()[name].getValue(), before) << name << " = " << value << " changed the value";
+    }
+    // OMPL's own parser refuses "nan" and "inf" for real parameters; the setters take them.
+    EXPECT_THROW(planner->setRobotRadius(std::nan("")), ompl::Exception);
+    EXPECT_THROW(planner->setRobotRadius(std::numeric_limits<double>::infinity()), ompl::Exception);
+    EXPECT_THROW(planner->setInflation(std::numeric_limits<double>::infinity()), ompl::Exception);
+    EXPECT_DOUBLE_EQ(planner->getRobotRadius(), -1);
+    EXPECT_TRUE(planner->params().setParam("robot_radius", "0.3"));
+    EXPECT_DOUBLE_EQ(planner->getRobotRadius(), 0.3);
+    EXPECT_TRUE(planner->params().setParam("max_cells", "5000"));
+    EXPECT_DOUBLE_EQ(planner->getMaxCells(), 5000);
+}
+
+TEST(OmplBridge, AGridOverTheCellBudgetIsRefusedNotBuilt)
+{
+    const Scene<3> s = scene<3>(0);
+    og::SimpleSetup ss = setup<3>(s, boxSpace<3>(), 0.2);
+    auto planner = ss.getPlanner()->as<JpsPlanner<3>>();
+    planner->setBaseDepth(s.tree->depth());  // 96^3 cells of 0.25 m
+    planner->setMaxCells(1e5);
+    std::mt19937_64 rng(6);
+    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+    randomValid(ss, start, rng, 3);
+    randomValid(ss, goal, rng, 3);
+    ss.setStartAndGoalStates(start, goal);
+    try
+    {
+        ss.setup();
+        ADD_FAILURE() << "setup() built a grid over the budget";
+    }
+    catch (const ompl::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("budget"), std::string::npos) << e.what();
+    }
+    // solve() after a parameter change builds lazily: the same refusal is an ABORT, not a throw.
+    planner->setMaxCells(2e5);
+    EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::ABORT);
+}
+
+TEST(OmplBridge, RandomConfigurationsNeverThrowOrReturnABadPath)
+{
+    // 100 seeded configurations: parameters, goal types, checkers, repeated solves. No exception
+    // but setup's ompl::Exception leaves, an exact path passes path.check(), a repeat agrees.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const std::array<Scene<2>, 2> scenes{scene<2>(2), scene<2>(3)};
+    std::size_t exact = 0, refused = 0;
+    for (unsigned seed = 0; seed < 100; ++seed)
+    {
+        std::mt19937_64 rng(seed);
+        const Scene<2> &s = scenes[seed % 2];
+        std::uniform_real_distribution<double> u(0, 1);
+        const double r = u(rng) < 0.3 ? 0.0 : 0.4 * u(rng);
+        og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), r);
+        if (u(rng) < 0.25)
+            ss.setStateValidityChecker(zoneFunction<2>(ss, s, r, Eigen::AlignedBox2d(Eigen::Vector2d(8, 0), Eigen::Vector2d(10, 16))));
+        ob::ParamSet &params = ss.getPlanner()->params();
+        const auto maybeSet = [&](const std::string &name, const std::string &value) {
+            if (u(rng) < 0.5)
+                params.setParam(name, value);
+        };
+        maybeSet("mapping", u(rng) < 0.5 ? "fixed" : "adaptive");
+        maybeSet("base_depth", std::to_string(static_cast<int>(u(rng) * (s.tree->depth() + 3)) - 1));
+        maybeSet("max_refinements", std::to_string(static_cast<int>(u(rng) * 5)));
+        maybeSet("robot_radius", u(rng) < 0.5 ? "-1" : std::to_string(0.5 * u(rng)));
+        maybeSet("inflation", u(rng) < 0.5 ? "-1" : std::to_string(0.5 * u(rng)));
+        maybeSet("corridor", u(rng) < 0.3 ? "0" : u(rng) < 0.5 ? "2" : "1e9");
+        maybeSet("shortcut", u(rng) < 0.5 ? "0" : "1");
+        maybeSet("any_angle", u(rng) < 0.5 ? "0" : "1");
+        maybeSet("max_cells", u(rng) < 0.5 ? "1000" : "100000");
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        randomValid(ss, start, rng, 2);
+        randomValid(ss, goal, rng, 2);
+        if (u(rng) < 0.1)
+            start[0] = -3;  // outside the bounds
+        ss.setStartState(start);
+        if (u(rng) < 0.3)
+        {
+            auto goals = std::make_shared<ob::GoalStates>(ss.getSpaceInformation());
+            goals->addState(goal);
+            ss.setGoal(goals);
+        }
+        else
+            ss.setGoalState(goal);
+        try
+        {
+            ss.setup();
+        }
+        catch (const ompl::Exception &)
+        {
+            ++refused;
+            continue;
+        }
+        ob::PlannerStatus first;
+        double firstLength = 0;
+        EXPECT_NO_THROW(first = ss.getPlanner()->solve(1.0)) << "seed " << seed;
+        if (first == ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            ++exact;
+            firstLength = ss.getProblemDefinition()->getSolutionPath()->length();
+            EXPECT_TRUE(ss.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()->check()) << "seed " << seed;
+        }
+        ss.getProblemDefinition()->clearSolutionPaths();
+        ob::PlannerStatus second;
+        EXPECT_NO_THROW(second = ss.getPlanner()->solve(1.0)) << "seed " << seed;
+        if (first != ob::PlannerStatus::TIMEOUT && second != ob::PlannerStatus::TIMEOUT)
+        {
+            EXPECT_EQ(ob::PlannerStatus::StatusType(second), ob::PlannerStatus::StatusType(first)) << "seed " << seed;
+            if (second == ob::PlannerStatus::EXACT_SOLUTION && first == ob::PlannerStatus::EXACT_SOLUTION)
+                EXPECT_DOUBLE_EQ(ss.getProblemDefinition()->getSolutionPath()->length(), firstLength) << "seed " << seed;
+        }
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    EXPECT_GT(exact, 30u);
+    EXPECT_GT(refused, 0u) << "some configurations exceed the budget";
 }

@@ -9,7 +9,10 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/util/Exception.h>
+
+#include <algorithm>
 
 namespace aoctomap::ompl_bridge
 {
@@ -53,6 +56,7 @@ namespace aoctomap::ompl_bridge
         declareParam<bool>("shortcut", this, &JpsPlanner::setShortcut, &JpsPlanner::getShortcut, "0,1");
         declareParam<double>("corridor", this, &JpsPlanner::setCorridor, &JpsPlanner::getCorridor, "0.:0.5:10.");
         declareParam<bool>("any_angle", this, &JpsPlanner::setAnyAngle, &JpsPlanner::getAnyAngle, "0,1");
+        declareParam<double>("max_cells", this, &JpsPlanner::setMaxCells, &JpsPlanner::getMaxCells, "1e3:1e6:1e9");
     }
 
     template <int D>
@@ -84,11 +88,93 @@ namespace aoctomap::ompl_bridge
         return gridMappingName(options_.mapping);
     }
 
+    namespace
+    {
+        [[noreturn]] void refuse(const std::string &what, const std::string &value, const std::string &expected)
+        {
+            throw ::ompl::Exception("JpsPlanner: " + what + " must be " + expected + ", not " + value);
+        }
+    }  // namespace
+
+    template <int D>
+    void JpsPlanner<D>::setBaseDepth(int depth)
+    {
+        if (depth < -1 || depth > 30)
+            refuse("base_depth", std::to_string(depth), "-1 (the tree's depth) or 0..30");
+        options_.depth = depth;
+        planner_.reset();
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setMaxRefinements(int levels)
+    {
+        if (levels < 0 || levels > 12)
+            refuse("max_refinements", std::to_string(levels), "0..12");
+        options_.maxRefinements = levels;
+        planner_.reset();
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setRobotRadius(double radius)
+    {
+        if (radius != -1 && !(radius >= 0 && std::isfinite(radius)))
+            refuse("robot_radius", std::to_string(radius), "-1 (the TreeValidityChecker's) or finite and >= 0");
+        robotRadius_ = radius;
+        planner_.reset();
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setInflation(double inflation)
+    {
+        if (inflation != -1 && !(inflation >= 0 && std::isfinite(inflation)))
+            refuse("inflation", std::to_string(inflation), "-1 (the robot radius) or finite and >= 0");
+        inflation_ = inflation;
+        planner_.reset();
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setCorridor(double cells)
+    {
+        if (!(cells >= 0))
+            refuse("corridor", std::to_string(cells), ">= 0 (inf: the whole fine grid)");
+        options_.corridorCells = cells;
+        planner_.reset();
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setMaxCells(double cells)
+    {
+        if (!(cells >= 1 && cells <= 1e12))
+            refuse("max_cells", std::to_string(cells), "in 1 .. 1e12");
+        options_.maxCells = static_cast<std::size_t>(cells);
+        planner_.reset();
+    }
+
     template <int D>
     void JpsPlanner<D>::setup()
     {
         ob::Planner::setup();
-        buildGridPlanner();
+        if (robotRadius_ < 0 && dynamic_cast<const TreeValidityChecker<D> *>(si_->getStateValidityChecker().get()) == nullptr)
+            OMPL_WARN("%s: the validity checker is not a TreeValidityChecker and robot_radius is unset: the grid keeps no "
+                      "clearance from the points (radius 0); paths are still checked through the SpaceInformation",
+                      getName().c_str());
+        try
+        {
+            buildGridPlanner();
+        }
+        catch (const std::exception &e)
+        {
+            throw ::ompl::Exception(getName() + ": " + e.what());
+        }
+    }
+
+    template <int D>
+    double JpsPlanner<D>::effectiveRadius() const
+    {
+        if (robotRadius_ >= 0)
+            return robotRadius_;
+        const auto *checker = dynamic_cast<const TreeValidityChecker<D> *>(si_->getStateValidityChecker().get());
+        return checker ? checker->getRobotRadius() : 0.0;
     }
 
     template <int D>
@@ -101,12 +187,7 @@ namespace aoctomap::ompl_bridge
             return;
         }
         GridPlannerOptions options = options_;
-        options.radius = robotRadius_;
-        if (robotRadius_ < 0)
-        {
-            const auto *checker = dynamic_cast<const TreeValidityChecker<D> *>(si_->getStateValidityChecker().get());
-            options.radius = checker ? checker->getRobotRadius() : 0.0;
-        }
+        options.radius = effectiveRadius();
         if (inflation_ >= 0)
             options.inflation = inflation_;
         planner_ = std::make_unique<GridPlanner<D>>(*tree_, positionBounds<D>(si_->getStateSpace().get()), options);
@@ -123,59 +204,134 @@ namespace aoctomap::ompl_bridge
     template <int D>
     ob::PlannerStatus JpsPlanner<D>::solve(const ob::PlannerTerminationCondition &ptc)
     {
-        checkValidity();
-        if (!planner_)
-            buildGridPlanner();  // a parameter changed since setup()
-        if (!planner_)
+        try
         {
-            OMPL_ERROR("%s: not set up for state space '%s'", getName().c_str(), si_->getStateSpace()->getName().c_str());
+            return solveOnce(ptc);
+        }
+        catch (const std::exception &e)
+        {
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            return ob::PlannerStatus::ABORT;
+        }
+    }
+
+    template <int D>
+    bool JpsPlanner<D>::passesSpaceInformation(const ::ompl::geometric::PathGeometric &path, std::string &why) const
+    {
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            if (!si_->isValid(path.getState(i)))
+            {
+                why = "waypoint " + std::to_string(i) + " fails the SpaceInformation's validity checker";
+                return false;
+            }
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            if (!si_->checkMotion(path.getState(i), path.getState(i + 1)))
+            {
+                why = "segment " + std::to_string(i) + " fails the SpaceInformation's motion validator";
+                return false;
+            }
+        return true;
+    }
+
+    template <int D>
+    ob::PlannerStatus JpsPlanner<D>::solveOnce(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        if (!StatePosition<D>::supports(si_->getStateSpace().get()))
+        {
+            OMPL_ERROR("%s: unsupported state space '%s'", getName().c_str(), si_->getStateSpace()->getName().c_str());
             return ob::PlannerStatus::ABORT;
         }
         const StatePosition<D> position(si_->getStateSpace().get());
-        const ob::State *start = pis_.nextStart();
-        if (start == nullptr)
+        if (pdef_->getStartStateCount() == 0)
             return ob::PlannerStatus::INVALID_START;
         const ob::Goal *goal = pdef_->getGoal().get();
         const ob::State *goalState = nullptr;
+        ob::ScopedState<> sampled(si_->getStateSpace());
         if (const auto *single = dynamic_cast<const ob::GoalState *>(goal))
             goalState = single->getState();
-        else if (dynamic_cast<const ob::GoalSampleableRegion *>(goal) != nullptr)
-            goalState = pis_.nextGoal(ptc);
+        else if (const auto *region = dynamic_cast<const ob::GoalSampleableRegion *>(goal))
+        {
+            // Sampled afresh each solve (not through the planner's input states, which hand each
+            // sample out once), up to the region's own sample limit.
+            for (unsigned tries = 0; tries < std::max(1u, region->maxSampleCount()) && tries < 1000 && !ptc(); ++tries)
+            {
+                region->sampleGoal(sampled.get());
+                if (si_->isValid(sampled.get()))
+                {
+                    goalState = sampled.get();
+                    break;
+                }
+            }
+        }
         else
             return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
         if (goalState == nullptr)
             return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
 
-        freeWaypoints();
-        last_ = planner_->plan(position(start), position(goalState), [&] { return ptc(); });
-        switch (last_->status)
+        // A start or goal too close to a point needs no grid: answered before one is built.
+        const double radius = effectiveRadius();
+        const auto bounds = positionBounds<D>(si_->getStateSpace().get());
+        if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(goalState), radius); !problem.empty())
         {
-        case PlanStatus::InvalidStart:
-            OMPL_WARN("%s: %s", getName().c_str(), last_->message.c_str());
-            return ob::PlannerStatus::INVALID_START;
-        case PlanStatus::InvalidGoal:
-            OMPL_WARN("%s: %s", getName().c_str(), last_->message.c_str());
+            OMPL_WARN("%s: the goal %s", getName().c_str(), problem.c_str());
             return ob::PlannerStatus::INVALID_GOAL;
-        case PlanStatus::Timeout:
-            return ob::PlannerStatus::TIMEOUT;
-        case PlanStatus::NoPath:
-            OMPL_INFORM("%s: %s", getName().c_str(), last_->message.c_str());
+        }
+        if (!planner_)
+            buildGridPlanner();  // a parameter changed since setup()
+        if (!planner_)
             return ob::PlannerStatus::ABORT;
-        case PlanStatus::Exact:
-            break;
-        }
-        auto path = std::make_shared<::ompl::geometric::PathGeometric>(si_);
-        for (std::size_t i = 0; i < last_->path.size(); ++i)
+
+        freeWaypoints();
+        ob::PlannerStatus status = ob::PlannerStatus::INVALID_START;
+        for (unsigned s = 0; s < pdef_->getStartStateCount(); ++s)
         {
-            ob::State *state = si_->allocState();
-            si_->copyState(state, i + 1 == last_->path.size() ? goalState : start);
-            if (i + 1 < last_->path.size())
-                position.set(state, last_->path[i]);
-            path->append(state);  // the path keeps a copy
-            waypoints_.push_back(state);
+            const ob::State *start = pdef_->getStartState(s);
+            last_ = planner_->plan(position(start), position(goalState), [&] { return ptc(); });
+            switch (last_->status)
+            {
+            case PlanStatus::InvalidStart:
+                OMPL_WARN("%s: %s", getName().c_str(), last_->message.c_str());
+                continue;  // another start may do
+            case PlanStatus::InvalidGoal:
+                OMPL_WARN("%s: %s", getName().c_str(), last_->message.c_str());
+                return ob::PlannerStatus::INVALID_GOAL;
+            case PlanStatus::Timeout:
+                return ob::PlannerStatus::TIMEOUT;
+            case PlanStatus::NoPath:
+                OMPL_INFORM("%s: %s", getName().c_str(), last_->message.c_str());
+                status = ob::PlannerStatus::ABORT;
+                continue;
+            case PlanStatus::Exact:
+                break;
+            }
+            auto path = std::make_shared<::ompl::geometric::PathGeometric>(si_);
+            std::vector<ob::State *> states;
+            for (std::size_t i = 0; i < last_->path.size(); ++i)
+            {
+                ob::State *state = si_->allocState();
+                si_->copyState(state, i + 1 == last_->path.size() ? goalState : start);
+                if (i + 1 < last_->path.size())
+                    position.set(state, last_->path[i]);
+                path->append(state);  // the path keeps a copy
+                states.push_back(state);
+            }
+            std::string why;
+            if (!passesSpaceInformation(*path, why))
+            {
+                for (ob::State *state : states)
+                    si_->freeState(state);
+                OMPL_ERROR("%s: the path found on the tree is refused: %s (the checker forbids states the tree's "
+                           "points do not explain)",
+                           getName().c_str(), why.c_str());
+                status = ob::PlannerStatus::ABORT;
+                continue;
+            }
+            waypoints_ = std::move(states);
+            pdef_->addSolutionPath(path, false, 0.0, getName());
+            return ob::PlannerStatus::EXACT_SOLUTION;
         }
-        pdef_->addSolutionPath(path, false, 0.0, getName());
-        return ob::PlannerStatus::EXACT_SOLUTION;
+        return status;
     }
 
     template <int D>

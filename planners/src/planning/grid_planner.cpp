@@ -26,6 +26,32 @@ namespace aoctomap
         return "unknown";
     }
 
+    template <int D>
+    std::string endpointProblem(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region,
+                                const Eigen::Matrix<double, D, 1> &p, double r)
+    {
+        if (!p.allFinite())
+            return "is not finite";
+        if (!region.contains(p))
+        {
+            std::string where = "(", box = "[";
+            for (int a = 0; a < D; ++a)
+            {
+                where += (a ? ", " : "") + std::to_string(p[a]);
+                box += (a ? ", " : "") + std::to_string(region.min()[a]) + " .. " + std::to_string(region.max()[a]);
+            }
+            return "at " + where + ") lies outside the map region " + box + "]";
+        }
+        if (tree.anyPointNear(p, r))
+            return "lies within the robot radius " + std::to_string(r) + " of a point";
+        return {};
+    }
+
+    template std::string endpointProblem<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &, const Eigen::Vector2d &,
+                                            double);
+    template std::string endpointProblem<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, const Eigen::Vector3d &,
+                                            double);
+
     namespace
     {
         using Clock = std::chrono::steady_clock;
@@ -49,12 +75,14 @@ namespace aoctomap
                                       " base cells must be >= 0 (infinity: the whole fine grid)");
             if (!(options.timeLimit > 0))
                 throw InvalidArgument("time limit " + std::to_string(options.timeLimit) + " s must be > 0");
+            if (options.maxCells == 0)
+                throw InvalidArgument("the cell budget (maxCells) must be > 0");
             return options;
         }
 
         PartitionedGridOptions gridOptions(const GridPlannerOptions &options)
         {
-            return {options.mapping, options.depth, options.ratio, options.inflation.value_or(options.radius)};
+            return {options.mapping, options.depth, options.ratio, options.inflation.value_or(options.radius), options.maxCells};
         }
 
         /// Floods the free cells face-connected to `from` (diagonal steps need their side cells free,
@@ -127,7 +155,7 @@ namespace aoctomap
     template <int D>
     int GridPlanner<D>::finestDepth() const
     {
-        int depth = base_.depth() + options_.maxRefinements;
+        int depth = std::min(base_.depth() + options_.maxRefinements, base_.deepestDepthInBudget());
         while (depth > base_.depth() && tree_->cellSize(depth) < options_.minCellSize)
             --depth;
         return depth;
@@ -225,19 +253,19 @@ namespace aoctomap
         };
         last_.reset();
 
-        const auto endpointProblem = [&](const Vector &p) -> std::string {
-            if (!p.allFinite())
-                return "is not finite";
-            if (!region().contains(p))
-                return "lies outside the map region";
-            if (tree.anyPointNear(p, r))
-                return "lies within the robot radius " + std::to_string(r) + " of a point";
-            return {};
-        };
-        if (const std::string problem = endpointProblem(start); !problem.empty())
+        if (const std::string problem = endpointProblem(tree, region(), start, r); !problem.empty())
             return finish(PlanStatus::InvalidStart, "the start " + problem);
-        if (const std::string problem = endpointProblem(goal); !problem.empty())
+        if (const std::string problem = endpointProblem(tree, region(), goal, r); !problem.empty())
             return finish(PlanStatus::InvalidGoal, "the goal " + problem);
+        if (stop && stop())
+            return finish(PlanStatus::Timeout, "the stop request ended the query before it began");
+        if (!tree.anyPointNearSegment(start, goal, r))
+        {
+            // The straight segment clears every point: no grid can give a shorter path.
+            result.path = result.gridPath = {start, goal};
+            result.length = result.gridLength = (goal - start).norm();
+            return finish(PlanStatus::Exact, "");
+        }
 
         const auto deadline = std::isfinite(options_.timeLimit)
                                   ? began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.timeLimit))

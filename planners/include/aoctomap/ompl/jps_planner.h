@@ -8,8 +8,15 @@
 // - The termination condition is polled during the search and between partition rounds.
 // - Outcomes: EXACT_SOLUTION (a PathGeometric through the waypoints; SE2/SE3 waypoints keep the
 //   start's orientation, the last is the goal state), INVALID_START, INVALID_GOAL, TIMEOUT,
-//   UNRECOGNIZED_GOAL_TYPE, and ABORT with a message for "no path at the resolution limit" or an
-//   unsupported state space.
+//   UNRECOGNIZED_GOAL_TYPE, and ABORT with a message for "no path at the resolution limit", an
+//   unsupported state space, settings that do not fit the map (the cell budget), or a path that
+//   the SpaceInformation's own checkers reject. No exception leaves solve().
+// - Every solve() answers on its own: the start states are the problem definition's (each tried
+//   in turn), not only those not yet seen, so repeated calls without clear() agree.
+// - A reported path passes the tree's exact check with the radius and, through si,
+//   isValid() at every waypoint and checkMotion() on every segment: with a validity checker
+//   that is not a TreeValidityChecker (one that also forbids a zone, say) a path through the
+//   forbidden states is refused with ABORT, never returned.
 // - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth (-1: the tree's depth),
 //   max_refinements, robot_radius (-1: the TreeValidityChecker's), inflation (-1: the robot radius),
 //   shortcut, corridor (the polish corridor in base cells; 0: off, the paper's method).
@@ -19,6 +26,7 @@
 #include "aoctomap/planning/grid_planner.h"
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
 #include <memory>
@@ -35,6 +43,7 @@ namespace aoctomap::ompl_bridge
         JpsPlanner(const ::ompl::base::SpaceInformationPtr &si, std::shared_ptr<const AdaptiveTree<D>> tree);
         ~JpsPlanner() override;
 
+        using ::ompl::base::Planner::solve;  // solve(seconds) too, on a JpsPlanner itself
         ::ompl::base::PlannerStatus solve(const ::ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;
@@ -42,34 +51,46 @@ namespace aoctomap::ompl_bridge
 
         void setMapping(const std::string &mapping);  ///< "fixed" or "adaptive"; throws otherwise
         std::string getMapping() const;
-        void setBaseDepth(int depth) { options_.depth = depth, planner_.reset(); }
+        /// -1 (the tree's depth) or 0..30; throws ompl::Exception otherwise.
+        void setBaseDepth(int depth);
         int getBaseDepth() const { return options_.depth; }
-        void setMaxRefinements(int levels) { options_.maxRefinements = levels, planner_.reset(); }
+        /// 0..12 levels; throws ompl::Exception otherwise.
+        void setMaxRefinements(int levels);
         int getMaxRefinements() const { return options_.maxRefinements; }
-        void setRobotRadius(double radius) { robotRadius_ = radius, planner_.reset(); }
+        /// -1 (the TreeValidityChecker's) or a finite radius >= 0; throws ompl::Exception otherwise.
+        void setRobotRadius(double radius);
         double getRobotRadius() const { return robotRadius_; }
         /// How far the grid grows obstacles; -1: the robot radius. 0 is the paper's mapping (cells
-        /// from the points alone; the exact check catches steps that come too close).
-        void setInflation(double inflation) { inflation_ = inflation, planner_.reset(); }
+        /// from the points alone; the exact check catches steps that come too close). -1 or a
+        /// finite value >= 0; throws ompl::Exception otherwise.
+        void setInflation(double inflation);
         double getInflation() const { return inflation_; }
         void setShortcut(bool shortcut) { options_.shortcut = shortcut, planner_.reset(); }
         bool getShortcut() const { return options_.shortcut; }
         /// Half-width of the polishing corridor in base cells (GridPlannerOptions::corridorCells);
-        /// 0 turns polishing off, infinity polishes on the whole fine grid.
-        void setCorridor(double cells)
-        {
-            if (!(cells >= 0))
-                throw ::ompl::Exception("JpsPlanner: corridor must be >= 0 (inf: the whole fine grid), not " + std::to_string(cells));
-            options_.corridorCells = cells, planner_.reset();
-        }
+        /// 0 turns polishing off, infinity polishes on the whole fine grid. Throws ompl::Exception
+        /// for a negative or NaN value.
+        void setCorridor(double cells);
         double getCorridor() const { return options_.corridorCells; }
         /// Polish also along the any-angle route (GridPlannerOptions::anyAngleRoute).
         void setAnyAngle(bool anyAngle) { options_.anyAngleRoute = anyAngle, planner_.reset(); }
         bool getAnyAngle() const { return options_.anyAngleRoute; }
+        /// The cell budget of every grid (GridPlannerOptions::maxCells), > 0; throws ompl::Exception
+        /// otherwise. A base grid over it makes setup() throw and solve() return ABORT.
+        void setMaxCells(double cells);
+        double getMaxCells() const { return static_cast<double>(options_.maxCells); }
 
     private:
-        /// The GridPlanner for the current parameters (its base grid is built here, once).
+        /// The GridPlanner for the current parameters (its base grid is built here, once). Throws
+        /// aoctomap::Error when the parameters do not fit the map (e.g. the cell budget).
         void buildGridPlanner();
+        /// The radius paths keep from the points: robot_radius, or the TreeValidityChecker's.
+        double effectiveRadius() const;
+        /// solve() without its exception guard.
+        ::ompl::base::PlannerStatus solveOnce(const ::ompl::base::PlannerTerminationCondition &ptc);
+        /// Whether every waypoint and segment of the path passes the SpaceInformation's validity
+        /// checker and motion validator (the tree's, or any other); why not in `why`.
+        bool passesSpaceInformation(const ::ompl::geometric::PathGeometric &path, std::string &why) const;
 
         std::shared_ptr<const AdaptiveTree<D>> tree_;
         GridPlannerOptions options_;

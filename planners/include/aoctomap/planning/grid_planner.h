@@ -5,6 +5,8 @@
 //   partition and plan again -> world path through cell centres -> optional shortcutting ->
 //   check against the raw points with the robot radius.
 //
+// - A straight segment from start to goal that clears every point by the radius is the answer,
+//   before any search.
 // - Start and goal are points, not cells: each connects to the nearest free cell of its own cell
 //   and the 3^D - 1 around it whose centre it sees (a straight segment clear of the points by the
 //   radius). A start or goal outside the region or within the radius of a point is invalid.
@@ -56,6 +58,13 @@ namespace aoctomap
     /// "exact", "no_path", "invalid_start", "invalid_goal", "timeout".
     const char *planStatusName(PlanStatus status);
 
+    /// Why p cannot be a start or goal ("is not finite", "at (x, y) lies outside the map region
+    /// [...]", "lies within the robot radius r of a point"), or empty when it can. Needs the tree
+    /// only: callers can answer a bad query before building any grid.
+    template <int D>
+    std::string endpointProblem(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region,
+                                const Eigen::Matrix<double, D, 1> &p, double r);
+
     struct GridPlannerOptions
     {
         GridMapping mapping = GridMapping::Adaptive;
@@ -78,6 +87,10 @@ namespace aoctomap
         double minCellSize = 0;
         /// Seconds per query, partition included.
         double timeLimit = std::numeric_limits<double>::infinity();
+        /// The cell budget of every grid the planner makes (PartitionedGridOptions::maxCells):
+        /// a base grid over it is refused, and refinement and the polish grid stop at the deepest
+        /// level within it.
+        std::size_t maxCells = std::size_t{1} << 24;
         bool shortcut = true;
         /// Polishing (with shortcut on): once a path is found, JPS runs again on a grid of the
         /// finest partition level inflated by the radius (built once, with the base grid), free
@@ -141,7 +154,8 @@ namespace aoctomap
         using Cell = typename OccupancyGrid<D>::Cell;
 
         /// Builds the base grid over `region` (clipped to the tree's domain). Throws
-        /// InvalidArgument for options out of range (negative radius or refinements, ...). The tree
+        /// InvalidArgument for options out of range (negative radius or refinements, ...) and for
+        /// a base grid over the cell budget (options.maxCells). The tree
         /// must outlive the planner and stay unchanged.
         GridPlanner(const Tree &tree, const Box &region, const GridPlannerOptions &options = {});
         ~GridPlanner();
