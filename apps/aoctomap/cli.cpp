@@ -19,7 +19,9 @@ namespace aoctomap::cli
             positions.add(name.c_str(), 1);
         try
         {
-            po::store(po::command_line_parser(args).options(options).positional(positions).run(), values);
+            // No guessing of abbreviations: `--in` is unknown, not `--inflation`.
+            const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+            po::store(po::command_line_parser(args).options(options).positional(positions).style(style).run(), values);
             if (values.count("help"))
             {
                 std::cout << "usage: aoctomap " << command << " " << usage << "\n\n" << options << "\n";

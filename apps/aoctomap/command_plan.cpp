@@ -50,8 +50,11 @@ namespace aoctomap::cli
             options.shortcut = !values.count("no-shortcut");
             options.corridorCells = values["corridor"].as<double>();
             options.anyAngleRoute = values.count("any-angle") > 0;
-            if (values.count("time-limit"))
-                options.timeLimit = values["time-limit"].as<double>();
+            options.timeLimit = values["time-limit"].as<double>();
+            options.maxCells = static_cast<std::size_t>(values["max-cells"].as<double>());
+            if (!values.count("radius") && !scene.perlin)
+                std::cerr << "aoctomap plan: warning: no --radius given; paths may pass arbitrarily close to the points "
+                             "(radius 0)\n";
             const auto buildStart = std::chrono::steady_clock::now();
             std::optional<AdaptiveTree<D>> tree;
             if (values.count("cell"))
@@ -69,8 +72,19 @@ namespace aoctomap::cli
                 options.minCellSize = p;
             }
             const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count();
-            GridPlanner<D> planner(*tree, toBox<D>(scene.region), options);
-            const PlanResult<D> result = planner.plan(toVector<D>(*scene.start), toVector<D>(*scene.goal));
+            // A start or goal that cannot be is answered from the tree, before any grid is built.
+            std::optional<GridPlanner<D>> planner;
+            PlanResult<D> result;
+            const Eigen::AlignedBox<double, D> region = toBox<D>(scene.region).intersection(tree->domain());
+            if (std::string problem = endpointProblem<D>(*tree, region, toVector<D>(*scene.start), options.radius); !problem.empty())
+                result.status = PlanStatus::InvalidStart, result.message = "the start " + problem;
+            else if (problem = endpointProblem<D>(*tree, region, toVector<D>(*scene.goal), options.radius); !problem.empty())
+                result.status = PlanStatus::InvalidGoal, result.message = "the goal " + problem;
+            else
+            {
+                planner.emplace(*tree, toBox<D>(scene.region), options);
+                result = planner->plan(toVector<D>(*scene.start), toVector<D>(*scene.goal));
+            }
 
             if (values.count("path"))
             {
@@ -84,7 +98,8 @@ namespace aoctomap::cli
                 const WorldView view(scene.region, kPictureSide);
                 Image image = scene.perlin ? drawPerlinMap(*scene.perlin, scene.cloud, view) : renderCloudTopView(scene.cloud, view);
                 if constexpr (D == 2)
-                    shadeGrid(image, view, planner.lastGrid().grid(), {230, 120, 60}, 0.25);
+                    if (planner)
+                        shadeGrid(image, view, planner->lastGrid().grid(), {230, 120, 60}, 0.25);
                 drawPath<D>(image, view, result.gridPath, {240, 150, 30}, 2.0);
                 drawPath<D>(image, view, result.path, {30, 90, 220}, 3.0);
                 drawEndpoints(image, view, scene.start->x(), scene.start->y(), scene.goal->x(), scene.goal->y());
@@ -108,7 +123,7 @@ namespace aoctomap::cli
                 .add("points", scene.cloud.size())
                 .add("dim", D)
                 .add("tree_ms", buildMs)
-                .add("grid_ms", planner.baseGridMs())
+                .add("grid_ms", planner ? planner->baseGridMs() : 0.0)
                 .add("message", result.message);
             std::cout << json.str() << "\n";
             return 0;
@@ -131,7 +146,9 @@ namespace aoctomap::cli
             requireNonNegative("inflation");
             if (values.count("cell") && (!(values["cell"].as<double>() > 0) || !std::isfinite(values["cell"].as<double>())))
                 throw UsageError("--cell must be finite and > 0");
-            if (values.count("time-limit") && !(values["time-limit"].as<double>() > 0))
+            if (!(values["max-cells"].as<double>() >= 1 && values["max-cells"].as<double>() <= 1e12))
+                throw UsageError("--max-cells must lie in 1 .. 1e12");
+            if (!(values["time-limit"].as<double>() > 0))
                 throw UsageError("--time-limit must be > 0 seconds");
             if (!(values["corridor"].as<double>() >= 0))
                 throw UsageError("--corridor must be >= 0 base cells (0: no polish, inf: the whole fine grid), not " +
@@ -157,7 +174,9 @@ namespace aoctomap::cli
             "radius", po::value<double>(), "robot radius in metres: paths keep more than this from every point "
                                            "(default 0.2 on perlin, whose samples lie 0.1 m apart, else 0)")(
             "inflation", po::value<double>(), "how far the grid grows obstacles (default: the radius; perlin: 0, the paper's mapping)")(
-            "time-limit", po::value<double>(), "seconds for the query")(
+            "time-limit", po::value<double>()->default_value(10.0), "seconds for the query (partition and polish included)")(
+            "max-cells", po::value<double>()->default_value(16777216.0),
+            "cell budget of every grid (the base grid is refused over it; refinement and polish stop at it)")(
             "no-shortcut", "keep the path through the cell centres")(
             "corridor", po::value<double>()->default_value(2.0),
             "polish: JPS again on the finest level within this many base cells of the path (0: off, inf: the whole grid)")(
@@ -168,7 +187,7 @@ namespace aoctomap::cli
         if (!parseOptions("plan",
                           "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
                           "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
-                          "[--time-limit SEC] [--no-shortcut] [--corridor C] [--any-angle] [--path OUT.csv] [--image OUT.png]",
+                          "[--time-limit SEC] [--max-cells N] [--no-shortcut] [--corridor C] [--any-angle] [--path OUT.csv] [--image OUT.png]",
                           args, options, values))
             return 0;
         requireOneOf(values, {"cloud", "scene"});

@@ -149,3 +149,32 @@ TEST(ExperimentCli, ShortRunWritesTheTableAndOneCsvRowPerMapCellAndMethod)
     EXPECT_EQ(rows, 2 * (7 + 1));  // 7 methods at s = 3 and the 0.25 m reference, per map
     EXPECT_GT(test::slurp(plot).size(), 1000u);
 }
+
+TEST(PlanCli, SettingsThatWouldBlowUpEndAtOnceWithAMessage)
+{
+    // A radius larger than the room: the start is within it of a point, answered before any grid
+    // (this ran for a minute, marking points x cells of the ball).
+    const test::ToolRun huge = test::runTool("plan --scene shapes:1 --start 5,5,5 --goal 30,30,5 --cell 0.5 --radius 100");
+    ASSERT_EQ(huge.status, 0) << huge.err;
+    EXPECT_THAT(test::lastLine(huge.out), HasSubstr("\"status\":\"invalid_start\""));
+    EXPECT_THAT(test::lastLine(huge.out), HasSubstr("\"grid_ms\":0"));
+    // Cells far too fine for the scene: refused by the cell budget before the grid is made.
+    const test::ToolRun fine = test::runTool("plan --scene shapes:1 --start 1,1,1 --goal 30,30,5 --cell 0.05 --radius 0.2");
+    EXPECT_NE(fine.status, 0);
+    EXPECT_THAT(fine.err, HasSubstr("over the budget"));
+    EXPECT_THAT(fine.err, HasSubstr("cells of 0.05"));
+    // The same scene within a budget the user raised is planned.
+    const test::ToolRun coarse =
+        test::runTool("plan --scene shapes:1 --start 1,1,1 --goal 30,30,5 --cell 1 --radius 0.2 --max-cells 5e6 --time-limit 5");
+    EXPECT_EQ(coarse.status, 0) << coarse.err;
+    EXPECT_THAT(test::runTool("plan --scene shapes:1 --cell 1 --max-cells 0").err, HasSubstr("--max-cells"));
+}
+
+TEST(PlanCli, NoAbbreviatedFlagsAndARadiusZeroWarning)
+{
+    const test::ToolRun abbreviated = test::runTool("plan --in x --scene shapes:1 --cell 1");
+    EXPECT_EQ(abbreviated.status, 2);
+    EXPECT_THAT(abbreviated.err, HasSubstr("unrecognised option '--in'"));
+    const test::ToolRun noRadius = test::runTool("plan --scene shapes:1 --start 1,1,1 --goal 30,30,5 --cell 1");
+    EXPECT_THAT(noRadius.err, HasSubstr("warning: no --radius given"));
+}
