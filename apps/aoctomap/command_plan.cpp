@@ -75,7 +75,7 @@ namespace aoctomap::cli
             // A start or goal that cannot be is answered from the tree, before any grid is built.
             std::optional<GridPlanner<D>> planner;
             PlanResult<D> result;
-            const Eigen::AlignedBox<double, D> region = toBox<D>(scene.region).intersection(tree->domain());
+            const Eigen::AlignedBox<double, D> region = toBox<D>(scene.region);
             if (std::string problem = endpointProblem<D>(*tree, region, toVector<D>(*scene.start), options.radius); !problem.empty())
                 result.status = PlanStatus::InvalidStart, result.message = "the start " + problem;
             else if (problem = endpointProblem<D>(*tree, region, toVector<D>(*scene.goal), options.radius); !problem.empty())

@@ -25,7 +25,7 @@ namespace aoctomap
 
     template <int D>
     PartitionedGrid<D>::PartitionedGrid(const Tree &tree, const Box &region, const PartitionedGridOptions &options)
-      : tree_(&tree), region_(region.intersection(tree.domain())), options_(options)
+      : tree_(&tree), region_(region), options_(options)
     {
         if (!(options.ratio >= 0 && options.ratio < 1))
             throw InvalidArgument("mapping ratio " + std::to_string(options.ratio) + " must lie in [0, 1)");
@@ -37,7 +37,7 @@ namespace aoctomap
             throw InvalidArgument("grid depth " + std::to_string(baseDepth_) + " is beyond the deepest grid, " +
                                   std::to_string(limit));
         if (!region.min().allFinite() || !region.max().allFinite() || region_.isEmpty())
-            throw InvalidArgument("planning region must be a finite box that overlaps the tree's domain");
+            throw InvalidArgument("planning region must be a finite, non-empty box");
         if (options.maxCells == 0)
             throw InvalidArgument("the cell budget (maxCells) must be > 0");
         depth_ = baseDepth_;
@@ -95,15 +95,16 @@ namespace aoctomap
     {
         // The window of the depth's full-domain grid whose cell centres lie in the region. Fixed
         // cell j is centred at origin + s (j + 1/2), adaptive cell j at origin + s j.
+        // The region may reach past the tree's domain (space no scan has seen): the grid then
+        // extends the depth's cells beyond it, all free.
         const double s = tree_->cellSize(depth);
         const double shift = options_.mapping == GridMapping::Adaptive ? 0.0 : 0.5;
-        const double lastIndex = std::ldexp(1.0, depth) - (options_.mapping == GridMapping::Adaptive ? 0 : 1);
         double cells = 1;
         for (int axis = 0; axis < D; ++axis)
         {
             const double o = tree_->origin()[axis];
-            const double lo = std::max(0.0, std::ceil((region_.min()[axis] - o) / s - shift));
-            const double hi = std::min(lastIndex, std::floor((region_.max()[axis] - o) / s - shift));
+            const double lo = std::ceil((region_.min()[axis] - o) / s - shift);
+            const double hi = std::floor((region_.max()[axis] - o) / s - shift);
             if (lo > hi)
                 return 0;
             if (hi - lo + 1 > 2e9)

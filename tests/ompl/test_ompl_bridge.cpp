@@ -534,3 +534,30 @@ TEST(OmplBridge, RandomConfigurationsNeverThrowOrReturnABadPath)
     EXPECT_GT(exact, 30u);
     EXPECT_GT(refused, 0u) << "some configurations exceed the budget";
 }
+
+TEST(OmplBridge, SpaceTheScanDidNotSeeIsFree)
+{
+    // The tree covers only the points' box (5..15 m); the space's bounds are 0..24 m. Starts and
+    // goals outside the tree's box, inside the bounds, are planned (they were INVALID_START).
+    const PointCloud cloud = test::obstacleCloud<2>(4, 10, 6, 0.15);
+    PointCloud shifted;
+    for (const Point3 &p : cloud.points)
+        shifted.points.emplace_back(p.x() + 5, p.y() + 5, 0);
+    const Scene<2> s{shifted, std::make_shared<const AdaptiveTree<2>>(shifted, TreeResolution::leafSize(0.25))};
+    ASSERT_GT(s.tree->domain().min().x(), 4.0);
+    og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.2);
+    ss.getPlanner()->as<JpsPlanner<2>>()->setBaseDepth(-1);
+    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+    start[0] = 1;
+    start[1] = 10;
+    goal[0] = 23;
+    goal[1] = 10.5;
+    ss.setStartAndGoalStates(start, goal);
+    ASSERT_EQ(ss.solve(2.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(ss.getSolutionPath().check());
+    std::vector<Eigen::Vector2d> vertices;
+    for (const ob::State *state : ss.getSolutionPath().getStates())
+        vertices.push_back(positionOf<2>(state));
+    const Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent));
+    EXPECT_EQ(test::brutePathProblem<2>(shifted, vertices, 0.2, box), "");
+}

@@ -184,7 +184,12 @@ TEST(PartitionedGrid, BadArgumentsThrowAndChangeNothing)
     EXPECT_THROW(PartitionedGrid<2>(tree, region, {GridMapping::Adaptive, -1, 1.0, 0}), InvalidArgument);
     EXPECT_THROW(PartitionedGrid<2>(tree, region, {GridMapping::Adaptive, -1, 0.5, -1}), InvalidArgument);
     EXPECT_THROW(PartitionedGrid<2>(tree, region, {GridMapping::Fixed, 40, 0.5, 0}), InvalidArgument);
-    EXPECT_THROW(PartitionedGrid<2>(tree, Box<2>(Eigen::Vector2d(-50, -50), Eigen::Vector2d(-40, -40))), InvalidArgument);
+    EXPECT_THROW(PartitionedGrid<2>(tree, Box<2>(Eigen::Vector2d(-40, -40), Eigen::Vector2d(-50, -50))), InvalidArgument);
+    EXPECT_THROW(PartitionedGrid<2>(tree, Box<2>(Eigen::Vector2d(0, 0), Eigen::Vector2d(std::nan(""), 3))), InvalidArgument);
+    // A region past the tree's domain is space no scan has seen: all free.
+    const PartitionedGrid<2> unseen(tree, Box<2>(Eigen::Vector2d(-50, -50), Eigen::Vector2d(-40, -40)));
+    EXPECT_GT(unseen.grid().cellCount(), 0u);
+    EXPECT_EQ(unseen.grid().occupiedCount(), 0u);
     PartitionedGrid<2> grid(tree, region, {GridMapping::Fixed, tree.depth() - 1, 0.5, 0});
     const OccupancyGrid<2> before = grid.grid();
     // The root is above the base depth: it belongs to no unit.

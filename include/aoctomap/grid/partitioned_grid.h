@@ -18,8 +18,9 @@
 // want (leaves at the MCR keep segment checks cheap) while the grid starts coarse. Marks are kept
 // per unit: a refinement recomputes only the refined units, then redraws the grid from the marks.
 //
-// The grid covers `region` (clipped to the tree's domain): it holds exactly the cells whose
-// centres lie in the region, so a path through cell centres stays inside it.
+// The grid covers `region`, which may reach past the tree's domain (space no scan has seen is
+// free): it holds exactly the cells whose centres lie in the region, so a path through cell
+// centres stays inside it.
 
 #include "aoctomap/grid/occupancy_grid.h"
 #include "aoctomap/tree/adaptive_tree.h"

@@ -3,8 +3,9 @@
 // failure, shortcutting, the exact check against the points) as an ompl::base::Planner, for
 // RealVectorStateSpace of dimension D and the position of SE2 (D = 2) / SE3 (D = 3) states.
 //
-// - The map region is the space's position bounds; start and goal come from the problem
-//   definition (a GoalState, or a sample of a GoalSampleableRegion).
+// - The map region is the space's position bounds (past the tree's box too: space no scan has
+//   seen is free); start and goal come from the problem definition (a GoalState, or a sample
+//   of a GoalSampleableRegion).
 // - The termination condition is polled during the search and between partition rounds.
 // - Outcomes: EXACT_SOLUTION (a PathGeometric through the waypoints; SE2/SE3 waypoints keep the
 //   start's orientation, the last is the goal state), INVALID_START, INVALID_GOAL, TIMEOUT,

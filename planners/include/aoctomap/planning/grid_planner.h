@@ -153,7 +153,7 @@ namespace aoctomap
         using Box = typename Tree::Box;
         using Cell = typename OccupancyGrid<D>::Cell;
 
-        /// Builds the base grid over `region` (clipped to the tree's domain). Throws
+        /// Builds the base grid over `region` (past the tree's domain too: unseen space is free). Throws
         /// InvalidArgument for options out of range (negative radius or refinements, ...) and for
         /// a base grid over the cell budget (options.maxCells). The tree
         /// must outlive the planner and stay unchanged.
