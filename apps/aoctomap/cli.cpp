@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <typeinfo>
 
 namespace aoctomap::cli
 {
@@ -21,7 +24,18 @@ namespace aoctomap::cli
         {
             // No guessing of abbreviations: `--in` is unknown, not `--inflation`.
             const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
-            po::store(po::command_line_parser(args).options(options).positional(positions).style(style).run(), values);
+            const po::parsed_options parsed = po::command_line_parser(args).options(options).positional(positions).style(style).run();
+            po::store(parsed, values);
+            // Boost reads "-5" as a huge unsigned number: counts and seeds refuse a sign.
+            for (const po::option &option : parsed.options)
+            {
+                if (!values.count(option.string_key) || option.value.empty() || option.value.front().empty() ||
+                    option.value.front().front() != '-')
+                    continue;
+                const std::type_info &type = values[option.string_key].value().type();
+                if (type == typeid(unsigned) || type == typeid(unsigned long) || type == typeid(unsigned long long))
+                    throw UsageError("--" + option.string_key + " must be a count >= 0, not " + option.value.front());
+            }
             if (values.count("help"))
             {
                 std::cout << "usage: aoctomap " << command << " " << usage << "\n\n" << options << "\n";
@@ -34,6 +48,41 @@ namespace aoctomap::cli
             throw UsageError(e.what());
         }
         return true;
+    }
+
+    StagedOutputs::~StagedOutputs()
+    {
+        for (const auto &[staged, path] : files_)
+            std::remove(staged.c_str());
+    }
+
+    std::string StagedOutputs::stage(const std::string &flag, const std::string &path, std::initializer_list<const char *> extensions)
+    {
+        if (extensions.size() > 0 &&
+            std::none_of(extensions.begin(), extensions.end(), [&](const char *ext) { return endsWith(path, ext); }))
+        {
+            std::string names;
+            for (const char *ext : extensions)
+                names += (names.empty() ? "" : " or ") + std::string(ext);
+            throw UsageError("--" + flag + " " + path + ": expected a file name ending in " + names);
+        }
+        const std::filesystem::path target(path);
+        // A folder that is not there fails now, before the work, and names the user's path.
+        if (!target.parent_path().empty() && !std::filesystem::is_directory(target.parent_path()))
+            throw std::runtime_error(path + ": cannot write: the folder " + target.parent_path().string() + " does not exist");
+        if (std::filesystem::is_directory(target))
+            throw std::runtime_error(path + ": cannot write: it is a folder");
+        std::string staged = (target.parent_path() / (".staged-" + target.filename().string())).string();
+        files_.emplace_back(staged, path);
+        return staged;
+    }
+
+    void StagedOutputs::commit()
+    {
+        for (const auto &[staged, path] : files_)
+            if (std::rename(staged.c_str(), path.c_str()) != 0)
+                throw std::runtime_error(path + ": cannot move the written file into place");
+        files_.clear();
     }
 
     void requireOneOf(const po::variables_map &values, std::initializer_list<const char *> flags)

@@ -60,6 +60,26 @@ namespace aoctomap::cli
         std::string body_;
     };
 
+    /// A command's output files, written whole or not at all, and all of them or none: each is
+    /// written to stage(path), a hidden file beside it with the same extension (writers choose the
+    /// format by it), and commit() moves them all into place once every one is written. Without a
+    /// commit (an error on the way) the staged files are removed and no output appears.
+    class StagedOutputs
+    {
+    public:
+        StagedOutputs() = default;
+        StagedOutputs(const StagedOutputs &) = delete;
+        StagedOutputs &operator=(const StagedOutputs &) = delete;
+        ~StagedOutputs();
+        /// Where to write `path` until commit(). Throws UsageError for a name without an extension
+        /// among `extensions` (lower case, with the dot), when given.
+        std::string stage(const std::string &flag, const std::string &path, std::initializer_list<const char *> extensions = {});
+        void commit();
+
+    private:
+        std::vector<std::pair<std::string, std::string>> files_;  // staged, final
+    };
+
     /// Escapes a string for JSON.
     std::string jsonString(const std::string &text);
 

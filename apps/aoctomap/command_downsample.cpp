@@ -101,8 +101,11 @@ namespace aoctomap::cli
         const TreeResolution resolution = values.count("leaf") ? TreeResolution::leafSize(values["leaf"].as<double>())
                                                                : TreeResolution::depth(values.count("depth") ? values["depth"].as<int>() : 7);
         // Fail on a bad output name before the work is done.
-        const std::string outPath = values["out"].as<std::string>();
-        cloudFormatFromPath(outPath);
+        StagedOutputs outputs;
+        cloudFormatFromPath(values["out"].as<std::string>());
+        const std::string outPath = outputs.stage("out", values["out"].as<std::string>());
+        const std::string meshPath = values.count("mesh") ? outputs.stage("mesh", values["mesh"].as<std::string>()) : "";
+        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
 
         const PointCloud cloud = readPointCloud(values["in"].as<std::string>());
         const auto start = std::chrono::steady_clock::now();
@@ -110,15 +113,16 @@ namespace aoctomap::cli
             dim == 2 ? run<2>(values, cloud, method, resolution) : run<3>(values, cloud, method, resolution);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         writePointCloud(outPath, result.cloud);
-        if (values.count("mesh"))
-            writeMesh(values["mesh"].as<std::string>(), result.mesh);
-        if (values.count("image"))
+        if (!meshPath.empty())
+            writeMesh(meshPath, result.mesh);
+        if (!imagePath.empty())
         {
             const Image image = !result.mesh.triangles.empty()
                                     ? renderMeshView(result.mesh)
                                     : renderCloudTopView(result.cloud, WorldView(result.cloud.bounds(), 1600));
-            image.writePng(values["image"].as<std::string>());
+            image.writePng(imagePath);
         }
+        outputs.commit();
 
         JsonObject json;
         json.add("method", method)

@@ -83,15 +83,21 @@ namespace aoctomap::cli
             else
             {
                 planner.emplace(*tree, toBox<D>(scene.region), options);
-                result = planner->plan(toVector<D>(*scene.start), toVector<D>(*scene.goal));
+                // The time limit counts from the tree's build: the query gets what the tree and
+                // the grids left of it.
+                const auto deadline = buildStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                       std::chrono::duration<double>(options.timeLimit));
+                result = planner->plan(toVector<D>(*scene.start), toVector<D>(*scene.goal),
+                                       [&] { return std::chrono::steady_clock::now() > deadline; });
             }
 
+            StagedOutputs outputs;
             if (values.count("path"))
             {
                 std::vector<std::vector<double>> vertices;
                 for (const auto &v : result.path)
                     vertices.emplace_back(v.data(), v.data() + D);
-                writePathCsv(values["path"].as<std::string>(), vertices, D);
+                writePathCsv(outputs.stage("path", values["path"].as<std::string>()), vertices, D);
             }
             if (values.count("image"))
             {
@@ -103,8 +109,9 @@ namespace aoctomap::cli
                 drawPath<D>(image, view, result.gridPath, {240, 150, 30}, 2.0);
                 drawPath<D>(image, view, result.path, {30, 90, 220}, 3.0);
                 drawEndpoints(image, view, scene.start->x(), scene.start->y(), scene.goal->x(), scene.goal->y());
-                image.writePng(values["image"].as<std::string>());
+                image.writePng(outputs.stage("image", values["image"].as<std::string>(), {".png"}));
             }
+            outputs.commit();
             JsonObject json;
             json.add("status", planStatusName(result.status));
             if (result.found())
@@ -174,7 +181,7 @@ namespace aoctomap::cli
             "radius", po::value<double>(), "robot radius in metres: paths keep more than this from every point "
                                            "(default 0.2 on perlin, whose samples lie 0.1 m apart, else 0)")(
             "inflation", po::value<double>(), "how far the grid grows obstacles (default: the radius; perlin: 0, the paper's mapping)")(
-            "time-limit", po::value<double>()->default_value(10.0), "seconds for the query (partition and polish included)")(
+            "time-limit", po::value<double>()->default_value(10.0), "seconds for the tree, the grids and the query (partition and polish included)")(
             "max-cells", po::value<double>()->default_value(16777216.0),
             "cell budget of every grid (the base grid is refused over it; refinement and polish stop at it)")(
             "no-shortcut", "keep the path through the cell centres")(

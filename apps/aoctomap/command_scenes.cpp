@@ -35,12 +35,16 @@ namespace aoctomap::cli
             mapOptions.points = values["points"].as<std::size_t>();
         const std::string out = values["out"].as<std::string>();
         cloudFormatFromPath(out);  // a bad extension fails before the work, not after
+        StagedOutputs outputs;
+        const std::string outPath = outputs.stage("out", out);
+        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
 
         const PerlinMap map(mapOptions);
         const PointCloud cloud = map.samplePoints();
-        writePointCloud(out, cloud);
-        if (values.count("image"))
-            drawPerlinMap(map, cloud, WorldView(map.bounds(), kPictureSide)).writePng(values["image"].as<std::string>());
+        writePointCloud(outPath, cloud);
+        if (!imagePath.empty())
+            drawPerlinMap(map, cloud, WorldView(map.bounds(), kPictureSide)).writePng(imagePath);
+        outputs.commit();
         const Point3 start = map.start(), goal = map.goal();
         std::cout << JsonObject()
                          .add("seed", static_cast<long long>(seed))
@@ -69,10 +73,14 @@ namespace aoctomap::cli
         sceneOptions.seed = values["seed"].as<std::uint64_t>();
         const std::string out = values["out"].as<std::string>();
         cloudFormatFromPath(out);  // a bad extension fails before the work, not after
+        StagedOutputs outputs;
+        const std::string outPath = outputs.stage("out", out);
+        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
         const PointCloud cloud = generateShapesScene(sceneOptions);
-        writePointCloud(out, cloud);
-        if (values.count("image"))
-            renderCloudTopView(cloud, WorldView(cloud.bounds(), kPictureSide)).writePng(values["image"].as<std::string>());
+        writePointCloud(outPath, cloud);
+        if (!imagePath.empty())
+            renderCloudTopView(cloud, WorldView(cloud.bounds(), kPictureSide)).writePng(imagePath);
+        outputs.commit();
         const Box3 box = cloud.bounds();
         std::cout << JsonObject()
                          .add("seed", static_cast<long long>(sceneOptions.seed))

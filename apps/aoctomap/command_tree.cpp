@@ -31,20 +31,18 @@ namespace aoctomap::cli
         }
 
         template <int D>
-        int buildTree(const po::variables_map &values, const PointCloud &cloud, const TreeResolution &resolution)
+        int buildTree(const po::variables_map &values, const PointCloud &cloud, const TreeResolution &resolution,
+                      StagedOutputs &outputs, const std::string &btPath, const std::string &imagePath)
         {
             const auto start = std::chrono::steady_clock::now();
             const AdaptiveTree<D> tree(cloud, resolution, std::nullopt, values["threads"].as<int>());
             const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            if (values.count("out"))
-            {
-                if constexpr (D == 3)
-                    writeOctomapBt(tree, values["out"].as<std::string>());
-                else
-                    throw UsageError("--out writes an OctoMap .bt, which needs --dim 3");
-            }
-            if (values.count("image"))
-                drawTree(tree, cloud).writePng(values["image"].as<std::string>());
+            if constexpr (D == 3)
+                if (!btPath.empty())
+                    writeOctomapBt(tree, btPath);
+            if (!imagePath.empty())
+                drawTree(tree, cloud).writePng(imagePath);
+            outputs.commit();
             std::vector<double> origin(tree.origin().data(), tree.origin().data() + D);
             std::cout << JsonObject()
                              .add("points", tree.pointCount())
@@ -84,11 +82,25 @@ namespace aoctomap::cli
             throw UsageError("--dim " + std::to_string(dim) + ": expected 2 or 3");
         if (values["threads"].as<int>() < 0)
             throw UsageError("--threads " + std::to_string(values["threads"].as<int>()) + ": expected 0 or more");
+        if (values.count("depth"))
+        {
+            const int depth = values["depth"].as<int>(), deepest = dim == 2 ? AdaptiveTree<2>::kMaxDepth : AdaptiveTree<3>::kMaxDepth;
+            if (depth < 0 || depth > deepest)
+                throw UsageError("--depth must lie in 0.." + std::to_string(deepest) + " for --dim " + std::to_string(dim) +
+                                 ", not " + std::to_string(depth));
+        }
+        if (values.count("out") && dim != 3)
+            throw UsageError("--out writes an OctoMap .bt, which needs --dim 3");
+        // Output names are checked, and staged, before the work.
+        StagedOutputs outputs;
+        const std::string btPath = values.count("out") ? outputs.stage("out", values["out"].as<std::string>(), {".bt"}) : "";
+        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
         const TreeResolution resolution = values.count("depth") ? TreeResolution::depth(values["depth"].as<int>())
                                           : values.count("mcr")
                                               ? TreeResolution::mcr(values["mcr"].as<double>(), values["k"].as<double>())
                                               : TreeResolution::leafSize(values["leaf"].as<double>());
         const PointCloud cloud = readPointCloud(values["in"].as<std::string>());
-        return dim == 2 ? buildTree<2>(values, cloud, resolution) : buildTree<3>(values, cloud, resolution);
+        return dim == 2 ? buildTree<2>(values, cloud, resolution, outputs, btPath, imagePath)
+                        : buildTree<3>(values, cloud, resolution, outputs, btPath, imagePath);
     }
 }  // namespace aoctomap::cli

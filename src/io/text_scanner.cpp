@@ -1,7 +1,9 @@
 #include "text_scanner.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -10,6 +12,14 @@ namespace aoctomap::io_detail
 {
     std::string readFile(const std::string &path)
     {
+        // A directory opens and reads as empty, and a device or pipe may never end: only
+        // regular files (or links to them) are read.
+        std::error_code error;
+        const auto status = std::filesystem::status(path, error);
+        if (!error && std::filesystem::is_directory(status))
+            throw ParseError(path, ParseError::Unit::None, 0, "is a directory, expected a file");
+        if (!error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+            throw ParseError(path, ParseError::Unit::None, 0, "is not a regular file (a device, pipe or socket)");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw ParseError(path, ParseError::Unit::None, 0, "cannot open file for reading");
@@ -66,7 +76,8 @@ namespace aoctomap::io_detail
 
     void LineScanner::fail(const std::string &message) const
     {
-        throw ParseError(file_, ParseError::Unit::Line, line_, message);
+        // Before the first line is read (an empty file) the fault is on line 1, not 0.
+        throw ParseError(file_, ParseError::Unit::Line, std::max<std::size_t>(line_, 1), message);
     }
 
     bool WordScanner::next(std::string_view &word)

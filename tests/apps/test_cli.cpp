@@ -147,7 +147,65 @@ TEST(Cli, TreeReportsItsShapeAndExportsBt)
     const ToolRun negative = runTool("tree --in " + in + " --depth 3 --threads -1");
     EXPECT_EQ(negative.status, 2);
     EXPECT_THAT(negative.err, HasSubstr("--threads -1"));
-    const ToolRun deep = runTool("tree --in " + in + " --depth 40");
-    EXPECT_EQ(deep.status, 1);
-    EXPECT_THAT(deep.err, HasSubstr("tree depth 40"));
+    const ToolRun deep = runTool("tree --in " + in + " --depth 22");
+    EXPECT_EQ(deep.status, 2);
+    EXPECT_THAT(deep.err, HasSubstr("--depth must lie in 0..21 for --dim 3, not 22"));
+}
+
+TEST(Cli, OutputsAreWholeOrAbsentAndNoDataIsDroppedSilently)
+{
+    namespace fs = std::filesystem;
+    // A cloud far from the origin (UTM-like coordinates): OctoMap's keys cannot hold it, so the
+    // .bt export fails and writes nothing (it wrote a .bt of 0 nodes and exited 0).
+    aoctomap::PointCloud near, far;
+    for (int i = 0; i < 400; ++i)
+    {
+        const aoctomap::Point3 p(0.05 * (i % 20), 0.05 * (i / 20), 0.1 * (i % 7));
+        near.points.push_back(p);
+        far.points.push_back(p + aoctomap::Point3(500000, 4000000, 0));
+    }
+    const std::string nearPath = aoctomap::test::tmpPath("cli_near.xyz"), farPath = aoctomap::test::tmpPath("cli_far.xyz");
+    aoctomap::writePointCloud(nearPath, near);
+    aoctomap::writePointCloud(farPath, far);
+    const std::string bt = aoctomap::test::tmpPath("cli_far.bt");
+    fs::remove(bt);
+    const ToolRun farRun = runTool("tree --in " + farPath + " --leaf 0.1 --out " + bt);
+    EXPECT_EQ(farRun.status, 1);
+    EXPECT_THAT(farRun.err, HasSubstr("outside OctoMap's key range"));
+    EXPECT_FALSE(fs::exists(bt));
+    EXPECT_THAT(farRun.err, ::testing::Not(HasSubstr("done.")));
+    // A second output that cannot be written: neither output appears.
+    const std::string nearBt = aoctomap::test::tmpPath("cli_near.bt");
+    fs::remove(nearBt);
+    const ToolRun badImage = runTool("tree --in " + nearPath + " --leaf 0.1 --out " + nearBt + " --image /nonexistent/x.png");
+    EXPECT_EQ(badImage.status, 1);
+    EXPECT_THAT(badImage.err, HasSubstr("/nonexistent/x.png: cannot write: the folder /nonexistent does not exist"));
+    EXPECT_FALSE(fs::exists(nearBt));
+    const ToolRun good = runTool("tree --in " + nearPath + " --leaf 0.1 --out " + nearBt);
+    EXPECT_EQ(good.status, 0) << good.err;
+    EXPECT_TRUE(fs::exists(nearBt));
+    EXPECT_EQ(good.err, "") << "nothing on stderr after a good export";
+    for (const auto &entry : fs::directory_iterator(fs::path(nearBt).parent_path()))
+        EXPECT_EQ(entry.path().filename().string().rfind(".staged-", 0), std::string::npos) << entry.path();
+    // An OctoMap export under another name is refused before the work.
+    const ToolRun ply = runTool("tree --in " + nearPath + " --leaf 0.1 --out " + aoctomap::test::tmpPath("cli_tree.ply"));
+    EXPECT_EQ(ply.status, 2);
+    EXPECT_THAT(ply.err, HasSubstr("expected a file name ending in .bt"));
+    // A folder as input is an error naming it (it read as an empty cloud).
+    const std::string folder = aoctomap::test::tmpPath("cli_folder.xyz");
+    fs::create_directories(folder);
+    const ToolRun dir = runTool("info " + folder);
+    EXPECT_EQ(dir.status, 1);
+    EXPECT_THAT(dir.err, HasSubstr(folder + ": is a directory, expected a file"));
+    // Counts refuse a sign (Boost reads -1 as 2^64 - 1).
+    const ToolRun maps = runTool("experiment --maps -1");
+    EXPECT_EQ(maps.status, 2);
+    EXPECT_THAT(maps.err, HasSubstr("--maps must be a count >= 0, not -1"));
+    const ToolRun points = runTool("perlin --seed 1 --points -5 --out " + aoctomap::test::tmpPath("cli_p.xyz"));
+    EXPECT_EQ(points.status, 2);
+    EXPECT_THAT(points.err, HasSubstr("--points must be a count >= 0, not -5"));
+    // An empty .pcd is reported on line 1.
+    const std::string empty = aoctomap::test::tmpPath("cli_empty.pcd");
+    std::ofstream(empty).close();
+    EXPECT_THAT(runTool("info " + empty).err, HasSubstr(empty + ":1: empty file"));
 }

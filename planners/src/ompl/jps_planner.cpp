@@ -278,7 +278,11 @@ namespace aoctomap::ompl_bridge
             return ob::PlannerStatus::INVALID_GOAL;
         }
         if (!planner_)
+        {
+            if (ptc())
+                return ob::PlannerStatus::TIMEOUT;  // no time to build the grids
             buildGridPlanner();  // a parameter changed since setup()
+        }
         if (!planner_)
             return ob::PlannerStatus::ABORT;
 
