@@ -561,3 +561,31 @@ TEST(OmplBridge, SpaceTheScanDidNotSeeIsFree)
     const Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent));
     EXPECT_EQ(test::brutePathProblem<2>(shifted, vertices, 0.2, box), "");
 }
+
+TEST(OmplBridge, ATerminatedConditionOnAFreshPlannerBuildsNothing)
+{
+    // solve() on a planner that was never set up builds its grids inside the termination
+    // condition: one that has already fired returns TIMEOUT before any grid (set-up took 2.3 s
+    // on a room scan outside it).
+    const Scene<3> s = scene<3>(1);
+    og::SimpleSetup ss = setup<3>(s, boxSpace<3>(), 0.2);
+    std::mt19937_64 rng(8);
+    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+    randomValid(ss, start, rng, 3);
+    randomValid(ss, goal, rng, 3);
+    ss.setStartAndGoalStates(start, goal);
+    auto planner = ss.getPlanner()->as<JpsPlanner<3>>();
+    planner->setProblemDefinition(ss.getProblemDefinition());
+    EXPECT_EQ(planner->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+    ob::PlannerData data(ss.getSpaceInformation());
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.properties.count("cells INTEGER"), 0u) << "no query ran";
+    // A start on a point is answered before any grid too.
+    ob::ScopedState<> onPoint(ss.getStateSpace());
+    for (unsigned a = 0; a < 3; ++a)
+        onPoint[a] = s.cloud.points.front()[a];
+    ss.setStartAndGoalStates(onPoint, goal);
+    planner->setProblemDefinition(ss.getProblemDefinition());
+    EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::INVALID_START) << "and again";
+}

@@ -236,6 +236,8 @@ namespace aoctomap::ompl_bridge
     template <int D>
     ob::PlannerStatus JpsPlanner<D>::solveOnce(const ob::PlannerTerminationCondition &ptc)
     {
+        if (ptc())
+            return ob::PlannerStatus::TIMEOUT;  // before checkValidity(), which sets a fresh planner up
         checkValidity();
         if (!StatePosition<D>::supports(si_->getStateSpace().get()))
         {
@@ -272,6 +274,14 @@ namespace aoctomap::ompl_bridge
         // A start or goal too close to a point needs no grid: answered before one is built.
         const double radius = effectiveRadius();
         const auto bounds = positionBounds<D>(si_->getStateSpace().get());
+        std::string startProblem;
+        for (unsigned s = 0; s < pdef_->getStartStateCount() && startProblem.empty(); ++s)
+            startProblem = endpointProblem<D>(*tree_, bounds, position(pdef_->getStartState(s)), radius);
+        if (!startProblem.empty() && pdef_->getStartStateCount() == 1)
+        {
+            OMPL_WARN("%s: the start %s", getName().c_str(), startProblem.c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
         if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(goalState), radius); !problem.empty())
         {
             OMPL_WARN("%s: the goal %s", getName().c_str(), problem.c_str());
