@@ -344,3 +344,34 @@ TEST(GridPlanner, FarFromTheOriginAndOnAPlane)
     EXPECT_EQ(test::brutePathProblem<3>(wall, around.path, r, box), "");
     EXPECT_GT(around.length, 6.0 + 1.0) << "the wall forces a detour past y = 8";
 }
+
+TEST(GridPlanner, DefaultDepthsFollowTheRadiusAndTheBudget)
+{
+    const PointCloud cloud = test::obstacleCloud<3>(2, 24, 6, 0.3);
+    const AdaptiveTree<3> tree(cloud, TreeResolution::leafSize(0.1));
+    // A region whose grid of leaves fits the budget (the whole domain's does not).
+    const Eigen::AlignedBox3d region(tree.domain().min(), tree.domain().min() + Eigen::Vector3d::Constant(12));
+    for (const double r : {0.05, 0.2, 0.5, 3.0})
+    {
+        const GridDepths depths = defaultGridDepths<3>(tree, region, r, std::size_t{1} << 24);
+        const double base = tree.cellSize(depths.base), finest = tree.cellSize(depths.base + depths.refinements);
+        if (depths.base < tree.depth())
+        {
+            EXPECT_LE(base, 2 * r) << "r " << r;
+            EXPECT_GT(tree.cellSize(depths.base - 1), 2 * r) << "r " << r << ": the coarsest such cells";
+        }
+        else
+            EXPECT_GT(base, r / 4) << "no finer than the leaves";
+        EXPECT_GE(depths.refinements, 1);
+        EXPECT_GE(finest, r / 4 - 1e-12) << "r " << r;
+        EXPECT_LT(tree.cellSize(depths.base + depths.refinements + 1), r / 4) << "r " << r << ": the finest such cells";
+    }
+    // A budget the base grid would exceed: coarser base cells, still a grid within it.
+    const GridDepths tight = defaultGridDepths<3>(tree, region, 0.2, 5000);
+    double cells = 1;
+    for (int a = 0; a < 3; ++a)
+        cells *= std::floor(region.sizes()[a] / tree.cellSize(tight.base)) + 1;
+    EXPECT_LE(cells, 5000);
+    EXPECT_LT(tight.base, defaultGridDepths<3>(tree, region, 0.2, std::size_t{1} << 24).base);
+    EXPECT_EQ(defaultGridDepths<3>(tree, region, 0, std::size_t{1} << 24).base, tree.depth()) << "r = 0: the leaves";
+}

@@ -45,12 +45,17 @@ namespace aoctomap::ompl_bridge
     {
         if (!tree_)
             throw ::ompl::Exception("JpsPlanner: the tree is null");
+        // In 3D the corridor polish searches a fine grid whose cells grow with the volume around
+        // the path: on a room scan (r = 0.2 m) it took a query from 0.05 to 0.67 ms for 0.5% of
+        // length. The shortcut and tightening against the points stay on.
+        if constexpr (D == 3)
+            options_.corridorCells = 0;
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.directed = true;
         declareParam<std::string>("mapping", this, &JpsPlanner::setMapping, &JpsPlanner::getMapping, "fixed,adaptive");
         declareParam<int>("base_depth", this, &JpsPlanner::setBaseDepth, &JpsPlanner::getBaseDepth, "-1:1:30");
-        declareParam<int>("max_refinements", this, &JpsPlanner::setMaxRefinements, &JpsPlanner::getMaxRefinements, "0:1:12");
+        declareParam<int>("max_refinements", this, &JpsPlanner::setMaxRefinements, &JpsPlanner::getMaxRefinements, "-1:1:12");
         declareParam<double>("robot_radius", this, &JpsPlanner::setRobotRadius, &JpsPlanner::getRobotRadius, "-1.:0.01:10.");
         declareParam<double>("inflation", this, &JpsPlanner::setInflation, &JpsPlanner::getInflation, "-1.:0.01:10.");
         declareParam<bool>("shortcut", this, &JpsPlanner::setShortcut, &JpsPlanner::getShortcut, "0,1");
@@ -100,17 +105,17 @@ namespace aoctomap::ompl_bridge
     void JpsPlanner<D>::setBaseDepth(int depth)
     {
         if (depth < -1 || depth > 30)
-            refuse("base_depth", std::to_string(depth), "-1 (the tree's depth) or 0..30");
-        options_.depth = depth;
+            refuse("base_depth", std::to_string(depth), "-1 (chosen from the radius) or 0..30");
+        baseDepth_ = depth;
         planner_.reset();
     }
 
     template <int D>
     void JpsPlanner<D>::setMaxRefinements(int levels)
     {
-        if (levels < 0 || levels > 12)
-            refuse("max_refinements", std::to_string(levels), "0..12");
-        options_.maxRefinements = levels;
+        if (levels < -1 || levels > 12)
+            refuse("max_refinements", std::to_string(levels), "-1 (chosen from the radius) or 0..12");
+        maxRefinements_ = levels;
         planner_.reset();
     }
 
@@ -188,9 +193,13 @@ namespace aoctomap::ompl_bridge
         }
         GridPlannerOptions options = options_;
         options.radius = effectiveRadius();
+        const auto bounds = positionBounds<D>(si_->getStateSpace().get());
+        const GridDepths automatic = defaultGridDepths<D>(*tree_, bounds, options.radius, options.maxCells);
+        options.depth = baseDepth_ >= 0 ? baseDepth_ : automatic.base;
+        options.maxRefinements = maxRefinements_ >= 0 ? maxRefinements_ : automatic.refinements;
         if (inflation_ >= 0)
             options.inflation = inflation_;
-        planner_ = std::make_unique<GridPlanner<D>>(*tree_, positionBounds<D>(si_->getStateSpace().get()), options);
+        planner_ = std::make_unique<GridPlanner<D>>(*tree_, bounds, options);
     }
 
     template <int D>

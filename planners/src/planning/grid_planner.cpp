@@ -52,6 +52,37 @@ namespace aoctomap
     template std::string endpointProblem<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, const Eigen::Vector3d &,
                                             double);
 
+    template <int D>
+    GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double radius,
+                                 std::size_t maxCells)
+    {
+        const auto cellsAt = [&](int depth) {
+            double cells = 1;
+            for (int a = 0; a < D; ++a)
+                cells *= std::floor(region.sizes()[a] / tree.cellSize(depth)) + 1;
+            return cells;
+        };
+        if (!(radius > 0))
+        {
+            int base = tree.depth();
+            while (base > 0 && cellsAt(base) > static_cast<double>(maxCells))
+                --base;
+            return {base, 3};
+        }
+        int base = 0;
+        while (base < tree.depth() && tree.cellSize(base) > 2 * radius)
+            ++base;
+        while (base > 0 && cellsAt(base) > static_cast<double>(maxCells))
+            --base;
+        int finest = base + 1;
+        while (finest < AdaptiveTree<D>::kMaxDepth && tree.cellSize(finest + 1) >= radius / 4)
+            ++finest;
+        return {base, std::min(finest - base, 12)};
+    }
+
+    template GridDepths defaultGridDepths<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &, double, std::size_t);
+    template GridDepths defaultGridDepths<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, double, std::size_t);
+
     namespace
     {
         using Clock = std::chrono::steady_clock;

@@ -18,9 +18,13 @@
 //   isValid() at every waypoint and checkMotion() on every segment: with a validity checker
 //   that is not a TreeValidityChecker (one that also forbids a zone, say) a path through the
 //   forbidden states is refused with ABORT, never returned.
-// - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth (-1: the tree's depth),
-//   max_refinements, robot_radius (-1: the TreeValidityChecker's), inflation (-1: the robot radius),
-//   shortcut, corridor (the polish corridor in base cells; 0: off, the paper's method).
+// - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth and max_refinements (-1,
+//   the defaults: chosen from the robot radius and the map by defaultGridDepths(), grid_planner.h:
+//   base cells of at most 2 r, refined down to r / 4), robot_radius (-1: the
+//   TreeValidityChecker's), inflation (-1: the robot radius), shortcut, corridor (the polish
+//   corridor in base cells; 0: off, the paper's method; default 2 in 2D, 0 in 3D, where the fine
+//   grid's cost grows with the volume around the path and the shortcut and tightening against
+//   the points already shorten it), any_angle, max_cells (the cell budget).
 // - Benchmark columns: expanded, refinements, cells, grid_length.
 
 #include "aoctomap/ompl/state_position.h"
@@ -52,12 +56,14 @@ namespace aoctomap::ompl_bridge
 
         void setMapping(const std::string &mapping);  ///< "fixed" or "adaptive"; throws otherwise
         std::string getMapping() const;
-        /// -1 (the tree's depth) or 0..30; throws ompl::Exception otherwise.
+        /// -1 (the default: chosen from the robot radius and the map, defaultGridDepths() in
+        /// grid_planner.h) or 0..30; throws ompl::Exception otherwise.
         void setBaseDepth(int depth);
-        int getBaseDepth() const { return options_.depth; }
-        /// 0..12 levels; throws ompl::Exception otherwise.
+        int getBaseDepth() const { return baseDepth_; }
+        /// -1 (the default: down to cells of a quarter of the radius, defaultGridDepths()) or 0..12
+        /// levels; throws ompl::Exception otherwise.
         void setMaxRefinements(int levels);
-        int getMaxRefinements() const { return options_.maxRefinements; }
+        int getMaxRefinements() const { return maxRefinements_; }
         /// -1 (the TreeValidityChecker's) or a finite radius >= 0; throws ompl::Exception otherwise.
         void setRobotRadius(double radius);
         double getRobotRadius() const { return robotRadius_; }
@@ -95,6 +101,7 @@ namespace aoctomap::ompl_bridge
 
         std::shared_ptr<const AdaptiveTree<D>> tree_;
         GridPlannerOptions options_;
+        int baseDepth_ = -1, maxRefinements_ = -1;
         double robotRadius_ = -1;
         double inflation_ = -1;
         std::unique_ptr<GridPlanner<D>> planner_;

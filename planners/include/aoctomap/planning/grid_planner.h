@@ -112,6 +112,24 @@ namespace aoctomap
         bool anyAngleRoute = false;
     };
 
+    /// The base depth and refinement levels GridPlannerOptions gets when a caller chooses neither
+    /// (JpsPlanner's defaults), from the robot radius r and the map:
+    /// - base cells: the tree's coarsest cell edge of at most 2 r (a gap the robot passes, 2 r
+    ///   wide, then holds a free cell centre once the grid is inflated by r at the finer levels),
+    ///   but no finer than the tree's leaves; coarser while the grid over the region would exceed
+    ///   the cell budget;
+    /// - refinement: down to the finest cell edge of at least r / 4 (at least one level), where
+    ///   the inflated grid loses little of the free space;
+    /// - with r = 0: the leaves, and 3 levels.
+    struct GridDepths
+    {
+        int base = 0;
+        int refinements = 0;
+    };
+    template <int D>
+    GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double radius,
+                                 std::size_t maxCells);
+
     template <int D>
     struct PlanResult
     {
