@@ -1,0 +1,468 @@
+// bench_plan_3d: JpsPlanner with its defaults against OMPL's planners on real 3D scans and the
+// shapes scenes, in a direct race: each planner's solve() under a plain timed termination
+// condition (no checking thread), timed with steady_clock, the planners' order rotated per query.
+//
+// Per scene: 20 seeded start-goal pairs in free space (clearance > r + 0.05 m, inside the scan's
+// box), kept only when a reference connects them: A* on a fixed grid of r/2 cells blocked within r
+// of a point, its path passing the exact check. The robot radius is 0.2 m, and 0.05 m on the scans
+// of a desk or an object (smallest horizontal extent under 5 m). Every planner gets the same
+// TreeValidityChecker and TreeMotionValidator with that radius; the tree has leaves of r/2.
+//
+// JpsPlanner, RRTConnect and KPIECE1 (TreeCellProjection, cells of about 4 r) stop at their first
+// exact solution (2 s at most): each query's fastest of 3 passes. RRTConnect's path is also
+// simplified (simplifyMax), timed apart. RRT* and BIT* run for 1 s, once. Set-up (tree ->
+// everything the planner builds) is timed apart from the queries.
+//
+// Usage: bench_plan_3d [--scenes a,b,...] [--planners JPS,RRTConnect,...] [--jps PARAM=VALUE]...
+//                      [--queries N] [--csv OUT.csv] [--png OUT.png]
+// Progress on stderr; a table on stdout.
+
+#include "bench_common.h"
+
+#include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/ompl/jps_planner.h"
+#include "aoctomap/ompl/tree_checkers.h"
+#include "aoctomap/ompl/tree_projection.h"
+#include "aoctomap/planning/path_check.h"
+#include "aoctomap/render/image.h"
+#include "aoctomap/render/text.h"
+#include "aoctomap/scenes/shapes_scene.h"
+#include "aoctomap/grid/grid_mapping.h"
+#include "aoctomap/search/astar.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace aoctomap;
+
+namespace
+{
+    using Vector = Eigen::Vector3d;
+    using Box = Eigen::AlignedBox3d;
+
+    struct Scene
+    {
+        std::string name, family;
+        PointCloud cloud;
+        double radius = 0.2;
+        Box bounds;
+    };
+
+    const std::vector<std::string> kScans = {"room_scan1.pcd", "office1.pcd",    "capture0001.pcd", "capture0002.pcd",
+                                             "redwood_livingroom_fragment.pcd", "frag_115.ply", "octomap_scan.dat",
+                                             "geb079.bt"};
+
+    Scene loadScene(const std::string &name)
+    {
+        Scene scene;
+        scene.name = name;
+        if (name.rfind("shapes", 0) == 0)
+        {
+            ShapesSceneOptions options;
+            options.seed = std::stoull(name.substr(6));
+            scene.cloud = generateShapesScene(options);
+            scene.family = "shapes";
+            scene.bounds = Box(Vector::Zero(), Vector(options.width, options.depth, options.height));
+            return scene;
+        }
+        scene.cloud = readPointCloud(std::string(AOCTOMAP_DATA_DIR) + "/pointclouds/" + name);
+        const Box3 b = scene.cloud.bounds();
+        scene.bounds = Box(b.min, b.max);
+        const Vector size = scene.bounds.sizes();
+        scene.radius = std::min(size.x(), size.y()) < 5 ? 0.05 : 0.2;
+        scene.family = scene.radius == 0.2 ? "building scans" : "desk and object scans";
+        return scene;
+    }
+
+    /// The reference: a fixed grid of r/2 cells blocked within r of a point, A* between free cells
+    /// that start and goal see, and the exact check of the result.
+    class Reference
+    {
+    public:
+        Reference(const AdaptiveTree<3> &tree, const Box &bounds, double r) : tree_(tree), bounds_(bounds), r_(r)
+        {
+            grid_ = emptyGridOver<3>(bounds, r / 2);
+            mapFixed(tree, r, grid_);
+        }
+
+        bool connects(const Vector &start, const Vector &goal)
+        {
+            const auto a = join(start), b = join(goal);
+            if (!a || !b)
+                return false;
+            SearchOptions options;
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+            options.stop = [&] { return std::chrono::steady_clock::now() > deadline; };
+            const SearchResult<3> result = astar_.search(grid_, *a, *b, options);
+            if (!result.found())
+                return false;
+            WorldPath<3> path{start};
+            for (const auto &cell : result.path)
+                path.push_back(grid_.cellCentre(cell));
+            path.push_back(goal);
+            return checkPath(tree_, path, r_, bounds_).valid;
+        }
+
+    private:
+        std::optional<OccupancyGrid<3>::Cell> join(const Vector &p) const
+        {
+            const auto centre = grid_.cellOf(p);
+            for (int dz = -1; dz <= 1; ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx)
+                    {
+                        const OccupancyGrid<3>::Cell c{centre[0] + dx, centre[1] + dy, centre[2] + dz};
+                        if (grid_.free(c) && !tree_.anyPointNearSegment(p, grid_.cellCentre(c), r_))
+                            return c;
+                    }
+            return std::nullopt;
+        }
+
+        const AdaptiveTree<3> &tree_;
+        Box bounds_;
+        double r_;
+        OccupancyGrid<3> grid_;
+        AStar<3> astar_;
+    };
+
+    struct Run
+    {
+        std::string scene, family, planner;
+        int query = 0;
+        bool solved = false;
+        double setupMs = 0, timeMs = 0, length = 0, simplifyMs = 0, simplifiedLength = 0;
+        /// JpsPlanner's own counts (its Benchmark columns) for the fastest pass.
+        std::string expanded, refinements, cells;
+    };
+
+    std::vector<std::string> kPlanners = {"JPS", "RRTConnect", "KPIECE1", "RRT*", "BIT*"};
+    /// JpsPlanner parameters set with --jps NAME=VALUE (none by default: its defaults are raced).
+    std::vector<std::pair<std::string, std::string>> jpsParams;
+
+    ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si, const ob::StateSpace *space,
+                               const std::shared_ptr<const AdaptiveTree<3>> &tree, double r)
+    {
+        if (name == "JPS")
+        {
+            auto jps = std::make_shared<ompl_bridge::JpsPlanner<3>>(si, tree);  // defaults: the radius is the checker's
+            for (const auto &[param, value] : jpsParams)
+                if (!jps->params().setParam(param, value))
+                    throw std::runtime_error("--jps " + param + "=" + value + ": refused");
+            return jps;
+        }
+        if (name == "RRTConnect")
+            return std::make_shared<og::RRTConnect>(si);
+        if (name == "RRT*")
+            return std::make_shared<og::RRTstar>(si);
+        if (name == "BIT*")
+            return std::make_shared<og::BITstar>(si);
+        auto kpiece = std::make_shared<og::KPIECE1>(si);
+        int depth = tree->depth();
+        while (depth > 0 && tree->cellSize(depth) < 4 * r)
+            --depth;
+        kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<3>>(space, tree, depth));
+        return kpiece;
+    }
+
+    std::vector<Run> raceScene(const Scene &scene, int queries, std::uint64_t seed)
+    {
+        const double r = scene.radius;
+        const auto tree = std::make_shared<const AdaptiveTree<3>>(scene.cloud, TreeResolution::leafSize(r / 2), scene.bounds);
+        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+        ob::RealVectorBounds bounds(3);
+        for (unsigned a = 0; a < 3; ++a)
+        {
+            bounds.setLow(a, scene.bounds.min()[a]);
+            bounds.setHigh(a, scene.bounds.max()[a]);
+        }
+        space->setBounds(bounds);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<ompl_bridge::TreeValidityChecker<3>>(si, tree, r));
+        si->setMotionValidator(std::make_shared<ompl_bridge::TreeMotionValidator<3>>(si, tree, r));
+        si->setup();
+
+        // Queries: free pairs the reference connects.
+        Reference reference(*tree, scene.bounds, r);
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0, 1);
+        const auto sample = [&] {
+            for (int tries = 0; tries < 100000; ++tries)
+            {
+                Vector p;
+                for (int a = 0; a < 3; ++a)
+                    p[a] = scene.bounds.min()[a] + u(rng) * scene.bounds.sizes()[a];
+                if (!tree->anyPointNear(p, r + 0.05))
+                    return p;
+            }
+            throw std::runtime_error(scene.name + ": no free point found");
+        };
+        std::vector<std::pair<Vector, Vector>> pairs;
+        for (int tries = 0; static_cast<int>(pairs.size()) < queries && tries < 20 * queries; ++tries)
+        {
+            const Vector a = sample(), b = sample();
+            if ((a - b).norm() > 0.25 * scene.bounds.sizes().head<2>().norm() && reference.connects(a, b))
+                pairs.emplace_back(a, b);
+        }
+
+        std::vector<Run> runs;
+        for (std::size_t k = 0; k < kPlanners.size(); ++k)
+        {
+            const std::string &name = kPlanners[k];
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+            const ob::PlannerPtr planner = makePlanner(name, si, space.get(), tree, r);
+            planner->setProblemDefinition(pdef);
+            const double setupMs = bench::timeMs([&] { planner->setup(); });
+            const bool optimizing = name == "RRT*" || name == "BIT*";
+            for (std::size_t q = 0; q < pairs.size(); ++q)
+            {
+                std::cerr << "\r" << scene.name << ": " << name << " query " << q + 1 << "/" << pairs.size() << "        " << std::flush;
+                Run run{scene.name, scene.family, name, static_cast<int>(q), false, setupMs};
+                run.timeMs = std::numeric_limits<double>::infinity();
+                ob::ScopedState<> start(space), goal(space);
+                for (unsigned a = 0; a < 3; ++a)
+                {
+                    start[a] = pairs[q].first[a];
+                    goal[a] = pairs[q].second[a];
+                }
+                for (int pass = 0; pass < (optimizing ? 1 : 3); ++pass)
+                {
+                    planner->clear();
+                    pdef->clearSolutionPaths();
+                    pdef->setStartAndGoalStates(start, goal);
+                    const auto ptc = ob::timedPlannerTerminationCondition(optimizing ? 1.0 : 2.0);
+                    const auto began = std::chrono::steady_clock::now();
+                    const ob::PlannerStatus status = planner->solve(ptc);
+                    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+                    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
+                        continue;
+                    auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+                    if (!path->check())
+                        throw std::runtime_error(scene.name + ": " + name + " returned a path that fails check()");
+                    run.solved = true;
+                    if (ms < run.timeMs)
+                    {
+                        run.timeMs = ms;
+                        run.length = path->length();
+                        if (name == "JPS")
+                        {
+                            ob::PlannerData data(si);
+                            planner->getPlannerData(data);
+                            run.expanded = data.properties["expanded INTEGER"];
+                            run.refinements = data.properties["refinements INTEGER"];
+                            run.cells = data.properties["cells INTEGER"];
+                        }
+                        if (name == "RRTConnect")
+                        {
+                            og::PathGeometric simplified(*path);
+                            og::PathSimplifier simplifier(si);
+                            run.simplifyMs = bench::timeMs([&] { simplifier.simplifyMax(simplified); });
+                            run.simplifiedLength = simplified.length();
+                        }
+                    }
+                }
+                runs.push_back(run);
+            }
+        }
+        std::cerr << "\r" << scene.name << ": " << pairs.size() << " queries, " << scene.cloud.size() << " points, r = " << r
+                  << "                    \n";
+        return runs;
+    }
+
+    /// Length over the best any planner found for the same query (RRTConnect's simplified path
+    /// counted); NaN when unsolved.
+    std::map<std::pair<std::string, int>, double> bestLengths(const std::vector<Run> &runs)
+    {
+        std::map<std::pair<std::string, int>, double> best;
+        for (const Run &run : runs)
+            if (run.solved)
+            {
+                const double length = run.planner == "RRTConnect" ? run.simplifiedLength : run.length;
+                auto [it, inserted] = best.emplace(std::make_pair(run.scene, run.query), length);
+                if (!inserted)
+                    it->second = std::min(it->second, length);
+            }
+        return best;
+    }
+
+    struct Box5
+    {
+        double lo, q1, median, q3, hi;
+    };
+
+    Box5 box5(std::vector<double> values)
+    {
+        return {bench::percentile(values, 0), bench::percentile(values, 0.25), bench::median(values), bench::percentile(values, 0.75),
+                bench::percentile(values, 1)};
+    }
+
+    /// Per family: time on a log axis and length over the best, a box per planner.
+    void writePng(const std::string &path, const std::vector<Run> &runs, const std::vector<std::string> &families)
+    {
+        const auto best = bestLengths(runs);
+        const int panelW = 560, panelH = 300, margin = 60;
+        Image image(2 * panelW + 3 * margin, static_cast<int>(families.size()) * (panelH + margin) + margin);
+        const std::vector<Rgb> colours{{220, 90, 40}, {40, 110, 200}, {60, 160, 80}, {150, 80, 170}, {120, 120, 120}};
+        for (std::size_t f = 0; f < families.size(); ++f)
+        {
+            const int top = margin + static_cast<int>(f) * (panelH + margin);
+            for (int panel = 0; panel < 2; ++panel)
+            {
+                const int left = margin + panel * (panelW + margin);
+                image.strokeRect(left, top, left + panelW, top + panelH, {80, 80, 80});
+                const double lo = panel == 0 ? -2 : 1.0, hi = panel == 0 ? 4 : 1.6;  // log10 ms; length ratio
+                const auto y = [&](double v) { return top + panelH - (std::clamp(v, lo, hi) - lo) / (hi - lo) * panelH; };
+                for (double tick = lo; tick <= hi + 1e-9; tick += panel == 0 ? 1.0 : 0.1)
+                {
+                    image.drawLine(left, y(tick), left + panelW, y(tick), {225, 225, 225});
+                    char label[32];
+                    std::snprintf(label, sizeof label, panel == 0 ? "%g ms" : "%.1f", panel == 0 ? std::pow(10.0, tick) : tick);
+                    drawText(image, left - 55, y(tick) + 5, label, 12, {60, 60, 60});
+                }
+                drawText(image, left + 5, top - 10,
+                         families[f] + (panel == 0 ? ": query time (first exact solution; RRT*, BIT*: 1 s)" : ": length / best"), 15,
+                         {20, 20, 20});
+                for (std::size_t k = 0; k < kPlanners.size(); ++k)
+                {
+                    std::vector<double> values;
+                    for (const Run &run : runs)
+                        if (run.family == families[f] && run.planner == kPlanners[k] && run.solved)
+                        {
+                            const auto it = best.find({run.scene, run.query});
+                            values.push_back(panel == 0 ? std::log10(run.timeMs) : run.length / it->second);
+                        }
+                    const double x = left + (k + 0.5) * panelW / kPlanners.size();
+                    drawText(image, x - 30, top + panelH + 18, kPlanners[k], 13, {20, 20, 20});
+                    if (values.empty())
+                        continue;
+                    const Box5 b = box5(values);
+                    image.drawLine(x, y(b.lo), x, y(b.hi), colours[k], 1.5);
+                    image.fillRect(static_cast<int>(x - 18), static_cast<int>(y(b.q3)), static_cast<int>(x + 18), static_cast<int>(y(b.q1)),
+                                   colours[k]);
+                    image.drawLine(x - 18, y(b.median), x + 18, y(b.median), {0, 0, 0}, 2.0);
+                }
+            }
+        }
+        image.writePng(path);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::RNG::setSeed(1);  // first OMPL call: runs are reproducible
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::vector<std::string> scenes = kScans;
+    for (int s = 1; s <= 5; ++s)
+        scenes.push_back("shapes" + std::to_string(s));
+    int queries = 20;
+    std::string csvPath, pngPath;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string flag = argv[i];
+        if (i + 1 >= argc)
+        {
+            std::cerr << "usage: bench_plan_3d [--scenes a,b,...] [--queries N] [--csv OUT.csv] [--png OUT.png]\n";
+            return 2;
+        }
+        const std::string value = argv[++i];
+        if (flag == "--scenes")
+        {
+            scenes.clear();
+            std::stringstream list(value);
+            for (std::string name; std::getline(list, name, ',');)
+                scenes.push_back(name);
+        }
+        else if (flag == "--queries" && std::all_of(value.begin(), value.end(), ::isdigit) && !value.empty())
+            queries = std::stoi(value);
+        else if (flag == "--planners")
+        {
+            kPlanners.clear();
+            std::stringstream list(value);
+            for (std::string name; std::getline(list, name, ',');)
+                kPlanners.push_back(name);
+        }
+        else if (flag == "--jps" && value.find('=') != std::string::npos)
+            jpsParams.emplace_back(value.substr(0, value.find('=')), value.substr(value.find('=') + 1));
+        else if (flag == "--csv")
+            csvPath = value;
+        else if (flag == "--png")
+            pngPath = value;
+        else
+        {
+            std::cerr << "bench_plan_3d: bad flag " << flag << " " << value << "\n";
+            return 2;
+        }
+    }
+
+    std::vector<Run> runs;
+    std::vector<std::string> families;
+    for (std::size_t s = 0; s < scenes.size(); ++s)
+    {
+        const Scene scene = loadScene(scenes[s]);
+        if (std::find(families.begin(), families.end(), scene.family) == families.end())
+            families.push_back(scene.family);
+        const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s);
+        runs.insert(runs.end(), sceneRuns.begin(), sceneRuns.end());
+    }
+
+    const auto best = bestLengths(runs);
+    std::printf("bench_plan_3d on %s: direct race, medians per family\n\n", bench::machineName().c_str());
+    std::printf("| family | planner | solved | set-up ms | query ms | + simplify ms | length / best | worst |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (const std::string &family : families)
+        for (const std::string &planner : kPlanners)
+        {
+            std::vector<double> times, ratios, setups, simplify;
+            std::size_t solved = 0, total = 0;
+            std::map<std::string, double> setupPerScene;
+            for (const Run &run : runs)
+            {
+                if (run.family != family || run.planner != planner)
+                    continue;
+                ++total;
+                setupPerScene[run.scene] = run.setupMs;
+                if (!run.solved)
+                    continue;
+                ++solved;
+                times.push_back(run.timeMs);
+                const double length = planner == "RRTConnect" ? run.simplifiedLength : run.length;
+                ratios.push_back(length / best.at({run.scene, run.query}));
+                simplify.push_back(run.simplifyMs);
+            }
+            for (const auto &[name, ms] : setupPerScene)
+                setups.push_back(ms);
+            std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved, total,
+                        bench::median(setups), bench::median(times),
+                        planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-", bench::median(ratios),
+                        ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
+        }
+    if (!csvPath.empty())
+    {
+        std::ofstream csv(csvPath);
+        csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
+        for (const Run &run : runs)
+            csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << "," << run.setupMs << ","
+                << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << "," << run.simplifiedLength << ","
+                << run.expanded << "," << run.refinements << "," << run.cells << "\n";
+    }
+    if (!pngPath.empty())
+        writePng(pngPath, runs, families);
+    return 0;
+}
