@@ -430,6 +430,20 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     EXPECT_DOUBLE_EQ(planner->getRobotRadius(), 0.3);
     EXPECT_TRUE(planner->params().setParam("max_cells", "5000"));
     EXPECT_DOUBLE_EQ(planner->getMaxCells(), 5000);
+
+    // An inflation far beyond the map blocks every cell at a cost of rows, not points x cells
+    // (ss.solve(10) ran past a minute): the query ends, without a path.
+    og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.2);
+    ss.getPlanner()->params().setParam("inflation", "1e9");
+    std::mt19937_64 rng(9);
+    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+    randomValid(ss, start, rng, 2);
+    randomValid(ss, goal, rng, 2);
+    ss.setStartAndGoalStates(start, goal);
+    const ob::PlannerStatus status = ss.solve(10.0);
+    EXPECT_TRUE(status == ob::PlannerStatus::ABORT || status == ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
+    if (status == ob::PlannerStatus::EXACT_SOLUTION)
+        EXPECT_TRUE(ss.getSolutionPath().check()) << "only a straight segment can be found";
 }
 
 TEST(OmplBridge, AGridOverTheCellBudgetIsRefusedNotBuilt)

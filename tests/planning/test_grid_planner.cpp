@@ -357,14 +357,15 @@ TEST(GridPlanner, DefaultDepthsFollowTheRadiusAndTheBudget)
         const double base = tree.cellSize(depths.base), finest = tree.cellSize(depths.base + depths.refinements);
         if (depths.base < tree.depth())
         {
-            EXPECT_LE(base, 2 * r) << "r " << r;
-            EXPECT_GT(tree.cellSize(depths.base - 1), 2 * r) << "r " << r << ": the coarsest such cells";
+            EXPECT_LE(base, r / 2) << "r " << r;
+            EXPECT_GT(tree.cellSize(depths.base - 1), r / 2) << "r " << r << ": the coarsest such cells";
         }
         else
-            EXPECT_GT(base, r / 4) << "no finer than the leaves";
+            EXPECT_GT(base, r / 2 - tree.leafSize()) << "the leaves, where r / 2 is finer";
         EXPECT_GE(depths.refinements, 1);
-        EXPECT_GE(finest, r / 4 - 1e-12) << "r " << r;
-        EXPECT_LT(tree.cellSize(depths.base + depths.refinements + 1), r / 4) << "r " << r << ": the finest such cells";
+        EXPECT_TRUE(finest >= r / 4 - 1e-12 || depths.refinements == 1) << "r " << r << ": cells of r / 4, or one level";
+        EXPECT_TRUE(depths.refinements == 3 || tree.cellSize(depths.base + depths.refinements + 1) < r / 4)
+            << "r " << r << ": the finest such cells, at most 3 levels";
     }
     // A budget the base grid would exceed: coarser base cells, still a grid within it.
     const GridDepths tight = defaultGridDepths<3>(tree, region, 0.2, 5000);
@@ -374,4 +375,8 @@ TEST(GridPlanner, DefaultDepthsFollowTheRadiusAndTheBudget)
     EXPECT_LE(cells, 5000);
     EXPECT_LT(tight.base, defaultGridDepths<3>(tree, region, 0.2, std::size_t{1} << 24).base);
     EXPECT_EQ(defaultGridDepths<3>(tree, region, 0, std::size_t{1} << 24).base, tree.depth()) << "r = 0: the leaves";
+    // A given base is kept; 3 m cells and r = 0.2 m: 3 levels (r / 4 would take 5).
+    const GridDepths given = defaultGridDepths<3>(tree, region, 0.2, std::size_t{1} << 24, 3);
+    EXPECT_EQ(given.base, 3);
+    EXPECT_EQ(given.refinements, 3);
 }

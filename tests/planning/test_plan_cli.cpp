@@ -178,3 +178,14 @@ TEST(PlanCli, NoAbbreviatedFlagsAndARadiusZeroWarning)
     const test::ToolRun noRadius = test::runTool("plan --scene shapes:1 --start 1,1,1 --goal 30,30,5 --cell 1");
     EXPECT_THAT(noRadius.err, HasSubstr("warning: no --radius given"));
 }
+
+TEST(PlanCli, AMapWithNoPathEndsAtTheTimeLimit)
+{
+    // Perlin map 1 at 0.4 m cells has no path; the partition would refine for minutes. The limit
+    // counts from the tree's build and ends the query with a status.
+    const test::ToolRun run = test::runTool("plan --scene perlin:1 --cell 0.4 --time-limit 1");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::string json = test::lastLine(run.out);
+    EXPECT_THAT(json, ::testing::AnyOf(HasSubstr("\"status\":\"timeout\""), HasSubstr("\"status\":\"no_path\"")));
+    EXPECT_LT(test::jsonNumber(json, "time_ms"), 1000.0);
+}

@@ -54,7 +54,7 @@ namespace aoctomap
 
     template <int D>
     GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double radius,
-                                 std::size_t maxCells)
+                                 std::size_t maxCells, std::optional<int> base)
     {
         const auto cellsAt = [&](int depth) {
             double cells = 1;
@@ -64,24 +64,31 @@ namespace aoctomap
         };
         if (!(radius > 0))
         {
-            int base = tree.depth();
-            while (base > 0 && cellsAt(base) > static_cast<double>(maxCells))
-                --base;
-            return {base, 3};
+            int depth = base.value_or(tree.depth());
+            while (!base && depth > 0 && cellsAt(depth) > static_cast<double>(maxCells))
+                --depth;
+            return {depth, 3};
         }
-        int base = 0;
-        while (base < tree.depth() && tree.cellSize(base) > 2 * radius)
-            ++base;
-        while (base > 0 && cellsAt(base) > static_cast<double>(maxCells))
-            --base;
-        int finest = base + 1;
+        int depth = 0;
+        if (base)
+            depth = *base;
+        else
+        {
+            while (depth < tree.depth() && tree.cellSize(depth) > radius / 2)
+                ++depth;
+            while (depth > 0 && cellsAt(depth) > static_cast<double>(maxCells))
+                --depth;
+        }
+        int finest = depth + 1;
         while (finest < AdaptiveTree<D>::kMaxDepth && tree.cellSize(finest + 1) >= radius / 4)
             ++finest;
-        return {base, std::min(finest - base, 12)};
+        return {depth, std::min(finest - depth, 3)};
     }
 
-    template GridDepths defaultGridDepths<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &, double, std::size_t);
-    template GridDepths defaultGridDepths<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, double, std::size_t);
+    template GridDepths defaultGridDepths<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &, double, std::size_t,
+                                             std::optional<int>);
+    template GridDepths defaultGridDepths<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, double, std::size_t,
+                                             std::optional<int>);
 
     namespace
     {

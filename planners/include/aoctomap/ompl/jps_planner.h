@@ -20,7 +20,7 @@
 //   forbidden states is refused with ABORT, never returned.
 // - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth and max_refinements (-1,
 //   the defaults: chosen from the robot radius and the map by defaultGridDepths(), grid_planner.h:
-//   base cells of at most 2 r, refined down to r / 4), robot_radius (-1: the
+//   base cells of at most r / 2, refined down to r / 4), robot_radius (-1: the
 //   TreeValidityChecker's), inflation (-1: the robot radius), shortcut, corridor (the polish
 //   corridor in base cells; 0: off, the paper's method; default 2 in 2D, 0 in 3D, where the fine
 //   grid's cost grows with the volume around the path and the shortcut and tightening against

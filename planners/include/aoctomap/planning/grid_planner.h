@@ -114,13 +114,15 @@ namespace aoctomap
 
     /// The base depth and refinement levels GridPlannerOptions gets when a caller chooses neither
     /// (JpsPlanner's defaults), from the robot radius r and the map:
-    /// - base cells: the tree's coarsest cell edge of at most 2 r (a gap the robot passes, 2 r
-    ///   wide, then holds a free cell centre once the grid is inflated by r at the finer levels),
-    ///   but no finer than the tree's leaves; coarser while the grid over the region would exceed
-    ///   the cell budget;
-    /// - refinement: down to the finest cell edge of at least r / 4 (at least one level), where
-    ///   the inflated grid loses little of the free space;
+    /// - base cells: the tree's coarsest cell edge of at most r / 2, but no finer than the tree's
+    ///   leaves; coarser while the grid over the region would exceed the cell budget. Coarser
+    ///   cells close the doors of a building to the inflated grid, and a path found around them
+    ///   is not refined (the partition refines only where the search fails); bench_plan_3d
+    ///   measures the trade;
+    /// - refinement: down to the finest cell edge of at least r / 4 (at least one level, at most
+    ///   three), where the inflated grid loses little of the free space;
     /// - with r = 0: the leaves, and 3 levels.
+    /// A given `base` is kept, and only the refinement is chosen.
     struct GridDepths
     {
         int base = 0;
@@ -128,7 +130,7 @@ namespace aoctomap
     };
     template <int D>
     GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double radius,
-                                 std::size_t maxCells);
+                                 std::size_t maxCells, std::optional<int> base = std::nullopt);
 
     template <int D>
     struct PlanResult
