@@ -14,7 +14,8 @@
 // everything the planner builds) is timed apart from the queries.
 //
 // Usage: bench_plan_3d [--scenes a,b,...] [--planners JPS,RRTConnect,...] [--jps PARAM=VALUE]...
-//                      [--queries N] [--csv OUT.csv] [--png OUT.png]
+//                      [--queries N] [--csv OUT.csv] [--png OUT.png] [--replot IN.csv]
+// --replot prints the table and draws the picture from a CSV of an earlier run.
 // Progress on stderr; a table on stdout.
 
 #include "bench_common.h"
@@ -337,7 +338,9 @@ namespace
                     drawText(image, left - 55, y(tick) + 5, label, 12, {60, 60, 60});
                 }
                 drawText(image, left + 5, top - 10,
-                         families[f] + (panel == 0 ? ": query time (first exact solution; RRT*, BIT*: 1 s)" : ": length / best"), 15,
+                         families[f] + (panel == 0 ? ": query time (first exact solution; RRT*, BIT*: 1 s)"
+                                                   : ": length / best (RRTConnect: simplified)"),
+                         15,
                          {20, 20, 20});
                 for (std::size_t k = 0; k < kPlanners.size(); ++k)
                 {
@@ -346,7 +349,8 @@ namespace
                         if (run.family == families[f] && run.planner == kPlanners[k] && run.solved)
                         {
                             const auto it = best.find({run.scene, run.query});
-                            values.push_back(panel == 0 ? std::log10(run.timeMs) : run.length / it->second);
+                            const double length = run.planner == "RRTConnect" ? run.simplifiedLength : run.length;
+                            values.push_back(panel == 0 ? std::log10(run.timeMs) : length / it->second);
                         }
                     const double x = left + (k + 0.5) * panelW / kPlanners.size();
                     drawText(image, x - 30, top + panelH + 18, kPlanners[k], 13, {20, 20, 20});
@@ -372,7 +376,7 @@ int main(int argc, char **argv)
     for (int s = 1; s <= 5; ++s)
         scenes.push_back("shapes" + std::to_string(s));
     int queries = 20;
-    std::string csvPath, pngPath;
+    std::string csvPath, pngPath, replotPath;
     for (int i = 1; i < argc; ++i)
     {
         const std::string flag = argv[i];
@@ -404,6 +408,8 @@ int main(int argc, char **argv)
             csvPath = value;
         else if (flag == "--png")
             pngPath = value;
+        else if (flag == "--replot")
+            replotPath = value;
         else
         {
             std::cerr << "bench_plan_3d: bad flag " << flag << " " << value << "\n";
@@ -413,6 +419,27 @@ int main(int argc, char **argv)
 
     std::vector<Run> runs;
     std::vector<std::string> families;
+    if (!replotPath.empty())
+    {
+        // The table and picture again from a CSV this program wrote, without racing.
+        std::ifstream in(replotPath);
+        std::string line;
+        std::getline(in, line);
+        while (std::getline(in, line))
+        {
+            std::vector<std::string> f;
+            std::stringstream fields(line);
+            for (std::string field; std::getline(fields, field, ',');)
+                f.push_back(field);
+            f.resize(13);
+            Run run{f[0], f[1], f[3], std::stoi(f[2]), f[4] == "1", std::stod(f[5]), std::stod(f[6]), std::stod(f[7]),
+                    std::stod(f[8]), std::stod(f[9]), f[10], f[11], f[12]};
+            if (std::find(families.begin(), families.end(), run.family) == families.end())
+                families.push_back(run.family);
+            runs.push_back(run);
+        }
+        scenes.clear();
+    }
     for (std::size_t s = 0; s < scenes.size(); ++s)
     {
         const Scene scene = loadScene(scenes[s]);
@@ -456,6 +483,7 @@ int main(int argc, char **argv)
     if (!csvPath.empty())
     {
         std::ofstream csv(csvPath);
+        csv.precision(12);
         csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
         for (const Run &run : runs)
             csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << "," << run.setupMs << ","
