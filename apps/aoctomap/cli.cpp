@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include "aoctomap/error.h"
+#include "aoctomap/tree/adaptive_tree.h"
 
 #include <algorithm>
 #include <charconv>
@@ -83,6 +84,15 @@ namespace aoctomap::cli
             if (std::rename(staged.c_str(), path.c_str()) != 0)
                 throw std::runtime_error(path + ": cannot move the written file into place");
         files_.clear();
+    }
+
+    int checkedTreeDepth(int depth, int dim)
+    {
+        const int deepest = dim == 2 ? AdaptiveTree<2>::kMaxDepth : AdaptiveTree<3>::kMaxDepth;
+        if (depth < 0 || depth > deepest)
+            throw UsageError("--depth must lie in 0.." + std::to_string(deepest) + " for --dim " + std::to_string(dim) + ", not " +
+                             std::to_string(depth));
+        return depth;
     }
 
     void requireOneOf(const po::variables_map &values, std::initializer_list<const char *> flags)

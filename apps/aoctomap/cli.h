@@ -34,6 +34,9 @@ namespace aoctomap::cli
                       po::options_description &options, po::variables_map &values,
                       const std::vector<std::string> &positional = {});
 
+    /// --depth D for a tree of dimension dim: UsageError unless 0 <= D <= the tree's deepest level.
+    int checkedTreeDepth(int depth, int dim);
+
     /// Throws UsageError unless exactly one of the flags is present.
     void requireOneOf(const po::variables_map &values, std::initializer_list<const char *> flags);
 

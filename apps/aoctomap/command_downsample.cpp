@@ -99,7 +99,7 @@ namespace aoctomap::cli
         if (values["threads"].as<int>() < 0)
             throw UsageError("--threads " + std::to_string(values["threads"].as<int>()) + ": expected 0 or more");
         const TreeResolution resolution = values.count("leaf") ? TreeResolution::leafSize(values["leaf"].as<double>())
-                                                               : TreeResolution::depth(values.count("depth") ? values["depth"].as<int>() : 7);
+                                                               : TreeResolution::depth(checkedTreeDepth(values.count("depth") ? values["depth"].as<int>() : 7, dim));
         // Fail on a bad output name before the work is done.
         StagedOutputs outputs;
         cloudFormatFromPath(values["out"].as<std::string>());

@@ -83,12 +83,7 @@ namespace aoctomap::cli
         if (values["threads"].as<int>() < 0)
             throw UsageError("--threads " + std::to_string(values["threads"].as<int>()) + ": expected 0 or more");
         if (values.count("depth"))
-        {
-            const int depth = values["depth"].as<int>(), deepest = dim == 2 ? AdaptiveTree<2>::kMaxDepth : AdaptiveTree<3>::kMaxDepth;
-            if (depth < 0 || depth > deepest)
-                throw UsageError("--depth must lie in 0.." + std::to_string(deepest) + " for --dim " + std::to_string(dim) +
-                                 ", not " + std::to_string(depth));
-        }
+            checkedTreeDepth(values["depth"].as<int>(), dim);
         if (values.count("out") && dim != 3)
             throw UsageError("--out writes an OctoMap .bt, which needs --dim 3");
         // Output names are checked, and staged, before the work.

@@ -116,7 +116,7 @@ TEST(DownsampleCli, BadInputsAreUsageOrFileErrorsAndWriteNothing)
         {"--in " + in + " --out " + out + " --threads -1", 2, "--threads -1"},
         {"--in " + in + " --out " + test::tmpPath("x.foo"), 1, "unknown point-cloud extension '.foo'"},
         {"--in " + test::tmpPath("missing.pcd") + " --out " + out, 1, "missing.pcd"},
-        {"--in " + in + " --out " + out + " --depth 40", 1, "40"},
+        {"--in " + in + " --out " + out + " --depth 40", 2, "--depth must lie in 0..21 for --dim 3, not 40"},
     };
     for (const Case &c : cases)
     {
