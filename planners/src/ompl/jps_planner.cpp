@@ -93,66 +93,42 @@ namespace aoctomap::ompl_bridge
         return gridMappingName(options_.mapping);
     }
 
-    namespace
-    {
-        [[noreturn]] void refuse(const std::string &what, const std::string &value, const std::string &expected)
-        {
-            throw ::ompl::Exception("JpsPlanner: " + what + " must be " + expected + ", not " + value);
-        }
-    }  // namespace
-
     template <int D>
     void JpsPlanner<D>::setBaseDepth(int depth)
     {
-        if (depth < -1 || depth > 30)
-            refuse("base_depth", std::to_string(depth), "-1 (chosen from the radius) or 0..30");
-        baseDepth_ = depth;
-        planner_.reset();
+        assignChecked(baseDepth_, depth, depth >= -1 && depth <= 30, "base_depth", "-1 (chosen from the radius) or 0..30");
     }
 
     template <int D>
     void JpsPlanner<D>::setMaxRefinements(int levels)
     {
-        if (levels < -1 || levels > 12)
-            refuse("max_refinements", std::to_string(levels), "-1 (chosen from the radius) or 0..12");
-        maxRefinements_ = levels;
-        planner_.reset();
+        assignChecked(maxRefinements_, levels, levels >= -1 && levels <= 12, "max_refinements", "-1 (chosen from the radius) or 0..12");
     }
 
     template <int D>
     void JpsPlanner<D>::setRobotRadius(double radius)
     {
-        if (radius != -1 && !(radius >= 0 && std::isfinite(radius)))
-            refuse("robot_radius", std::to_string(radius), "-1 (the TreeValidityChecker's) or finite and >= 0");
-        robotRadius_ = radius;
-        planner_.reset();
+        assignChecked(robotRadius_, radius, radius == -1 || (radius >= 0 && std::isfinite(radius)), "robot_radius",
+                      "-1 (the TreeValidityChecker's) or finite and >= 0");
     }
 
     template <int D>
     void JpsPlanner<D>::setInflation(double inflation)
     {
-        if (inflation != -1 && !(inflation >= 0 && std::isfinite(inflation)))
-            refuse("inflation", std::to_string(inflation), "-1 (the robot radius) or finite and >= 0");
-        inflation_ = inflation;
-        planner_.reset();
+        assignChecked(inflation_, inflation, inflation == -1 || (inflation >= 0 && std::isfinite(inflation)), "inflation",
+                      "-1 (the robot radius) or finite and >= 0");
     }
 
     template <int D>
     void JpsPlanner<D>::setCorridor(double cells)
     {
-        if (!(cells >= 0))
-            refuse("corridor", std::to_string(cells), ">= 0 (inf: the whole fine grid)");
-        options_.corridorCells = cells;
-        planner_.reset();
+        assignChecked(options_.corridorCells, cells, cells >= 0, "corridor", ">= 0 (inf: the whole fine grid)");
     }
 
     template <int D>
     void JpsPlanner<D>::setMaxCells(double cells)
     {
-        if (!(cells >= 1 && cells <= 1e12))
-            refuse("max_cells", std::to_string(cells), "in 1 .. 1e12");
-        options_.maxCells = static_cast<std::size_t>(cells);
-        planner_.reset();
+        assignChecked(options_.maxCells, cells, cells >= 1 && cells <= 1e12, "max_cells", "in 1 .. 1e12");
     }
 
     template <int D>
@@ -284,14 +260,13 @@ namespace aoctomap::ompl_bridge
         // A start or goal too close to a point needs no grid: answered before one is built.
         const double radius = effectiveRadius();
         const auto bounds = positionBounds<D>(si_->getStateSpace().get());
-        std::string startProblem;
-        for (unsigned s = 0; s < pdef_->getStartStateCount() && startProblem.empty(); ++s)
-            startProblem = endpointProblem<D>(*tree_, bounds, position(pdef_->getStartState(s)), radius);
-        if (!startProblem.empty() && pdef_->getStartStateCount() == 1)
-        {
-            OMPL_WARN("%s: the start %s", getName().c_str(), startProblem.c_str());
-            return ob::PlannerStatus::INVALID_START;
-        }
+        if (pdef_->getStartStateCount() == 1)  // with several, another start may do
+            if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(pdef_->getStartState(0)), radius);
+                !problem.empty())
+            {
+                OMPL_WARN("%s: the start %s", getName().c_str(), problem.c_str());
+                return ob::PlannerStatus::INVALID_START;
+            }
         if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(goalState), radius); !problem.empty())
         {
             OMPL_WARN("%s: the goal %s", getName().c_str(), problem.c_str());
@@ -301,10 +276,8 @@ namespace aoctomap::ompl_bridge
         {
             if (ptc())
                 return ob::PlannerStatus::TIMEOUT;  // no time to build the grids
-            buildGridPlanner();  // a parameter changed since setup()
+            buildGridPlanner();  // a parameter changed since setup(); the space is supported, so it builds or throws
         }
-        if (!planner_)
-            return ob::PlannerStatus::ABORT;
 
         freeWaypoints();
         ob::PlannerStatus status = ob::PlannerStatus::INVALID_START;

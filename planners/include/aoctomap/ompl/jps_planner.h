@@ -32,6 +32,7 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
 
 #include <cmath>
 #include <memory>
@@ -88,6 +89,16 @@ namespace aoctomap::ompl_bridge
         double getMaxCells() const { return static_cast<double>(options_.maxCells); }
 
     private:
+        /// A setter's body: stores value in member if valid, else throws ompl::Exception naming
+        /// the parameter, the value and what is expected; a stored change drops the grids.
+        template <typename T, typename V>
+        void assignChecked(T &member, V value, bool valid, const char *name, const char *expected)
+        {
+            if (!valid)
+                throw ::ompl::Exception(std::string("JpsPlanner: ") + name + " must be " + expected + ", not " + std::to_string(value));
+            member = static_cast<T>(value);
+            planner_.reset();
+        }
         /// The GridPlanner for the current parameters (its base grid is built here, once). Throws
         /// aoctomap::Error when the parameters do not fit the map (e.g. the cell budget).
         void buildGridPlanner();
