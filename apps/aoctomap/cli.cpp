@@ -57,8 +57,12 @@ namespace aoctomap::cli
             std::remove(staged.c_str());
     }
 
-    std::string StagedOutputs::stage(const std::string &flag, const std::string &path, std::initializer_list<const char *> extensions)
+    std::string StagedOutputs::stage(const po::variables_map &values, const std::string &flag,
+                                     std::initializer_list<const char *> extensions)
     {
+        if (!values.count(flag))
+            return {};
+        const std::string path = values[flag].as<std::string>();
         if (extensions.size() > 0 &&
             std::none_of(extensions.begin(), extensions.end(), [&](const char *ext) { return endsWith(path, ext); }))
         {

@@ -74,9 +74,11 @@ namespace aoctomap::cli
         StagedOutputs(const StagedOutputs &) = delete;
         StagedOutputs &operator=(const StagedOutputs &) = delete;
         ~StagedOutputs();
-        /// Where to write `path` until commit(). Throws UsageError for a name without an extension
-        /// among `extensions` (lower case, with the dot), when given.
-        std::string stage(const std::string &flag, const std::string &path, std::initializer_list<const char *> extensions = {});
+        /// Where to write the file the flag names until commit(), or empty when the flag is absent.
+        /// Throws UsageError for a name without an extension among `extensions` (lower case, with
+        /// the dot), when given.
+        std::string stage(const po::variables_map &values, const std::string &flag,
+                          std::initializer_list<const char *> extensions = {});
         void commit();
 
     private:

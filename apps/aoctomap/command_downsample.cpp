@@ -103,9 +103,9 @@ namespace aoctomap::cli
         // Fail on a bad output name before the work is done.
         StagedOutputs outputs;
         cloudFormatFromPath(values["out"].as<std::string>());
-        const std::string outPath = outputs.stage("out", values["out"].as<std::string>());
-        const std::string meshPath = values.count("mesh") ? outputs.stage("mesh", values["mesh"].as<std::string>()) : "";
-        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
+        const std::string outPath = outputs.stage(values, "out");
+        const std::string meshPath = outputs.stage(values, "mesh");
+        const std::string imagePath = outputs.stage(values, "image", {".png"});
 
         const PointCloud cloud = readPointCloud(values["in"].as<std::string>());
         const auto start = std::chrono::steady_clock::now();

@@ -97,7 +97,7 @@ namespace aoctomap::cli
                 std::vector<std::vector<double>> vertices;
                 for (const auto &v : result.path)
                     vertices.emplace_back(v.data(), v.data() + D);
-                writePathCsv(outputs.stage("path", values["path"].as<std::string>()), vertices, D);
+                writePathCsv(outputs.stage(values, "path"), vertices, D);
             }
             if (values.count("image"))
             {
@@ -109,7 +109,7 @@ namespace aoctomap::cli
                 drawPath<D>(image, view, result.gridPath, {240, 150, 30}, 2.0);
                 drawPath<D>(image, view, result.path, {30, 90, 220}, 3.0);
                 drawEndpoints(image, view, scene.start->x(), scene.start->y(), scene.goal->x(), scene.goal->y());
-                image.writePng(outputs.stage("image", values["image"].as<std::string>(), {".png"}));
+                image.writePng(outputs.stage(values, "image", {".png"}));
             }
             outputs.commit();
             JsonObject json;

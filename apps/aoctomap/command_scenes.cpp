@@ -36,8 +36,8 @@ namespace aoctomap::cli
         const std::string out = values["out"].as<std::string>();
         cloudFormatFromPath(out);  // a bad extension fails before the work, not after
         StagedOutputs outputs;
-        const std::string outPath = outputs.stage("out", out);
-        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
+        const std::string outPath = outputs.stage(values, "out");
+        const std::string imagePath = outputs.stage(values, "image", {".png"});
 
         const PerlinMap map(mapOptions);
         const PointCloud cloud = map.samplePoints();
@@ -74,8 +74,8 @@ namespace aoctomap::cli
         const std::string out = values["out"].as<std::string>();
         cloudFormatFromPath(out);  // a bad extension fails before the work, not after
         StagedOutputs outputs;
-        const std::string outPath = outputs.stage("out", out);
-        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
+        const std::string outPath = outputs.stage(values, "out");
+        const std::string imagePath = outputs.stage(values, "image", {".png"});
         const PointCloud cloud = generateShapesScene(sceneOptions);
         writePointCloud(outPath, cloud);
         if (!imagePath.empty())

@@ -88,8 +88,8 @@ namespace aoctomap::cli
             throw UsageError("--out writes an OctoMap .bt, which needs --dim 3");
         // Output names are checked, and staged, before the work.
         StagedOutputs outputs;
-        const std::string btPath = values.count("out") ? outputs.stage("out", values["out"].as<std::string>(), {".bt"}) : "";
-        const std::string imagePath = values.count("image") ? outputs.stage("image", values["image"].as<std::string>(), {".png"}) : "";
+        const std::string btPath = outputs.stage(values, "out", {".bt"});
+        const std::string imagePath = outputs.stage(values, "image", {".png"});
         const TreeResolution resolution = values.count("depth") ? TreeResolution::depth(values["depth"].as<int>())
                                           : values.count("mcr")
                                               ? TreeResolution::mcr(values["mcr"].as<double>(), values["k"].as<double>())
