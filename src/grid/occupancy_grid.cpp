@@ -91,6 +91,14 @@ namespace aoctomap
             const std::uint64_t upTo = hi == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (hi + 1)) - 1;
             return upTo & (~std::uint64_t{0} << lo);
         }
+
+        /// Calls visit(word, mask) for the words of the columns a..b (inclusive, a <= b) of a row.
+        template <typename Visit>
+        void forEachWordOfColumns(int a, int b, Visit &&visit)
+        {
+            for (int word = a >> 6; word <= b >> 6; ++word)
+                visit(static_cast<std::size_t>(word), bitRange(word == a >> 6 ? a & 63 : 0, word == b >> 6 ? b & 63 : 63));
+        }
     }  // namespace
 
     template <int D>
@@ -108,9 +116,7 @@ namespace aoctomap
         rowHi[0] = rowLo[0];
         forEachCellIn(rowLo, rowHi, [&](const Cell &row) {
             const std::size_t offset = rowOffset(row);
-            for (int word = lo[0] >> 6; word <= hi[0] >> 6; ++word)
-                visit(offset + static_cast<std::size_t>(word),
-                      bitRange(word == lo[0] >> 6 ? lo[0] & 63 : 0, word == hi[0] >> 6 ? hi[0] & 63 : 63));
+            forEachWordOfColumns(lo[0], hi[0], [&](std::size_t word, std::uint64_t mask) { visit(offset + word, mask); });
         });
     }
 
@@ -167,8 +173,7 @@ namespace aoctomap
         // once per row of every grown leaf box of a planning grid).
         const auto fillRow = [&](const Cell &row, int a, int b) {
             std::uint64_t *words = words_.data() + rowOffset(row);
-            for (int word = a >> 6; word <= b >> 6; ++word)
-                words[word] |= bitRange(word == a >> 6 ? a & 63 : 0, word == b >> 6 ? b & 63 : 63);
+            forEachWordOfColumns(a, b, [&](std::size_t word, std::uint64_t mask) { words[word] |= mask; });
         };
         Cell rowFirst = first, rowLast = last;
         rowLast[0] = rowFirst[0];
