@@ -93,6 +93,21 @@ namespace aoctomap::detail
             cells.erase(std::unique(cells.begin() + static_cast<std::ptrdiff_t>(from), cells.end()), cells.end());
         }
 
+        /// Sorts entries by key(entry) and merges each run of equal keys into one entry
+        /// (merge(into, from)), so every key is left once.
+        template <typename Entry, typename Key, typename Merge>
+        void sortAndMerge(std::vector<Entry> &entries, Key &&key, Merge &&merge)
+        {
+            std::sort(entries.begin(), entries.end(), [&](const Entry &a, const Entry &b) { return key(a) < key(b); });
+            std::size_t kept = 0;
+            for (std::size_t i = 0; i < entries.size(); ++i)
+                if (kept > 0 && key(entries[kept - 1]) == key(entries[i]))
+                    merge(entries[kept - 1], entries[i]);
+                else
+                    entries[kept++] = entries[i];
+            entries.resize(kept);
+        }
+
         /// Levels below a mark's cell at which its points are boxed for the inflation: boxes of
         /// at most a quarter cell keep the grown region within about half a cell of the points'
         /// own, and each mark cell has at most 4^D of them (fewer than its leaves, when the tree is
@@ -184,8 +199,12 @@ namespace aoctomap::detail
                 holds.back().unsafe = holds.back().unsafe || outside;
                 holds.back().box.extend(p);
             });
-            std::sort(holds.begin(), holds.end(),
-                      [](const Hold &a, const Hold &b) { return a.cell != b.cell ? a.cell < b.cell : a.quadrant < b.quadrant; });
+            sortAndMerge(
+                holds, [](const Hold &hold) { return std::make_pair(hold.cell, hold.quadrant); },
+                [](Hold &into, const Hold &other) {
+                    into.unsafe = into.unsafe || other.unsafe;
+                    into.box.extend(other.box);
+                });
             for (std::size_t i = 0; i < holds.size();)
             {
                 const RuleCell<D> cell = unpackCell<D>(holds[i].cell);
@@ -194,18 +213,11 @@ namespace aoctomap::detail
                 for (; j < holds.size() && holds[j].cell == holds[i].cell; ++j)
                 {
                     quadrants |= 1u << holds[j].quadrant;
-                    bool unsafe = holds[j].unsafe;
-                    RuleBox<D> box = holds[j].box;
-                    for (; j + 1 < holds.size() && holds[j + 1].cell == holds[j].cell && holds[j + 1].quadrant == holds[j].quadrant; ++j)
-                    {
-                        unsafe = unsafe || holds[j + 1].unsafe;
-                        box.extend(holds[j + 1].box);
-                    }
-                    if (!unsafe)
+                    if (!holds[j].unsafe)
                         continue;
                     out.push_back(cornerOf<D>(cell, holds[j].quadrant));
                     if (grown && inflation > 0)
-                        grown->push_back(box);
+                        grown->push_back(holds[j].box);
                 }
                 markDiagonalPairs<D>(cell, quadrants, out);
                 i = j;
@@ -279,17 +291,13 @@ namespace aoctomap::detail
                     holds.emplace_back(key, RuleBox<D>(p));
                 holds.back().second.extend(p);
             });
-            std::sort(holds.begin(), holds.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
-            for (std::size_t i = 0; i < holds.size();)
+            sortAndMerge(
+                holds, [](const auto &hold) { return hold.first; }, [](auto &into, const auto &other) { into.second.extend(other.second); });
+            for (const auto &[key, box] : holds)
             {
-                RuleBox<D> box = holds[i].second;
-                std::size_t j = i + 1;
-                for (; j < holds.size() && holds[j].first == holds[i].first; ++j)
-                    box.extend(holds[j].second);
-                out.push_back(unpackCell<D>(holds[i].first));
+                out.push_back(unpackCell<D>(key));
                 if (grown && inflation > 0)
                     grown->push_back(box);
-                i = j;
             }
         };
         forEachNodeAt<D>(
