@@ -91,20 +91,21 @@ namespace aoctomap
     }
 
     template <int D>
-    double PartitionedGrid<D>::windowAt(int depth, Cell &dims, Vector &origin, std::array<std::int64_t, D> &first) const
+    double PartitionedGrid<D>::windowOver(const Tree &tree, const Box &region, GridMapping mapping, int depth, Cell &dims,
+                                          Vector &origin, std::array<std::int64_t, D> &first)
     {
         // The window of the depth's full-domain grid whose cell centres lie in the region. Fixed
         // cell j is centred at origin + s (j + 1/2), adaptive cell j at origin + s j.
         // The region may reach past the tree's domain (space no scan has seen): the grid then
         // extends the depth's cells beyond it, all free.
-        const double s = tree_->cellSize(depth);
-        const double shift = options_.mapping == GridMapping::Adaptive ? 0.0 : 0.5;
+        const double s = tree.cellSize(depth);
+        const double shift = mapping == GridMapping::Adaptive ? 0.0 : 0.5;
         double cells = 1;
         for (int axis = 0; axis < D; ++axis)
         {
-            const double o = tree_->origin()[axis];
-            const double lo = std::ceil((region_.min()[axis] - o) / s - shift);
-            const double hi = std::floor((region_.max()[axis] - o) / s - shift);
+            const double o = tree.origin()[axis];
+            const double lo = std::ceil((region.min()[axis] - o) / s - shift);
+            const double hi = std::floor((region.max()[axis] - o) / s - shift);
             if (lo > hi)
                 return 0;
             if (hi - lo + 1 > 2e9)
@@ -118,12 +119,18 @@ namespace aoctomap
     }
 
     template <int D>
-    double PartitionedGrid<D>::cellsAt(int depth) const
+    double PartitionedGrid<D>::cellsOver(const Tree &tree, const Box &region, GridMapping mapping, int depth)
     {
         Cell dims;
         Vector origin;
         std::array<std::int64_t, D> first;
-        return windowAt(depth, dims, origin, first);
+        return windowOver(tree, region, mapping, depth, dims, origin, first);
+    }
+
+    template <int D>
+    double PartitionedGrid<D>::cellsAt(int depth) const
+    {
+        return cellsOver(*tree_, region_, options_.mapping, depth);
     }
 
     template <int D>
@@ -140,7 +147,7 @@ namespace aoctomap
     {
         Cell dims;
         Vector origin;
-        const double cells = windowAt(depth_, dims, origin, windowLo_);
+        const double cells = windowOver(*tree_, region_, options_.mapping, depth_, dims, origin, windowLo_);
         const double s = tree_->cellSize(depth_);
         if (cells == 0)
             throw InvalidArgument("planning region holds no cell centre at cell size " + std::to_string(s));

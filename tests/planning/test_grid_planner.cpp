@@ -353,7 +353,7 @@ TEST(GridPlanner, DefaultDepthsFollowTheRadiusAndTheBudget)
     const Eigen::AlignedBox3d region(tree.domain().min(), tree.domain().min() + Eigen::Vector3d::Constant(12));
     for (const double r : {0.05, 0.2, 0.5, 3.0})
     {
-        const GridDepths depths = defaultGridDepths<3>(tree, region, r, std::size_t{1} << 24);
+        const GridDepths depths = defaultGridDepths<3>(tree, region, GridMapping::Adaptive, r, std::size_t{1} << 24);
         const double base = tree.cellSize(depths.base), finest = tree.cellSize(depths.base + depths.refinements);
         if (depths.base < tree.depth())
         {
@@ -368,15 +368,13 @@ TEST(GridPlanner, DefaultDepthsFollowTheRadiusAndTheBudget)
             << "r " << r << ": the finest such cells, at most 3 levels";
     }
     // A budget the base grid would exceed: coarser base cells, still a grid within it.
-    const GridDepths tight = defaultGridDepths<3>(tree, region, 0.2, 5000);
-    double cells = 1;
-    for (int a = 0; a < 3; ++a)
-        cells *= std::floor(region.sizes()[a] / tree.cellSize(tight.base)) + 1;
-    EXPECT_LE(cells, 5000);
-    EXPECT_LT(tight.base, defaultGridDepths<3>(tree, region, 0.2, std::size_t{1} << 24).base);
-    EXPECT_EQ(defaultGridDepths<3>(tree, region, 0, std::size_t{1} << 24).base, tree.depth()) << "r = 0: the leaves";
+    const GridDepths tight = defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0.2, 5000);
+    EXPECT_LE(PartitionedGrid<3>::cellsOver(tree, region, GridMapping::Adaptive, tight.base), 5000);
+    EXPECT_NO_THROW(PartitionedGrid<3>(tree, region, {GridMapping::Adaptive, tight.base, 0.5, 0.2, 5000}));
+    EXPECT_LT(tight.base, defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0.2, std::size_t{1} << 24).base);
+    EXPECT_EQ(defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0, std::size_t{1} << 24).base, tree.depth()) << "r = 0: the leaves";
     // A given base is kept; 3 m cells and r = 0.2 m: 3 levels (r / 4 would take 5).
-    const GridDepths given = defaultGridDepths<3>(tree, region, 0.2, std::size_t{1} << 24, 3);
+    const GridDepths given = defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0.2, std::size_t{1} << 24, 3);
     EXPECT_EQ(given.base, 3);
     EXPECT_EQ(given.refinements, 3);
 }

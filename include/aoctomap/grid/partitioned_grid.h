@@ -97,6 +97,8 @@ namespace aoctomap
         std::size_t refinedUnitCount() const;
         /// Cells of the grid of a depth over the region (0: none; may exceed any budget).
         double cellsAt(int depth) const;
+        /// The same for any tree, region and mapping, before a grid is made (to choose a depth).
+        static double cellsOver(const Tree &tree, const Box &region, GridMapping mapping, int depth);
         /// The deepest depth (>= the base) whose grid over the region fits the cell budget.
         int deepestDepthInBudget() const;
 
@@ -130,7 +132,8 @@ namespace aoctomap
         void rebuild();
         /// The window of the depth's grid over the region: its dims, origin and first full-domain
         /// index; returns its cells (0 when the region holds no cell centre).
-        double windowAt(int depth, Cell &dims, Vector &origin, std::array<std::int64_t, D> &first) const;
+        static double windowOver(const Tree &tree, const Box &region, GridMapping mapping, int depth, Cell &dims, Vector &origin,
+                                 std::array<std::int64_t, D> &first);
         std::string budgetMessage(int depth) const;
         /// The inclusive range of grid() cells a mark of the given depth covers.
         void coveredCells(const Cell &mark, int markDepth, Cell &lo, Cell &hi) const;

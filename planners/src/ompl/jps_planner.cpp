@@ -170,7 +170,7 @@ namespace aoctomap::ompl_bridge
         GridPlannerOptions options = options_;
         options.radius = effectiveRadius();
         const auto bounds = positionBounds<D>(si_->getStateSpace().get());
-        const GridDepths automatic = defaultGridDepths<D>(*tree_, bounds, options.radius, options.maxCells,
+        const GridDepths automatic = defaultGridDepths<D>(*tree_, bounds, options.mapping, options.radius, options.maxCells,
                                                           baseDepth_ >= 0 ? std::optional<int>(baseDepth_) : std::nullopt);
         options.depth = automatic.base;
         options.maxRefinements = maxRefinements_ >= 0 ? maxRefinements_ : automatic.refinements;

@@ -53,15 +53,10 @@ namespace aoctomap
                                             double);
 
     template <int D>
-    GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double radius,
-                                 std::size_t maxCells, std::optional<int> base)
+    GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, GridMapping mapping,
+                                 double radius, std::size_t maxCells, std::optional<int> base)
     {
-        const auto cellsAt = [&](int depth) {
-            double cells = 1;
-            for (int a = 0; a < D; ++a)
-                cells *= std::floor(region.sizes()[a] / tree.cellSize(depth)) + 1;
-            return cells;
-        };
+        const auto cellsAt = [&](int depth) { return PartitionedGrid<D>::cellsOver(tree, region, mapping, depth); };
         if (!(radius > 0))
         {
             int depth = base.value_or(tree.depth());
@@ -85,10 +80,10 @@ namespace aoctomap
         return {depth, std::min(finest - depth, 3)};
     }
 
-    template GridDepths defaultGridDepths<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &, double, std::size_t,
-                                             std::optional<int>);
-    template GridDepths defaultGridDepths<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, double, std::size_t,
-                                             std::optional<int>);
+    template GridDepths defaultGridDepths<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &, GridMapping, double,
+                                             std::size_t, std::optional<int>);
+    template GridDepths defaultGridDepths<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, GridMapping, double,
+                                             std::size_t, std::optional<int>);
 
     namespace
     {

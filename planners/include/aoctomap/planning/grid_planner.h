@@ -113,7 +113,8 @@ namespace aoctomap
     };
 
     /// The base depth and refinement levels GridPlannerOptions gets when a caller chooses neither
-    /// (JpsPlanner's defaults), from the robot radius r and the map:
+    /// (JpsPlanner's defaults), from the robot radius r and the map (the region's grid counted
+    /// as PartitionedGrid makes it with that mapping):
     /// - base cells: the tree's coarsest cell edge of at most r / 2, but no finer than the tree's
     ///   leaves; coarser while the grid over the region would exceed the cell budget. Coarser
     ///   cells close the doors of a building to the inflated grid, and a path found around them
@@ -129,8 +130,8 @@ namespace aoctomap
         int refinements = 0;
     };
     template <int D>
-    GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, double radius,
-                                 std::size_t maxCells, std::optional<int> base = std::nullopt);
+    GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, GridMapping mapping,
+                                 double radius, std::size_t maxCells, std::optional<int> base = std::nullopt);
 
     template <int D>
     struct PlanResult
