@@ -92,6 +92,18 @@ namespace
         while (!ss.getStateValidityChecker()->isValid(state.get()));
     }
 
+    /// A seeded random valid start and goal, set on the setup; returned for the tests that use
+    /// them again.
+    std::pair<ob::ScopedState<>, ob::ScopedState<>> setRandomProblem(og::SimpleSetup &ss, std::uint64_t seed, unsigned dim)
+    {
+        std::mt19937_64 rng(seed);
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        randomValid(ss, start, rng, dim);
+        randomValid(ss, goal, rng, dim);
+        ss.setStartAndGoalStates(start, goal);
+        return {start, goal};
+    }
+
     template <int D>
     void solvesAndChecks(bool anyAngle = false)
     {
@@ -102,11 +114,7 @@ namespace
             const double r = 0.2;
             og::SimpleSetup ss = setup<D>(s, boxSpace<D>(), r);
             ASSERT_TRUE(ss.getPlanner()->params().setParam("any_angle", anyAngle ? "1" : "0"));
-            std::mt19937_64 rng(seed);
-            ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-            randomValid(ss, start, rng, D);
-            randomValid(ss, goal, rng, D);
-            ss.setStartAndGoalStates(start, goal);
+            const auto [start, goal] = setRandomProblem(ss, seed, D);
             const ob::PlannerStatus status = ss.solve(5.0);
             if (status != ob::PlannerStatus::EXACT_SOLUTION)
             {
@@ -256,11 +264,7 @@ TEST(OmplBridge, BadProblemsGetTheRightStatus)
     }
     {
         og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), r);
-        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-        std::mt19937_64 rng(3);
-        randomValid(ss, start, rng, 2);
-        randomValid(ss, goal, rng, 2);
-        ss.setStartAndGoalStates(start, goal);
+        const auto [start, goal] = setRandomProblem(ss, 3, 2);
         ss.setup();
         EXPECT_EQ(ss.getPlanner()->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
     }
@@ -357,11 +361,7 @@ TEST(OmplBridge, RepeatedSolvesAnswerAlike)
     // OMPL planners answer every solve(); JpsPlanner takes the problem's start states each time.
     const Scene<2> s = scene<2>(1);
     og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.2);
-    std::mt19937_64 rng(4);
-    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-    randomValid(ss, start, rng, 2);
-    randomValid(ss, goal, rng, 2);
-    ss.setStartAndGoalStates(start, goal);
+    const auto [start, goal] = setRandomProblem(ss, 4, 2);
     ASSERT_EQ(ss.solve(2.0), ob::PlannerStatus::EXACT_SOLUTION);
     const double first = solutionLength(ss);
     for (int again = 0; again < 3; ++again)
@@ -435,11 +435,7 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     // (ss.solve(10) ran past a minute): the query ends, without a path.
     og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.2);
     ss.getPlanner()->params().setParam("inflation", "1e9");
-    std::mt19937_64 rng(9);
-    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-    randomValid(ss, start, rng, 2);
-    randomValid(ss, goal, rng, 2);
-    ss.setStartAndGoalStates(start, goal);
+    const auto [start, goal] = setRandomProblem(ss, 9, 2);
     const ob::PlannerStatus status = ss.solve(10.0);
     EXPECT_TRUE(status == ob::PlannerStatus::ABORT || status == ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
     if (status == ob::PlannerStatus::EXACT_SOLUTION)
@@ -453,11 +449,7 @@ TEST(OmplBridge, AGridOverTheCellBudgetIsRefusedNotBuilt)
     auto planner = ss.getPlanner()->as<JpsPlanner<3>>();
     planner->setBaseDepth(s.tree->depth());  // 96^3 cells of 0.25 m
     planner->setMaxCells(1e5);
-    std::mt19937_64 rng(6);
-    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-    randomValid(ss, start, rng, 3);
-    randomValid(ss, goal, rng, 3);
-    ss.setStartAndGoalStates(start, goal);
+    const auto [start, goal] = setRandomProblem(ss, 6, 3);
     try
     {
         ss.setup();
@@ -583,11 +575,7 @@ TEST(OmplBridge, ATerminatedConditionOnAFreshPlannerBuildsNothing)
     // on a room scan outside it).
     const Scene<3> s = scene<3>(1);
     og::SimpleSetup ss = setup<3>(s, boxSpace<3>(), 0.2);
-    std::mt19937_64 rng(8);
-    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-    randomValid(ss, start, rng, 3);
-    randomValid(ss, goal, rng, 3);
-    ss.setStartAndGoalStates(start, goal);
+    const auto [start, goal] = setRandomProblem(ss, 8, 3);
     auto planner = ss.getPlanner()->as<JpsPlanner<3>>();
     planner->setProblemDefinition(ss.getProblemDefinition());
     EXPECT_EQ(planner->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
