@@ -235,7 +235,12 @@ namespace
             for (std::size_t q = 0; q < pairs.size(); ++q)
             {
                 std::cerr << "\r" << scene.name << ": " << name << " query " << q + 1 << "/" << pairs.size() << "        " << std::flush;
-                Run run{scene.name, scene.family, name, static_cast<int>(q), false, setupMs};
+                Run run;
+                run.scene = scene.name;
+                run.family = scene.family;
+                run.planner = name;
+                run.query = static_cast<int>(q);
+                run.setupMs = setupMs;
                 run.timeMs = std::numeric_limits<double>::infinity();
                 ob::ScopedState<> start(space), goal(space);
                 for (unsigned a = 0; a < 3; ++a)

@@ -403,7 +403,9 @@ TEST(OmplBridge, APathThroughStatesTheCheckerForbidsIsNeverReturned)
         const ob::PlannerStatus status = ss.solve(2.0);
         EXPECT_EQ(status, ob::PlannerStatus::ABORT) << (subclass ? "subclass" : "function");
         if (status == ob::PlannerStatus::EXACT_SOLUTION)
+        {
             EXPECT_TRUE(ss.getSolutionPath().check());
+        }
     }
 }
 
@@ -439,7 +441,9 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     const ob::PlannerStatus status = ss.solve(10.0);
     EXPECT_TRUE(status == ob::PlannerStatus::ABORT || status == ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
     if (status == ob::PlannerStatus::EXACT_SOLUTION)
+    {
         EXPECT_TRUE(ss.getSolutionPath().check()) << "only a straight segment can be found";
+    }
 }
 
 TEST(OmplBridge, AGridOverTheCellBudgetIsRefusedNotBuilt)
@@ -533,7 +537,9 @@ TEST(OmplBridge, RandomConfigurationsNeverThrowOrReturnABadPath)
         {
             EXPECT_EQ(ob::PlannerStatus::StatusType(second), ob::PlannerStatus::StatusType(first)) << "seed " << seed;
             if (second == ob::PlannerStatus::EXACT_SOLUTION && first == ob::PlannerStatus::EXACT_SOLUTION)
+            {
                 EXPECT_DOUBLE_EQ(ss.getProblemDefinition()->getSolutionPath()->length(), firstLength) << "seed " << seed;
+            }
         }
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

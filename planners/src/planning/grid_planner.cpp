@@ -34,13 +34,14 @@ namespace aoctomap
             return "is not finite";
         if (!region.contains(p))
         {
-            std::string where = "(", box = "[";
+            std::string where = "at (", box = ") lies outside the map region [";
             for (int a = 0; a < D; ++a)
             {
-                where += (a ? ", " : "") + std::to_string(p[a]);
-                box += (a ? ", " : "") + std::to_string(region.min()[a]) + " .. " + std::to_string(region.max()[a]);
+                const char *separator = a ? ", " : "";
+                where.append(separator).append(std::to_string(p[a]));
+                box.append(separator).append(std::to_string(region.min()[a])).append(" .. ").append(std::to_string(region.max()[a]));
             }
-            return "at " + where + ") lies outside the map region " + box + "]";
+            return where + box + "]";
         }
         if (tree.anyPointNear(p, r))
             return "lies within the robot radius " + std::to_string(r) + " of a point";
