@@ -185,8 +185,9 @@ TEST(Cli, OutputsAreWholeOrAbsentAndNoDataIsDroppedSilently)
     EXPECT_EQ(good.status, 0) << good.err;
     EXPECT_TRUE(fs::exists(nearBt));
     EXPECT_EQ(good.err, "") << "nothing on stderr after a good export";
+    // Only this test's names: other tests stage their own outputs in the same folder at the same time.
     for (const auto &entry : fs::directory_iterator(fs::path(nearBt).parent_path()))
-        EXPECT_EQ(entry.path().filename().string().rfind(".staged-", 0), std::string::npos) << entry.path();
+        EXPECT_EQ(entry.path().filename().string().rfind(".staged-cli_near", 0), std::string::npos) << entry.path();
     // An OctoMap export under another name is refused before the work.
     const ToolRun ply = runTool("tree --in " + nearPath + " --leaf 0.1 --out " + aoctomap::test::tmpPath("cli_tree.ply"));
     EXPECT_EQ(ply.status, 2);
