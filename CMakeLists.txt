@@ -26,7 +26,7 @@ set(AOCTOMAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(AoctomapWarnings)
-include(AoctomapDependencies)
+include(BuildDependencies)
 
 if(AOCTOMAP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

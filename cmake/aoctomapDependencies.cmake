@@ -1,5 +1,5 @@
 # The packages the aoctomap libraries need, and targets for those whose configs give only variables.
-# Used by the build (cmake/AoctomapDependencies.cmake) and by the installed package config, so an
+# Used by the build (cmake/BuildDependencies.cmake) and by the installed package config, so an
 # outside project sees the same targets. All are Debian 12 packages (scripts/install-deps.sh).
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.3 NO_MODULE)
