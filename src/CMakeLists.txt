@@ -30,6 +30,8 @@ add_library(aoctomap::core ALIAS aoctomap_core)
 set_target_properties(aoctomap_core PROPERTIES OUTPUT_NAME aoctomap_core EXPORT_NAME core)
 target_include_directories(aoctomap_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+# The public headers are C++17 (the library builds as C++20): consumers need no newer standard.
+target_compile_features(aoctomap_core PUBLIC cxx_std_17)
 target_link_libraries(aoctomap_core
   PUBLIC Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:aoctomap_warnings> liblzf::liblzf PNG::PNG Freetype::Freetype aoctomap_octomap TBB::tbb)

@@ -26,7 +26,7 @@ namespace aoctomap
             [&](typename AdaptiveTree<D>::NodeIndex leaf)
             {
                 Point3 sum = Point3::Zero();
-                const std::span<const std::uint32_t> indices = tree.leafInputIndices(leaf);
+                const Span<const std::uint32_t> indices = tree.leafInputIndices(leaf);
                 for (std::uint32_t index : indices)
                 {
                     if (index >= cloud.size())
@@ -72,7 +72,7 @@ namespace aoctomap
         return order;
     }
 
-    PointCloud selectPoints(const PointCloud &cloud, std::span<const std::uint32_t> indices)
+    PointCloud selectPoints(const PointCloud &cloud, Span<const std::uint32_t> indices)
     {
         PointCloud out;
         out.points.reserve(indices.size());

@@ -39,7 +39,7 @@ namespace aoctomap
         };
 
         template <int D>
-        void keepLeafHullPoints(std::span<const Vector<D>> points, const Vector<D> &centre, LeafScratch<D> &scratch)
+        void keepLeafHullPoints(Span<const Vector<D>> points, const Vector<D> &centre, LeafScratch<D> &scratch)
         {
             scratch.kept.clear();
             scratch.cgalPoints.clear();
@@ -130,7 +130,7 @@ namespace aoctomap
     }  // namespace
 
     template <int D>
-    std::vector<std::size_t> leafHullPoints(std::span<const Vector<D>> points, const Vector<D> &centre)
+    std::vector<std::size_t> leafHullPoints(Span<const Vector<D>> points, const Vector<D> &centre)
     {
         for (std::size_t i = 0; i < points.size(); ++i)
             if (!points[i].allFinite())
@@ -165,8 +165,8 @@ namespace aoctomap
             for (std::size_t l = chunk * kLeavesPerChunk; l < last; ++l)
             {
                 const auto leaf = leaves[l];
-                const std::span<const Vector<D>> points = tree.leafPoints(leaf);
-                const std::span<const std::uint32_t> inputIndex = tree.leafInputIndices(leaf);
+                const Span<const Vector<D>> points = tree.leafPoints(leaf);
+                const Span<const std::uint32_t> inputIndex = tree.leafInputIndices(leaf);
                 keepLeafHullPoints<D>(points, tree.splitBoundary(leaf).center(), scratch);
                 const std::size_t first = out.kept.size();
                 for (std::size_t position : scratch.kept)
@@ -205,6 +205,6 @@ namespace aoctomap
 
     template HullDownsampleResult hullDownsample<2>(const AdaptiveTree<2> &, const HullDownsampleOptions &);
     template HullDownsampleResult hullDownsample<3>(const AdaptiveTree<3> &, const HullDownsampleOptions &);
-    template std::vector<std::size_t> leafHullPoints<2>(std::span<const Eigen::Vector2d>, const Eigen::Vector2d &);
-    template std::vector<std::size_t> leafHullPoints<3>(std::span<const Eigen::Vector3d>, const Eigen::Vector3d &);
+    template std::vector<std::size_t> leafHullPoints<2>(Span<const Eigen::Vector2d>, const Eigen::Vector2d &);
+    template std::vector<std::size_t> leafHullPoints<3>(Span<const Eigen::Vector3d>, const Eigen::Vector3d &);
 }  // namespace aoctomap

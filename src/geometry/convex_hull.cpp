@@ -343,7 +343,7 @@ namespace aoctomap
     namespace
     {
         template <int D>
-        std::vector<geometry_detail::CgalPoint<D>> finiteCgalPoints(std::span<const Eigen::Matrix<double, D, 1>> points,
+        std::vector<geometry_detail::CgalPoint<D>> finiteCgalPoints(Span<const Eigen::Matrix<double, D, 1>> points,
                                                                      const char *function)
         {
             std::vector<geometry_detail::CgalPoint<D>> pts;
@@ -359,7 +359,7 @@ namespace aoctomap
         }
     }  // namespace
 
-    std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector2d> points)
+    std::vector<std::size_t> convexHullVertices(Span<const Eigen::Vector2d> points)
     {
         geometry_detail::HullScratch scratch;
         std::vector<std::size_t> out;
@@ -367,7 +367,7 @@ namespace aoctomap
         return out;
     }
 
-    std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector3d> points)
+    std::vector<std::size_t> convexHullVertices(Span<const Eigen::Vector3d> points)
     {
         geometry_detail::HullScratch scratch;
         std::vector<std::size_t> out;
@@ -375,7 +375,7 @@ namespace aoctomap
         return out;
     }
 
-    HullMesh convexHullMesh(std::span<const Eigen::Vector3d> points)
+    HullMesh convexHullMesh(Span<const Eigen::Vector3d> points)
     {
         geometry_detail::HullScratch scratch;
         std::vector<std::size_t> extreme;

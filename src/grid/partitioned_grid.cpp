@@ -245,7 +245,7 @@ namespace aoctomap
     }
 
     template <int D>
-    std::size_t PartitionedGrid<D>::refine(std::span<const NodeIndex> nodes, int maxDepth)
+    std::size_t PartitionedGrid<D>::refine(Span<const NodeIndex> nodes, int maxDepth)
     {
         std::vector<std::int64_t> slots;
         slots.reserve(nodes.size());

@@ -414,14 +414,14 @@ namespace aoctomap
     }
 
     template <int D>
-    std::span<const typename AdaptiveTree<D>::Vector> AdaptiveTree<D>::leafPoints(NodeIndex leaf) const
+    Span<const typename AdaptiveTree<D>::Vector> AdaptiveTree<D>::leafPoints(NodeIndex leaf) const
     {
         const Node &n = node(leaf);
         return {points_.data() + n.begin, n.end - n.begin};
     }
 
     template <int D>
-    std::span<const std::uint32_t> AdaptiveTree<D>::leafInputIndices(NodeIndex leaf) const
+    Span<const std::uint32_t> AdaptiveTree<D>::leafInputIndices(NodeIndex leaf) const
     {
         const Node &n = node(leaf);
         return {inputIndex_.data() + n.begin, n.end - n.begin};
@@ -450,7 +450,7 @@ namespace aoctomap
     }
 
     template <int D>
-    std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::subdivide(std::span<const NodeIndex> leaves)
+    std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::subdivide(Span<const NodeIndex> leaves)
     {
         for (NodeIndex leaf : leaves)
         {

@@ -188,7 +188,7 @@ namespace
                 for (int axis = 0; axis < D; ++axis)
                     centre[axis] = c(rng);
                 const std::vector<std::size_t> expected = bruteForceLeaf<D>(points, centre);
-                ASSERT_EQ(leafHullPoints<D>(std::span<const Vec<D>>(points), centre), expected)
+                ASSERT_EQ(leafHullPoints<D>(Span<const Vec<D>>(points), centre), expected)
                     << "range " << range << " trial " << trial << " n " << n;
                 ASSERT_FALSE(expected.empty());
                 ++cases;
@@ -265,23 +265,23 @@ TEST(LeafHullPoints, DegenerateLeavesKeepTheirExtremalPoints)
 {
     const V3 centre(0.5, 0.5, 0.5);
     const std::vector<V3> one{V3(0.2, 0.3, 0.4)};
-    EXPECT_THAT(leafHullPoints<3>(std::span(one), centre), testing::ElementsAre(0u));
+    EXPECT_THAT(leafHullPoints<3>(one, centre), testing::ElementsAre(0u));
     const std::vector<V3> same(7, V3(0.1, 0.1, 0.1));
-    EXPECT_THAT(leafHullPoints<3>(std::span(same), centre), testing::ElementsAre(0u));
+    EXPECT_THAT(leafHullPoints<3>(same, centre), testing::ElementsAre(0u));
     // Collinear points on one side of the centre: the two ends.
     std::vector<V3> line;
     for (int i = 0; i < 9; ++i)
         line.emplace_back(0.1 + 0.04 * i, 0.2, 0.3);
-    EXPECT_THAT(leafHullPoints<3>(std::span(line), centre), testing::ElementsAre(0u, 8u));
+    EXPECT_THAT(leafHullPoints<3>(line, centre), testing::ElementsAre(0u, 8u));
     // A flat grid of points inside one octant: the interior of conv(E) is empty, and the group's
     // hull is the square's four corners.
     std::vector<V3> square;
     for (int i = 0; i < 5; ++i)
         for (int j = 0; j < 5; ++j)
             square.emplace_back(0.05 + 0.1 * i, 0.05 + 0.1 * j, 0.3);
-    EXPECT_THAT(leafHullPoints<3>(std::span(square), V3(0.9, 0.9, 0.9)), testing::ElementsAre(0u, 4u, 20u, 24u));
+    EXPECT_THAT(leafHullPoints<3>(square, V3(0.9, 0.9, 0.9)), testing::ElementsAre(0u, 4u, 20u, 24u));
     const std::vector<V3> bad{V3(0, 0, 0), V3(std::nan(""), 0, 0)};
-    EXPECT_THROW(leafHullPoints<3>(std::span(bad), centre), InvalidArgument);
+    EXPECT_THROW(leafHullPoints<3>(bad, centre), InvalidArgument);
 }
 
 TEST(HullDownsample, TreePropertiesOnRandomClouds)

@@ -116,9 +116,9 @@ namespace
         return points;
     }
 
-    std::vector<std::size_t> hull(const std::vector<V2> &points) { return convexHullVertices(std::span(points)); }
-    std::vector<std::size_t> hull(const std::vector<V3> &points) { return convexHullVertices(std::span(points)); }
-    HullMesh mesh(const std::vector<V3> &points) { return convexHullMesh(std::span(points)); }
+    std::vector<std::size_t> hull(const std::vector<V2> &points) { return convexHullVertices(points); }
+    std::vector<std::size_t> hull(const std::vector<V3> &points) { return convexHullVertices(points); }
+    HullMesh mesh(const std::vector<V3> &points) { return convexHullMesh(points); }
 
     /// Coordinate ranges from "everything collides" to "almost general position".
     constexpr int kRanges[] = {1, 2, 3, 5, 10, 1000};

@@ -6,10 +6,10 @@
 
 #include "aoctomap/point_cloud.h"
 #include "aoctomap/tree/adaptive_tree.h"
+#include "aoctomap/span.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 namespace aoctomap
@@ -33,7 +33,7 @@ namespace aoctomap
     std::vector<std::uint32_t> randomSample(std::size_t n, std::size_t keep, std::uint64_t seed);
 
     /// The points of cloud at indices, in that order. InvalidArgument for an index out of range.
-    PointCloud selectPoints(const PointCloud &cloud, std::span<const std::uint32_t> indices);
+    PointCloud selectPoints(const PointCloud &cloud, Span<const std::uint32_t> indices);
 
     /// Distances between an original cloud A and a downsampled one B, each point to its nearest
     /// point of the other cloud (exact, through a tree over each cloud).

@@ -20,12 +20,12 @@
 
 #include "aoctomap/geometry/convex_hull.h"
 #include "aoctomap/tree/adaptive_tree.h"
+#include "aoctomap/span.h"
 
 #include <Eigen/Core>
 
 #include <cstddef>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 namespace aoctomap
@@ -58,11 +58,11 @@ namespace aoctomap
     /// Algorithm 3 on one leaf's points with its cell centre: the positions in points of the kept
     /// ones, ascending. Exposed for tests and for callers with their own grouping.
     template <int D>
-    std::vector<std::size_t> leafHullPoints(std::span<const Eigen::Matrix<double, D, 1>> points,
+    std::vector<std::size_t> leafHullPoints(Span<const Eigen::Matrix<double, D, 1>> points,
                                             const Eigen::Matrix<double, D, 1> &centre);
 
     extern template HullDownsampleResult hullDownsample<2>(const AdaptiveTree<2> &, const HullDownsampleOptions &);
     extern template HullDownsampleResult hullDownsample<3>(const AdaptiveTree<3> &, const HullDownsampleOptions &);
-    extern template std::vector<std::size_t> leafHullPoints<2>(std::span<const Eigen::Vector2d>, const Eigen::Vector2d &);
-    extern template std::vector<std::size_t> leafHullPoints<3>(std::span<const Eigen::Vector3d>, const Eigen::Vector3d &);
+    extern template std::vector<std::size_t> leafHullPoints<2>(Span<const Eigen::Vector2d>, const Eigen::Vector2d &);
+    extern template std::vector<std::size_t> leafHullPoints<3>(Span<const Eigen::Vector3d>, const Eigen::Vector3d &);
 }  // namespace aoctomap

@@ -3,11 +3,12 @@
 // The implementation uses CGAL; this header does not, so that only one translation unit pays for
 // CGAL's compile time and its -frounding-math flag.
 
+#include "aoctomap/span.h"
+
 #include <Eigen/Core>
 
 #include <array>
 #include <cstddef>
-#include <span>
 #include <vector>
 
 namespace aoctomap
@@ -18,8 +19,8 @@ namespace aoctomap
     /// empty, identical points give one index, collinear points give the two end points and (3D)
     /// coplanar points give the corners of their hull polygon. The predicates are exact, so the
     /// result does not depend on rounding. A non-finite coordinate throws InvalidArgument.
-    std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector2d> points);
-    std::vector<std::size_t> convexHullVertices(std::span<const Eigen::Vector3d> points);
+    std::vector<std::size_t> convexHullVertices(Span<const Eigen::Vector2d> points);
+    std::vector<std::size_t> convexHullVertices(Span<const Eigen::Vector3d> points);
 
     /// A triangle mesh: vertices and index triples, counter-clockwise seen from outside
     /// (right-hand normals point out).
@@ -37,5 +38,5 @@ namespace aoctomap
     /// The hull surface of points. When the points do not span 3D (all coplanar, collinear or
     /// identical, or none) the hull has no volume: triangles is empty and vertices still holds the
     /// extreme points. A non-finite coordinate throws InvalidArgument.
-    HullMesh convexHullMesh(std::span<const Eigen::Vector3d> points);
+    HullMesh convexHullMesh(Span<const Eigen::Vector3d> points);
 }  // namespace aoctomap

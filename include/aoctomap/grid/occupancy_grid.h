@@ -25,7 +25,8 @@ namespace aoctomap
         std::uint64_t owner = 0;
         /// Counts the grid's changes.
         std::uint64_t revision = 0;
-        bool operator==(const ContentStamp &) const = default;
+        bool operator==(const ContentStamp &o) const { return owner == o.owner && revision == o.revision; }
+        bool operator!=(const ContentStamp &o) const { return !(*this == o); }
     };
 
     namespace detail

@@ -24,9 +24,9 @@
 
 #include "aoctomap/grid/occupancy_grid.h"
 #include "aoctomap/tree/adaptive_tree.h"
+#include "aoctomap/span.h"
 
 #include <cstdint>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -109,7 +109,7 @@ namespace aoctomap
         /// level deeper than it is mapped now, each unit once, skipping units already at maxDepth
         /// (at most Tree::kMaxDepth), and redraws grid(). Returns how many units were refined.
         /// Throws InvalidArgument (changing nothing) if a node has no unit.
-        std::size_t refine(std::span<const NodeIndex> nodes, int maxDepth);
+        std::size_t refine(Span<const NodeIndex> nodes, int maxDepth);
 
         /// Keeps the grid cells within r of p (r = 0: the cell holding p) occupied from now on, at
         /// every depth: a planner's learned obstacle, e.g. the points a path through cell centres

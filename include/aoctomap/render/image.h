@@ -13,7 +13,8 @@ namespace aoctomap
     struct Rgb
     {
         std::uint8_t r = 0, g = 0, b = 0;
-        bool operator==(const Rgb &) const = default;
+        bool operator==(const Rgb &o) const { return r == o.r && g == o.g && b == o.b; }
+        bool operator!=(const Rgb &o) const { return !(*this == o); }
     };
 
     class Image

@@ -18,6 +18,7 @@
 
 #include "aoctomap/detail/huge_page_allocator.h"
 #include "aoctomap/point_cloud.h"
+#include "aoctomap/span.h"
 
 #include <Eigen/Geometry>
 
@@ -26,7 +27,6 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <span>
 #include <vector>
 
 namespace aoctomap
@@ -146,8 +146,8 @@ namespace aoctomap
 
         /// A leaf's points, and for each the index it had in the input cloud (inserted points
         /// continue the numbering after the cloud's).
-        std::span<const Vector> leafPoints(NodeIndex leaf) const;
-        std::span<const std::uint32_t> leafInputIndices(NodeIndex leaf) const;
+        Span<const Vector> leafPoints(NodeIndex leaf) const;
+        Span<const std::uint32_t> leafInputIndices(NodeIndex leaf) const;
         const Vector &point(std::size_t slot) const { return points_[slot]; }
         /// Approximate heap bytes held by the tree.
         std::size_t memoryBytes() const;
@@ -175,7 +175,7 @@ namespace aoctomap
         /// Splits each given leaf one level, its points pushed into the new children. Returns the
         /// new leaves. Throws InvalidArgument (and changes nothing) if an index is not a leaf or a
         /// leaf is already at kMaxDepth.
-        std::vector<NodeIndex> subdivide(std::span<const NodeIndex> leaves);
+        std::vector<NodeIndex> subdivide(Span<const NodeIndex> leaves);
         /// Adds points to the tree: each goes into the leaf whose cell holds it, new nodes are made
         /// down to depth() where there were none. Throws InvalidArgument (and changes nothing) for
         /// a non-finite point or one outside the domain.
