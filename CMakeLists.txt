@@ -79,3 +79,23 @@ configure_package_config_file(cmake/aoctomapConfig.cmake.in ${CMAKE_BINARY_DIR}/
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/aoctomapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/aoctomapConfig.cmake ${CMAKE_BINARY_DIR}/aoctomapConfigVersion.cmake
               cmake/aoctomapDependencies.cmake DESTINATION ${AOCTOMAP_CMAKE_DIR})
+
+# pkg-config files for builds without CMake, one per library.
+file(RELATIVE_PATH PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" PC_TO_PREFIX "${PC_TO_PREFIX}")
+foreach(pc IN ITEMS
+    "core|aoctomap_core|eigen3 tbb libpng freetype2 octomap liblzf||tree, grid, mapping and I/O"
+    "cgal|aoctomap_cgal|aoctomap-core gmpxx gmp mpfr||convex hulls and hull downsampling"
+    "planners|aoctomap_planners|aoctomap-core||JPS, A* and the grid planner"
+    "ompl|aoctomap_ompl|aoctomap-planners ompl fcl||the OMPL planner and validity checkers")
+  string(REPLACE "|" ";" fields "${pc}")
+  list(GET fields 0 component)
+  list(GET fields 1 PC_LIBRARY)
+  list(GET fields 2 PC_REQUIRES)
+  list(GET fields 3 PC_LIBS)
+  list(GET fields 4 PC_DESCRIPTION)
+  set(PC_NAME aoctomap-${component})
+  set(PC_DESCRIPTION "aoctomap: ${PC_DESCRIPTION}")
+  configure_file(cmake/aoctomap.pc.in ${CMAKE_BINARY_DIR}/pkgconfig/${PC_NAME}.pc @ONLY)
+  install(FILES ${CMAKE_BINARY_DIR}/pkgconfig/${PC_NAME}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
