@@ -1,15 +1,37 @@
 #!/usr/bin/env bash
-# Installs the build tree BUILD into a fresh prefix, builds this outside project against it and
-# runs its app. Usage: run.sh BUILD SCRATCH
+# Installs the build tree BUILD into a fresh prefix, builds this outside project against it as
+# C++17 and C++20 with CMake and as C++17 with pkg-config, and runs each app. Usage: run.sh BUILD SCRATCH
 set -euo pipefail
 build=$1
 scratch=$2
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$scratch"
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
-cmake -S "$here" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
-cmake --build "$scratch/build"
-"$scratch/build/outside_app"
+for standard in 17 20; do
+  cmake -S "$here" -B "$scratch/build-$standard" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_PREFIX_PATH="$scratch/prefix" -DCMAKE_CXX_STANDARD=$standard >/dev/null
+  cmake --build "$scratch/build-$standard"
+  echo "C++$standard, CMake:"
+  "$scratch/build-$standard/outside_app"
+done
+# The same app without CMake, through the pkg-config files. OMPL's own .pc says -std=c++14, so the
+# standard goes after the --cflags.
+libdir=$(dirname "$(find "$scratch/prefix" -name aoctomap-core.pc)")
+export PKG_CONFIG_PATH="$libdir${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
+# shellcheck disable=SC2046 # pkg-config's output is a list of flags
+g++ $(pkg-config --cflags aoctomap-ompl aoctomap-cgal) -std=c++17 -O2 "$here/outside_app.cpp" \
+  -o "$scratch/outside_app_pkgconfig" $(pkg-config --libs aoctomap-ompl aoctomap-cgal)
+echo "C++17, pkg-config:"
+"$scratch/outside_app_pkgconfig"
+# Every installed header, not just the ones the app includes, compiles as C++17 with no warning.
+include=$(find "$scratch/prefix" -type d -name include | head -1)
+find "$include/aoctomap" -name '*.h' | sort | sed 's|.*/include/\(.*\)|#include <\1>|' >"$scratch/all_headers.cpp"
+# The dependencies' folders as -isystem (their warnings are not ours); ours stays -I.
+system_flags=$(pkg-config --cflags-only-I aoctomap-ompl aoctomap-cgal | tr ' ' '\n' | grep -v "^-I$scratch" |
+  sed 's|^-I|-isystem |' | tr '\n' ' ')
+# shellcheck disable=SC2086 # word splitting wanted
+g++ -I"$include" $system_flags -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only "$scratch/all_headers.cpp"
+echo "C++17: all $(wc -l <"$scratch/all_headers.cpp") installed headers compile"
 # The version file refuses another minor version.
 if cmake -S "$here" -B "$scratch/build-wrong" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" \
      -DAOCTOMAP_WANTED_VERSION=0.2 >/dev/null 2>&1; then
