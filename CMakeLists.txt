@@ -22,7 +22,7 @@ option(AOCTOMAP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(AOCTOMAP_FUZZ "Build the libFuzzer targets (clang; everything instrumented for ASan + UBSan)" OFF)
 option(AOCTOMAP_TSAN "Build with ThreadSanitizer (for test_threads)" OFF)
 set(AOCTOMAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Public test data (Moving AI maps, point clouds); tests that need it skip when it is absent")
+    "The full public data set (Moving AI maps, point clouds) for the long tests and the benchmarks; tests/data holds the subset the other tests use")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(AoctomapWarnings)

@@ -1,18 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# aoctomap_add_test(<name> <sources...>): one GoogleTest executable per folder of the code.
+# aoctomap_add_test(<name> [LABEL <label>] <sources...>): one GoogleTest executable per folder of
+# the code. The `long` label marks the long suite (full data set; scripts/test.sh --long).
 function(aoctomap_add_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE aoctomap::core GTest::gtest_main GTest::gmock aoctomap_warnings)
   target_compile_definitions(${name} PRIVATE
+    AOCTOMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}"
     AOCTOMAP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     AOCTOMAP_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp"
     AOCTOMAP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
   # Tests also reach the library's internal headers (src/) to test them directly.
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_LABEL)
+    # The prefix keeps the names apart from the same tests in another executable: ctest sets
+    # properties by name.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${arg_LABEL}:" PROPERTIES LABELS ${arg_LABEL})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
@@ -22,6 +31,8 @@ aoctomap_add_test(test_io
   io/test_point_cloud_roundtrip.cpp
   io/test_point_cloud_malformed.cpp
   io/test_movingai.cpp
+  io/test_staged_movingai.cpp
+  io/test_staged_clouds.cpp
 )
 target_link_libraries(test_io PRIVATE aoctomap_octomap)
 aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scene.cpp)
@@ -72,3 +83,13 @@ if(NOT AOCTOMAP_SANITIZE)
   add_test(NAME CmakeExport.OutsideProjectBuildsAgainstTheInstalledPackage
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-tmp/cmake_export)
 endif()
+
+# The long suite: the staged-data checks again on the full data set, and the README's optimality
+# claims on every staged Moving AI map.
+aoctomap_add_test(test_long LABEL long long/test_movingai_long.cpp io/test_staged_movingai.cpp io/test_staged_clouds.cpp)
+target_compile_definitions(test_long PRIVATE AOCTOMAP_LONG_SUITE=1)
+target_link_libraries(test_long PRIVATE aoctomap::planners)
+
+# tests/data is what its SOURCES.md says: every file listed, every checksum matching.
+add_test(NAME TestData.FilesMatchTheirSources
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_data_checksums.sh ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -69,20 +69,14 @@ TEST(Cli, RuntimeErrorsExitOneWithTheFileInTheMessage)
     EXPECT_EQ(malformed.out, "");
 }
 
-TEST(Cli, InfoJsonCountsEveryRealCloud)
+TEST(Cli, InfoJsonCountsEveryCloudInTheRepository)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds");
     const std::map<std::string, long long> expected{
-        {"capture0001.pcd", 249647}, {"capture0002.pcd", 249931}, {"frag_115.ply", 64365},
-        {"geb079.bt", 185673},       {"octomap_scan.dat", 88206}, {"office1.pcd", 254456},
-        {"redwood_livingroom_fragment.pcd", 113662}, {"room_scan1.pcd", 112586},
-    };
+        {"frag_115.ply", 64365}, {"geb079.bt", 185673}, {"room_scan1.pcd", 112586}};
     std::size_t seen = 0;
     for (const auto &entry : std::filesystem::directory_iterator(aoctomap::test::dataPath("pointclouds")))
     {
         const std::string name = entry.path().filename().string();
-        if (name == "SOURCES.md")
-            continue;
         ASSERT_TRUE(expected.count(name)) << "no expected count for " << name;
         const ToolRun run = runTool("info --json " + entry.path().string());
         ASSERT_EQ(run.status, 0) << name << ": " << run.err;
@@ -96,7 +90,6 @@ TEST(Cli, InfoJsonCountsEveryRealCloud)
 
 TEST(Cli, ConvertKeepsEveryPoint)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const std::string in = aoctomap::test::dataPath("pointclouds/room_scan1.pcd");
     const std::string ply = aoctomap::test::tmpPath("cli_room.ply"), xyz = aoctomap::test::tmpPath("cli_room.xyz");
     ASSERT_EQ(runTool("convert " + in + " " + ply + " --encoding binary_big_endian").status, 0);
@@ -126,7 +119,6 @@ TEST(Cli, PerlinAndShapesWriteCloudsAndPictures)
 
 TEST(Cli, TreeReportsItsShapeAndExportsBt)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const std::string in = aoctomap::test::dataPath("pointclouds/room_scan1.pcd");
     const std::string bt = aoctomap::test::tmpPath("cli_room.bt");
     const ToolRun run = runTool("tree --in " + in + " --leaf 0.2 --out " + bt);

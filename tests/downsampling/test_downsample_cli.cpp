@@ -32,7 +32,6 @@ namespace
 
 TEST(DownsampleCli, HullOnARealScanKeepsInputPointsAndWritesAMesh)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const std::string in = test::dataPath("pointclouds/room_scan1.pcd");
     const std::string out = test::tmpPath("room_hull.xyz"), mesh = test::tmpPath("room_hull.off");
     const test::ToolRun run = test::runTool("downsample --in " + in + " --out " + out + " --mesh " + mesh + " --threads 2");
@@ -76,7 +75,6 @@ TEST(DownsampleCli, HullOnARealScanKeepsInputPointsAndWritesAMesh)
 
 TEST(DownsampleCli, VoxelAndRandom)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const std::string in = test::dataPath("pointclouds/room_scan1.pcd");
     const test::ToolRun voxel = test::runTool("downsample --in " + in + " --out " + test::tmpPath("v.pcd") +
                                               " --method voxel --leaf 0.1");

@@ -303,7 +303,6 @@ TEST(HullDownsample, TreePropertiesOnTheShapesSceneAndARealScan)
     ShapesSceneOptions options;
     options.spacing = 0.1;
     checkTreeProperties<3>(generateShapesScene(options), TreeResolution::depth(7));
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const PointCloud scan = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
     checkTreeProperties<3>(scan, TreeResolution::depth(7));
 }

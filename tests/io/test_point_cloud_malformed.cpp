@@ -206,7 +206,6 @@ TEST(Malformed, MissingFileAndUnknownExtension)
 
 TEST(Malformed, EveryTruncationOfARealFileFailsCleanly)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     // Cut a compressed and a binary encoding of the same small cloud at every byte: each cut must
     // give a ParseError (never a partial cloud).
     PointCloud cloud = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));

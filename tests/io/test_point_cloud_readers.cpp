@@ -1,5 +1,6 @@
-// Every reader on the real files of the shared data set: point counts and bounds as listed in
-// its SOURCES.md (decoded independently when the data set was staged).
+// Real files of the data set the readers must decode: frag_115.ply against its bytes decoded by
+// hand, geb079.bt against OctoMap's own reading (point counts and bounds of every staged cloud:
+// test_staged_clouds.cpp).
 
 #include "aoctomap/io/point_cloud_io.h"
 
@@ -15,65 +16,10 @@
 
 using namespace aoctomap;
 
-namespace
-{
-    struct RealCloud
-    {
-        const char *file;
-        CloudFormat format;
-        std::size_t points;
-        double min[3], max[3];  ///< as SOURCES.md prints them, 2 decimals
-    };
-
-    const RealCloud realClouds[] = {
-        {"capture0001.pcd", CloudFormat::Pcd, 249647, {-1.72, -1.20, 1.51}, {1.22, 0.78, 3.16}},
-        {"capture0002.pcd", CloudFormat::Pcd, 249931, {-1.69, -1.19, 1.54}, {1.26, 0.77, 3.10}},
-        {"office1.pcd", CloudFormat::Pcd, 254456, {-2.65, -2.20, 1.83}, {1.50, 1.58, 5.36}},
-        {"redwood_livingroom_fragment.pcd", CloudFormat::Pcd, 113662, {1.15, 0.82, 0.73}, {3.52, 2.76, 1.53}},
-        {"room_scan1.pcd", CloudFormat::Pcd, 112586, {-13.80, -6.49, -1.35}, {15.45, 7.98, 1.71}},
-        {"octomap_scan.dat", CloudFormat::Xyz, 88206, {-0.08, -15.10, -1.04}, {27.16, 16.46, 10.11}},
-    };
-
-    void PrintTo(const RealCloud &cloud, std::ostream *out) { *out << cloud.file; }
-
-    class RealCloudTest : public ::testing::TestWithParam<RealCloud>
-    {
-    };
-}  // namespace
-
-TEST_P(RealCloudTest, CountAndBoundsMatchSources)
-{
-    const RealCloud &expected = GetParam();
-    const std::string relative = std::string("pointclouds/") + expected.file;
-    AOCTOMAP_REQUIRE_DATA(relative);
-    const std::string path = test::dataPath(relative);
-    EXPECT_EQ(cloudFormatFromPath(path), expected.format);
-    const PointCloud cloud = readPointCloud(path);
-    ASSERT_EQ(cloud.size(), expected.points);
-    const Box3 box = cloud.bounds();
-    for (int axis = 0; axis < 3; ++axis)
-    {
-        EXPECT_NEAR(box.min[axis], expected.min[axis], 0.0051) << "axis " << axis;
-        EXPECT_NEAR(box.max[axis], expected.max[axis], 0.0051) << "axis " << axis;
-    }
-    for (const Point3 &p : cloud.points)
-        ASSERT_TRUE(p.allFinite());
-}
-
-INSTANTIATE_TEST_SUITE_P(SharedData, RealCloudTest, ::testing::ValuesIn(realClouds),
-                         [](const auto &testInfo) {
-                             std::string name = testInfo.param.file;
-                             for (char &c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return name;
-                         });
-
 // frag_115.ply has vertex x y z nx ny nz (float) red green blue (uchar) and a face list after
 // them: decode the vertex block by hand and compare every point.
 TEST(PlyReader, Frag115MatchesHandDecodedVertices)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/frag_115.ply");
     const std::string path = test::dataPath("pointclouds/frag_115.ply");
     const PointCloud cloud = readPointCloud(path);
     ASSERT_EQ(cloud.size(), 64365u);
@@ -97,7 +43,6 @@ TEST(PlyReader, Frag115MatchesHandDecodedVertices)
 // per occupied voxel at the file's resolution.
 TEST(OctomapBtReader, Geb079MatchesOctomapOccupancy)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/geb079.bt");
     const std::string path = test::dataPath("pointclouds/geb079.bt");
     const PointCloud cloud = readPointCloud(path);
 

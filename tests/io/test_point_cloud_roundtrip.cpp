@@ -100,7 +100,6 @@ INSTANTIATE_TEST_SUITE_P(AllWriters, RoundTrip, ::testing::ValuesIn(encodings), 
 
 TEST(RoundTrip, RealScanSurvivesEveryEncoding)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const PointCloud scan = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
     for (const Encoding &e : encodings)
     {

@@ -404,7 +404,6 @@ TEST(FclRobotChecker, Se3CylinderMatchesBruteForce) { randomStatesMatch<3>(kCyli
 
 TEST(FclRobotChecker, RoomScanMatchesBruteForce)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const PointCloud scan = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
     const auto tree = std::make_shared<const AdaptiveTree<3>>(scan, TreeResolution::leafSize(0.25));
     const Box3 bounds = scan.bounds();

@@ -66,7 +66,6 @@ TEST(PlanCli, PerlinPathIsWrittenAndClearOfThePoints)
 
 TEST(PlanCli, RoomScanIn3dWithARobotRadius)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const std::string cloud = test::dataPath("pointclouds/room_scan1.pcd"), csv = test::tmpPath("plan_room.csv");
     const test::ToolRun run =
         test::runTool("plan --cloud " + cloud + " --start -1,0,0 --goal 6,-5.5,0 --cell 0.8 --radius 0.3 --path " + csv);

@@ -40,7 +40,6 @@ namespace
 
 TEST(MovingAiCli, WholeScenarioFileMatchesWithBothPlanners)
 {
-    AOCTOMAP_REQUIRE_DATA("movingai2d/dao/arena.map");
     for (const std::string planner : {"jps", "jps+", "astar"})
     {
         const std::string csv = aoctomap::test::tmpPath("arena_" + planner + ".csv");
@@ -66,7 +65,6 @@ TEST(MovingAiCli, WholeScenarioFileMatchesWithBothPlanners)
 
 TEST(MovingAiCli, FirstAndEveryKeepFileIndices)
 {
-    AOCTOMAP_REQUIRE_DATA("movingai3d/Simple.3dmap");
     const std::string csv = aoctomap::test::tmpPath("simple_subset.csv");
     const ToolRun run =
         runTool(mapArgs("movingai3d/Simple.3dmap", "movingai3d/Simple.3dmap.3dscen") + " --first 50 --every 10 --csv " + csv);
@@ -80,7 +78,6 @@ TEST(MovingAiCli, FirstAndEveryKeepFileIndices)
 
 TEST(MovingAiCli, BadFlagsAreUsageErrors)
 {
-    AOCTOMAP_REQUIRE_DATA("movingai2d/dao/arena.map");
     EXPECT_EQ(runTool("--map " + aoctomap::test::dataPath("movingai2d/dao/arena.map")).status, 2);
     EXPECT_EQ(runTool(mapArgs("movingai2d/dao/arena.map", "movingai2d/dao/arena.map.scen") + " --planner rrt").status, 2);
     EXPECT_EQ(runTool(mapArgs("movingai2d/dao/arena.map", "movingai2d/dao/arena.map.scen") + " --every 0").status, 2);

@@ -27,7 +27,6 @@ namespace
 
 TEST(OctomapExport, RoomScanLeavesAreTheOccupiedVoxels)
 {
-    AOCTOMAP_REQUIRE_DATA("pointclouds/room_scan1.pcd");
     const PointCloud scan = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
     AdaptiveTree<3> tree(scan, TreeResolution::leafSize(0.125));  // a power of two: exact in float
     std::vector<AdaptiveTree<3>::NodeIndex> some;
