@@ -1,18 +1,19 @@
 // A box robot in SE3 through a real room scan: the scan's tree as FCL boxes (one per leaf, the tight
-// box of its points) in RigidBodyValidityChecker, RRTConnect in a SimpleSetup, the path simplified
+// box of its points) in RigidBodyValidityChecker, its motions checked with no gap by
+// RigidBodyMotionValidator, RRTConnect in a SimpleSetup, the path simplified
 // and every state of it, and of it cut at the motion check's resolution, checked again. Writes the
 // path as CSV (position and quaternion per state) and a top view as PNG: the points at the heights
 // the box passes grey, the path red, the box's outline at some of its states blue.
 // Usage: ompl_rigid_body_3d [--cloud FILE] [--start x,y,z] [--goal x,y,z] [--box sx,sy,sz]
 //                           [--leaf L] [--time T] [--seed S] [--out DIR]
-// The defaults plan from inside the room of room_scan1.pcd (../shared/data/pointclouds), out of
+// The defaults plan from inside the room of room_scan1.pcd (tests/data/pointclouds), out of
 // its open side and round to the far side of its wall.
 
 #include <aoctomap/io/point_cloud_io.h>
 #include <aoctomap/ompl/fcl_robot_checker.h>
+#include <aoctomap/ompl/rigid_body_motion_validator.h>
 #include <aoctomap/render/image.h>
 
-#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -37,6 +38,7 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace aoctomap;
 using ompl_bridge::RigidBody;
+using ompl_bridge::RigidBodyMotionValidator;
 using ompl_bridge::RigidBodyValidityChecker;
 
 namespace
@@ -206,9 +208,10 @@ namespace
         const auto checker = std::make_shared<RigidBodyValidityChecker<3>>(si, tree, RigidBody::box(box));
         const double checkerSeconds = secondsSince(checkerStart);
         ss.setStateValidityChecker(checker);
-        // Steps of a fraction of the box's smallest side, so no motion jumps over a thin wall.
+        // Motions checked with no gap (conservative advancement on FCL's distances); the quick
+        // first look runs at a fraction of the box's smallest side.
         si->setStateValidityCheckingResolution(box.minCoeff() / 4 / space->getMaximumExtent());
-        si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+        si->setMotionValidator(std::make_shared<RigidBodyMotionValidator<3>>(si, checker));
         ss.setPlanner(std::make_shared<og::RRTConnect>(si));
 
         ob::ScopedState<ob::SE3StateSpace> start(space), goal(space);

@@ -24,6 +24,7 @@ add_library(aoctomap_ompl
   src/ompl/jps_planner.cpp
   src/ompl/tree_projection.cpp
   src/ompl/fcl_robot_checker.cpp
+  src/ompl/rigid_body_motion_validator.cpp
 )
 add_library(aoctomap::ompl ALIAS aoctomap_ompl)
 set_target_properties(aoctomap_ompl PROPERTIES OUTPUT_NAME aoctomap_ompl EXPORT_NAME ompl)

@@ -3,7 +3,8 @@
 // rectangles), the distance to the centre (2D discs), or alternating projections with a
 // separating-plane certificate (3D cylinders). Random states on synthetic scenes and on a real scan,
 // hand-made cases 1 mm either side of contact, clearance against exact distances, bad arguments,
-// and RRTConnect in SE3 through a wall with a hole too small for the body unless it turns.
+// RigidBodyMotionValidator against the brute force on states 2 mm of travel apart, and RRTConnect
+// in SE3 through a wall with a hole too small for the body unless it turns.
 
 #include "../planning/planning_support.h"
 #include "test_support.h"
@@ -11,6 +12,7 @@
 #include "aoctomap/error.h"
 #include "aoctomap/io/point_cloud_io.h"
 #include "aoctomap/ompl/fcl_robot_checker.h"
+#include "aoctomap/ompl/rigid_body_motion_validator.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -34,6 +36,7 @@ using namespace aoctomap;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using ompl_bridge::RigidBody;
+using ompl_bridge::RigidBodyMotionValidator;
 using ompl_bridge::RigidBodyValidityChecker;
 using ::testing::HasSubstr;
 
@@ -540,6 +543,132 @@ TEST(FclRobotChecker, BadArgumentsAreNamed)
     EXPECT_FALSE(checker.isValid(state.get()));
 }
 
+namespace
+{
+    /// Random motions between valid states, turning as they go: a motion the validator passes
+    /// must be clear at every state 2 mm of body travel apart (brute force).
+    template <int D>
+    void motionsMatchBruteForce(const std::shared_ptr<const AdaptiveTree<D>> &tree, const Vec3 &low, const Vec3 &high,
+                                const RigidBody &body)
+    {
+        auto si = std::make_shared<ob::SpaceInformation>(space<D>(low, high));
+        auto checker = std::make_shared<RigidBodyValidityChecker<D>>(si, tree, body);
+        si->setStateValidityChecker(checker);
+        const RigidBodyMotionValidator<D> validator(si, checker);
+        const std::vector<Aabb> boxes = leafBoxes<D>(*tree);
+        const ob::RealVectorBounds &bounds = boundsOf<D>(si->getStateSpace());
+        std::mt19937_64 rng(8);
+        std::uniform_real_distribution<double> turn(-M_PI, M_PI), unit(-1, 1);
+        ob::ScopedState<> a(si), b(si), between(si);
+        // Anywhere, or near a leaf box (so that many motions head for an obstacle).
+        const auto randomPose = [&](ob::State *state, bool nearBox)
+        {
+            do
+            {
+                const Aabb &near = boxes[std::uniform_int_distribution<std::size_t>(0, boxes.size() - 1)(rng)];
+                Vec3 p = Vec3::Zero();
+                for (int axis = 0; axis < D; ++axis)
+                    p[axis] = nearBox ? std::uniform_real_distribution<double>(near.lo[axis] - 0.5, near.hi[axis] + 0.5)(rng)
+                                      : std::uniform_real_distribution<double>(low[axis], high[axis])(rng);
+                const Eigen::Quaterniond q =
+                    D == 2 ? aboutZ(turn(rng)) : Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized();
+                setPose<D>(state, p, q);
+            } while (!checker->isValid(state));
+        };
+        int passed = 0, refused = 0, refusedButSeenClear = 0;
+        for (int i = 0; i < 200; ++i)
+        {
+            // From a valid pose to one near a leaf box, or 1.5 m towards a pose anywhere (turning the
+            // same fraction of the way), so that many motions pass and many meet an obstacle.
+            randomPose(a.get(), false);
+            randomPose(b.get(), i % 2 == 1);
+            const Vec3 from = poseOf<D>(a.get()).position, to = poseOf<D>(b.get()).position;
+            const double fraction = i % 2 == 1 ? 1.0 : std::min(1.0, 1.5 / std::max(1e-9, (to - from).norm()));
+            si->getStateSpace()->interpolate(a.get(), b.get(), fraction, b.get());
+            if (!checker->isValid(b.get()))
+                continue;
+            std::pair<ob::State *, double> last(between.get(), -1);
+            const bool valid = validator.checkMotion(a.get(), b.get(), last);
+            EXPECT_EQ(validator.checkMotion(a.get(), b.get()), valid);
+            const int steps = static_cast<int>(std::ceil(checker->maxPointTravel(a.get(), b.get()) / 2e-3)) + 1;
+            bool seenHit = false;
+            for (int k = 0; k <= steps && !seenHit; ++k)
+            {
+                si->getStateSpace()->interpolate(a.get(), b.get(), double(k) / steps, between.get());
+                seenHit = bruteVerdict<D>(boxes, body, between.get(), bounds) == Verdict::Hit;
+            }
+            if (valid)
+            {
+                EXPECT_FALSE(seenHit) << "motion " << i << ": passed, but the body meets a box along it";
+                ++passed;
+            }
+            else
+            {
+                ++refused;
+                refusedButSeenClear += !seenHit;
+                // Up to its lastValid fraction the motion was proved clear.
+                ASSERT_GE(last.second, 0.0);
+                ASSERT_LT(last.second, 1.0);
+                for (int k = 0; k <= 20; ++k)
+                {
+                    si->getStateSpace()->interpolate(a.get(), b.get(), last.second * k / 20, between.get());
+                    EXPECT_NE(bruteVerdict<D>(boxes, body, between.get(), bounds), Verdict::Hit) << "motion " << i;
+                }
+            }
+        }
+        EXPECT_GE(passed, 30) << refused << " refused";
+        EXPECT_GE(refused, 30) << passed << " passed";
+        // A refusal with no contact seen comes only from the margin (0.1 mm) or a graze thinner
+        // than the 2 mm steps: rare.
+        EXPECT_LE(refusedButSeenClear, refused / 10) << refusedButSeenClear << " of " << refused;
+    }
+}  // namespace
+
+TEST(RigidBodyMotionValidator, Se2MotionsMatchBruteForce)
+{
+    constexpr double extent = 8;
+    const auto tree = treeOf<2>(scatteredScene<2>(7, extent), 0.5, extent);
+    for (const RigidBody &body : {kBox, kCylinder})
+        motionsMatchBruteForce<2>(tree, Vec3::Constant(0.5), Vec3::Constant(extent - 0.5), body);
+}
+
+TEST(RigidBodyMotionValidator, Se3MotionsMatchBruteForce)
+{
+    constexpr double extent = 8;
+    const auto tree = treeOf<3>(scatteredScene<3>(7, extent), 0.5, extent);
+    for (const RigidBody &body : {kBox, kCylinder})
+        motionsMatchBruteForce<3>(tree, Vec3::Constant(0.5), Vec3::Constant(extent - 0.5), body);
+}
+
+// A thin body sweeping across a single point: both ends are clear, the middle is not. A discrete
+// validator that looks only at the ends passes it; this one must not.
+TEST(RigidBodyMotionValidator, CatchesAHitBetweenTwoClearEnds)
+{
+    PointCloud cloud;
+    cloud.points.emplace_back(2, 2, 2);
+    const auto tree = treeOf<3>(cloud, 0.25, 4);
+    auto si = std::make_shared<ob::SpaceInformation>(space<3>(Vec3::Zero(), Vec3::Constant(4)));
+    auto checker = std::make_shared<RigidBodyValidityChecker<3>>(si, tree, RigidBody::box(Vec3(0.02, 0.8, 0.02)));
+    si->setStateValidityChecker(checker);
+    si->setStateValidityCheckingResolution(0.99);
+    si->setup();
+    ob::ScopedState<> a(si), b(si);
+    setPose<3>(a.get(), Vec3(1.5, 2, 2), Eigen::Quaterniond::Identity());
+    setPose<3>(b.get(), Vec3(2.5, 2, 2), Eigen::Quaterniond::Identity());
+    ASSERT_TRUE(checker->isValid(a.get()));
+    ASSERT_TRUE(checker->isValid(b.get()));
+    EXPECT_TRUE(ob::DiscreteMotionValidator(si).checkMotion(a.get(), b.get())) << "the discrete check looks at the ends only";
+    const RigidBodyMotionValidator<3> validator(si, checker);
+    std::pair<ob::State *, double> last(nullptr, -1);
+    EXPECT_FALSE(validator.checkMotion(a.get(), b.get(), last));
+    EXPECT_NEAR(last.second, 0.49, 0.011) << "the body's face reaches the point at x = 1.99";
+    // 5 cm beside the point (the body spans y 2.05 to 2.85) the same sweep is clear.
+    setPose<3>(a.get(), Vec3(1.5, 2.45, 2), Eigen::Quaterniond::Identity());
+    setPose<3>(b.get(), Vec3(2.5, 2.45, 2), Eigen::Quaterniond::Identity());
+    EXPECT_TRUE(validator.checkMotion(a.get(), b.get()));
+    EXPECT_THROW(RigidBodyMotionValidator<3>(si, nullptr), InvalidArgument);
+}
+
 TEST(FclRobotChecker, RrtConnectTurnsTheBodyThroughAHole)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -560,9 +689,9 @@ TEST(FclRobotChecker, RrtConnectTurnsTheBodyThroughAHole)
 
     og::SimpleSetup ss(space<3>(low, high));
     const auto si = ss.getSpaceInformation();
-    ss.setStateValidityChecker(std::make_shared<RigidBodyValidityChecker<3>>(si, tree, body));
-    si->setStateValidityCheckingResolution(0.004);  // about 3 cm steps, the body is 20 cm thick
-    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+    auto checker = std::make_shared<RigidBodyValidityChecker<3>>(si, tree, body);
+    ss.setStateValidityChecker(checker);
+    si->setMotionValidator(std::make_shared<RigidBodyMotionValidator<3>>(si, checker));
     ss.setPlanner(std::make_shared<og::RRTConnect>(si));
     ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
     setPose<3>(start.get(), Vec3(1, 2, 2), Eigen::Quaterniond::Identity());
@@ -579,11 +708,9 @@ TEST(FclRobotChecker, RrtConnectTurnsTheBodyThroughAHole)
     {
         EXPECT_NE(bruteVerdict<3>(boxes, body, path.getState(i), bounds), Verdict::Hit) << "waypoint " << i;
     }
-    // Cut into 2 cm pieces, the path also has states no one checked: the discrete motion
-    // validator looked every 3 cm, so a turning corner may clip the hole's edge in between (a
-    // run did). The checker must agree with brute force on each of them; few may hit.
+    // Cut into 2 cm pieces, the path has states the planner never looked at: the motion
+    // validator proved them clear, and the brute force must agree on every one.
     path.interpolate(static_cast<unsigned>(std::ceil(path.length() / 0.02)) + 1);
-    const auto checker = si->getStateValidityChecker();
     int unsure = 0, hits = 0;
     for (std::size_t i = 0; i < path.getStateCount(); ++i)
     {
@@ -596,7 +723,7 @@ TEST(FclRobotChecker, RrtConnectTurnsTheBodyThroughAHole)
         hits += v == Verdict::Hit;
     }
     EXPECT_LE(unsure, 2);
-    EXPECT_LE(hits, 3);
+    EXPECT_EQ(hits, 0);
     // The body did turn: somewhere near the wall its long axis is off y by more than 45 degrees.
     double turned = 0;
     for (std::size_t i = 0; i < path.getStateCount(); ++i)

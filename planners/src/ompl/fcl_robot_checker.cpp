@@ -233,6 +233,19 @@ namespace aoctomap::ompl_bridge
         return fcl_->distance(poseOf<D>(state));
     }
 
+    template <int D>
+    double RigidBodyValidityChecker<D>::maxPointTravel(const ob::State *s1, const ob::State *s2) const
+    {
+        const fcl::Transform3d a = poseOf<D>(s1), b = poseOf<D>(s2);
+        // 2D: the footprint turns about z, so only its extent in the plane moves, and a disc turning
+        // about its centre covers the same ground throughout.
+        const double radius = body_.shape == RigidBody::Shape::Box
+                                  ? 0.5 * (D == 2 ? body_.size.template head<2>().norm() : body_.size.norm())
+                                  : (D == 2 ? 0.0 : std::hypot(body_.radius, body_.length / 2));
+        const double turn = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();  // in [0, pi]
+        return (b.translation() - a.translation()).norm() + turn * radius;
+    }
+
     template class RigidBodyValidityChecker<2>;
     template class RigidBodyValidityChecker<3>;
 }  // namespace aoctomap::ompl_bridge

@@ -71,6 +71,12 @@ namespace aoctomap::ompl_bridge
         /// 0 when they touch or overlap, infinity when the tree has no points.
         double clearance(const ::ompl::base::State *state) const override;
 
+        /// An upper bound of how far any point of the body moves along the motion from s1 to s2 as
+        /// the space interpolates it (the position along the segment, the orientation along the
+        /// shorter arc): the distance between the positions plus the turn's angle times the
+        /// body's radius about its origin. RigidBodyMotionValidator steps by it.
+        double maxPointTravel(const ::ompl::base::State *s1, const ::ompl::base::State *s2) const;
+
         const TreePtr<D> &getTree() const { return tree_; }
         const RigidBody &getBody() const { return body_; }
         /// The obstacle boxes in the broadphase: one per leaf.
