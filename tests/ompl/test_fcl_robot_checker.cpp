@@ -7,6 +7,7 @@
 // in SE3 through a wall with a hole too small for the body unless it turns.
 
 #include "../planning/planning_support.h"
+#include "ompl/ompl_seed.h"
 #include "test_support.h"
 
 #include "aoctomap/error.h"

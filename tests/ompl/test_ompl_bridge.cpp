@@ -3,6 +3,7 @@
 // PathGeometric::check() and an independent clearance check, and the statuses of bad problems.
 
 #include "../planning/planning_support.h"
+#include "ompl/ompl_seed.h"
 
 #include "aoctomap/ompl/jps_planner.h"
 #include "aoctomap/ompl/tree_checkers.h"

@@ -3,6 +3,8 @@
 // equal the single-threaded ones; built with -DAOCTOMAP_TSAN=ON this also runs under
 // ThreadSanitizer, which reports any data race.
 
+#include "ompl/ompl_seed.h"
+
 #include "aoctomap/ompl/jps_planner.h"
 #include "aoctomap/ompl/tree_checkers.h"
 #include "aoctomap/planning/grid_planner.h"
