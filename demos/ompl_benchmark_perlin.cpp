@@ -6,6 +6,7 @@
 // Usage: ompl_benchmark_perlin [--maps N] [--seed0 S] [--shapes K] [--time T] [--runs R]
 //        [--corridor C] --out DIR   (K shapes scenes, seeds 1..K; 0 leaves the 3D part out)
 
+#include <aoctomap/detail/statistics.h>
 #include <aoctomap/ompl/jps_planner.h>
 #include <aoctomap/ompl/tree_checkers.h>
 #include <aoctomap/ompl/tree_projection.h>
@@ -52,13 +53,7 @@ namespace
         std::vector<double> times, lengths;
     };
 
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::nan("");
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    }
+    using aoctomap::detail::median;
 
     std::string argument(int argc, char **argv, const std::string &flag, const std::string &fallback)
     {

@@ -239,15 +239,6 @@ namespace aoctomap::cli
         return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
     }
 
-    double percentile(std::vector<double> values, double q)
-    {
-        if (values.empty())
-            return std::nan("");
-        std::sort(values.begin(), values.end());
-        const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-        return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-    }
-
     std::string shortestNumber(double value)
     {
         char buffer[32];

@@ -2,6 +2,8 @@
 // Shared plumbing of the aoctomap subcommands: option parsing with --help, the exit-code contract
 // (0 ok, 1 runtime error, 2 usage error) and one-line JSON output.
 
+#include "aoctomap/detail/statistics.h"
+
 #include <boost/program_options.hpp>
 
 #include <functional>
@@ -89,8 +91,8 @@ namespace aoctomap::cli
     std::string jsonString(const std::string &text);
 
     bool endsWith(const std::string &text, const std::string &suffix);
-    /// The q-quantile (nearest rank) of values; NaN when empty.
-    double percentile(std::vector<double> values, double q);
+    using detail::median;
+    using detail::percentile;
     /// The shortest text that reads back as the same double.
     std::string shortestNumber(double value);
     /// "2.6,2.8,3" -> {2.6, 2.8, 3}; UsageError naming the flag for anything else.

@@ -182,7 +182,7 @@ namespace aoctomap::cli
                     polishedRatios.push_back(row[polished].length / map.reference.length);
             }
             for (std::size_t m = 0; m < kMethodCount; ++m)
-                summary.medianMs[m] = percentile(times[m], 0.5);
+                summary.medianMs[m] = median(times[m]);
             const auto mean = [](const std::vector<double> &v) {
                 double sum = 0;
                 for (const double x : v)
@@ -192,9 +192,9 @@ namespace aoctomap::cli
             summary.bothSolve = ratios.size();
             summary.gridLengthRatio = mean(gridRatios);
             summary.lengthRatio = mean(ratios);
-            summary.referenceRatioMedian = percentile(referenceRatios, 0.5);
+            summary.referenceRatioMedian = median(referenceRatios);
             summary.referenceRatioMax = percentile(referenceRatios, 1.0);
-            summary.polishedRatioMedian = percentile(polishedRatios, 0.5);
+            summary.polishedRatioMedian = median(polishedRatios);
             summary.polishedRatioMax = percentile(polishedRatios, 1.0);
             return summary;
         }

@@ -181,7 +181,7 @@ namespace aoctomap::cli
             .add("problems", problems.size())
             .add("solved", solved)
             .add("matches", matches)
-            .add("median_us", percentile(times, 0.5))
+            .add("median_us", median(times))
             .add("p95_us", percentile(times, 0.95));
         if (planner == "jps+")
             json.add("prep_ms", prepMs);
