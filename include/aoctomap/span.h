@@ -6,8 +6,6 @@
 // built with.
 #pragma once
 
-#include "aoctomap/span.h"
-
 #include <cstddef>
 #include <iterator>
 #include <type_traits>

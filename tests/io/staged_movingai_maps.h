@@ -2,8 +2,10 @@
 // The staged Moving AI maps, with the numbers their SOURCES.md gives (dimensions, passable cells,
 // problem counts), and which of them tests/data holds a copy of.
 
+#include <cctype>
 #include <cstddef>
 #include <ostream>
+#include <string>
 
 namespace aoctomap::test
 {
@@ -58,6 +60,18 @@ namespace aoctomap::test
         {"EB1.3dmap", 445, 306, 617, 163948}, {"Simple.3dmap", 105, 132, 105, 512, true},
     };
     inline constexpr std::size_t kProblems3d = 10000;
+
+    /// A map's file name as a test name: up to its first '.', other characters but letters and
+    /// digits as '_'.
+    inline std::string caseName(const char *file)
+    {
+        std::string name = file;
+        name = name.substr(0, name.find('.'));
+        for (char &c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c)))
+                c = '_';
+        return name;
+    }
 
     inline void PrintTo(const Map2dCase &c, std::ostream *os) { *os << c.family << "/" << c.file; }
     inline void PrintTo(const Map3dCase &c, std::ostream *os) { *os << c.file; }

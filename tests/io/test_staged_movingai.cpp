@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -50,16 +49,6 @@ namespace aoctomap
             return (d[0] - d[1]) + std::sqrt(2.0) * (d[1] - d[2]) + std::sqrt(3.0) * d[2];
         }
 
-
-        std::string paramName(const char *file)
-        {
-            std::string name = file;
-            name = name.substr(0, name.find('.'));
-            for (char &c : name)
-                if (!std::isalnum(static_cast<unsigned char>(c)))
-                    c = '_';
-            return name;
-        }
 
         class MovingAi2dDataTest : public ::testing::TestWithParam<Map2dCase>
         {
@@ -119,7 +108,7 @@ namespace aoctomap
         }
 
         INSTANTIATE_TEST_SUITE_P(Staged, MovingAi2dDataTest, ::testing::ValuesIn(test::stagedCases(kMaps2d)),
-                                 [](const auto &param) { return paramName(param.param.file); });
+                                 [](const auto &param) { return test::caseName(param.param.file); });
 
         class MovingAi3dDataTest : public ::testing::TestWithParam<Map3dCase>
         {
@@ -166,7 +155,7 @@ namespace aoctomap
         }
 
         INSTANTIATE_TEST_SUITE_P(Staged, MovingAi3dDataTest, ::testing::ValuesIn(test::stagedCases(kMaps3d)),
-                                 [](const auto &param) { return paramName(param.param.file); });
+                                 [](const auto &param) { return test::caseName(param.param.file); });
 
         // A file staged later without an entry above would otherwise go untested.
         TEST(MovingAiData, EveryStagedFileIsListed)

@@ -8,23 +8,12 @@
 
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <string>
 
 using namespace aoctomap;
 
 namespace
 {
-    std::string caseName(const char *file)
-    {
-        std::string name = file;
-        name = name.substr(0, name.find('.'));
-        for (char &c : name)
-            if (!std::isalnum(static_cast<unsigned char>(c)))
-                c = '_';
-        return name;
-    }
-
     class MovingAiOptimal2dLong : public ::testing::TestWithParam<test::Map2dCase>
     {
     };
@@ -37,7 +26,7 @@ namespace
     }
 
     INSTANTIATE_TEST_SUITE_P(Staged, MovingAiOptimal2dLong, ::testing::ValuesIn(test::kMaps2d),
-                             [](const auto &param) { return caseName(param.param.file); });
+                             [](const auto &param) { return test::caseName(param.param.file); });
 
     class MovingAiOptimal3dLong : public ::testing::TestWithParam<test::Map3dCase>
     {
@@ -51,5 +40,5 @@ namespace
     }
 
     INSTANTIATE_TEST_SUITE_P(Staged, MovingAiOptimal3dLong, ::testing::ValuesIn(test::kMaps3d),
-                             [](const auto &param) { return caseName(param.param.file); });
+                             [](const auto &param) { return test::caseName(param.param.file); });
 }  // namespace
