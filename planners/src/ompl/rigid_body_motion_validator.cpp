@@ -26,11 +26,13 @@ namespace aoctomap::ompl_bridge
     {
         clearUpTo = 0;
         ob::State *state = si_->allocState();
-        // A cheap look first: the states the space's resolution puts along the motion, by collision
-        // tests (cheaper than distances). Most motions that fail, fail there.
-        bool seenHit = false;
+        // A cheap look first: the end, then the states the space's resolution puts along the motion,
+        // by collision tests (cheaper than distances). Most motions that fail, fail there. The end's
+        // check also covers the bounds (the position runs along a segment, so both ends in the box
+        // put the whole motion in it).
+        bool seenHit = !checker_->isValid(s2);
         const unsigned segments = si_->getStateSpace()->validSegmentCount(s1, s2);
-        for (unsigned k = 1; k <= segments && !seenHit; ++k)
+        for (unsigned k = 1; k < segments && !seenHit; ++k)
         {
             si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k) / segments, state);
             seenHit = !checker_->isValid(state);
@@ -64,9 +66,7 @@ namespace aoctomap::ompl_bridge
             }
         }
         si_->freeState(state);
-        // The end's own check also covers the bounds (the position runs along a segment, so both
-        // ends in the box put the whole motion in it).
-        return clear && checker_->isValid(s2);
+        return clear;
     }
 
     template <int D>
