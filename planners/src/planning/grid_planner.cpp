@@ -57,24 +57,17 @@ namespace aoctomap
     GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, GridMapping mapping,
                                  double radius, std::size_t maxCells, std::optional<int> base)
     {
-        const auto cellsAt = [&](int depth) { return PartitionedGrid<D>::cellsOver(tree, region, mapping, depth); };
-        if (!(radius > 0))
+        const bool sized = radius > 0;
+        int depth = base.value_or(sized ? 0 : tree.depth());
+        if (!base)
         {
-            int depth = base.value_or(tree.depth());
-            while (!base && depth > 0 && cellsAt(depth) > static_cast<double>(maxCells))
-                --depth;
-            return {depth, 3};
-        }
-        int depth = 0;
-        if (base)
-            depth = *base;
-        else
-        {
-            while (depth < tree.depth() && tree.cellSize(depth) > radius / 2)
+            while (sized && depth < tree.depth() && tree.cellSize(depth) > radius / 2)
                 ++depth;
-            while (depth > 0 && cellsAt(depth) > static_cast<double>(maxCells))
+            while (depth > 0 && PartitionedGrid<D>::cellsOver(tree, region, mapping, depth) > static_cast<double>(maxCells))
                 --depth;
         }
+        if (!sized)
+            return {depth, 3};
         int finest = depth + 1;
         while (finest < AdaptiveTree<D>::kMaxDepth && tree.cellSize(finest + 1) >= radius / 4)
             ++finest;
