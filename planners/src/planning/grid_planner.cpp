@@ -144,6 +144,20 @@ namespace aoctomap
                     }
             }
         }
+
+        /// start, the centres of `cells` on `grid`, goal.
+        template <int D>
+        WorldPath<D> throughCells(const Eigen::Matrix<double, D, 1> &start, const OccupancyGrid<D> &grid,
+                                  const std::vector<typename OccupancyGrid<D>::Cell> &cells, const Eigen::Matrix<double, D, 1> &goal)
+        {
+            WorldPath<D> path;
+            path.reserve(cells.size() + 2);
+            path.push_back(start);
+            for (const auto &cell : cells)
+                path.push_back(grid.cellCentre(cell));
+            path.push_back(goal);
+            return path;
+        }
     }  // namespace
 
     template <int D>
@@ -206,10 +220,7 @@ namespace aoctomap
         result.expanded += route.expanded;
         if (!route.found())
             return;
-        WorldPath<D> vertices{start};
-        for (const Cell &cell : route.vertices)
-            vertices.push_back(cells.cellCentre(cell));
-        vertices.push_back(goal);
+        const WorldPath<D> vertices = throughCells(start, cells, route.vertices, goal);
         if (polishAlong(start, goal, {&vertices}, searchOptions, result))
             result.anyAngleRoute = true;
     }
@@ -231,10 +242,7 @@ namespace aoctomap
         result.expanded += search.expanded;
         if (!search.found())
             return false;  // also when stopped: the path found first stands
-        WorldPath<D> centres{start};
-        for (const Cell &cell : search.path)
-            centres.push_back(grid.cellCentre(cell));
-        centres.push_back(goal);
+        const WorldPath<D> centres = throughCells(start, grid, search.path, goal);
         WorldPath<D> shortened;
         if (shortcutPath(tree, centres, r, shortened))
             return false;  // a step too close to a point: the inflated grid should not give one
@@ -261,217 +269,266 @@ namespace aoctomap
         return last_ ? *last_ : base_;
     }
 
+    /// One plan() call: its endpoints, clock, the grid searched this round and the floods' memory.
+    template <int D>
+    struct GridPlanner<D>::Query
+    {
+        Vector start, goal;
+        Clock::time_point began;
+        std::function<bool()> stopNow;  // the time limit or the caller's stop request
+        SearchOptions searchOptions;    // polls stopNow
+        int maxDepth = 0;
+        const PartitionedGrid<D> *grid = nullptr;
+        bool aligned = false;  // on the fixed-rule grid of the finest level (the last resort)
+        std::vector<Cell> fromStart, fromGoal;  // where start and goal join this round's grid
+        std::vector<Cell> queue;                // the floods' stack
+        // The floods' grids, sized only when a search fails: a found path allocates none.
+        OccupancyGrid<D> reached, startFrontier, goalFrontier;
+        PlanResult<D> result;
+    };
+
+
     template <int D>
     PlanResult<D> GridPlanner<D>::plan(const Vector &start, const Vector &goal, const std::function<bool()> &stop)
     {
-        const auto began = Clock::now();
-        const double r = options_.radius;
-        const Tree &tree = *tree_;
-        PlanResult<D> result;
-        const auto finish = [&](PlanStatus status, std::string message) {
-            result.status = status;
-            result.message = std::move(message);
-            const PartitionedGrid<D> &grid = lastGrid();
-            result.cells = grid.grid().cellCount();
-            result.cellSize = grid.grid().cellSize();
-            result.refinedUnits = grid.refinedUnitCount();
-            result.timeMs = msSince(began);
-            return result;
-        };
+        Query query;
+        query.start = start;
+        query.goal = goal;
+        query.began = Clock::now();
+        query.grid = &base_;
         last_.reset();
-
-        if (const std::string problem = endpointProblem(tree, region(), start, r); !problem.empty())
-            return finish(PlanStatus::InvalidStart, "the start " + problem);
-        if (const std::string problem = endpointProblem(tree, region(), goal, r); !problem.empty())
-            return finish(PlanStatus::InvalidGoal, "the goal " + problem);
-        if (stop && stop())
-            return finish(PlanStatus::Timeout, "the stop request ended the query before it began");
-        if (!tree.anyPointNearSegment(start, goal, r))
+        std::optional<Ending> ending = answerBeforeSearch(query, stop);
+        if (!ending)
         {
-            // The straight segment clears every point: no grid can give a shorter path.
-            result.path = result.gridPath = {start, goal};
-            result.length = result.gridLength = (goal - start).norm();
-            return finish(PlanStatus::Exact, "");
+            const auto deadline = std::isfinite(options_.timeLimit)
+                                      ? query.began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.timeLimit))
+                                      : Clock::time_point::max();
+            query.stopNow = [deadline, &stop] { return Clock::now() > deadline || (stop && stop()); };
+            query.searchOptions.stop = query.stopNow;
+            query.maxDepth = finestDepth();
+            ending = searchRounds(query);
         }
+        PlanResult<D> &result = query.result;
+        result.status = ending->status;
+        result.message = std::move(ending->message);
+        const PartitionedGrid<D> &grid = lastGrid();
+        result.cells = grid.grid().cellCount();
+        result.cellSize = grid.grid().cellSize();
+        result.refinedUnits = grid.refinedUnitCount();
+        result.timeMs = msSince(query.began);
+        return std::move(result);
+    }
 
-        const auto deadline = std::isfinite(options_.timeLimit)
-                                  ? began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.timeLimit))
-                                  : Clock::time_point::max();
-        const auto stopNow = [&] { return Clock::now() > deadline || (stop && stop()); };
-        SearchOptions searchOptions;
-        searchOptions.stop = stopNow;
+    template <int D>
+    auto GridPlanner<D>::answerBeforeSearch(Query &query, const std::function<bool()> &stop) const -> std::optional<Ending>
+    {
+        const Tree &tree = *tree_;
+        const double r = options_.radius;
+        if (const std::string problem = endpointProblem(tree, region(), query.start, r); !problem.empty())
+            return Ending{PlanStatus::InvalidStart, "the start " + problem};
+        if (const std::string problem = endpointProblem(tree, region(), query.goal, r); !problem.empty())
+            return Ending{PlanStatus::InvalidGoal, "the goal " + problem};
+        if (stop && stop())
+            return Ending{PlanStatus::Timeout, "the stop request ended the query before it began"};
+        if (tree.anyPointNearSegment(query.start, query.goal, r))
+            return std::nullopt;
+        // The straight segment clears every point: no grid can give a shorter path.
+        PlanResult<D> &result = query.result;
+        result.path = result.gridPath = {query.start, query.goal};
+        result.length = result.gridLength = (query.goal - query.start).norm();
+        return Ending{PlanStatus::Exact, ""};
+    }
 
-        const int maxDepth = finestDepth();
-
-        // Refinement works on a copy of the base grid, made when first needed.
-        const PartitionedGrid<D> *grid = &base_;
-        const auto working = [&]() -> PartitionedGrid<D> & {
-            if (!last_)
-                last_ = std::make_unique<PartitionedGrid<D>>(base_);
-            grid = last_.get();
-            return *last_;
-        };
-
-        const auto connections = [&](const Vector &p) { return planning_detail::visibleFreeCells<D>(tree, grid->grid(), p, r); };
-        // Leaves whose cells lie around p: refined when p connects to no cell.
-        const auto leavesAround = [&](const Vector &p) {
-            const double s = grid->grid().cellSize();
-            return tree.leavesInBox(Box(Vector(p.array() - 1.5 * s - r), Vector(p.array() + 1.5 * s + r)));
-        };
-
-        std::vector<Cell> queue;
-        bool aligned = false;  // on the fixed-rule grid of the finest level (the last resort)
+    template <int D>
+    auto GridPlanner<D>::searchRounds(Query &query) -> Ending
+    {
         while (true)
         {
-            if (stopNow())
-                return finish(PlanStatus::Timeout, "the time limit or stop request ended the query");
-            const OccupancyGrid<D> &cells = grid->grid();
-            const std::vector<Cell> fromStart = connections(start), fromGoal = connections(goal);
-            SearchResult<D> search;
-            if (!fromStart.empty() && !fromGoal.empty())
-            {
-                search = jps_->search(cells, fromStart.front(), fromGoal.front(), searchOptions);
-                result.expanded += search.expanded;
-                if (search.status == SearchStatus::Stopped)
-                    return finish(PlanStatus::Timeout, "the time limit or stop request ended the search");
-            }
-            // The floods' grids, sized only when the search failed: a found path allocates none.
-            OccupancyGrid<D> reached, startFrontier, goalFrontier;
+            if (query.stopNow())
+                return {PlanStatus::Timeout, "the time limit or stop request ended the query"};
+            SearchResult<D> search = searchConnections(query);
+            if (search.status == SearchStatus::Stopped)
+                return {PlanStatus::Timeout, "the time limit or stop request ended the search"};
             if (!search.found())
             {
-                reached = OccupancyGrid<D>(cells.dims(), cells.cellSize(), cells.origin());
-                startFrontier = goalFrontier = reached;
-            }
-            if (!search.found() && !fromStart.empty() && !fromGoal.empty())
-            {
-                // Another pair of connection cells may still be joined: flood from each start
-                // connection and take the first goal connection it reaches.
-                for (const Cell &from : fromStart)
-                {
-                    if (reached.occupied(from))
-                        continue;
-                    flood(cells, from, reached, startFrontier, queue);
-                    const auto to = std::find_if(fromGoal.begin(), fromGoal.end(), [&](const Cell &c) { return reached.occupied(c); });
-                    if (to != fromGoal.end())
-                    {
-                        search = jps_->search(cells, from, *to, searchOptions);
-                        result.expanded += search.expanded;
-                        if (search.status == SearchStatus::Stopped)
-                            return finish(PlanStatus::Timeout, "the time limit or stop request ended the search");
-                        break;
-                    }
-                }
-            }
-            if (!search.found())
-            {
-                // Dynamic partition: the units that block the border of the region reached from the
-                // start, and of the one reached from the goal. Units on both borders (between the two
-                // regions) go first; only when none of them can go deeper are all refined.
-                const auto blockingUnits = [&](const Vector &side, const std::vector<Cell> &connected, OccupancyGrid<D> &frontier) {
-                    for (const Cell &from : connected)
-                        flood(cells, from, reached, frontier, queue);
-                    std::vector<typename Tree::NodeIndex> units = grid->unitsMarking(frontier);
-                    if (connected.empty())
-                        for (const auto leaf : leavesAround(side))
-                            units.push_back(grid->unitOf(leaf));
-                    std::sort(units.begin(), units.end());
-                    units.erase(std::unique(units.begin(), units.end()), units.end());
-                    return units;
-                };
-                const auto startUnits = blockingUnits(start, fromStart, startFrontier);
-                const auto goalUnits = blockingUnits(goal, fromGoal, goalFrontier);
-                std::vector<typename Tree::NodeIndex> between, all;
-                std::set_intersection(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(),
-                                      std::back_inserter(between));
-                std::set_union(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(), std::back_inserter(all));
-                std::erase(between, Tree::kNone);
-                std::erase(all, Tree::kNone);
-                PartitionedGrid<D> &refined = working();
-                if (refined.refine(between, maxDepth) == 0 && refined.refine(all, maxDepth) == 0)
-                {
-                    // At the finest level the adaptive rule's staggered marks can still close a
-                    // neck that the aligned cells of that level leave open (a mark covers half a
-                    // cell beyond its own on each side). Before giving up, the fixed rule at that
-                    // level, which is exact occupancy, gets its turn.
-                    if (!aligned && options_.mapping == GridMapping::Adaptive && maxDepth > base_.depth())
-                    {
-                        aligned = true;
-                        PartitionedGridOptions fixedOptions = gridOptions(options_);
-                        fixedOptions.mapping = GridMapping::Fixed;
-                        fixedOptions.depth = maxDepth;
-                        last_ = std::make_unique<PartitionedGrid<D>>(tree, region(), fixedOptions);
-                        grid = last_.get();
-                        ++result.refinements;
-                        continue;
-                    }
-                    return finish(PlanStatus::NoPath, "no path at the resolution limit (cells of " +
-                                                          std::to_string(grid->grid().cellSize()) + " m)");
-                }
-                ++result.refinements;
+                if (!partition(query))
+                    return {PlanStatus::NoPath,
+                            "no path at the resolution limit (cells of " + std::to_string(query.grid->grid().cellSize()) + " m)"};
+                ++query.result.refinements;
                 continue;
             }
-
-            // A path through cell centres; check it against the points (and shortcut it).
-            WorldPath<D> centres{start};
-            for (const Cell &cell : search.path)
-                centres.push_back(cells.cellCentre(cell));
-            centres.push_back(goal);
+            const WorldPath<D> centres = throughCells(query.start, query.grid->grid(), search.path, query.goal);
             WorldPath<D> shortened;
-            std::optional<std::size_t> blocked;
-            if (options_.shortcut)
-                blocked = shortcutPath(tree, centres, r, shortened);
-            else
-                for (std::size_t i = 0; i + 1 < centres.size() && !blocked; ++i)
-                    if (tree.anyPointNearSegment(centres[i], centres[i + 1], r))
-                        blocked = i;
-            if (blocked)
+            if (repairFailedSteps(query, centres, shortened))
             {
-                // The grid was optimistic here. Every step of the path that fails: refine the leaves
-                // near it; at the limit, block the cells within the radius of the points it came too
-                // close to (the grid inflated where it failed), or, with a radius of 0, the cell it
-                // enters. All failing steps at once, so a round is not spent per step.
-                std::vector<std::size_t> failing;
-                std::vector<typename Tree::NodeIndex> leaves;
-                for (std::size_t i = *blocked; i + 1 < centres.size(); ++i)
-                {
-                    const Vector &a = centres[i], &b = centres[i + 1];
-                    if (!tree.anyPointNearSegment(a, b, r))
-                        continue;
-                    failing.push_back(i);
-                    const auto near = tree.leavesInBox(Box(Vector(a.cwiseMin(b).array() - r), Vector(a.cwiseMax(b).array() + r)));
-                    leaves.insert(leaves.end(), near.begin(), near.end());
-                }
-                PartitionedGrid<D> &refined = working();
-                if (refined.refine(leaves, maxDepth) == 0)
-                    for (const std::size_t i : failing)
-                    {
-                        if (r == 0)
-                            refined.block(i + 2 < centres.size() ? centres[i + 1] : centres[i], 0);
-                        for (const std::size_t slot : tree.pointsNearSegment(centres[i], centres[i + 1], r))
-                            refined.block(tree.point(slot), r);
-                    }
-                ++result.refinements;
+                ++query.result.refinements;
                 continue;
             }
-
-            result.gridPath.assign(1, start);
-            for (const Cell &cell : jps_->jumpPoints())
-                result.gridPath.push_back(cells.cellCentre(cell));
-            result.gridPath.push_back(goal);
-            result.gridLength = pathLength(centres);
-            result.path = options_.shortcut ? tightenPath(tree, std::move(shortened), r, std::min(cells.cellSize(), tree.leafSize())) : result.gridPath;
-            // The check that stands behind every reported path, independent of how it was made.
-            const PathCheck<D> check = checkPath(tree, result.path, r, region());
-            if (!check.valid)
-            {
-                result.path.clear();
-                return finish(PlanStatus::NoPath, "the path failed its final check: " + check.reason);
-            }
-            result.length = pathLength(result.path);
-            if (fine_)
-                polish(start, goal, fromStart.front(), fromGoal.front(), searchOptions, result);
-            return finish(PlanStatus::Exact, "");
+            return acceptPath(query, centres, std::move(shortened));
         }
+    }
+
+    template <int D>
+    PartitionedGrid<D> &GridPlanner<D>::workingGrid(Query &query)
+    {
+        // Refinement works on a copy of the base grid, made when first needed.
+        if (!last_)
+            last_ = std::make_unique<PartitionedGrid<D>>(base_);
+        query.grid = last_.get();
+        return *last_;
+    }
+
+    template <int D>
+    SearchResult<D> GridPlanner<D>::searchConnections(Query &query)
+    {
+        const OccupancyGrid<D> &cells = query.grid->grid();
+        query.fromStart = planning_detail::visibleFreeCells<D>(*tree_, cells, query.start, options_.radius);
+        query.fromGoal = planning_detail::visibleFreeCells<D>(*tree_, cells, query.goal, options_.radius);
+        // The floods' grids, fresh for a round whose search fails.
+        const auto clearFloods = [&] {
+            query.reached = OccupancyGrid<D>(cells.dims(), cells.cellSize(), cells.origin());
+            query.startFrontier = query.goalFrontier = query.reached;
+        };
+        if (query.fromStart.empty() || query.fromGoal.empty())
+        {
+            clearFloods();
+            return {};
+        }
+        SearchResult<D> search = jps_->search(cells, query.fromStart.front(), query.fromGoal.front(), query.searchOptions);
+        query.result.expanded += search.expanded;
+        if (search.found() || search.status == SearchStatus::Stopped)
+            return search;
+        // Another pair of connection cells may still be joined: flood from each start connection
+        // and take the first goal connection it reaches.
+        clearFloods();
+        for (const Cell &from : query.fromStart)
+        {
+            if (query.reached.occupied(from))
+                continue;
+            flood(cells, from, query.reached, query.startFrontier, query.queue);
+            const auto to = std::find_if(query.fromGoal.begin(), query.fromGoal.end(),
+                                         [&](const Cell &c) { return query.reached.occupied(c); });
+            if (to != query.fromGoal.end())
+            {
+                search = jps_->search(cells, from, *to, query.searchOptions);
+                query.result.expanded += search.expanded;
+                return search;
+            }
+        }
+        return search;
+    }
+
+    template <int D>
+    bool GridPlanner<D>::partition(Query &query)
+    {
+        const Tree &tree = *tree_;
+        const OccupancyGrid<D> &cells = query.grid->grid();  // the floods are this round's (searchConnections)
+        // Dynamic partition: the units that block the border of the region reached from the start,
+        // and of the one reached from the goal. Units on both borders (between the two regions) go
+        // first; only when none of them can go deeper are all refined.
+        const auto blockingUnits = [&](const Vector &side, const std::vector<Cell> &connected, OccupancyGrid<D> &frontier) {
+            for (const Cell &from : connected)
+                flood(cells, from, query.reached, frontier, query.queue);
+            std::vector<typename Tree::NodeIndex> units = query.grid->unitsMarking(frontier);
+            if (connected.empty())
+            {
+                // No connection at all: the leaves whose cells lie around the endpoint.
+                const double s = cells.cellSize(), r = options_.radius;
+                for (const auto leaf : tree.leavesInBox(Box(Vector(side.array() - 1.5 * s - r), Vector(side.array() + 1.5 * s + r))))
+                    units.push_back(query.grid->unitOf(leaf));
+            }
+            std::sort(units.begin(), units.end());
+            units.erase(std::unique(units.begin(), units.end()), units.end());
+            return units;
+        };
+        const auto startUnits = blockingUnits(query.start, query.fromStart, query.startFrontier);
+        const auto goalUnits = blockingUnits(query.goal, query.fromGoal, query.goalFrontier);
+        std::vector<typename Tree::NodeIndex> between, all;
+        std::set_intersection(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(), std::back_inserter(between));
+        std::set_union(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(), std::back_inserter(all));
+        std::erase(between, Tree::kNone);
+        std::erase(all, Tree::kNone);
+        PartitionedGrid<D> &refined = workingGrid(query);
+        if (refined.refine(between, query.maxDepth) > 0 || refined.refine(all, query.maxDepth) > 0)
+            return true;
+        // At the finest level the adaptive rule's staggered marks can still close a neck that the
+        // aligned cells of that level leave open (a mark covers half a cell beyond its own on each
+        // side). Before giving up, the fixed rule at that level, which is exact occupancy, gets its
+        // turn.
+        if (query.aligned || options_.mapping != GridMapping::Adaptive || query.maxDepth <= base_.depth())
+            return false;
+        query.aligned = true;
+        PartitionedGridOptions fixedOptions = gridOptions(options_);
+        fixedOptions.mapping = GridMapping::Fixed;
+        fixedOptions.depth = query.maxDepth;
+        last_ = std::make_unique<PartitionedGrid<D>>(tree, region(), fixedOptions);
+        query.grid = last_.get();
+        return true;
+    }
+
+    template <int D>
+    bool GridPlanner<D>::repairFailedSteps(Query &query, const WorldPath<D> &centres, WorldPath<D> &shortened)
+    {
+        const Tree &tree = *tree_;
+        const double r = options_.radius;
+        std::optional<std::size_t> blocked;
+        if (options_.shortcut)
+            blocked = shortcutPath(tree, centres, r, shortened);
+        else
+            for (std::size_t i = 0; i + 1 < centres.size() && !blocked; ++i)
+                if (tree.anyPointNearSegment(centres[i], centres[i + 1], r))
+                    blocked = i;
+        if (!blocked)
+            return false;
+        // The grid was optimistic here. Every step of the path that fails: refine the leaves near
+        // it; at the limit, block the cells within the radius of the points it came too close to
+        // (the grid inflated where it failed), or, with a radius of 0, the cell it enters. All
+        // failing steps at once, so a round is not spent per step.
+        std::vector<std::size_t> failing;
+        std::vector<typename Tree::NodeIndex> leaves;
+        for (std::size_t i = *blocked; i + 1 < centres.size(); ++i)
+        {
+            const Vector &a = centres[i], &b = centres[i + 1];
+            if (!tree.anyPointNearSegment(a, b, r))
+                continue;
+            failing.push_back(i);
+            const auto near = tree.leavesInBox(Box(Vector(a.cwiseMin(b).array() - r), Vector(a.cwiseMax(b).array() + r)));
+            leaves.insert(leaves.end(), near.begin(), near.end());
+        }
+        PartitionedGrid<D> &refined = workingGrid(query);
+        if (refined.refine(leaves, query.maxDepth) == 0)
+            for (const std::size_t i : failing)
+            {
+                if (r == 0)
+                    refined.block(i + 2 < centres.size() ? centres[i + 1] : centres[i], 0);
+                for (const std::size_t slot : tree.pointsNearSegment(centres[i], centres[i + 1], r))
+                    refined.block(tree.point(slot), r);
+            }
+        return true;
+    }
+
+    template <int D>
+    auto GridPlanner<D>::acceptPath(Query &query, const WorldPath<D> &centres, WorldPath<D> shortened) -> Ending
+    {
+        const Tree &tree = *tree_;
+        const double r = options_.radius;
+        const OccupancyGrid<D> &cells = query.grid->grid();
+        PlanResult<D> &result = query.result;
+        result.gridPath = throughCells(query.start, cells, jps_->jumpPoints(), query.goal);
+        result.gridLength = pathLength(centres);
+        result.path = options_.shortcut ? tightenPath(tree, std::move(shortened), r, std::min(cells.cellSize(), tree.leafSize()))
+                                        : result.gridPath;
+        // The check that stands behind every reported path, independent of how it was made.
+        const PathCheck<D> check = checkPath(tree, result.path, r, region());
+        if (!check.valid)
+        {
+            result.path.clear();
+            return {PlanStatus::NoPath, "the path failed its final check: " + check.reason};
+        }
+        result.length = pathLength(result.path);
+        if (fine_)
+            polish(query.start, query.goal, query.fromStart.front(), query.fromGoal.front(), query.searchOptions, result);
+        return {PlanStatus::Exact, ""};
     }
 
     template class GridPlanner<2>;

@@ -198,6 +198,31 @@ namespace aoctomap
         double baseGridMs() const { return baseGridMs_; }
 
     private:
+        struct Query;  // one plan() call's state
+        struct Ending
+        {
+            PlanStatus status;
+            std::string message;
+        };
+
+        // plan()'s phases, in order.
+        /// Bad endpoints, a stop before the start, or the straight segment; nullopt: search.
+        std::optional<Ending> answerBeforeSearch(Query &query, const std::function<bool()> &stop) const;
+        /// Search, partition and repair rounds until a path is accepted or the query ends.
+        Ending searchRounds(Query &query);
+        /// JPS between the endpoints' connection cells on this round's grid (another pair when
+        /// the first fails); a failed search leaves the floods for partition().
+        SearchResult<D> searchConnections(Query &query);
+        /// Dynamic partition after a failed search; false when nothing can go deeper.
+        bool partition(Query &query);
+        /// Checks (and shortcuts) the path through the cell centres; true when a step failed and
+        /// the grid was refined or blocked around it.
+        bool repairFailedSteps(Query &query, const WorldPath<D> &centres, WorldPath<D> &shortened);
+        /// The final check and the polish of a path whose steps all passed.
+        Ending acceptPath(Query &query, const WorldPath<D> &centres, WorldPath<D> shortened);
+        /// The copy of the base grid that this query refines (made when first needed).
+        PartitionedGrid<D> &workingGrid(Query &query);
+
         /// The deepest level refinement may reach: maxRefinements below the base, cells >= the MCR.
         int finestDepth() const;
         /// The corridor polish of a found path (GridPlannerOptions::corridorCells and anyAngleRoute);
