@@ -62,7 +62,7 @@ namespace
         double prepMs = -1;
         if constexpr (D == 2)
         {
-            plus.setPrecomputedJumps(true);
+            plus.setOptions({true, JumpScan::Tables});
             const auto t0 = std::chrono::steady_clock::now();
             plus.prepare(grid);
             prepMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -55,7 +55,7 @@ namespace aoctomap::cli
             AStar<D> astar;
             if (planner == "jps+")
             {
-                jps.setPrecomputedJumps(true);
+                jps.setOptions({true, JumpScan::Tables});
                 const auto begin = std::chrono::steady_clock::now();
                 jps.prepare(grid);
                 prepMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();

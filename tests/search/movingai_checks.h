@@ -23,8 +23,7 @@ namespace aoctomap::test
         const auto scenarios = readMovingAiScenarios(path + ".scen");
         ASSERT_FALSE(scenarios.empty());
         JumpPointSearch<2> jps;
-        JumpPointSearch<2> precomputed;
-        precomputed.setPrecomputedJumps(true);
+        JumpPointSearch<2> precomputed({true, JumpScan::Tables});
         AStar<2> astar;
         std::size_t matches = 0;
         for (std::size_t i = 0; i < scenarios.size(); ++i)

@@ -42,20 +42,18 @@ namespace
         AStar<D> dijkstra;
         dijkstra.setUseHeuristic(false);
         JumpPointSearch<D> jps;
-        // The other settings of diagonal jumps and jump limit than the defaults: all must be optimal.
-        JumpPointSearch<D> other;
-        other.setDiagonalJumps(!jps.getDiagonalJumps());
-        other.setMaxJump(D == 2 ? 3 : 0);
+        // The other setting of diagonal jumps than the default: it must be optimal too.
+        JpsOptions<D> otherOptions;
+        otherOptions.diagonalJumps = !otherOptions.diagonalJumps;
+        JumpPointSearch<D> other(otherOptions);
         JumpPointSearch<D> precomputed;
         if constexpr (D == 2)
-            precomputed.setPrecomputedJumps(true);
-        // Jumps along y (and z) cell by cell instead of on the swapped copies: unlimited, they must
-        // find the very same jump points; in 3D also with the default limit of 4 steps.
-        JumpPointSearch<D> cellByCell;
-        cellByCell.setTransposedCopy(false);
-        cellByCell.setMaxJump(0);
-        JumpPointSearch<D> limited;
-        limited.setTransposedCopy(false);
+            precomputed.setOptions({true, JumpScan::Tables});
+        // Jumps along y (and z) cell by cell instead of on the swapped copies: in 2D they must find
+        // the very same jump points; in 3D, where they stop after 4 cells, a path of the same cost.
+        JpsOptions<D> cellOptions;
+        cellOptions.scan = JumpScan::Cells;
+        JumpPointSearch<D> cellByCell(cellOptions);
         std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
         int found = 0;
         for (int q = 0; q < queries; ++q)
@@ -97,11 +95,12 @@ namespace
             }
             const SearchResult<D> scanned = cellByCell.search(grid, start, goal);
             EXPECT_NEAR(scanned.cost, reference.cost, 1e-9);
-            EXPECT_EQ(scanned.expanded, fast.expanded);
-            EXPECT_EQ(cellByCell.jumpPoints(), jps.jumpPoints());
-            const SearchResult<D> shortJumps = limited.search(grid, start, goal);
-            EXPECT_NEAR(shortJumps.cost, reference.cost, 1e-9);
-            expectPathMatches<D>(grid, shortJumps, start, goal, "JPS (cell by cell, jump limit)");
+            expectPathMatches<D>(grid, scanned, start, goal, "JPS (cell by cell)");
+            if constexpr (D == 2)
+            {
+                EXPECT_EQ(scanned.expanded, fast.expanded);
+                EXPECT_EQ(cellByCell.jumpPoints(), jps.jumpPoints());
+            }
         }
         return found;
     }
@@ -218,9 +217,8 @@ TEST(JpsDifferential, PrecomputedJumpsFollowGridChanges)
     // One searcher over grids whose contents change between queries (and a grid of another
     // size): its tables must be rebuilt, never reused stale.
     std::mt19937 rng(7);
-    JumpPointSearch<2> precomputed;
-    precomputed.setPrecomputedJumps(true);
-    EXPECT_TRUE(precomputed.getPrecomputedJumps());
+    JumpPointSearch<2> precomputed({true, JumpScan::Tables});
+    EXPECT_EQ(precomputed.options().scan, JumpScan::Tables);
     AStar<2> astar;
     OccupancyGrid<2> grid = test::randomGrid<2>({48, 40}, 0.2, rng);
     int compared = 0;
@@ -280,7 +278,8 @@ TEST(JpsDifferential, SwappedCopiesFollowGridChanges3D)
 TEST(JpsDifferential, PrecomputedJumpsAre2DOnly)
 {
     JumpPointSearch<3> jps;
-    EXPECT_THROW(jps.setPrecomputedJumps(true), InvalidArgument);
-    EXPECT_FALSE(jps.getPrecomputedJumps());
-    EXPECT_NO_THROW(jps.setPrecomputedJumps(false));
+    EXPECT_THROW(jps.setOptions({false, JumpScan::Tables}), InvalidArgument);
+    EXPECT_EQ(jps.options().scan, JumpScan::Words);  // unchanged by the refused setting
+    EXPECT_THROW(JumpPointSearch<3>({false, JumpScan::Tables}), InvalidArgument);
+    EXPECT_NO_THROW(jps.setOptions({false, JumpScan::Cells}));
 }

@@ -184,10 +184,10 @@ namespace aoctomap
             {
                 corridor_ = OccupancyGrid<D>(fine_->dims(), fine_->cellSize(), fine_->origin());  // redrawn, not reallocated, per query
                 // The corridor grid is redrawn before every polish search and mostly blocked.
-                polishJps_->setTransposedCopy(false);
+                polishJps_->setOptions({D == 2, JumpScan::Cells});
             }
             else if constexpr (D == 2)
-                polishJps_->setPrecomputedJumps(true);  // the whole fine grid: static, so its jumps are tabled once
+                polishJps_->setOptions({true, JumpScan::Tables});  // the whole fine grid: static, so its jumps are tabled once
             polishJps_->prepare(*fine_);
             baseGridMs_ += msSince(start);
         }

@@ -55,10 +55,23 @@ namespace aoctomap
                                const SearchOptions &options);
 
         std::vector<Cell> jumpPoints_;
+        JpsOptions<D> options_;
+        // What options_ asks of the jumps.
         bool diagonalJumps_ = D == 2;
         bool precomputed_ = false;
         bool transposedCopy_ = true;
-        int maxJump_ = D == 2 ? 0 : 4;
+        /// Cell-by-cell jumps along y and z stop after this many cells in 3D (JumpScan::Cells).
+        static constexpr int kMaxCellJump = D == 2 ? 0 : 4;
+
+        void setOptions(const JpsOptions<D> &options)
+        {
+            if (D != 2 && options.scan == JumpScan::Tables)
+                throw InvalidArgument("JPS jump tables are 2D only (in 3D they would take 52 bytes a cell)");
+            options_ = options;
+            diagonalJumps_ = options.diagonalJumps;
+            precomputed_ = options.scan == JumpScan::Tables;
+            transposedCopy_ = options.scan != JumpScan::Cells;  // the tables fall back on the copies
+        }
 
         /// JumpPointSearch::prepare.
         void prepare(const OccupancyGrid<D> &grid)
@@ -473,7 +486,7 @@ namespace aoctomap
                 return false;
             n = next;
             ++steps;
-            if (atGoal(n) || ((previous & ~current) != 0 && hasForced(n, code)) || steps == maxJump_)
+            if (atGoal(n) || ((previous & ~current) != 0 && hasForced(n, code)) || steps == kMaxCellJump)
                 return true;
             previous = current;
         }
@@ -627,8 +640,9 @@ namespace aoctomap
     }
 
     template <int D>
-    JumpPointSearch<D>::JumpPointSearch() : impl_(std::make_unique<Impl>())
+    JumpPointSearch<D>::JumpPointSearch(const JpsOptions<D> &options) : impl_(std::make_unique<Impl>())
     {
+        impl_->setOptions(options);
     }
     template <int D>
     JumpPointSearch<D>::~JumpPointSearch() = default;
@@ -651,55 +665,15 @@ namespace aoctomap
     }
 
     template <int D>
-    void JumpPointSearch<D>::setDiagonalJumps(bool jump)
+    void JumpPointSearch<D>::setOptions(const JpsOptions<D> &options)
     {
-        impl_->diagonalJumps_ = jump;
+        impl_->setOptions(options);
     }
 
     template <int D>
-    void JumpPointSearch<D>::setPrecomputedJumps(bool precompute)
+    const JpsOptions<D> &JumpPointSearch<D>::options() const
     {
-        if (D != 2 && precompute)
-            throw InvalidArgument("precomputed jumps are 2D only (in 3D the tables would take 52 bytes a cell)");
-        impl_->precomputed_ = precompute;
-    }
-
-    template <int D>
-    bool JumpPointSearch<D>::getPrecomputedJumps() const
-    {
-        return impl_->precomputed_;
-    }
-
-    template <int D>
-    void JumpPointSearch<D>::setTransposedCopy(bool keep)
-    {
-        impl_->transposedCopy_ = keep;
-    }
-
-    template <int D>
-    bool JumpPointSearch<D>::getTransposedCopy() const
-    {
-        return impl_->transposedCopy_;
-    }
-
-    template <int D>
-    void JumpPointSearch<D>::setMaxJump(int steps)
-    {
-        if (steps < 0)
-            throw InvalidArgument("JPS max jump " + std::to_string(steps) + " must be >= 0 (0: unlimited)");
-        impl_->maxJump_ = steps;
-    }
-
-    template <int D>
-    int JumpPointSearch<D>::getMaxJump() const
-    {
-        return impl_->maxJump_;
-    }
-
-    template <int D>
-    bool JumpPointSearch<D>::getDiagonalJumps() const
-    {
-        return impl_->diagonalJumps_;
+        return impl_->options_;
     }
 
     template <int D>
