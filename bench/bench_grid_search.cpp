@@ -1,9 +1,8 @@
 // bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--png PATH] [--every2d K]
 //                   [--every3d K] [--repeats R] [--families F,F,...]
 //
-// JPS against the project's own A* on the Moving AI maps (DESIGN.md section 4, "JPS is optimal
-// and fast"): per family (dao, bg512, room, maze, random, street, warframe 3D, and the small
-// "Simple" 3D map) the number of queries, median and p95 time of both planners, median expanded
+// JPS against the project's own A* on the Moving AI maps (docs/design.md section 7): per family
+// (dao, bg512, room, maze, random, street, warframe 3D, and the small "Simple" 3D map) the number of queries, median and p95 time of both planners, median expanded
 // nodes, the speedup of the medians and how many JPS costs match the published optimal lengths.
 // In 2D it also times JPS with precomputed jumps (JPS+): its median, its speedup over A*, and
 // the median per map of the time to build the tables, which the query times leave out.

@@ -1,7 +1,7 @@
 // aoctomap experiment perlin: the paper's table "JPS feasible solution discovery in 1000 trials".
 // For every map and base cell s: the fixed grid at s, the adaptive mapping at s, adaptive + dynamic
 // partition (3 levels), and the fixed grid at s/2 and s/4; the fixed grid at s/8 decides whether
-// the map counts (DESIGN.md section 4), and a fixed 0.25 m grid gives each map's reference length.
+// the map counts (docs/design.md section 7), and a fixed 0.25 m grid gives each map's reference length.
 // Every path counted is one the planner checked against the raw points.
 
 #include "cli.h"

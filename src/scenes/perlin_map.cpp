@@ -1,4 +1,4 @@
-// Seeded Perlin maps (DESIGN.md section 4). The noise is improved Perlin noise (quintic fade,
+// Seeded Perlin maps (docs/design.md section 7). The noise is improved Perlin noise (quintic fade,
 // gradients picked by a seeded permutation table) summed over octaves; the rest is a jittered
 // lattice, a quantile threshold and a nearest-free-spot search.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Seeded 2D Perlin-noise maps: the paper's first scenario (200 x 150 m, about 1.2M points, or 35k
-// in the small variant), generated as DESIGN.md section 4 ("Perlin protocol") prescribes.
+// in the small variant), generated as docs/design.md section 7 prescribes.
 //
 // Recipe:
 //  - noise(x, y) is "ridged" fractal Perlin noise: the sum over `octaves` of improved Perlin

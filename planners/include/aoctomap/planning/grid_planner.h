@@ -10,7 +10,7 @@
 // - Start and goal are points, not cells: each connects to the nearest free cell of its own cell
 //   and the 3^D - 1 around it whose centre it sees (a straight segment clear of the points by the
 //   radius). A start or goal outside the region or within the radius of a point is invalid.
-// - Dynamic partition (DESIGN.md section 1): when JPS finds no path, the cells reachable from the
+// - Dynamic partition (docs/design.md section 4): when JPS finds no path, the cells reachable from the
 //   start's and from the goal's connections are flooded, and the leaves whose marks block a cell
 //   bordering either flood are mapped one level deeper (PartitionedGrid::refine); without a
 //   connection, the leaves around that endpoint. Rounds repeat until a path is
@@ -100,15 +100,15 @@ namespace aoctomap
         /// turns it off (the paper's method as published). A corridor at least as wide as the
         /// region (infinity, or from OMPL's string parameters any large value such as 1e9) is the
         /// whole fine grid: a route the coarse grid closes can win too. That grid never changes,
-        /// so in 2D its jumps are tabled when the planner is built (JPS+; on a 200 x 150 m map at
-        /// 3/16 m, about 20 ms and 14 MB), and a query costs about 0.1 ms more than the corridor's.
+        /// so in 2D its jumps are tabled when the planner is built (JumpScan::Tables, 16 bytes a
+        /// fine cell).
         double corridorCells = 2;
         /// Polishing also tries the route of an any-angle search (Lazy Theta*, search/any_angle.h)
         /// on the grid the path was found on, in a corridor of its own. JPS measures routes in
         /// octile steps, which overcharge some directions by up to 8%, so where two routes differ
         /// by less it may take the one that is longer in the plane. The shorter checked path wins.
-        /// Off by default: on the 1.5 m grid of a 200 m Perlin map it costs about 0.7 ms a query
-        /// and took 1.8% off one path in 17; a route the coarse grid closes it cannot find.
+        /// Off by default: it costs a second search per query for a gain on few paths
+        /// (docs/benchmarks.md); a route the coarse grid closes it cannot find.
         bool anyAngleRoute = false;
     };
 

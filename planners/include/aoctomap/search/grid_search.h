@@ -1,7 +1,7 @@
 #pragma once
 // Shared vocabulary of the grid searches (A*, Jump Point Search) on OccupancyGrid<D>.
 //
-// Move rules (DESIGN.md section 2, the rules the Moving AI optimal lengths assume):
+// Move rules (docs/design.md section 2, the rules the Moving AI optimal lengths assume):
 // - 2D is 8-connected, 3D is 26-connected; a step changes each coordinate by -1, 0 or +1.
 // - A step that changes k coordinates costs sqrt(k): 1, sqrt(2), sqrt(3).
 // - A step is legal only if every cell of the box spanned by its two end cells is free (2D: a
