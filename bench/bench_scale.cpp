@@ -63,9 +63,9 @@ namespace
         OccupancyGrid<D> grid = emptyGridOver<D>(tree->domain(), tree->leafSize());
         row.mapMs = bench::timeMs([&] { mapFixed(*tree, 0.0, grid); });
         GridPlannerOptions options;
-        options.depth = tree->depth() - static_cast<int>(std::lround(std::log2(cell / leaf)));
+        options.grid.depth = tree->depth() - static_cast<int>(std::lround(std::log2(cell / leaf)));
         options.radius = radius;
-        options.inflation = 0.0;
+        options.grid.inflation = 0.0;
         // In 3D one partition level: three levels below 0.4 m cells over 40 m would be 10^9 cells.
         options.maxRefinements = D == 3 ? 1 : 3;
         GridPlanner<D> planner(*tree, region, options);

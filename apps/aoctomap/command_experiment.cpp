@@ -78,9 +78,9 @@ namespace aoctomap::cli
             GridPlannerOptions options;
             // The paper's mapping (cells from the points alone); paths are checked with the radius.
             options.radius = query.radius;
-            options.inflation = 0.0;
-            options.mapping = method.mapping;
-            options.depth = setup.baseDepth + method.finer;
+            options.grid.inflation = 0.0;
+            options.grid.mapping = method.mapping;
+            options.grid.depth = setup.baseDepth + method.finer;
             options.maxRefinements = method.refine;
             options.corridorCells = method.corridor;
             GridPlanner<2> planner(setup.tree, query.region, options);

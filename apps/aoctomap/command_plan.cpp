@@ -38,20 +38,20 @@ namespace aoctomap::cli
                 throw UsageError("this scene has no default start and goal: give --start and --goal");
 
             GridPlannerOptions options;
-            options.mapping = values["mapping"].as<std::string>() == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
+            options.grid.mapping = values["mapping"].as<std::string>() == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
             // On the Perlin maps the obstacles are samples about 0.1 m apart: a radius of 0.2 m makes
             // them solid, and the paper maps the grid from the points alone.
             options.radius = values.count("radius") ? values["radius"].as<double>() : scene.perlin ? 0.2 : 0.0;
             if (values.count("inflation"))
-                options.inflation = values["inflation"].as<double>();
+                options.grid.inflation = values["inflation"].as<double>();
             else if (scene.perlin)
-                options.inflation = 0.0;
+                options.grid.inflation = 0.0;
             options.maxRefinements = levels;
             options.shortcut = !values.count("no-shortcut");
             options.corridorCells = values["corridor"].as<double>();
             options.anyAngleRoute = values.count("any-angle") > 0;
             options.timeLimit = values["time-limit"].as<double>();
-            options.maxCells = static_cast<std::size_t>(values["max-cells"].as<double>());
+            options.grid.maxCells = static_cast<std::size_t>(values["max-cells"].as<double>());
             if (!values.count("radius") && !scene.perlin)
                 std::cerr << "aoctomap plan: warning: no --radius given; paths may pass arbitrarily close to the points "
                              "(radius 0)\n";
@@ -61,7 +61,7 @@ namespace aoctomap::cli
             {
                 CellSetup<D> setup = treeForCell<D>(scene.cloud, scene.region, values["cell"].as<double>(), levels);
                 tree.emplace(std::move(setup.tree));
-                options.depth = setup.baseDepth;
+                options.grid.depth = setup.baseDepth;
             }
             else
             {

@@ -29,8 +29,10 @@ namespace aoctomap
     {
         if (!(options.ratio >= 0 && options.ratio < 1))
             throw InvalidArgument("mapping ratio " + std::to_string(options.ratio) + " must lie in [0, 1)");
-        if (!(options.inflation >= 0) || !std::isfinite(options.inflation))
-            throw InvalidArgument("inflation radius " + std::to_string(options.inflation) + " must be finite and >= 0");
+        const double inflation = options.inflation.value_or(0);
+        if (!(inflation >= 0) || !std::isfinite(inflation))
+            throw InvalidArgument("inflation radius " + std::to_string(inflation) + " must be finite and >= 0");
+        options_.inflation = inflation;
         const int limit = std::min(Tree::kMaxDepth, kDeepestGrid);
         baseDepth_ = options.depth < 0 ? tree.depth() : options.depth;
         if (baseDepth_ > limit)
@@ -71,9 +73,9 @@ namespace aoctomap
     void PartitionedGrid<D>::applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const
     {
         if (options_.mapping == GridMapping::Adaptive)
-            detail::adaptiveRuleMarks<D>(*tree_, unit.node, unit.depth, options_.ratio, options_.inflation, marks, grown);
+            detail::adaptiveRuleMarks<D>(*tree_, unit.node, unit.depth, options_.ratio, *options_.inflation, marks, grown);
         else
-            detail::fixedRuleMarks<D>(*tree_, unit.node, unit.depth, options_.inflation, marks, grown);
+            detail::fixedRuleMarks<D>(*tree_, unit.node, unit.depth, *options_.inflation, marks, grown);
     }
 
     template <int D>
@@ -161,7 +163,7 @@ namespace aoctomap
                 coveredCells(marks_[i], unit.depth, lo, hi);
                 grid_.fillBox(lo, hi);
             }
-        if (options_.inflation > 0)
+        if (*options_.inflation > 0)
         {
             // The grown boxes are made again per unit rather than kept: a few per marked cell,
             // they would take more memory than the marks, and fresh memory is slow to touch.
@@ -173,7 +175,7 @@ namespace aoctomap
                 boxes.clear();
                 applyRule(unit, scratchMarks, &boxes);
                 for (const Box &box : boxes)
-                    grid_.markCellsNearBox(box.min(), box.max(), options_.inflation);
+                    grid_.markCellsNearBox(box.min(), box.max(), *options_.inflation);
             }
         }
         for (const auto &[p, r] : blocked_)

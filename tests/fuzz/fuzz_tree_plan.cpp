@@ -72,7 +72,7 @@ namespace
         // One plan across the domain; a reported path must pass the brute-force check.
         // Small grids (3D: at most 32^3 cells at the finest level), so an input runs in milliseconds.
         GridPlannerOptions options;
-        options.depth = std::min(depth, D == 2 ? 6 : 3);
+        options.grid.depth = std::min(depth, D == 2 ? 6 : 3);
         options.radius = r;
         options.maxRefinements = 2;
         options.timeLimit = 0.2;

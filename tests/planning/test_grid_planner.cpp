@@ -47,11 +47,11 @@ namespace
             const Eigen::AlignedBox<double, D> region(Vector<D>::Zero(), Vector<D>::Constant(extent));
             const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.25), region);
             GridPlannerOptions options;
-            options.mapping = mapping;
-            options.depth = tree.depth() - 3;
+            options.grid.mapping = mapping;
+            options.grid.depth = tree.depth() - 3;
             options.maxRefinements = refine;
             options.radius = r;
-            options.inflation = inflation;
+            options.grid.inflation = inflation;
             GridPlanner<D> planner(tree, region, options);
             std::mt19937_64 rng(seed);
             for (int q = 0; q < 6; ++q)
@@ -104,9 +104,9 @@ namespace
             const Eigen::AlignedBox<double, D> region(Vector<D>::Zero(), Vector<D>::Constant(extent));
             const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.25), region);
             GridPlannerOptions options;
-            options.depth = tree.depth() - 3;
+            options.grid.depth = tree.depth() - 3;
             options.radius = r;
-            options.inflation = 0.0;
+            options.grid.inflation = 0.0;
             options.corridorCells = 0;
             GridPlanner<D> plain(tree, region, options);
             options.corridorCells = 2;
@@ -177,7 +177,7 @@ TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
     bad.maxRefinements = -2;
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
     bad = options;
-    bad.inflation = -0.5;
+    bad.grid.inflation = -0.5;
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
     bad = options;
     bad.timeLimit = 0;
@@ -203,8 +203,8 @@ TEST(GridPlanner, WholeGridPolishTakesANeckTheCorridorMisses)
     const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.375), region);
     GridPlannerOptions options;
     options.radius = 0.2;
-    options.inflation = 0.0;
-    options.depth = tree.depth() - 2;
+    options.grid.inflation = 0.0;
+    options.grid.depth = tree.depth() - 2;
     const Eigen::Vector2d start = map.start().head<2>(), goal = map.goal().head<2>();
     const PlanResult<2> corridor = GridPlanner<2>(tree, region, options).plan(start, goal);
     options.corridorCells = std::numeric_limits<double>::infinity();
@@ -229,7 +229,7 @@ TEST(GridPlanner, EnclosedGoalIsNoPathAtTheResolutionLimit)
     cloud.points.emplace_back(24, 24, 0);
     const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.25));
     GridPlannerOptions options;
-    options.depth = tree.depth() - 3;
+    options.grid.depth = tree.depth() - 3;
     options.radius = 0.1;
     GridPlanner<2> planner(tree, tree.domain(), options);
     const PlanResult<2> result = planner.plan(Eigen::Vector2d(2, 2), Eigen::Vector2d(12, 12));
@@ -254,11 +254,11 @@ TEST(GridPlanner, PartitionNeverFailsWhereTheFixedGridSucceeds)
         const Eigen::Vector2d start = map.start().head<2>(), goal = map.goal().head<2>();
         GridPlannerOptions options;
         options.radius = 0.7;
-        options.depth = tree.depth() - 3;
-        options.mapping = GridMapping::Fixed;
+        options.grid.depth = tree.depth() - 3;
+        options.grid.mapping = GridMapping::Fixed;
         options.maxRefinements = 0;
         const PlanResult<2> fixedResult = GridPlanner<2>(tree, region, options).plan(start, goal);
-        options.mapping = GridMapping::Adaptive;
+        options.grid.mapping = GridMapping::Adaptive;
         options.maxRefinements = 3;
         const PlanResult<2> partition = GridPlanner<2>(tree, region, options).plan(start, goal);
         fixedSolved += fixedResult.found() ? 1 : 0;
@@ -286,9 +286,9 @@ TEST(GridPlanner, AlignedCellsAreTheLastResortOfTheAdaptivePartition)
     const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d(200, 150));
     const AdaptiveTree<2> tree(map.samplePoints(), TreeResolution::leafSize(3.0 / 8), region);
     GridPlannerOptions options;
-    options.depth = tree.depth() - 3;
+    options.grid.depth = tree.depth() - 3;
     options.radius = 0.2;
-    options.inflation = 0.0;
+    options.grid.inflation = 0.0;
     GridPlanner<2> planner(tree, region, options);
     const PlanResult<2> result = planner.plan(map.start().head<2>(), map.goal().head<2>());
     ASSERT_TRUE(result.found()) << result.message;
@@ -311,9 +311,9 @@ TEST(GridPlanner, FarFromTheOriginAndOnAPlane)
     const Eigen::AlignedBox2d region(Eigen::Vector2d(1e6, -1e6), Eigen::Vector2d(1e6 + extent, -1e6 + extent));
     const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.25), region);
     GridPlannerOptions options;
-    options.depth = tree.depth() - 3;
+    options.grid.depth = tree.depth() - 3;
     options.radius = r;
-    options.inflation = 0.0;
+    options.grid.inflation = 0.0;
     GridPlanner<2> planner(tree, region, options);
     std::mt19937_64 rng(5);
     int found = 0;
@@ -336,7 +336,7 @@ TEST(GridPlanner, FarFromTheOriginAndOnAPlane)
     const Eigen::AlignedBox3d box(Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 10, 10));
     const AdaptiveTree<3> tree3(wall, TreeResolution::leafSize(0.25), box);
     GridPlannerOptions options3;
-    options3.depth = tree3.depth() - 1;
+    options3.grid.depth = tree3.depth() - 1;
     options3.radius = r;
     GridPlanner<3> planner3(tree3, box, options3);
     const PlanResult<3> around = planner3.plan(Eigen::Vector3d(2, 2, 5), Eigen::Vector3d(8, 2, 5));

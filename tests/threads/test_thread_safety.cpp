@@ -103,9 +103,9 @@ TEST(ThreadSafety, SeveralGridPlannersShareOneTree)
     const auto tree = sharedTree(cloud);
     const Eigen::AlignedBox2d region(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent));
     GridPlannerOptions options;
-    options.depth = tree->depth() - 3;
+    options.grid.depth = tree->depth() - 3;
     options.radius = kRadius;
-    options.inflation = 0.0;
+    options.grid.inflation = 0.0;
     const std::vector<Eigen::Vector2d> ends = randomPoints(24, 2);
     const auto plans = [&] {
         GridPlanner<2> planner(*tree, region, options);  // one planner per thread: it has a workspace

@@ -27,6 +27,7 @@
 #include "aoctomap/span.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,16 +50,17 @@ namespace aoctomap
         int depth = -1;
         /// Adaptive rule: half-width of the central safe box as a fraction of the half edge, [0, 1).
         double ratio = 0.5;
-        /// How far obstacles grow (the robot radius), >= 0. The points grow as boxes: a cell is
-        /// marked when it lies within the inflation of the box of some points below one of the
-        /// unit's marks (fixed rule: a cell holding points; adaptive rule: a quadrant holding an
-        /// unsafe point). The boxes are the NodeBoundaries of the tree's nodes two levels below
-        /// the mark's cell (a quarter of its edge), or of its leaves where those are coarser; a
-        /// leaf that the mapped depth cuts is boxed per piece. So every cell within the inflation
-        /// of a point is marked, and a few more (within about half a cell of the disc a point
-        /// would mark), at one row interval per row a grown box spans instead of a disc of cells
-        /// per point.
-        double inflation = 0;
+        /// How far obstacles grow (the robot radius), >= 0; unset: 0 for a grid of its own, the
+        /// robot radius in a planner's options (GridPlannerOptions::grid). The points grow as
+        /// boxes: a cell is marked when it lies within the inflation of the box of some points
+        /// below one of the unit's marks (fixed rule: a cell holding points; adaptive rule: a
+        /// quadrant holding an unsafe point). The boxes are the NodeBoundaries of the tree's nodes
+        /// two levels below the mark's cell (a quarter of its edge), or of its leaves where those
+        /// are coarser; a leaf that the mapped depth cuts is boxed per piece. So every cell within
+        /// the inflation of a point is marked, and a few more (within about half a cell of the disc
+        /// a point would mark), at one row interval per row a grown box spans instead of a disc of
+        /// cells per point.
+        std::optional<double> inflation;
         /// The cell budget: no grid of more cells is made (a bit each, and a planner's search
         /// records). A base grid over it is refused (InvalidArgument naming the size); refinement
         /// stops at the deepest level within it. The default, 2^24, is 2 MB of bits: 4096^2 cells
@@ -83,6 +85,7 @@ namespace aoctomap
 
         const Tree &tree() const { return *tree_; }
         const Box &region() const { return region_; }
+        /// The options it was made with, the inflation resolved (set).
         const PartitionedGridOptions &options() const { return options_; }
         const OccupancyGrid<D> &grid() const { return grid_; }
         int baseDepth() const { return baseDepth_; }

@@ -83,14 +83,14 @@ namespace aoctomap::ompl_bridge
     {
         if (mapping != "fixed" && mapping != "adaptive")
             throw ::ompl::Exception("JpsPlanner: mapping must be 'fixed' or 'adaptive', not '" + mapping + "'");
-        options_.mapping = mapping == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
+        options_.grid.mapping = mapping == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
         planner_.reset();
     }
 
     template <int D>
     std::string JpsPlanner<D>::getMapping() const
     {
-        return gridMappingName(options_.mapping);
+        return gridMappingName(options_.grid.mapping);
     }
 
     template <int D>
@@ -128,7 +128,7 @@ namespace aoctomap::ompl_bridge
     template <int D>
     void JpsPlanner<D>::setMaxCells(double cells)
     {
-        assignChecked(options_.maxCells, cells, cells >= 1 && cells <= 1e12, "max_cells", "in 1 .. 1e12");
+        assignChecked(options_.grid.maxCells, cells, cells >= 1 && cells <= 1e12, "max_cells", "in 1 .. 1e12");
     }
 
     template <int D>
@@ -170,12 +170,12 @@ namespace aoctomap::ompl_bridge
         GridPlannerOptions options = options_;
         options.radius = effectiveRadius();
         const auto bounds = positionBounds<D>(si_->getStateSpace().get());
-        const GridDepths automatic = defaultGridDepths<D>(*tree_, bounds, options.mapping, options.radius, options.maxCells,
+        const GridDepths automatic = defaultGridDepths<D>(*tree_, bounds, options.grid.mapping, options.radius, options.grid.maxCells,
                                                           baseDepth_ >= 0 ? std::optional<int>(baseDepth_) : std::nullopt);
-        options.depth = automatic.base;
+        options.grid.depth = automatic.base;
         options.maxRefinements = maxRefinements_ >= 0 ? maxRefinements_ : automatic.refinements;
         if (inflation_ >= 0)
-            options.inflation = inflation_;
+            options.grid.inflation = inflation_;
         planner_ = std::make_unique<GridPlanner<D>>(*tree_, bounds, options);
     }
 

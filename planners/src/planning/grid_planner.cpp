@@ -102,14 +102,14 @@ namespace aoctomap
                                       " base cells must be >= 0 (infinity: the whole fine grid)");
             if (!(options.timeLimit > 0))
                 throw InvalidArgument("time limit " + std::to_string(options.timeLimit) + " s must be > 0");
-            if (options.maxCells == 0)
-                throw InvalidArgument("the cell budget (maxCells) must be > 0");
             return options;
         }
 
         PartitionedGridOptions gridOptions(const GridPlannerOptions &options)
         {
-            return {options.mapping, options.depth, options.ratio, options.inflation.value_or(options.radius), options.maxCells};
+            PartitionedGridOptions grid = options.grid;
+            grid.inflation = grid.inflation.value_or(options.radius);
+            return grid;
         }
 
         /// Floods the free cells face-connected to `from` (diagonal steps need their side cells free,
@@ -455,7 +455,7 @@ namespace aoctomap
         // aligned cells of that level leave open (a mark covers half a cell beyond its own on each
         // side). Before giving up, the fixed rule at that level, which is exact occupancy, gets its
         // turn.
-        if (query.aligned || options_.mapping != GridMapping::Adaptive || query.maxDepth <= base_.depth())
+        if (query.aligned || options_.grid.mapping != GridMapping::Adaptive || query.maxDepth <= base_.depth())
             return false;
         query.aligned = true;
         PartitionedGridOptions fixedOptions = gridOptions(options_);

@@ -83,10 +83,10 @@ namespace aoctomap::ompl_bridge
         /// Polish also along the any-angle route (GridPlannerOptions::anyAngleRoute).
         void setAnyAngle(bool anyAngle) { options_.anyAngleRoute = anyAngle, planner_.reset(); }
         bool getAnyAngle() const { return options_.anyAngleRoute; }
-        /// The cell budget of every grid (GridPlannerOptions::maxCells), > 0; throws ompl::Exception
+        /// The cell budget of every grid (PartitionedGridOptions::maxCells), > 0; throws ompl::Exception
         /// otherwise. A base grid over it makes setup() throw and solve() return ABORT.
         void setMaxCells(double cells);
-        double getMaxCells() const { return static_cast<double>(options_.maxCells); }
+        double getMaxCells() const { return static_cast<double>(options_.grid.maxCells); }
 
     private:
         /// A setter's body: stores value in member if valid, else throws ompl::Exception naming

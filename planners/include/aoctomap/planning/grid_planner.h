@@ -67,30 +67,23 @@ namespace aoctomap
 
     struct GridPlannerOptions
     {
-        GridMapping mapping = GridMapping::Adaptive;
-        /// Depth of the base grid; -1: the tree's depth (cells of the leaf size). A tree built
-        /// deeper than the grid (leaves at the MCR) keeps the segment checks cheap and gives the
-        /// partition its levels.
-        int depth = -1;
-        /// Adaptive rule: half-width of the central safe box as a fraction of the half edge.
-        double ratio = 0.5;
+        /// The base grid: mapping rule, depth (-1: the tree's depth, cells of the leaf size; a
+        /// tree built deeper than the grid, leaves at the MCR, keeps the segment checks cheap and
+        /// gives the partition its levels), ratio, inflation and the cell budget of every grid the
+        /// planner makes (refinement and the polish grid stop at the deepest level within it).
+        /// Unset, the inflation is the robot radius. Less is allowed: the paper maps cells by the
+        /// points alone (0), and a fixed-grid path through cell centres keeps half a cell from
+        /// every point anyway; steps that come too close are caught by the check and handled like
+        /// other failed steps.
+        PartitionedGridOptions grid;
         /// Robot radius r: paths keep more than r from every point.
         double radius = 0;
-        /// How far the grid grows obstacles (PartitionedGridOptions::inflation); unset: the radius.
-        /// Less than the radius is allowed: the paper maps cells by the points alone (0), and a
-        /// fixed-grid path through cell centres keeps half a cell from every point anyway; steps
-        /// that come too close are caught by the check and handled like other failed steps.
-        std::optional<double> inflation;
         /// Levels below the base depth a leaf may be refined to; 0 turns the partition off.
         int maxRefinements = 3;
         /// The MCR: no refinement makes cells smaller than this (0: no such limit).
         double minCellSize = 0;
         /// Seconds per query, partition included.
         double timeLimit = std::numeric_limits<double>::infinity();
-        /// The cell budget of every grid the planner makes (PartitionedGridOptions::maxCells):
-        /// a base grid over it is refused, and refinement and the polish grid stop at the deepest
-        /// level within it.
-        std::size_t maxCells = std::size_t{1} << 24;
         bool shortcut = true;
         /// Polishing (with shortcut on): once a path is found, JPS runs again on a grid of the
         /// finest partition level inflated by the radius (built once, with the base grid), free
@@ -176,7 +169,7 @@ namespace aoctomap
 
         /// Builds the base grid over `region` (past the tree's domain too: unseen space is free). Throws
         /// InvalidArgument for options out of range (negative radius or refinements, ...) and for
-        /// a base grid over the cell budget (options.maxCells). The tree
+        /// a base grid over the cell budget (options.grid.maxCells). The tree
         /// must outlive the planner and stay unchanged.
         GridPlanner(const Tree &tree, const Box &region, const GridPlannerOptions &options = {});
         ~GridPlanner();
