@@ -269,6 +269,25 @@ TEST(OmplBridge, BadProblemsGetTheRightStatus)
         ss.setup();
         EXPECT_EQ(ss.getPlanner()->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
     }
+    {
+        // A goal JpsPlanner cannot sample (a region known only by isSatisfied): the planner says
+        // so in its specs and its status, and throws nothing.
+        struct RightHalf : ob::Goal
+        {
+            using ob::Goal::Goal;
+            bool isSatisfied(const ob::State *state) const override
+            {
+                return state->as<ob::RealVectorStateSpace::StateType>()->values[0] > kExtent / 2;
+            }
+        };
+        og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), r);
+        EXPECT_EQ(ss.getPlanner()->getSpecs().recognizedGoal, ob::GOAL_SAMPLEABLE_REGION);
+        const auto [start, goal] = setRandomProblem(ss, 5, 2);
+        ss.setGoal(std::make_shared<RightHalf>(ss.getSpaceInformation()));
+        ob::PlannerStatus status;
+        EXPECT_NO_THROW(status = ss.solve(1.0));
+        EXPECT_EQ(status, ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    }
     auto planner = std::make_shared<JpsPlanner<2>>(std::make_shared<ob::SpaceInformation>(boxSpace<2>()), s.tree);
     EXPECT_THROW(planner->setMapping("voxel"), ompl::Exception);
     EXPECT_THROW(planner->params().setParam("mapping", "voxel"), ompl::Exception);

@@ -50,6 +50,7 @@ namespace aoctomap::ompl_bridge
         // length. The shortcut and tightening against the points stay on.
         if constexpr (D == 3)
             options_.corridorCells = 0;
+        specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;  // a GoalState, or a sample of the region
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.directed = true;
@@ -59,9 +60,9 @@ namespace aoctomap::ompl_bridge
         declareParam<double>("robot_radius", this, &JpsPlanner::setRobotRadius, &JpsPlanner::getRobotRadius, "-1.:0.01:10.");
         declareParam<double>("inflation", this, &JpsPlanner::setInflation, &JpsPlanner::getInflation, "-1.:0.01:10.");
         declareParam<bool>("shortcut", this, &JpsPlanner::setShortcut, &JpsPlanner::getShortcut, "0,1");
-        declareParam<double>("corridor", this, &JpsPlanner::setCorridor, &JpsPlanner::getCorridor, "0.:0.5:10.");
+        declareParam<double>("corridor", this, &JpsPlanner::setCorridor, &JpsPlanner::getCorridor, "0.:0.5:1e9");
         declareParam<bool>("any_angle", this, &JpsPlanner::setAnyAngle, &JpsPlanner::getAnyAngle, "0,1");
-        declareParam<double>("max_cells", this, &JpsPlanner::setMaxCells, &JpsPlanner::getMaxCells, "1e3:1e6:1e9");
+        declareParam<double>("max_cells", this, &JpsPlanner::setMaxCells, &JpsPlanner::getMaxCells, "1:1e6:1e12");
     }
 
     template <int D>
@@ -117,6 +118,18 @@ namespace aoctomap::ompl_bridge
     {
         assignChecked(inflation_, inflation, inflation == -1 || (inflation >= 0 && std::isfinite(inflation)), "inflation",
                       "-1 (the robot radius) or finite and >= 0");
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setShortcut(bool shortcut)
+    {
+        assignChecked(options_.shortcut, shortcut, true, "shortcut", "");
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setAnyAngle(bool anyAngle)
+    {
+        assignChecked(options_.anyAngleRoute, anyAngle, true, "any_angle", "");
     }
 
     template <int D>

@@ -73,18 +73,19 @@ namespace aoctomap::ompl_bridge
         /// finite value >= 0; throws ompl::Exception otherwise.
         void setInflation(double inflation);
         double getInflation() const { return inflation_; }
-        void setShortcut(bool shortcut) { options_.shortcut = shortcut, planner_.reset(); }
+        void setShortcut(bool shortcut);
         bool getShortcut() const { return options_.shortcut; }
         /// Half-width of the polishing corridor in base cells (GridPlannerOptions::corridorCells);
-        /// 0 turns polishing off, infinity polishes on the whole fine grid. Throws ompl::Exception
-        /// for a negative or NaN value.
+        /// 0 turns polishing off, infinity polishes on the whole fine grid (so does any width at
+        /// least the region's diagonal, e.g. "1e9" through setParam, whose parser refuses "inf").
+        /// Throws ompl::Exception for a negative or NaN value.
         void setCorridor(double cells);
         double getCorridor() const { return options_.corridorCells; }
         /// Polish also along the any-angle route (GridPlannerOptions::anyAngleRoute).
-        void setAnyAngle(bool anyAngle) { options_.anyAngleRoute = anyAngle, planner_.reset(); }
+        void setAnyAngle(bool anyAngle);
         bool getAnyAngle() const { return options_.anyAngleRoute; }
-        /// The cell budget of every grid (PartitionedGridOptions::maxCells), > 0; throws ompl::Exception
-        /// otherwise. A base grid over it makes setup() throw and solve() return ABORT.
+        /// The cell budget of every grid (PartitionedGridOptions::maxCells), 1 .. 1e12; throws
+        /// ompl::Exception otherwise. A base grid over it makes setup() throw and solve() return ABORT.
         void setMaxCells(double cells);
         double getMaxCells() const { return static_cast<double>(options_.grid.maxCells); }
 
