@@ -1,6 +1,11 @@
+# Flag parsing (Boost.Program_options), exit codes, JSON and staged outputs, shared by the
+# aoctomap tool and the programs in bench/ and demos/.
+add_library(aoctomap_cli STATIC common/cli.cpp)
+target_include_directories(aoctomap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(aoctomap_cli PUBLIC aoctomap::core Boost::program_options PRIVATE aoctomap_warnings)
+
 add_executable(aoctomap
   aoctomap/main.cpp
-  aoctomap/cli.cpp
   aoctomap/command_info.cpp
   aoctomap/command_convert.cpp
   aoctomap/command_scenes.cpp
@@ -12,5 +17,5 @@ add_executable(aoctomap
   aoctomap/plan_scene.cpp
   aoctomap/pictures.cpp
 )
-target_link_libraries(aoctomap PRIVATE aoctomap::core Boost::program_options aoctomap_warnings)
+target_link_libraries(aoctomap PRIVATE aoctomap_cli aoctomap::core aoctomap_warnings)
 target_link_libraries(aoctomap PRIVATE aoctomap::planners aoctomap::cgal)

@@ -13,6 +13,13 @@
 
 namespace aoctomap::cli
 {
+    namespace
+    {
+        /// What messages put before a command's name: the tool's, or nothing for a program of
+        /// its own (runProgram).
+        std::string commandPrefix = "aoctomap ";
+    }  // namespace
+
     bool parseOptions(const std::string &command, const std::string &usage, const std::vector<std::string> &args,
                       po::options_description &options, po::variables_map &values,
                       const std::vector<std::string> &positional)
@@ -39,7 +46,7 @@ namespace aoctomap::cli
             }
             if (values.count("help"))
             {
-                std::cout << "usage: aoctomap " << command << " " << usage << "\n\n" << options << "\n";
+                std::cout << "usage: " << commandPrefix << command << " " << usage << "\n\n" << options << "\n";
                 return false;
             }
             po::notify(values);
@@ -123,15 +130,22 @@ namespace aoctomap::cli
         }
         catch (const UsageError &e)
         {
-            std::cerr << "aoctomap " << command.name << ": " << e.what() << "\n"
-                      << "try 'aoctomap " << command.name << " --help'\n";
+            std::cerr << commandPrefix << command.name << ": " << e.what() << "\n"
+                      << "try '" << commandPrefix << command.name << " --help'\n";
             return 2;
         }
         catch (const std::exception &e)
         {
-            std::cerr << "aoctomap " << command.name << ": error: " << e.what() << "\n";
+            std::cerr << commandPrefix << command.name << ": error: " << e.what() << "\n";
             return 1;
         }
+    }
+
+    int runProgram(const std::string &program, int argc, char **argv,
+                   const std::function<int(const std::vector<std::string> &args)> &run)
+    {
+        commandPrefix.clear();
+        return runGuarded({program, "", run}, std::vector<std::string>(argv + 1, argv + argc));
     }
 
     std::string jsonString(const std::string &text)

@@ -1,6 +1,7 @@
 #pragma once
-// Shared plumbing of the aoctomap subcommands: option parsing with --help, the exit-code contract
-// (0 ok, 1 runtime error, 2 usage error) and one-line JSON output.
+// Shared plumbing of the aoctomap subcommands and of the programs in bench/ and demos/: option
+// parsing with --help, the exit-code contract (0 ok, 1 runtime error, 2 usage error) and one-line
+// JSON output.
 
 #include "aoctomap/detail/statistics.h"
 
@@ -44,6 +45,12 @@ namespace aoctomap::cli
 
     /// Runs a command, turning exceptions into the message on stderr and the exit status.
     int runGuarded(const Command &command, const std::vector<std::string> &args);
+
+    /// main() of a program of its own (a benchmark or demo): runs `run` on argv[1..] under the
+    /// rules of an aoctomap subcommand (parseOptions, exit status 2 for usage errors, 1 for
+    /// runtime errors), with messages and usage lines naming `program` alone.
+    int runProgram(const std::string &program, int argc, char **argv,
+                   const std::function<int(const std::vector<std::string> &args)> &run);
 
     /// A flat JSON object written in insertion order, numbers in shortest round-trip form.
     class JsonObject
