@@ -2,6 +2,7 @@
 add_library(aoctomap_core
   error.cpp
   point_cloud.cpp
+  memory/huge_page_allocator.cpp
   io/text_scanner.cpp
   io/point_cloud_io.cpp
   io/xyz.cpp

@@ -97,8 +97,6 @@ namespace aoctomap
             }
         };
 
-        /// The nodes, in one flat array (huge-page backed: a deep tree's nodes take tens of MiB).
-        using NodeArray = std::vector<Node, detail::HugePageAllocator<Node>>;
 
         struct NearestPoint
         {
@@ -136,7 +134,7 @@ namespace aoctomap
 
         bool empty() const { return nodes_.empty(); }
         NodeIndex root() const { return nodes_.empty() ? kNone : 0; }
-        const NodeArray &nodes() const { return nodes_; }
+        Span<const Node> nodes() const { return nodes_; }
         const Node &node(NodeIndex index) const { return nodes_[static_cast<std::size_t>(index)]; }
         std::size_t leafCount() const { return leafCount_; }
         /// Points held (inserted ones included).
@@ -212,7 +210,7 @@ namespace aoctomap
         double keyScale_ = 0;  ///< 2^kMaxDepth / size_
         int depth_ = 0;
         int maxDepth_ = 0;
-        NodeArray nodes_;
+        LargeArray<Node> nodes_;  // huge-page backed: a deep tree's nodes take tens of MiB
         std::size_t leafCount_ = 0;
         // Slots: points and their input indices, grouped by leaf (a point's key is recomputed
         // from it when needed, cheaper than storing 8 bytes per point). Slots left by leaves that
