@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -12,9 +13,63 @@
 
 namespace aoctomap
 {
+    namespace
+    {
+        /// A content stamp no other grid holds: a new owner, no changes yet.
+        ContentStamp freshStamp()
+        {
+            static std::atomic<std::uint64_t> next{1};
+            return {next.fetch_add(1, std::memory_order_relaxed), 0};
+        }
+    }  // namespace
+
+    template <int D>
+    OccupancyGrid<D>::OccupancyGrid() : stamp_(freshStamp())
+    {
+    }
+
+    template <int D>
+    OccupancyGrid<D>::OccupancyGrid(const OccupancyGrid &other)
+      : dims_(other.dims_), cellSize_(other.cellSize_), origin_(other.origin_), wordsPerRow_(other.wordsPerRow_),
+        words_(other.words_), stamp_(freshStamp())
+    {
+    }
+
+    template <int D>
+    OccupancyGrid<D>::OccupancyGrid(OccupancyGrid &&other) noexcept
+      : dims_(other.dims_), cellSize_(other.cellSize_), origin_(other.origin_), wordsPerRow_(other.wordsPerRow_),
+        words_(std::move(other.words_)), stamp_(freshStamp())
+    {
+        other.stamp_ = freshStamp();
+    }
+
+    template <int D>
+    OccupancyGrid<D> &OccupancyGrid<D>::operator=(const OccupancyGrid &other)
+    {
+        if (this != &other)
+        {
+            OccupancyGrid copy(other);
+            *this = std::move(copy);
+        }
+        return *this;
+    }
+
+    template <int D>
+    OccupancyGrid<D> &OccupancyGrid<D>::operator=(OccupancyGrid &&other) noexcept
+    {
+        dims_ = other.dims_;
+        cellSize_ = other.cellSize_;
+        origin_ = other.origin_;
+        wordsPerRow_ = other.wordsPerRow_;
+        words_ = std::move(other.words_);
+        stamp_ = freshStamp();
+        other.stamp_ = freshStamp();
+        return *this;
+    }
+
     template <int D>
     OccupancyGrid<D>::OccupancyGrid(const Cell &dims, double cellSize, const Vector &origin)
-      : dims_(dims), cellSize_(cellSize), origin_(origin)
+      : dims_(dims), cellSize_(cellSize), origin_(origin), stamp_(freshStamp())
     {
         if (!(cellSize > 0) || !std::isfinite(cellSize))
             throw InvalidArgument("grid cell size " + std::to_string(cellSize) + " must be finite and > 0");
@@ -74,7 +129,7 @@ namespace aoctomap
     {
         if (!inside(cell))
             return;
-        stamp_.changed();
+        ++stamp_.revision;
         const std::size_t bit = bitIndex(cell);
         const std::uint64_t mask = std::uint64_t{1} << (bit & 63);
         if (value)
@@ -123,7 +178,7 @@ namespace aoctomap
     template <int D>
     void OccupancyGrid<D>::fillBox(Cell lo, Cell hi, bool value)
     {
-        stamp_.changed();
+        ++stamp_.revision;
         forEachWordIn(lo, hi, [&](std::size_t word, std::uint64_t mask) {
             words_[word] = value ? words_[word] | mask : words_[word] & ~mask;
         });
@@ -162,7 +217,7 @@ namespace aoctomap
             fillBox(first, last);
             return;
         }
-        stamp_.changed();
+        ++stamp_.revision;
         // The gap between a cell's extent on an axis and the box's.
         const auto gap = [&](int axis, int index) {
             const double low = origin_[axis] + index * cellSize_;
@@ -243,7 +298,7 @@ namespace aoctomap
     {
         if (dims_ != other.dims_ || cellSize_ != other.cellSize_ || origin_ != other.origin_)
             throw InvalidArgument("OccupancyGrid |=: the grids differ in dims, cell size or origin");
-        stamp_.changed();
+        ++stamp_.revision;
         for (std::size_t w = 0; w < words_.size(); ++w)
             words_[w] |= other.words_[w];
         return *this;

@@ -92,8 +92,8 @@ TEST(OccupancyGrid, ContentStampChangesWithTheContents)
     expectChanged("markCellsWithin");
     grid |= untouched;
     expectChanged("|=");
-    grid.mutableRowWords({0, 1, 1})[0] = 0;
-    expectChanged("mutableRowWords");
+    grid.setRowWord({0, 1, 1}, 0, 0);
+    expectChanged("setRowWord");
 
     // A copy has equal contents but a stamp of its own, so a change to one never leaves the
     // other's stamp naming stale contents.
@@ -162,3 +162,19 @@ namespace
 
 TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce2D) { nearBoxAgainstBruteForce<2>(); }
 TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce3D) { nearBoxAgainstBruteForce<3>(); }
+
+TEST(OccupancyGrid, RowWordWritesKeepThePaddingOccupied)
+{
+    // 70 columns: the second word of a row holds cells 64..69 and 58 padding bits.
+    OccupancyGrid<2> grid({70, 3}, 1.0, Eigen::Vector2d::Zero());
+    ASSERT_EQ(grid.wordsPerRow(), 2u);
+    grid.setRowWord({0, 1}, 1, 0);                 // all free, padding included as written
+    grid.setRowWord({0, 2}, 0, std::uint64_t{1} << 5);  // cell (5, 2) only
+    EXPECT_EQ(grid.rowWords({0, 1})[1], ~std::uint64_t{0} << 6) << "padding bits past column 69 stay set";
+    for (int x = 0; x < 70; ++x)
+    {
+        EXPECT_EQ(grid.occupied({x, 2}), x == 5) << x;
+        EXPECT_FALSE(grid.occupied({x, 1})) << x;
+    }
+    EXPECT_EQ(grid.occupiedCount(), 1u);
+}

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -29,40 +28,6 @@ namespace aoctomap
         bool operator!=(const ContentStamp &o) const { return !(*this == o); }
     };
 
-    namespace detail
-    {
-        /// The stamp as a member: copies and moves take a fresh owner (for both sides of a move),
-        /// so a stamp never outlives the contents it named.
-        class StampKeeper
-        {
-        public:
-            StampKeeper() : stamp_{freshOwner(), 0} {}
-            StampKeeper(const StampKeeper &) : StampKeeper() {}
-            StampKeeper(StampKeeper &&other) noexcept : StampKeeper() { other.stamp_.owner = freshOwner(); }
-            StampKeeper &operator=(const StampKeeper &)
-            {
-                stamp_ = {freshOwner(), 0};
-                return *this;
-            }
-            StampKeeper &operator=(StampKeeper &&other) noexcept
-            {
-                stamp_ = {freshOwner(), 0};
-                other.stamp_.owner = freshOwner();
-                return *this;
-            }
-            void changed() { ++stamp_.revision; }
-            const ContentStamp &stamp() const { return stamp_; }
-
-        private:
-            static std::uint64_t freshOwner()
-            {
-                static std::atomic<std::uint64_t> next{1};
-                return next.fetch_add(1, std::memory_order_relaxed);
-            }
-            ContentStamp stamp_;
-        };
-    }  // namespace detail
-
     template <int D>
     class OccupancyGrid
     {
@@ -72,9 +37,16 @@ namespace aoctomap
         using Cell = std::array<int, D>;
         using Vector = Eigen::Matrix<double, D, 1>;
 
-        OccupancyGrid() = default;
+        /// An empty grid (no cells).
+        OccupancyGrid();
         /// All cells free. dims >= 1 on every axis and cellSize > 0 and finite, else InvalidArgument.
         OccupancyGrid(const Cell &dims, double cellSize, const Vector &origin);
+        /// Copies and moves give both grids fresh content stamps, so a stamp never outlives the
+        /// contents it named.
+        OccupancyGrid(const OccupancyGrid &other);
+        OccupancyGrid(OccupancyGrid &&other) noexcept;
+        OccupancyGrid &operator=(const OccupancyGrid &other);
+        OccupancyGrid &operator=(OccupancyGrid &&other) noexcept;
 
         const Cell &dims() const { return dims_; }
         double cellSize() const { return cellSize_; }
@@ -116,18 +88,19 @@ namespace aoctomap
         /// Word-level access for row scans. A row is fixed by the cell's coordinates other than x.
         std::size_t wordsPerRow() const { return wordsPerRow_; }
         const std::uint64_t *rowWords(const Cell &cellInRow) const { return words_.data() + rowOffset(cellInRow); }
-        /// For bulk writers (a transposed copy): the caller keeps the bits past the row's last
-        /// cell set, as the constructor leaves them (padding reads as occupied).
-        /// Counts as a change of the contents; writes through the pointer after a search has read
-        /// the grid need another call.
-        std::uint64_t *mutableRowWords(const Cell &cellInRow)
+        /// Sets the 64 cells x = 64 word .. 64 word + 63 of the row through cellInRow at once (bit
+        /// i: cell 64 word + i occupied), for bulk writers such as a transposed copy. Bits past
+        /// the row's last cell stay set: padding reads as occupied. A change of the contents.
+        void setRowWord(const Cell &cellInRow, std::size_t word, std::uint64_t bits)
         {
-            stamp_.changed();
-            return words_.data() + rowOffset(cellInRow);
+            if (word + 1 == wordsPerRow_ && dims_[0] % 64 != 0)
+                bits |= ~std::uint64_t{0} << (dims_[0] % 64);
+            words_[rowOffset(cellInRow) + word] = bits;
+            ++stamp_.revision;
         }
         const std::vector<std::uint64_t> &words() const { return words_; }
         /// Changes whenever the contents may have changed (see ContentStamp).
-        const ContentStamp &contentStamp() const { return stamp_.stamp(); }
+        const ContentStamp &contentStamp() const { return stamp_; }
 
         /// Linear index of a cell, x fastest (for per-cell arrays of searchers): 0 .. cellCount()-1.
         std::size_t linearIndex(const Cell &cell) const
@@ -236,7 +209,7 @@ namespace aoctomap
         Vector origin_ = Vector::Zero();
         std::size_t wordsPerRow_ = 0;
         std::vector<std::uint64_t> words_;
-        detail::StampKeeper stamp_;
+        ContentStamp stamp_;
     };
 
     extern template class OccupancyGrid<2>;

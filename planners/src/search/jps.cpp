@@ -407,7 +407,7 @@ namespace aoctomap
                             if (x >= dims[0])
                                 break;
                             row[axis] = x;
-                            swapped.mutableRowWords(row)[a0 / 64] = block[j];
+                            swapped.setRowWord(row, static_cast<std::size_t>(a0 / 64), block[j]);
                         }
                     }
             }
