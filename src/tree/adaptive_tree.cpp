@@ -50,6 +50,57 @@ namespace aoctomap
             node.nodeBoundary.setEmpty();
             return node;
         }
+
+        /// The cloud's bounds in D dimensions; InvalidArgument naming the first point with a
+        /// non-finite coordinate, whatever the thread count.
+        template <int D>
+        Eigen::AlignedBox<double, D> cloudBounds(const PointCloud &cloud, tree_detail::ChunkRunner &runner)
+        {
+            using Vector = Eigen::Matrix<double, D, 1>;
+            using Box = Eigen::AlignedBox<double, D>;
+            const std::size_t n = cloud.size();
+            // The bounds per chunk, and each chunk's first non-finite point, so the error names the
+            // first one of the cloud whatever the thread count.
+            std::vector<Box> chunkBounds(runner.chunks());
+            std::vector<std::size_t> firstBad(runner.chunks(), n);
+            runner.forEachChunk(n, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+                // Branch-free: a per-point finiteness test and branch cost as much as the rest of
+                // the pass. Bit 63 of nonFinite gets set by any coordinate whose exponent is all
+                // ones (inf or NaN); only then is the chunk searched for the first such point.
+                Vector lo = Vector::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+                std::uint64_t nonFinite = 0;
+                for (std::size_t i = begin; i < end; ++i)
+                {
+                    const Vector p = project<D>(cloud.points[i]);
+                    for (int axis = 0; axis < D; ++axis)
+                        nonFinite |= (std::bit_cast<std::uint64_t>(p[axis]) & kExponentBits) + kExponentOne;
+                    lo = lo.cwiseMin(p);
+                    hi = hi.cwiseMax(p);
+                }
+                chunkBounds[chunk] = Box(lo, hi);
+                if (nonFinite >> 63)
+                    for (std::size_t i = begin; i < end && firstBad[chunk] == n; ++i)
+                        if (!project<D>(cloud.points[i]).allFinite())
+                            firstBad[chunk] = i;
+            });
+            Box bounds;
+            bounds.setEmpty();
+            for (std::size_t chunk = 0; chunk < runner.chunks(); ++chunk)
+            {
+                if (firstBad[chunk] < n)
+                    throw InvalidArgument("point " + std::to_string(firstBad[chunk]) + " has a non-finite coordinate");
+                bounds.extend(chunkBounds[chunk]);
+            }
+            return bounds;
+        }
+
+        void checkResolution(const TreeResolution &resolution)
+        {
+            const bool isDepth = resolution.kind == TreeResolution::Kind::Depth;
+            if (!std::isfinite(resolution.value) || (isDepth ? resolution.value < 0 : !(resolution.value > 0)))
+                throw InvalidArgument(std::string(isDepth ? "tree depth " : "tree resolution ") +
+                                      std::to_string(resolution.value) + (isDepth ? " must be >= 0" : " must be finite and > 0"));
+        }
     }  // namespace
 
     template <int D>
@@ -71,43 +122,27 @@ namespace aoctomap
         if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
             throw InvalidArgument("cloud of " + std::to_string(n) + " points exceeds the 2^31 limit of a tree");
         tree_detail::ChunkRunner runner(threads, n);
-        // The bounds per chunk, and each chunk's first non-finite point, so the error names the
-        // first one of the cloud whatever the thread count.
-        std::vector<Box> chunkBounds(runner.chunks());
-        std::vector<std::size_t> firstBad(runner.chunks(), n);
-        runner.forEachChunk(n, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-            // Branch-free: a per-point finiteness test and branch cost as much as the rest of
-            // the pass. Bit 63 of nonFinite gets set by any coordinate whose exponent is all
-            // ones (inf or NaN); only then is the chunk searched for the first such point.
-            Vector lo = Vector::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-            std::uint64_t nonFinite = 0;
-            for (std::size_t i = begin; i < end; ++i)
-            {
-                const Vector p = project<D>(cloud.points[i]);
-                for (int axis = 0; axis < D; ++axis)
-                    nonFinite |= (std::bit_cast<std::uint64_t>(p[axis]) & kExponentBits) + kExponentOne;
-                lo = lo.cwiseMin(p);
-                hi = hi.cwiseMax(p);
-            }
-            chunkBounds[chunk] = Box(lo, hi);
-            if (nonFinite >> 63)
-                for (std::size_t i = begin; i < end && firstBad[chunk] == n; ++i)
-                    if (!project<D>(cloud.points[i]).allFinite())
-                        firstBad[chunk] = i;
-        });
-        Box bounds;
-        bounds.setEmpty();
-        for (std::size_t chunk = 0; chunk < runner.chunks(); ++chunk)
-        {
-            if (firstBad[chunk] < n)
-                throw InvalidArgument("point " + std::to_string(firstBad[chunk]) + " has a non-finite coordinate");
-            bounds.extend(chunkBounds[chunk]);
-        }
-        const bool isDepth = resolution.kind == TreeResolution::Kind::Depth;
-        if (!std::isfinite(resolution.value) || (isDepth ? resolution.value < 0 : !(resolution.value > 0)))
-            throw InvalidArgument(std::string(isDepth ? "tree depth " : "tree resolution ") +
-                                  std::to_string(resolution.value) + (isDepth ? " must be >= 0" : " must be finite and > 0"));
+        const Box bounds = cloudBounds<D>(cloud, runner);
+        checkResolution(resolution);
+        chooseRootCell(resolution, domain, bounds, n);
+        if (n == 0)
+            return;
 
+        // Points and input indices in Morton order of their leaves, and the leaves' point ranges.
+        LargeArray<LevelNode> leaves;
+        if (D * depth_ <= 32)
+            sortIntoLeaves<std::uint32_t>(cloud, runner, leaves);
+        else
+            sortIntoLeaves<std::uint64_t>(cloud, runner, leaves);
+        livePoints_ = n;
+        nextInputIndex_ = static_cast<std::uint32_t>(n);
+        buildNodes(std::move(leaves));
+    }
+
+    template <int D>
+    void AdaptiveTree<D>::chooseRootCell(const TreeResolution &resolution, const std::optional<Box> &domain, const Box &bounds,
+                                         std::size_t n)
+    {
         // The root cell: a cube on the domain's minimum corner, edge = the longest extent.
         double extent;
         if (domain)
@@ -170,18 +205,11 @@ namespace aoctomap
                                   std::to_string(kMaxDepth) + " levels a " + std::to_string(D) + "D tree keys hold");
         maxDepth_ = depth_;
         keyScale_ = std::ldexp(1.0, kMaxDepth) / size_;
-        if (n == 0)
-            return;
+    }
 
-        // Points and input indices in Morton order of their leaves, and the leaves' point ranges.
-        LargeArray<LevelNode> leaves;
-        if (D * depth_ <= 32)
-            sortIntoLeaves<std::uint32_t>(cloud, runner, leaves);
-        else
-            sortIntoLeaves<std::uint64_t>(cloud, runner, leaves);
-        livePoints_ = n;
-        nextInputIndex_ = static_cast<std::uint32_t>(n);
-
+    template <int D>
+    void AdaptiveTree<D>::buildNodes(LargeArray<LevelNode> leaves)
+    {
         // Levels bottom-up: runs of equal parent prefixes among the nodes of a level are the nodes
         // above. Each node gets its points and box from its children here, and each child its
         // parent's position in the level above, so the nodes can then be written once each, in

@@ -196,6 +196,12 @@ namespace aoctomap
             Box box;
         };
 
+        /// The construction's steps after the checks of the cloud: origin_, size_ and the depths
+        /// from the resolution and the domain (or the points' bounds); then the nodes from the
+        /// sorted leaves, level by level.
+        void chooseRootCell(const TreeResolution &resolution, const std::optional<Box> &domain, const Box &bounds,
+                            std::size_t n);
+        void buildNodes(LargeArray<LevelNode> leaves);
         Key keyOf(const Vector &p) const;
         int childDigit(Key key, int parentDepth) const;
         NodeIndex newNode(NodeIndex parent, int depth, Key key);
