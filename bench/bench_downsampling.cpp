@@ -30,6 +30,7 @@
 #include <iostream>
 
 using namespace aoctomap;
+namespace po = boost::program_options;
 
 namespace
 {
@@ -193,144 +194,142 @@ namespace
         }
         image.writePng(path);
     }
+
+    int runBench(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("data", po::value<std::string>()->default_value(AOCTOMAP_DATA_DIR),
+                              "data directory (the real scans in DIR/pointclouds)")(
+            "csv", po::value<std::string>(), "write PREFIX_scaling.csv and PREFIX_quality.csv")(
+            "png", po::value<std::string>(), "write the original / voxel grid / hull picture of a Perlin map window")(
+            "repeats", po::value<int>()->default_value(5), "timed runs per scaling size (medians), 1 or more")(
+            "threads", po::value<int>()->default_value(2), "hull method's threads, 0 for every core")(
+            "quick", "3 scaling sizes instead of 9, and one real scan at most");
+        po::variables_map values;
+        if (!cli::parseOptions("bench_downsampling",
+                               "[--data DIR] [--csv PREFIX] [--png FILE] [--repeats N] [--threads T] [--quick]", args,
+                               options, values))
+            return 0;
+        const std::string data = values["data"].as<std::string>();
+        const std::string csvPrefix = values.count("csv") ? values["csv"].as<std::string>() : "";
+        const std::string png = values.count("png") ? values["png"].as<std::string>() : "";
+        const int repeats = bench::atLeast(values, "repeats", 1), threads = bench::atLeast(values, "threads", 0);
+        const bool quick = values.count("quick") > 0;
+        std::cout << "machine: " << bench::machineName() << ", hull threads " << threads << "\n\n";
+
+        // 1. Scaling on seeded subsets of the 1.2M-point Perlin map (2D, the paper's map).
+        PerlinMapOptions perlinOptions;
+        const PerlinMap perlin(perlinOptions);
+        const PointCloud perlinCloud = perlin.samplePoints();
+        std::vector<ScalingRow> scaling;
+        std::printf("Scaling, depth %d, subsets of the Perlin map (%zu points); times from the cloud, medians of %d\n", kDepth,
+                    perlinCloud.size(), repeats);
+        std::printf("%8s %9s %9s %8s %9s %8s %11s %11s %10s\n", "points", "build ms", "hull ms", "kept %", "voxel ms", "kept %",
+                    "matched ms", "matched s", "hull/match");
+        for (std::size_t n = 100000; n <= 900000; n += quick ? 400000 : 100000)
+        {
+            std::fprintf(stderr, "\rscaling %zu/900k   ", n / 1000);
+            const PointCloud cloud = selectPoints(perlinCloud, randomSample(perlinCloud.size(), n, n));
+            const ScalingRow row = measureScaling<2>(cloud, repeats, threads);
+            scaling.push_back(row);
+            std::printf("%8zu %9.1f %9.1f %8.1f %9.1f %8.1f %11.1f %11.4f %9.2fx\n", row.points, row.buildMs, row.hullMs,
+                        100 * row.hullRetention, row.voxelMs, 100 * row.voxelRetention, row.matchedVoxelMs, row.matchedVoxelLeaf,
+                        row.hullMs / row.matchedVoxelMs);
+            std::fflush(stdout);
+        }
+        std::fprintf(stderr, "\n");
+
+        // 2. Quality at matched retention.
+        std::vector<Scene> scenes;
+        scenes.push_back({"perlin 1.2M", perlinCloud, 2, 2.6});
+        {
+            PerlinMapOptions small;
+            small.points = 35000;
+            scenes.push_back({"perlin 35k", PerlinMap(small).samplePoints(), 2, 2.6});
+        }
+        scenes.push_back({"shapes", generateShapesScene(ShapesSceneOptions{}), 3, 0.5});
+        for (const char *file : {"room_scan1.pcd", "office1.pcd", "capture0001.pcd", "redwood_livingroom_fragment.pcd",
+                                 "frag_115.ply", "octomap_scan.dat", "geb079.bt"})
+        {
+            const std::string path = data + "/pointclouds/" + file;
+            if (quick && scenes.size() >= 4)
+                break;
+            if (std::filesystem::exists(path))
+                scenes.push_back({file, readPointCloud(path), 3, 0.2});
+        }
+        std::vector<QualityRow> quality;
+        std::printf("\nQuality at the hull's retention (depth %d; voxel edge bisected to keep as many points; random "
+                    "sampling seeded)\n",
+                    kDepth);
+        std::printf("%-32s %8s %7s %8s | %9s %9s %9s | %9s %9s %9s | %13s %13s | %13s %13s\n", "scene", "points", "kept %",
+                    "hull ms", "chamf hul", "chamf vox", "chamf rnd", "haus hull", "haus vox", "haus rnd", "leaf lost h/v",
+                    "leaf added v", "plan lost h/v", "plan added v");
+        for (std::size_t k = 0; k < scenes.size(); ++k)
+        {
+            const Scene &scene = scenes[k];
+            std::fprintf(stderr, "\rquality %zu/%zu %s          ", k + 1, scenes.size(), scene.name.c_str());
+            const QualityRow row = scene.dim == 2 ? measureQuality<2>(scene, threads) : measureQuality<3>(scene, threads);
+            quality.push_back(row);
+            std::printf("%-32s %8zu %7.1f %8.1f | %9.4f %9.4f %9.4f | %9.4f %9.4f %9.4f | %6zu/%-6zu %13zu | %6zu/%-6zu %13zu\n",
+                        row.scene.c_str(), row.points, 100.0 * row.hull.kept / row.points, row.hull.ms,
+                        row.hull.distances.chamfer, row.voxel.distances.chamfer, row.random.distances.chamfer,
+                        row.hull.distances.hausdorff, row.voxel.distances.hausdorff, row.random.distances.hausdorff,
+                        row.hull.leafLost, row.voxel.leafLost, row.voxel.leafAdded, row.hull.planLost, row.voxel.planLost,
+                        row.voxel.planAdded);
+            std::fflush(stdout);
+        }
+        std::fprintf(stderr, "\n");
+
+        if (!png.empty())
+        {
+            // The paper's downsampling figure on a window of the Perlin map.
+            const Scene &scene = scenes.front();
+            const Tree<2> tree(scene.cloud, TreeResolution::depth(kDepth));
+            const PointCloud hull = selectPoints(scene.cloud, hullDownsample(tree).kept);
+            const PointCloud voxels =
+                voxelGridDownsample(Tree<2>(scene.cloud, TreeResolution::leafSize(quality.front().voxelLeaf)), scene.cloud);
+            Box3 window;
+            window.extend(Point3(82, 62, 0));
+            window.extend(Point3(94, 71, 0));
+            char hullTitle[64], voxelTitle[64];
+            std::snprintf(voxelTitle, sizeof voxelTitle, "voxel grid %.2f m: %zu points", quality.front().voxelLeaf, voxels.size());
+            std::snprintf(hullTitle, sizeof hullTitle, "hull, depth %d: %zu points", kDepth, hull.size());
+            writeComparisonPng({&scene.cloud, &voxels, &hull},
+                               {"original: " + std::to_string(scene.cloud.size()) + " points", voxelTitle, hullTitle}, window, png);
+            std::cout << "\npicture: " << png << "\n";
+        }
+
+        if (!csvPrefix.empty())
+        {
+            std::ofstream csv(csvPrefix + "_scaling.csv");
+            csv << "points,build_ms,hull_ms,hull_retention,voxel_ms,voxel_retention,matched_voxel_ms,matched_voxel_leaf\n";
+            for (const ScalingRow &r : scaling)
+                csv << r.points << ',' << r.buildMs << ',' << r.hullMs << ',' << r.hullRetention << ',' << r.voxelMs << ','
+                    << r.voxelRetention << ',' << r.matchedVoxelMs << ',' << r.matchedVoxelLeaf << '\n';
+            std::ofstream q(csvPrefix + "_quality.csv");
+            q << "scene,dim,points,leaf_size,planning_cell,leaf_cells,planning_cells,voxel_leaf";
+            for (const char *m : {"hull", "voxel", "random"})
+                for (const char *f : {"kept", "ms", "chamfer", "hausdorff", "mean_original_to_sample", "leaf_lost", "leaf_added",
+                                      "plan_lost", "plan_added"})
+                    q << ',' << m << '_' << f;
+            q << '\n';
+            for (const QualityRow &r : quality)
+            {
+                q << '"' << r.scene << "\"," << r.dim << ',' << r.points << ',' << r.leafSize << ',' << r.planningCell << ','
+                  << r.leafCells << ',' << r.planCells << ',' << r.voxelLeaf;
+                for (const MethodQuality *m : {&r.hull, &r.voxel, &r.random})
+                    q << ',' << m->kept << ',' << m->ms << ',' << m->distances.chamfer << ',' << m->distances.hausdorff << ','
+                      << m->distances.meanOriginalToSample << ',' << m->leafLost << ',' << m->leafAdded << ',' << m->planLost << ','
+                      << m->planAdded;
+                q << '\n';
+            }
+            std::cout << "CSV: " << csvPrefix << "_scaling.csv, " << csvPrefix << "_quality.csv\n";
+        }
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::string data = AOCTOMAP_DATA_DIR, csvPrefix, png;
-    int repeats = 5, threads = 2;
-    bool quick = false;
-    for (int i = 1; i < argc; ++i)
-    {
-        const std::string flag = argv[i];
-        if (flag == "--quick")
-            quick = true;
-        else if (i + 1 < argc && flag == "--data")
-            data = argv[++i];
-        else if (i + 1 < argc && flag == "--csv")
-            csvPrefix = argv[++i];
-        else if (i + 1 < argc && flag == "--png")
-            png = argv[++i];
-        else if (i + 1 < argc && flag == "--repeats")
-            repeats = std::max(1, std::atoi(argv[++i]));
-        else if (i + 1 < argc && flag == "--threads")
-            threads = std::max(0, std::atoi(argv[++i]));
-        else
-        {
-            std::cerr << "usage: bench_downsampling [--data DIR] [--csv PREFIX] [--png FILE] [--repeats N] [--threads T] "
-                         "[--quick]\n";
-            return 2;
-        }
-    }
-    std::cout << "machine: " << bench::machineName() << ", hull threads " << threads << "\n\n";
-
-    // 1. Scaling on seeded subsets of the 1.2M-point Perlin map (2D, the paper's map).
-    PerlinMapOptions perlinOptions;
-    const PerlinMap perlin(perlinOptions);
-    const PointCloud perlinCloud = perlin.samplePoints();
-    std::vector<ScalingRow> scaling;
-    std::printf("Scaling, depth %d, subsets of the Perlin map (%zu points); times from the cloud, medians of %d\n", kDepth,
-                perlinCloud.size(), repeats);
-    std::printf("%8s %9s %9s %8s %9s %8s %11s %11s %10s\n", "points", "build ms", "hull ms", "kept %", "voxel ms", "kept %",
-                "matched ms", "matched s", "hull/match");
-    for (std::size_t n = 100000; n <= 900000; n += quick ? 400000 : 100000)
-    {
-        std::fprintf(stderr, "\rscaling %zu/900k   ", n / 1000);
-        const PointCloud cloud = selectPoints(perlinCloud, randomSample(perlinCloud.size(), n, n));
-        const ScalingRow row = measureScaling<2>(cloud, repeats, threads);
-        scaling.push_back(row);
-        std::printf("%8zu %9.1f %9.1f %8.1f %9.1f %8.1f %11.1f %11.4f %9.2fx\n", row.points, row.buildMs, row.hullMs,
-                    100 * row.hullRetention, row.voxelMs, 100 * row.voxelRetention, row.matchedVoxelMs, row.matchedVoxelLeaf,
-                    row.hullMs / row.matchedVoxelMs);
-        std::fflush(stdout);
-    }
-    std::fprintf(stderr, "\n");
-
-    // 2. Quality at matched retention.
-    std::vector<Scene> scenes;
-    scenes.push_back({"perlin 1.2M", perlinCloud, 2, 2.6});
-    {
-        PerlinMapOptions small;
-        small.points = 35000;
-        scenes.push_back({"perlin 35k", PerlinMap(small).samplePoints(), 2, 2.6});
-    }
-    scenes.push_back({"shapes", generateShapesScene(ShapesSceneOptions{}), 3, 0.5});
-    for (const char *file : {"room_scan1.pcd", "office1.pcd", "capture0001.pcd", "redwood_livingroom_fragment.pcd",
-                             "frag_115.ply", "octomap_scan.dat", "geb079.bt"})
-    {
-        const std::string path = data + "/pointclouds/" + file;
-        if (quick && scenes.size() >= 4)
-            break;
-        if (std::filesystem::exists(path))
-            scenes.push_back({file, readPointCloud(path), 3, 0.2});
-    }
-    std::vector<QualityRow> quality;
-    std::printf("\nQuality at the hull's retention (depth %d; voxel edge bisected to keep as many points; random "
-                "sampling seeded)\n",
-                kDepth);
-    std::printf("%-32s %8s %7s %8s | %9s %9s %9s | %9s %9s %9s | %13s %13s | %13s %13s\n", "scene", "points", "kept %",
-                "hull ms", "chamf hul", "chamf vox", "chamf rnd", "haus hull", "haus vox", "haus rnd", "leaf lost h/v",
-                "leaf added v", "plan lost h/v", "plan added v");
-    for (std::size_t k = 0; k < scenes.size(); ++k)
-    {
-        const Scene &scene = scenes[k];
-        std::fprintf(stderr, "\rquality %zu/%zu %s          ", k + 1, scenes.size(), scene.name.c_str());
-        const QualityRow row = scene.dim == 2 ? measureQuality<2>(scene, threads) : measureQuality<3>(scene, threads);
-        quality.push_back(row);
-        std::printf("%-32s %8zu %7.1f %8.1f | %9.4f %9.4f %9.4f | %9.4f %9.4f %9.4f | %6zu/%-6zu %13zu | %6zu/%-6zu %13zu\n",
-                    row.scene.c_str(), row.points, 100.0 * row.hull.kept / row.points, row.hull.ms,
-                    row.hull.distances.chamfer, row.voxel.distances.chamfer, row.random.distances.chamfer,
-                    row.hull.distances.hausdorff, row.voxel.distances.hausdorff, row.random.distances.hausdorff,
-                    row.hull.leafLost, row.voxel.leafLost, row.voxel.leafAdded, row.hull.planLost, row.voxel.planLost,
-                    row.voxel.planAdded);
-        std::fflush(stdout);
-    }
-    std::fprintf(stderr, "\n");
-
-    if (!png.empty())
-    {
-        // The paper's downsampling figure on a window of the Perlin map.
-        const Scene &scene = scenes.front();
-        const Tree<2> tree(scene.cloud, TreeResolution::depth(kDepth));
-        const PointCloud hull = selectPoints(scene.cloud, hullDownsample(tree).kept);
-        const PointCloud voxels =
-            voxelGridDownsample(Tree<2>(scene.cloud, TreeResolution::leafSize(quality.front().voxelLeaf)), scene.cloud);
-        Box3 window;
-        window.extend(Point3(82, 62, 0));
-        window.extend(Point3(94, 71, 0));
-        char hullTitle[64], voxelTitle[64];
-        std::snprintf(voxelTitle, sizeof voxelTitle, "voxel grid %.2f m: %zu points", quality.front().voxelLeaf, voxels.size());
-        std::snprintf(hullTitle, sizeof hullTitle, "hull, depth %d: %zu points", kDepth, hull.size());
-        writeComparisonPng({&scene.cloud, &voxels, &hull},
-                           {"original: " + std::to_string(scene.cloud.size()) + " points", voxelTitle, hullTitle}, window, png);
-        std::cout << "\npicture: " << png << "\n";
-    }
-
-    if (!csvPrefix.empty())
-    {
-        std::ofstream csv(csvPrefix + "_scaling.csv");
-        csv << "points,build_ms,hull_ms,hull_retention,voxel_ms,voxel_retention,matched_voxel_ms,matched_voxel_leaf\n";
-        for (const ScalingRow &r : scaling)
-            csv << r.points << ',' << r.buildMs << ',' << r.hullMs << ',' << r.hullRetention << ',' << r.voxelMs << ','
-                << r.voxelRetention << ',' << r.matchedVoxelMs << ',' << r.matchedVoxelLeaf << '\n';
-        std::ofstream q(csvPrefix + "_quality.csv");
-        q << "scene,dim,points,leaf_size,planning_cell,leaf_cells,planning_cells,voxel_leaf";
-        for (const char *m : {"hull", "voxel", "random"})
-            for (const char *f : {"kept", "ms", "chamfer", "hausdorff", "mean_original_to_sample", "leaf_lost", "leaf_added",
-                                  "plan_lost", "plan_added"})
-                q << ',' << m << '_' << f;
-        q << '\n';
-        for (const QualityRow &r : quality)
-        {
-            q << '"' << r.scene << "\"," << r.dim << ',' << r.points << ',' << r.leafSize << ',' << r.planningCell << ','
-              << r.leafCells << ',' << r.planCells << ',' << r.voxelLeaf;
-            for (const MethodQuality *m : {&r.hull, &r.voxel, &r.random})
-                q << ',' << m->kept << ',' << m->ms << ',' << m->distances.chamfer << ',' << m->distances.hausdorff << ','
-                  << m->distances.meanOriginalToSample << ',' << m->leafLost << ',' << m->leafAdded << ',' << m->planLost << ','
-                  << m->planAdded;
-            q << '\n';
-        }
-        std::cout << "CSV: " << csvPrefix << "_scaling.csv, " << csvPrefix << "_quality.csv\n";
-    }
-    return 0;
+    return cli::runProgram("bench_downsampling", argc, argv, runBench);
 }

@@ -19,19 +19,23 @@
 
 #include "bench_common.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
-#include <stdexcept>
+#include <string>
+#include <vector>
 
 using namespace aoctomap;
 namespace fs = std::filesystem;
+namespace po = boost::program_options;
 
 namespace
 {
@@ -156,102 +160,110 @@ namespace
     /// The 2D families (directories under movingai2d), then the two 3D ones as --families names them.
     const std::array<std::string, 8> kFamilyNames{"dao", "bg512", "room", "maze", "random", "street", "warframe3d", "simple3d"};
 
-    std::string argValue(int &i, int argc, char **argv)
+    /// The flags; with `help` set, --help was printed and nothing is to run.
+    struct Settings
     {
-        if (i + 1 >= argc)
-            throw std::invalid_argument(std::string(argv[i]) + " needs a value");
-        return argv[++i];
-    }
-}  // namespace
+        bool help = false;
+        std::string data, csvPath, queriesCsvPath, pngPath;
+        std::size_t every2d = 1, every3d = 200, repeats = 1;
+        /// The families to run, all when empty.
+        std::vector<std::string> families;
+    };
 
-int main(int argc, char **argv)
-{
-    std::string data = AOCTOMAP_DATA_DIR;
-    std::string csvPath = "bench_grid_search.csv";
-    std::string queriesCsvPath;
-    std::string pngPath;
-    std::size_t every2d = 1;
-    std::size_t every3d = 200;
-    std::size_t repeats = 1;
-    std::vector<std::string> families;
-    try
+    Settings parseSettings(const std::vector<std::string> &args)
     {
-        for (int i = 1; i < argc; ++i)
+        po::options_description options("options");
+        options.add_options()("data", po::value<std::string>()->default_value(AOCTOMAP_DATA_DIR),
+                              "data directory (DIR/movingai2d/FAMILY/*.map, DIR/movingai3d/*.3dmap)")(
+            "csv", po::value<std::string>()->default_value("bench_grid_search.csv"), "write the table as CSV")(
+            "queries-csv", po::value<std::string>(), "write every query's lengths, times and expansions as CSV")(
+            "png", po::value<std::string>(), "draw each family's median speedup against the problem's size")(
+            "every2d", po::value<std::size_t>()->default_value(1), "every K-th scenario of a 2D map, 1 or more")(
+            "every3d", po::value<std::size_t>()->default_value(200),
+            "every K-th scenario of a Warframe map (of Simple: every K/20-th), 1 or more")(
+            "repeats", po::value<std::size_t>()->default_value(1), "passes per planner, each query's fastest kept, 1 or more")(
+            "families", po::value<std::vector<std::string>>(),
+            "only these families, comma-separated (dao, bg512, room, maze, random, street, warframe3d, simple3d)");
+        po::variables_map values;
+        Settings settings;
+        if (!cli::parseOptions("bench_grid_search",
+                               "[--data DIR] [--csv PATH] [--queries-csv PATH] [--png PATH] [--every2d K] [--every3d K] "
+                               "[--repeats R] [--families F,F,...]",
+                               args, options, values))
         {
-            const std::string arg = argv[i];
-            if (arg == "--data")
-                data = argValue(i, argc, argv);
-            else if (arg == "--csv")
-                csvPath = argValue(i, argc, argv);
-            else if (arg == "--queries-csv")
-                queriesCsvPath = argValue(i, argc, argv);
-            else if (arg == "--png")
-                pngPath = argValue(i, argc, argv);
-            else if (arg == "--every2d")
-                every2d = std::stoul(argValue(i, argc, argv));
-            else if (arg == "--every3d")
-                every3d = std::stoul(argValue(i, argc, argv));
-            else if (arg == "--repeats")
-                repeats = std::stoul(argValue(i, argc, argv));
-            else if (arg == "--families")
+            settings.help = true;
+            return settings;
+        }
+        settings.data = values["data"].as<std::string>();
+        settings.csvPath = values["csv"].as<std::string>();
+        if (values.count("queries-csv"))
+            settings.queriesCsvPath = values["queries-csv"].as<std::string>();
+        if (values.count("png"))
+            settings.pngPath = values["png"].as<std::string>();
+        settings.every2d = bench::atLeast<std::size_t>(values, "every2d", 1);
+        settings.every3d = bench::atLeast<std::size_t>(values, "every3d", 1);
+        settings.repeats = bench::atLeast<std::size_t>(values, "repeats", 1);
+        if (values.count("families"))
+            for (const std::string &given : values["families"].as<std::vector<std::string>>())
             {
-                const std::string list = argValue(i, argc, argv) + ",";
+                const std::string list = given + ",";
                 for (std::size_t from = 0, comma; (comma = list.find(',', from)) != std::string::npos; from = comma + 1)
                     if (comma > from)
-                        families.push_back(list.substr(from, comma - from));
+                        settings.families.push_back(list.substr(from, comma - from));
             }
-            else
-                throw std::invalid_argument("unknown argument " + arg);
-        }
-        for (const std::string &family : families)
+        for (const std::string &family : settings.families)
             if (std::find(kFamilyNames.begin(), kFamilyNames.end(), family) == kFamilyNames.end())
             {
                 std::string known;
                 for (const std::string &name : kFamilyNames)
                     known += (known.empty() ? "" : ", ") + name;
-                throw std::invalid_argument("--families: unknown family '" + family + "' (known: " + known + ")");
+                throw cli::UsageError("--families: unknown family '" + family + "' (known: " + known + ")");
             }
-        if (every2d == 0 || every3d == 0 || repeats == 0)
-            throw std::invalid_argument("--every2d, --every3d and --repeats must be at least 1");
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "bench_grid_search: " << e.what()
-                  << "\nusage: bench_grid_search [--data DIR] [--csv PATH] [--queries-csv PATH] [--png PATH] [--every2d K] [--every3d K]"
-                     " [--repeats R] [--families F,F,...]\n";
-        return 2;
+        return settings;
     }
 
-    std::vector<Query> queries;
-    const std::vector<std::string> families2d(kFamilyNames.begin(), kFamilyNames.begin() + 6);
-    const auto wanted = [&](const std::string &family)
-    { return families.empty() || std::find(families.begin(), families.end(), family) != families.end(); };
-    for (const std::string &family : families2d)
+    const std::vector<std::string> kFamilies2d(kFamilyNames.begin(), kFamilyNames.begin() + 6);
+
+    bool wanted(const Settings &settings, const std::string &family)
     {
-        if (!wanted(family))
-            continue;
-        const fs::path dir = fs::path(data) / "movingai2d" / family;
-        if (!fs::exists(dir))
-            continue;
-        std::vector<fs::path> maps;
-        for (const auto &entry : fs::directory_iterator(dir))
-            if (entry.path().extension() == ".map")
-                maps.push_back(entry.path());
-        std::sort(maps.begin(), maps.end());
-        for (const fs::path &map : maps)
+        return settings.families.empty() ||
+               std::find(settings.families.begin(), settings.families.end(), family) != settings.families.end();
+    }
+
+    /// The 2D families' maps in name order, each map's queries in runMap.
+    void runMaps2d(const Settings &settings, std::vector<Query> &queries)
+    {
+        for (const std::string &family : kFamilies2d)
         {
-            std::cerr << "2D " << family << " " << map.filename().string() << "\n";
-            const OccupancyGrid<2> grid = toOccupancyGrid(readMovingAiMap(map.string()));
-            const auto scenarios = readMovingAiScenarios(map.string() + ".scen");
-            runMap<2>(grid, scenarios, every2d, repeats, family, map.filename().string(),
-                      [](const Scenario2D &s)
-                      { return std::pair{std::array<int, 2>{s.startX, s.startY}, std::array<int, 2>{s.goalX, s.goalY}}; },
-                      queries);
+            if (!wanted(settings, family))
+                continue;
+            const fs::path dir = fs::path(settings.data) / "movingai2d" / family;
+            if (!fs::exists(dir))
+                continue;
+            std::vector<fs::path> maps;
+            for (const auto &entry : fs::directory_iterator(dir))
+                if (entry.path().extension() == ".map")
+                    maps.push_back(entry.path());
+            std::sort(maps.begin(), maps.end());
+            for (const fs::path &map : maps)
+            {
+                std::cerr << "2D " << family << " " << map.filename().string() << "\n";
+                const OccupancyGrid<2> grid = toOccupancyGrid(readMovingAiMap(map.string()));
+                const auto scenarios = readMovingAiScenarios(map.string() + ".scen");
+                runMap<2>(grid, scenarios, settings.every2d, settings.repeats, family, map.filename().string(),
+                          [](const Scenario2D &s)
+                          { return std::pair{std::array<int, 2>{s.startX, s.startY}, std::array<int, 2>{s.goalX, s.goalY}}; },
+                          queries);
+            }
         }
     }
-    const fs::path dir3d = fs::path(data) / "movingai3d";
-    if (fs::exists(dir3d))
+
+    /// The 3D maps in name order: Simple in its own family, with 20 times as many of its queries.
+    void runMaps3d(const Settings &settings, std::vector<Query> &queries)
     {
+        const fs::path dir3d = fs::path(settings.data) / "movingai3d";
+        if (!fs::exists(dir3d))
+            return;
         std::vector<fs::path> maps;
         for (const auto &entry : fs::directory_iterator(dir3d))
             if (entry.path().extension() == ".3dmap")
@@ -261,13 +273,13 @@ int main(int argc, char **argv)
         {
             const bool simple = map.stem() == "Simple";
             const std::string family = simple ? "simple 3D" : "warframe 3D";
-            if (!wanted(simple ? "simple3d" : "warframe3d"))
+            if (!wanted(settings, simple ? "simple3d" : "warframe3d"))
                 continue;
             std::cerr << "3D " << map.filename().string() << "\n";
             const OccupancyGrid<3> grid = toOccupancyGrid(readMovingAi3dMap(map.string()));
             const auto scenarios = readMovingAi3dScenarios(map.string() + ".3dscen");
-            runMap<3>(grid, scenarios, simple ? std::max<std::size_t>(1, every3d / 20) : every3d, repeats, family,
-                      map.filename().string(),
+            runMap<3>(grid, scenarios, simple ? std::max<std::size_t>(1, settings.every3d / 20) : settings.every3d,
+                      settings.repeats, family, map.filename().string(),
                       [](const Scenario3D &s)
                       {
                           return std::pair{std::array<int, 3>{s.startX, s.startY, s.startZ},
@@ -277,26 +289,9 @@ int main(int argc, char **argv)
         }
     }
 
-    std::vector<std::string> order = families2d;
-    order.push_back("warframe 3D");
-    order.push_back("simple 3D");
-    std::ofstream csv(csvPath);
-    csv << "family,maps,queries,jps_median_us,jps_p95_us,astar_median_us,astar_p95_us,jps_expanded_median,"
-           "astar_expanded_median,speedup,jps_matches,astar_matches,jpsplus_median_us,jpsplus_p95_us,jpsplus_speedup,"
-           "jpsplus_prep_ms_median,jpsplus_matches\n";
-    std::printf("machine: %s\n", bench::machineName().c_str());
-    std::printf("%-12s %5s %7s %10s %10s %11s %11s %8s %8s %8s %9s | %11s %11s %8s %8s %9s\n", "family", "maps", "queries",
-                "JPS med us", "JPS p95 us", "A* med us", "A* p95 us", "JPS exp", "A* exp", "speedup", "matches",
-                "JPS+ med us", "JPS+ p95 us", "speedup", "prep ms", "matches");
-    // The families, then two pooled rows: every 2D query, and every query on a 512 x 512 map
-    // (bg512, room, maze, random and one street map).
-    std::vector<std::pair<std::string, std::function<bool(const Query &)>>> rows;
-    for (const std::string &family : order)
-        rows.emplace_back(family, [family](const Query &q) { return q.family == family; });
-    rows.emplace_back("all 2D", [&](const Query &q)
-                      { return std::find(families2d.begin(), families2d.end(), q.family) != families2d.end(); });
-    rows.emplace_back("512 x 512", [](const Query &q) { return q.square512; });
-    for (const auto &[family, inRow] : rows)
+    /// One row of the table and of the CSV: the queries `inRow` picks (nothing when it picks none).
+    void writeRow(const std::string &family, const std::vector<Query> &queries, const std::function<bool(const Query &)> &inRow,
+                  std::ofstream &csv)
     {
         std::vector<double> jt, at, je, ae, pt;
         std::map<std::string, double> prep;
@@ -321,7 +316,7 @@ int main(int argc, char **argv)
             }
         }
         if (jt.empty())
-            continue;
+            return;
         std::vector<double> prepTimes;
         for (const auto &[map, ms] : prep)
             prepTimes.push_back(ms);
@@ -340,19 +335,61 @@ int main(int argc, char **argv)
             << "," << jpsMatches << "," << astarMatches << "," << pm << "," << pp << "," << (pt.empty() ? -1 : am / pm)
             << "," << prepMs << "," << (pt.empty() ? -1 : static_cast<double>(plusMatches)) << "\n";
     }
-    std::printf("every %zu-th 2D scenario, every %zu-th Warframe scenario, each query's fastest of %zu passes; CSV: %s\n",
-                every2d, every3d, repeats, csvPath.c_str());
-    if (!queriesCsvPath.empty())
+
+    /// The table on stdout and as CSV: the families in `order`, then two pooled rows: every 2D
+    /// query, and every query on a 512 x 512 map (bg512, room, maze, random and one street map).
+    void writeTable(const Settings &settings, const std::vector<Query> &queries, const std::vector<std::string> &order)
     {
-        std::ofstream out(queriesCsvPath);
+        std::ofstream csv(settings.csvPath);
+        csv << "family,maps,queries,jps_median_us,jps_p95_us,astar_median_us,astar_p95_us,jps_expanded_median,"
+               "astar_expanded_median,speedup,jps_matches,astar_matches,jpsplus_median_us,jpsplus_p95_us,jpsplus_speedup,"
+               "jpsplus_prep_ms_median,jpsplus_matches\n";
+        std::printf("machine: %s\n", bench::machineName().c_str());
+        std::printf("%-12s %5s %7s %10s %10s %11s %11s %8s %8s %8s %9s | %11s %11s %8s %8s %9s\n", "family", "maps", "queries",
+                    "JPS med us", "JPS p95 us", "A* med us", "A* p95 us", "JPS exp", "A* exp", "speedup", "matches",
+                    "JPS+ med us", "JPS+ p95 us", "speedup", "prep ms", "matches");
+        for (const std::string &family : order)
+            writeRow(family, queries, [&family](const Query &q) { return q.family == family; }, csv);
+        writeRow("all 2D", queries,
+                 [](const Query &q) { return std::find(kFamilies2d.begin(), kFamilies2d.end(), q.family) != kFamilies2d.end(); },
+                 csv);
+        writeRow("512 x 512", queries, [](const Query &q) { return q.square512; }, csv);
+        std::printf("every %zu-th 2D scenario, every %zu-th Warframe scenario, each query's fastest of %zu passes; CSV: %s\n",
+                    settings.every2d, settings.every3d, settings.repeats, settings.csvPath.c_str());
+    }
+
+    void writeQueriesCsv(const std::string &path, const std::vector<Query> &queries)
+    {
+        std::ofstream out(path);
         out << "family,map,index,optimal,jps_length,astar_length,jps_us,astar_us,jps_expanded,astar_expanded,"
                "jpsplus_length,jpsplus_us\n";
         for (const Query &q : queries)
             out << "\"" << q.family << "\"," << q.map << "," << q.index << "," << q.optimal << "," << q.jpsLength << ","
-                << q.astarLength << "," << q.jpsUs << "," << q.astarUs << "," << q.jpsExpanded << "," << q.astarExpanded
-                << "," << q.plusLength << "," << q.plusUs << "\n";
+                << q.astarLength << "," << q.jpsUs << "," << q.astarUs << "," << q.jpsExpanded << "," << q.astarExpanded << ","
+                << q.plusLength << "," << q.plusUs << "\n";
     }
-    if (!pngPath.empty())
-        drawSpeedups(queries, order, pngPath);
-    return 0;
+
+    int runBench(const std::vector<std::string> &args)
+    {
+        const Settings settings = parseSettings(args);
+        if (settings.help)
+            return 0;
+        std::vector<Query> queries;
+        runMaps2d(settings, queries);
+        runMaps3d(settings, queries);
+        std::vector<std::string> order = kFamilies2d;
+        order.push_back("warframe 3D");
+        order.push_back("simple 3D");
+        writeTable(settings, queries, order);
+        if (!settings.queriesCsvPath.empty())
+            writeQueriesCsv(settings.queriesCsvPath, queries);
+        if (!settings.pngPath.empty())
+            drawSpeedups(queries, order, settings.pngPath);
+        return 0;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return cli::runProgram("bench_grid_search", argc, argv, runBench);
 }

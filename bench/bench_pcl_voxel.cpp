@@ -21,6 +21,7 @@
 #include <iostream>
 
 using namespace aoctomap;
+namespace po = boost::program_options;
 
 namespace
 {
@@ -53,38 +54,37 @@ namespace
                     theirCount, b, b / a);
         std::fflush(stdout);
     }
+
+    int runBench(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("repeats", po::value<int>()->default_value(7), "timed runs per cloud and library (medians), 1 or more");
+        po::variables_map values;
+        if (!cli::parseOptions("bench_pcl_voxel", "[--repeats N]", args, options, values))
+            return 0;
+        const int repeats = bench::atLeast(values, "repeats", 1);
+        std::cout << "machine: " << bench::machineName() << "\n";
+        std::printf("%-34s %9s %8s | %9s %9s | %9s %9s | %7s\n", "cloud", "points", "edge m", "ours out", "ours ms", "PCL out",
+                    "PCL ms", "PCL/ours");
+        const PointCloud perlin = PerlinMap(PerlinMapOptions{}).samplePoints();
+        for (std::size_t n = 100000; n <= 900000; n += 200000)
+        {
+            const PointCloud cloud = selectPoints(perlin, randomSample(perlin.size(), n, n));
+            const std::size_t kept = hullDownsample(AdaptiveTree<2>(cloud, TreeResolution::depth(7))).kept.size();
+            compare<2>("perlin " + std::to_string(n / 1000) + "k (hull's retention)", cloud, voxelEdgeForCount<2>(cloud, kept),
+                       repeats);
+        }
+        for (const char *file : {"room_scan1.pcd", "office1.pcd", "capture0001.pcd", "octomap_scan.dat"})
+        {
+            const std::string path = std::string(AOCTOMAP_DATA_DIR) + "/pointclouds/" + file;
+            if (std::filesystem::exists(path))
+                compare<3>(file, readPointCloud(path), 0.05, repeats);
+        }
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    int repeats = 7;
-    for (int i = 1; i < argc; ++i)
-    {
-        const std::string flag = argv[i];
-        if (i + 1 < argc && flag == "--repeats")
-            repeats = std::max(1, std::atoi(argv[++i]));
-        else
-        {
-            std::cerr << "usage: bench_pcl_voxel [--repeats N]\n";
-            return 2;
-        }
-    }
-    std::cout << "machine: " << bench::machineName() << "\n";
-    std::printf("%-34s %9s %8s | %9s %9s | %9s %9s | %7s\n", "cloud", "points", "edge m", "ours out", "ours ms", "PCL out",
-                "PCL ms", "PCL/ours");
-    const PointCloud perlin = PerlinMap(PerlinMapOptions{}).samplePoints();
-    for (std::size_t n = 100000; n <= 900000; n += 200000)
-    {
-        const PointCloud cloud = selectPoints(perlin, randomSample(perlin.size(), n, n));
-        const std::size_t kept = hullDownsample(AdaptiveTree<2>(cloud, TreeResolution::depth(7))).kept.size();
-        compare<2>("perlin " + std::to_string(n / 1000) + "k (hull's retention)", cloud, voxelEdgeForCount<2>(cloud, kept),
-                   repeats);
-    }
-    for (const char *file : {"room_scan1.pcd", "office1.pcd", "capture0001.pcd", "octomap_scan.dat"})
-    {
-        const std::string path = std::string(AOCTOMAP_DATA_DIR) + "/pointclouds/" + file;
-        if (std::filesystem::exists(path))
-            compare<3>(file, readPointCloud(path), 0.05, repeats);
-    }
-    return 0;
+    return cli::runProgram("bench_pcl_voxel", argc, argv, runBench);
 }

@@ -43,6 +43,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -51,6 +53,7 @@
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+namespace po = boost::program_options;
 using namespace aoctomap;
 
 namespace
@@ -371,131 +374,178 @@ namespace
         }
         image.writePng(path);
     }
+
+    /// The flags (--planners and --jps set kPlanners and jpsParams); with `help` set, --help was
+    /// printed and nothing is to run.
+    struct Settings
+    {
+        bool help = false;
+        std::vector<std::string> scenes;
+        int queries = 20;
+        std::string csvPath, pngPath, replotPath;
+    };
+
+    std::vector<std::string> commaList(const std::string &text)
+    {
+        std::vector<std::string> names;
+        std::stringstream list(text);
+        for (std::string name; std::getline(list, name, ',');)
+            names.push_back(name);
+        return names;
+    }
+
+    Settings parseSettings(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("scenes", po::value<std::string>(),
+                              "comma-separated: files in DATA/pointclouds, shapesS for the shapes scene of seed S "
+                              "(default: the 8 scans and shapes1..shapes5)")(
+            "planners", po::value<std::string>(), "comma-separated, of JPS, RRTConnect, KPIECE1, RRT*, BIT* (default: all)")(
+            "jps", po::value<std::vector<std::string>>(), "set a JpsPlanner parameter, NAME=VALUE (repeatable)")(
+            "queries", po::value<int>()->default_value(20), "start-goal pairs per scene, 1 or more")(
+            "csv", po::value<std::string>(), "write every run as CSV")(
+            "png", po::value<std::string>(), "draw time and length per planner, a panel pair per family")(
+            "replot", po::value<std::string>(), "no race: the table and picture from the CSV of an earlier run");
+        po::variables_map values;
+        Settings settings;
+        if (!cli::parseOptions("bench_plan_3d",
+                               "[--scenes a,b,...] [--planners JPS,RRTConnect,...] [--jps PARAM=VALUE]... [--queries N] "
+                               "[--csv OUT.csv] [--png OUT.png] [--replot IN.csv]",
+                               args, options, values))
+        {
+            settings.help = true;
+            return settings;
+        }
+        if (values.count("scenes"))
+            settings.scenes = commaList(values["scenes"].as<std::string>());
+        else
+        {
+            settings.scenes = kScans;
+            for (int s = 1; s <= 5; ++s)
+                settings.scenes.push_back("shapes" + std::to_string(s));
+        }
+        for (const std::string &name : settings.scenes)
+            if (name.rfind("shapes", 0) == 0 &&
+                (name.size() == 6 || !std::all_of(name.begin() + 6, name.end(), [](unsigned char c) { return std::isdigit(c); })))
+                throw cli::UsageError("--scenes " + name + ": expected shapes followed by a seed, such as shapes1");
+        if (values.count("planners"))
+        {
+            const std::vector<std::string> known = kPlanners;
+            kPlanners = commaList(values["planners"].as<std::string>());
+            for (const std::string &name : kPlanners)
+                if (std::find(known.begin(), known.end(), name) == known.end())
+                    throw cli::UsageError("--planners " + name + ": expected JPS, RRTConnect, KPIECE1, RRT* or BIT*");
+        }
+        if (values.count("jps"))
+            for (const std::string &param : values["jps"].as<std::vector<std::string>>())
+            {
+                const std::size_t equals = param.find('=');
+                if (equals == std::string::npos)
+                    throw cli::UsageError("--jps " + param + ": expected PARAM=VALUE");
+                jpsParams.emplace_back(param.substr(0, equals), param.substr(equals + 1));
+            }
+        settings.queries = bench::atLeast(values, "queries", 1);
+        if (values.count("csv"))
+            settings.csvPath = values["csv"].as<std::string>();
+        if (values.count("png"))
+            settings.pngPath = values["png"].as<std::string>();
+        if (values.count("replot"))
+            settings.replotPath = values["replot"].as<std::string>();
+        return settings;
+    }
+
+    int runBench(const std::vector<std::string> &args)
+    {
+        ompl::RNG::setSeed(1);  // first OMPL call: runs are reproducible
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        Settings settings = parseSettings(args);
+        if (settings.help)
+            return 0;
+        std::vector<std::string> &scenes = settings.scenes;
+        const int queries = settings.queries;
+        const std::string &csvPath = settings.csvPath, &pngPath = settings.pngPath, &replotPath = settings.replotPath;
+
+        std::vector<Run> runs;
+        std::vector<std::string> families;
+        if (!replotPath.empty())
+        {
+            // The table and picture again from a CSV this program wrote, without racing.
+            std::ifstream in(replotPath);
+            std::string line;
+            std::getline(in, line);
+            while (std::getline(in, line))
+            {
+                std::vector<std::string> f;
+                std::stringstream fields(line);
+                for (std::string field; std::getline(fields, field, ',');)
+                    f.push_back(field);
+                f.resize(13);
+                Run run{f[0], f[1], f[3], std::stoi(f[2]), f[4] == "1", std::stod(f[5]), std::stod(f[6]), std::stod(f[7]),
+                        std::stod(f[8]), std::stod(f[9]), f[10], f[11], f[12]};
+                if (std::find(families.begin(), families.end(), run.family) == families.end())
+                    families.push_back(run.family);
+                runs.push_back(run);
+            }
+            scenes.clear();
+        }
+        for (std::size_t s = 0; s < scenes.size(); ++s)
+        {
+            const Scene scene = loadScene(scenes[s]);
+            if (std::find(families.begin(), families.end(), scene.family) == families.end())
+                families.push_back(scene.family);
+            const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s);
+            runs.insert(runs.end(), sceneRuns.begin(), sceneRuns.end());
+        }
+
+        const auto best = bestLengths(runs);
+        std::printf("bench_plan_3d on %s: direct race, medians per family\n\n", bench::machineName().c_str());
+        std::printf("| family | planner | solved | set-up ms | query ms | + simplify ms | length / best | worst |\n");
+        std::printf("|---|---|---|---|---|---|---|---|\n");
+        for (const std::string &family : families)
+            for (const std::string &planner : kPlanners)
+            {
+                std::vector<double> times, ratios, setups, simplify;
+                std::size_t solved = 0, total = 0;
+                std::map<std::string, double> setupPerScene;
+                for (const Run &run : runs)
+                {
+                    if (run.family != family || run.planner != planner)
+                        continue;
+                    ++total;
+                    setupPerScene[run.scene] = run.setupMs;
+                    if (!run.solved)
+                        continue;
+                    ++solved;
+                    times.push_back(run.timeMs);
+                    const double length = planner == "RRTConnect" ? run.simplifiedLength : run.length;
+                    ratios.push_back(length / best.at({run.scene, run.query}));
+                    simplify.push_back(run.simplifyMs);
+                }
+                for (const auto &[name, ms] : setupPerScene)
+                    setups.push_back(ms);
+                std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved, total,
+                            bench::median(setups), bench::median(times),
+                            planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-", bench::median(ratios),
+                            ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
+            }
+        if (!csvPath.empty())
+        {
+            std::ofstream csv(csvPath);
+            csv.precision(12);
+            csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
+            for (const Run &run : runs)
+                csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << ","
+                    << run.setupMs << ","
+                    << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << "," << run.simplifiedLength << ","
+                    << run.expanded << "," << run.refinements << "," << run.cells << "\n";
+        }
+        if (!pngPath.empty())
+            writePng(pngPath, runs, families);
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    ompl::RNG::setSeed(1);  // first OMPL call: runs are reproducible
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    std::vector<std::string> scenes = kScans;
-    for (int s = 1; s <= 5; ++s)
-        scenes.push_back("shapes" + std::to_string(s));
-    int queries = 20;
-    std::string csvPath, pngPath, replotPath;
-    for (int i = 1; i < argc; ++i)
-    {
-        const std::string flag = argv[i];
-        if (i + 1 >= argc)
-        {
-            std::cerr << "usage: bench_plan_3d [--scenes a,b,...] [--queries N] [--csv OUT.csv] [--png OUT.png]\n";
-            return 2;
-        }
-        const std::string value = argv[++i];
-        if (flag == "--scenes")
-        {
-            scenes.clear();
-            std::stringstream list(value);
-            for (std::string name; std::getline(list, name, ',');)
-                scenes.push_back(name);
-        }
-        else if (flag == "--queries" && std::all_of(value.begin(), value.end(), ::isdigit) && !value.empty())
-            queries = std::stoi(value);
-        else if (flag == "--planners")
-        {
-            kPlanners.clear();
-            std::stringstream list(value);
-            for (std::string name; std::getline(list, name, ',');)
-                kPlanners.push_back(name);
-        }
-        else if (flag == "--jps" && value.find('=') != std::string::npos)
-            jpsParams.emplace_back(value.substr(0, value.find('=')), value.substr(value.find('=') + 1));
-        else if (flag == "--csv")
-            csvPath = value;
-        else if (flag == "--png")
-            pngPath = value;
-        else if (flag == "--replot")
-            replotPath = value;
-        else
-        {
-            std::cerr << "bench_plan_3d: bad flag " << flag << " " << value << "\n";
-            return 2;
-        }
-    }
-
-    std::vector<Run> runs;
-    std::vector<std::string> families;
-    if (!replotPath.empty())
-    {
-        // The table and picture again from a CSV this program wrote, without racing.
-        std::ifstream in(replotPath);
-        std::string line;
-        std::getline(in, line);
-        while (std::getline(in, line))
-        {
-            std::vector<std::string> f;
-            std::stringstream fields(line);
-            for (std::string field; std::getline(fields, field, ',');)
-                f.push_back(field);
-            f.resize(13);
-            Run run{f[0], f[1], f[3], std::stoi(f[2]), f[4] == "1", std::stod(f[5]), std::stod(f[6]), std::stod(f[7]),
-                    std::stod(f[8]), std::stod(f[9]), f[10], f[11], f[12]};
-            if (std::find(families.begin(), families.end(), run.family) == families.end())
-                families.push_back(run.family);
-            runs.push_back(run);
-        }
-        scenes.clear();
-    }
-    for (std::size_t s = 0; s < scenes.size(); ++s)
-    {
-        const Scene scene = loadScene(scenes[s]);
-        if (std::find(families.begin(), families.end(), scene.family) == families.end())
-            families.push_back(scene.family);
-        const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s);
-        runs.insert(runs.end(), sceneRuns.begin(), sceneRuns.end());
-    }
-
-    const auto best = bestLengths(runs);
-    std::printf("bench_plan_3d on %s: direct race, medians per family\n\n", bench::machineName().c_str());
-    std::printf("| family | planner | solved | set-up ms | query ms | + simplify ms | length / best | worst |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
-    for (const std::string &family : families)
-        for (const std::string &planner : kPlanners)
-        {
-            std::vector<double> times, ratios, setups, simplify;
-            std::size_t solved = 0, total = 0;
-            std::map<std::string, double> setupPerScene;
-            for (const Run &run : runs)
-            {
-                if (run.family != family || run.planner != planner)
-                    continue;
-                ++total;
-                setupPerScene[run.scene] = run.setupMs;
-                if (!run.solved)
-                    continue;
-                ++solved;
-                times.push_back(run.timeMs);
-                const double length = planner == "RRTConnect" ? run.simplifiedLength : run.length;
-                ratios.push_back(length / best.at({run.scene, run.query}));
-                simplify.push_back(run.simplifyMs);
-            }
-            for (const auto &[name, ms] : setupPerScene)
-                setups.push_back(ms);
-            std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved, total,
-                        bench::median(setups), bench::median(times),
-                        planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-", bench::median(ratios),
-                        ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
-        }
-    if (!csvPath.empty())
-    {
-        std::ofstream csv(csvPath);
-        csv.precision(12);
-        csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
-        for (const Run &run : runs)
-            csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << "," << run.setupMs << ","
-                << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << "," << run.simplifiedLength << ","
-                << run.expanded << "," << run.refinements << "," << run.cells << "\n";
-    }
-    if (!pngPath.empty())
-        writePng(pngPath, runs, families);
-    return 0;
+    return cli::runProgram("bench_plan_3d", argc, argv, runBench);
 }

@@ -21,6 +21,7 @@
 #include <thread>
 
 using namespace aoctomap;
+namespace po = boost::program_options;
 
 namespace
 {
@@ -94,79 +95,78 @@ namespace
             row.octomapMs = octomapBuildMs(scene.cloud, row.leafSize, row.octomapBytesPerPoint);
         return row;
     }
+
+    int runBench(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("data", po::value<std::string>()->default_value(AOCTOMAP_DATA_DIR),
+                              "data directory (the scans in DIR/pointclouds)")(
+            "csv", po::value<std::string>(), "write the table as CSV")(
+            "repeats", po::value<int>()->default_value(5), "builds per scene and depth (medians), 1 or more");
+        po::variables_map values;
+        if (!cli::parseOptions("bench_tree", "[--data DIR] [--csv OUT] [--repeats N]", args, options, values))
+            return 0;
+        const std::string data = values["data"].as<std::string>();
+        const std::string csvPath = values.count("csv") ? values["csv"].as<std::string>() : "";
+        const int repeats = bench::atLeast(values, "repeats", 1);
+
+        std::vector<Scene> scenes;
+        scenes.push_back({"perlin-35k", PerlinMap(PerlinMap::small(1)).samplePoints(), 2});
+        scenes.push_back({"shapes", generateShapesScene(ShapesSceneOptions{}), 3});
+        for (const char *file : {"room_scan1.pcd", "office1.pcd"})
+        {
+            const std::string path = data + "/pointclouds/" + file;
+            if (std::filesystem::exists(path))
+                scenes.push_back({file, readPointCloud(path), 3});
+            else
+                std::cerr << "skipping " << path << " (not found)\n";
+        }
+
+        std::vector<Row> rows;
+        const std::size_t total = scenes.size() * 5 + 1;
+        for (const Scene &scene : scenes)
+            for (int depth = 4; depth <= 8; ++depth)
+            {
+                std::cerr << "\r[" << rows.size() + 1 << "/" << total << "] " << scene.name << " depth " << depth << "   "
+                          << std::flush;
+                rows.push_back(scene.dim == 2 ? measure<2>(scene, depth, repeats, true) : measure<3>(scene, depth, repeats, true));
+            }
+        std::cerr << "\r[" << total << "/" << total << "] perlin-1.2M depth 8        " << std::flush;
+        const Scene big{"perlin-1.2M", PerlinMap(PerlinMapOptions{}).samplePoints(), 2};
+        rows.push_back(measure<2>(big, 8, repeats, true));
+        std::cerr << "\n";
+
+        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+        std::printf("machine: %s; median of %d builds; octomap: OcTree::updateNode(point, true) per point, median of 3; "
+                    "clouds under 2^17 points build on one core either way\n",
+                    bench::machineName().c_str(), repeats);
+        std::printf("| scene | points | depth | leaf (m) | build, 1 core (ms) | Mpts/s | build, %u cores (ms) | octomap (ms) | "
+                    "speedup, 1 core | speedup, %u cores | B/pt | octomap B/pt | fixed map (ms) | adaptive map (ms) | "
+                    "adaptive map, depth - 1 (ms) | partition (ms) |\n",
+                    cores, cores);
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        for (const Row &r : rows)
+            std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.2f | %.1f | %.1fx | %.1fx | %.1f | %.1f | %.3f | %.2f | %.3f | %.2f |\n",
+                        r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3,
+                        r.parallelBuildMs, r.octomapMs, r.octomapMs / r.buildMs, r.octomapMs / r.parallelBuildMs,
+                        r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.adaptiveMs, r.adaptiveFromChildrenMs,
+                        r.partitionMs);
+        if (!csvPath.empty())
+        {
+            std::ofstream csv(csvPath);
+            csv << "scene,points,depth,leaf_size,build_ms,parallel_build_ms,octomap_ms,speedup,parallel_speedup,bytes_per_point,octomap_bytes_per_point,mapping_ms,"
+                   "adaptive_mapping_ms,adaptive_mapping_from_children_ms,partition_ms\n";
+            for (const Row &r : rows)
+                csv << r.scene << ',' << r.points << ',' << r.depth << ',' << r.leafSize << ',' << r.buildMs << ','
+                    << r.parallelBuildMs << ',' << r.octomapMs << ',' << r.octomapMs / r.buildMs << ','
+                    << r.octomapMs / r.parallelBuildMs << ',' << r.bytesPerPoint << ',' << r.octomapBytesPerPoint << ','
+                    << r.mappingMs << ',' << r.adaptiveMs << ',' << r.adaptiveFromChildrenMs << ',' << r.partitionMs << '\n';
+        }
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::string data = AOCTOMAP_DATA_DIR, csvPath;
-    int repeats = 5;
-    for (int i = 1; i + 1 < argc; i += 2)
-    {
-        const std::string flag = argv[i];
-        if (flag == "--data")
-            data = argv[i + 1];
-        else if (flag == "--csv")
-            csvPath = argv[i + 1];
-        else if (flag == "--repeats")
-            repeats = std::max(1, std::atoi(argv[i + 1]));
-        else
-        {
-            std::cerr << "usage: bench_tree [--data DIR] [--csv OUT] [--repeats N]\n";
-            return 2;
-        }
-    }
-
-    std::vector<Scene> scenes;
-    scenes.push_back({"perlin-35k", PerlinMap(PerlinMap::small(1)).samplePoints(), 2});
-    scenes.push_back({"shapes", generateShapesScene(ShapesSceneOptions{}), 3});
-    for (const char *file : {"room_scan1.pcd", "office1.pcd"})
-    {
-        const std::string path = data + "/pointclouds/" + file;
-        if (std::filesystem::exists(path))
-            scenes.push_back({file, readPointCloud(path), 3});
-        else
-            std::cerr << "skipping " << path << " (not found)\n";
-    }
-
-    std::vector<Row> rows;
-    const std::size_t total = scenes.size() * 5 + 1;
-    for (const Scene &scene : scenes)
-        for (int depth = 4; depth <= 8; ++depth)
-        {
-            std::cerr << "\r[" << rows.size() + 1 << "/" << total << "] " << scene.name << " depth " << depth << "   "
-                      << std::flush;
-            rows.push_back(scene.dim == 2 ? measure<2>(scene, depth, repeats, true) : measure<3>(scene, depth, repeats, true));
-        }
-    std::cerr << "\r[" << total << "/" << total << "] perlin-1.2M depth 8        " << std::flush;
-    const Scene big{"perlin-1.2M", PerlinMap(PerlinMapOptions{}).samplePoints(), 2};
-    rows.push_back(measure<2>(big, 8, repeats, true));
-    std::cerr << "\n";
-
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    std::printf("machine: %s; median of %d builds; octomap: OcTree::updateNode(point, true) per point, median of 3; "
-                "clouds under 2^17 points build on one core either way\n",
-                bench::machineName().c_str(), repeats);
-    std::printf("| scene | points | depth | leaf (m) | build, 1 core (ms) | Mpts/s | build, %u cores (ms) | octomap (ms) | "
-                "speedup, 1 core | speedup, %u cores | B/pt | octomap B/pt | fixed map (ms) | adaptive map (ms) | "
-                "adaptive map, depth - 1 (ms) | partition (ms) |\n",
-                cores, cores);
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const Row &r : rows)
-        std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.2f | %.1f | %.1fx | %.1fx | %.1f | %.1f | %.3f | %.2f | %.3f | %.2f |\n",
-                    r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3,
-                    r.parallelBuildMs, r.octomapMs, r.octomapMs / r.buildMs, r.octomapMs / r.parallelBuildMs,
-                    r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.adaptiveMs, r.adaptiveFromChildrenMs,
-                    r.partitionMs);
-    if (!csvPath.empty())
-    {
-        std::ofstream csv(csvPath);
-        csv << "scene,points,depth,leaf_size,build_ms,parallel_build_ms,octomap_ms,speedup,parallel_speedup,bytes_per_point,octomap_bytes_per_point,mapping_ms,"
-               "adaptive_mapping_ms,adaptive_mapping_from_children_ms,partition_ms\n";
-        for (const Row &r : rows)
-            csv << r.scene << ',' << r.points << ',' << r.depth << ',' << r.leafSize << ',' << r.buildMs << ','
-                << r.parallelBuildMs << ',' << r.octomapMs << ',' << r.octomapMs / r.buildMs << ','
-                << r.octomapMs / r.parallelBuildMs << ',' << r.bytesPerPoint << ',' << r.octomapBytesPerPoint << ','
-                << r.mappingMs << ',' << r.adaptiveMs << ',' << r.adaptiveFromChildrenMs << ',' << r.partitionMs << '\n';
-    }
-    return 0;
+    return cli::runProgram("bench_tree", argc, argv, runBench);
 }

@@ -9,11 +9,16 @@
 #include <aoctomap/scenes/perlin_map.h>
 #include <aoctomap/tree/adaptive_tree.h>
 
-#include <cstdlib>
+#include "cli.h"
+
+#include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <string>
+#include <vector>
 
 using namespace aoctomap;
+namespace po = boost::program_options;
 
 namespace
 {
@@ -37,45 +42,45 @@ namespace
         for (const Point3 &p : cloud.points)
             image.blend(offsetX + static_cast<int>(view.px(p.x())), static_cast<int>(view.py(p.y())), {30, 30, 30}, 0.5);
     }
+
+    int run(const std::vector<std::string> &args)
+    {
+        po::options_description flags("options");
+        flags.add_options()("seed", po::value<std::uint64_t>()->default_value(1), "the Perlin map's seed (its small variant)")(
+            "leaf", po::value<double>()->default_value(3.0), "cell edge in metres, > 0")(
+            "out", po::value<std::string>()->default_value("grid_mappings.png"), "the PNG to write");
+        po::variables_map values;
+        if (!cli::parseOptions("grid_mappings", "[--seed S] [--leaf METRES] [--out PNG]", args, flags, values))
+            return 0;
+        const std::uint64_t seed = values["seed"].as<std::uint64_t>();
+        const double leaf = values["leaf"].as<double>();
+        if (!(leaf > 0) || !std::isfinite(leaf))
+            throw cli::UsageError("--leaf " + cli::shortestNumber(leaf) + ": expected a cell edge > 0 in metres");
+        const std::string out = values["out"].as<std::string>();
+
+        PerlinMapOptions options = PerlinMap::small(seed);
+        const PerlinMap map(options);
+        const PointCloud cloud = map.samplePoints();
+        const Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d(options.width, options.height));
+        const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(leaf), box);
+
+        OccupancyGrid<2> fixed = emptyGridOver<2>(tree.domain(), tree.leafSize());
+        mapFixed(tree, 0.0, fixed);
+        OccupancyGrid<2> adaptive = adaptiveGridFor(tree, tree.depth());
+        mapAdaptive(tree, AdaptiveMappingOptions{}, adaptive);
+
+        const WorldView view(map.bounds(), 1000);
+        Image image(2 * view.width() + 10, view.height());
+        drawGrid(image, view, 0, fixed, cloud, {200, 60, 60});
+        drawGrid(image, view, view.width() + 10, adaptive, cloud, {40, 90, 200});
+        image.writePng(out);
+        std::cout << "seed " << seed << ", cell " << tree.leafSize() << " m: fixed grid " << fixed.occupiedCount()
+                  << " occupied cells (left, red), adaptive " << adaptive.occupiedCount() << " (right, blue) -> " << out << "\n";
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::uint64_t seed = 1;
-    double leaf = 3.0;
-    std::string out = "grid_mappings.png";
-    for (int i = 1; i + 1 < argc; i += 2)
-    {
-        const std::string flag = argv[i];
-        if (flag == "--seed")
-            seed = std::strtoull(argv[i + 1], nullptr, 10);
-        else if (flag == "--leaf")
-            leaf = std::atof(argv[i + 1]);
-        else if (flag == "--out")
-            out = argv[i + 1];
-        else
-        {
-            std::cerr << "usage: grid_mappings [--seed S] [--leaf METRES] [--out PNG]\n";
-            return 2;
-        }
-    }
-    PerlinMapOptions options = PerlinMap::small(seed);
-    const PerlinMap map(options);
-    const PointCloud cloud = map.samplePoints();
-    const Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d(options.width, options.height));
-    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(leaf), box);
-
-    OccupancyGrid<2> fixed = emptyGridOver<2>(tree.domain(), tree.leafSize());
-    mapFixed(tree, 0.0, fixed);
-    OccupancyGrid<2> adaptive = adaptiveGridFor(tree, tree.depth());
-    mapAdaptive(tree, AdaptiveMappingOptions{}, adaptive);
-
-    const WorldView view(map.bounds(), 1000);
-    Image image(2 * view.width() + 10, view.height());
-    drawGrid(image, view, 0, fixed, cloud, {200, 60, 60});
-    drawGrid(image, view, view.width() + 10, adaptive, cloud, {40, 90, 200});
-    image.writePng(out);
-    std::cout << "seed " << seed << ", cell " << tree.leafSize() << " m: fixed grid " << fixed.occupiedCount()
-              << " occupied cells (left, red), adaptive " << adaptive.occupiedCount() << " (right, blue) -> " << out << "\n";
-    return 0;
+    return cli::runProgram("grid_mappings", argc, argv, run);
 }

@@ -26,6 +26,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "cli.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -41,6 +43,7 @@
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+namespace po = boost::program_options;
 using namespace aoctomap;
 
 namespace
@@ -54,14 +57,6 @@ namespace
     };
 
     using aoctomap::detail::median;
-
-    std::string argument(int argc, char **argv, const std::string &flag, const std::string &fallback)
-    {
-        for (int i = 1; i + 1 < argc; ++i)
-            if (argv[i] == flag)
-                return argv[i + 1];
-        return fallback;
-    }
 
     /// Benchmark prefixes the planners' names with "geometric_".
     std::string shownName(const std::string &name)
@@ -227,139 +222,186 @@ namespace
         }
         throw std::runtime_error("no free point near the requested start or goal");
     }
+
+    const char *const kUsage = "[--maps N] [--seed0 S] [--shapes K] [--time T] [--runs R] [--corridor C] --out DIR";
+
+    struct Settings
+    {
+        bool help = false;
+        int maps = 0, shapes = 0;
+        std::uint64_t seed0 = 0;
+        unsigned runs = 0;
+        double time = 0;
+        /// JpsPlanner's polish corridor in base cells: by default the whole fine grid, which reaches
+        /// the neck of map 19's shortest route (the library's default corridor of 2 cells leaves
+        /// that map 3.9% longer than RRT*); 0: off, OMPL's simplification then does all.
+        double corridor = INFINITY;
+        std::string out;
+    };
+
+    /// An integer flag of at least `least`, or cli::UsageError naming the flag and the value.
+    int atLeast(const po::variables_map &values, const std::string &flag, int least)
+    {
+        const int value = values[flag].as<int>();
+        if (value < least)
+            throw cli::UsageError("--" + flag + " " + std::to_string(value) + ": expected " + std::to_string(least) + " or more");
+        return value;
+    }
+
+    Settings parseSettings(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("maps", po::value<int>()->default_value(10), "Perlin maps, seeds S..S+N-1, 1 or more")(
+            "seed0", po::value<int>()->default_value(0), "the first Perlin map's seed S, 0 or more")(
+            "shapes", po::value<int>()->default_value(1), "shapes scenes, seeds 1..K; 0 leaves the 3D part out")(
+            "time", po::value<double>()->default_value(1.0), "seconds per planner and run, > 0")(
+            "runs", po::value<int>()->default_value(1), "runs per planner and problem, 1 or more")(
+            "corridor", po::value<double>()->default_value(std::numeric_limits<double>::infinity(), "inf"),
+            "JpsPlanner's polish corridor in base cells, >= 0 (inf: the whole fine grid; 0: off)")(
+            "out", po::value<std::string>()->required(), "directory for the .log files, summary.csv and the PNGs");
+        po::variables_map values;
+        Settings settings;
+        if (!cli::parseOptions("ompl_benchmark_perlin", kUsage, args, options, values))
+        {
+            settings.help = true;
+            return settings;
+        }
+        settings.maps = atLeast(values, "maps", 1);
+        settings.seed0 = static_cast<std::uint64_t>(atLeast(values, "seed0", 0));
+        settings.shapes = atLeast(values, "shapes", 0);
+        settings.time = values["time"].as<double>();
+        if (!(settings.time > 0) || !std::isfinite(settings.time))
+            throw cli::UsageError("--time " + std::to_string(settings.time) + ": expected a number of seconds > 0");
+        settings.runs = static_cast<unsigned>(atLeast(values, "runs", 1));
+        settings.corridor = values["corridor"].as<double>();
+        if (!(settings.corridor >= 0))
+            throw cli::UsageError("--corridor " + std::to_string(settings.corridor) + ": expected a number >= 0 or inf");
+        settings.out = values["out"].as<std::string>();
+        return settings;
+    }
+
+    /// The Perlin maps of seeds seed0 .. seed0 + maps - 1: their table, the length race and the
+    /// chart. Opens the summary CSV (after the runs) and writes the maps' rows to it.
+    void benchmarkPerlinMaps(const Settings &settings, const ompl::tools::Benchmark::Request &request, std::ofstream &csv)
+    {
+        const int maps = settings.maps;
+        const std::uint64_t seed0 = settings.seed0;
+        const double corridor = settings.corridor;
+        const std::string &out = settings.out;
+        std::vector<std::string> names;
+        std::map<std::string, Tally> tallies;
+        // Per map, the first run's length of each planner that solved it: the length race.
+        std::vector<std::map<std::string, double>> mapLengths(static_cast<std::size_t>(maps));
+        for (int m = 0; m < maps; ++m)
+        {
+            PerlinMapOptions options;
+            options.seed = seed0 + static_cast<std::uint64_t>(m);
+            const PerlinMap map(options);
+            Problem<2> problem;
+            problem.name = "perlin_" + std::to_string(options.seed);
+            problem.bounds = Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
+            problem.tree = std::make_shared<const AdaptiveTree<2>>(map.samplePoints(), TreeResolution::leafSize(kCell / 8), problem.bounds);
+            problem.start = map.start().head<2>();
+            problem.goal = map.goal().head<2>();
+            // 1.5 m cells, partition down to 3/16 m. With the 3 m cells of `aoctomap experiment` the
+            // coarse grid closes necks of the shortest route on 5 of these 17 maps, and the path
+            // found instead is 5-48% longer; at 1.5 m, 1 map.
+            problem.jpsBaseDepth = problem.tree->depth() - 2;
+            problem.projectionDepth = problem.tree->depth() - 3;
+            tally(benchmarkProblem(problem, corridor, static_cast<std::size_t>(m), request, out), names, tallies,
+                  mapLengths[static_cast<std::size_t>(m)]);
+            std::cerr << "\rmaps " << m + 1 << "/" << maps << std::flush;
+        }
+        std::cerr << "\n";
+        csv.open(std::filesystem::path(out) / "summary.csv");
+        csv << "scene,planner,runs,solved,median_time_s,median_length_m\n";
+        report("perlin", names, tallies, csv);
+        // JPS against the better of RRT* and BIT* after the full time, map by map.
+        std::vector<double> ratios;
+        int within = 0, worstMap = -1;
+        double worst = 0;
+        for (std::size_t m = 0; m < mapLengths.size(); ++m)
+        {
+            const auto &lengths = mapLengths[m];
+            const auto jps = lengths.find("JPS"), rrt = lengths.find("RRTstar"), bit = lengths.find("kBITstar");
+            if (jps == lengths.end() || (rrt == lengths.end() && bit == lengths.end()))
+                continue;
+            const double best = std::min(rrt == lengths.end() ? INFINITY : rrt->second, bit == lengths.end() ? INFINITY : bit->second);
+            ratios.push_back(jps->second / best);
+            within += ratios.back() <= 1.025;
+            if (ratios.back() > worst)
+            {
+                worst = ratios.back();
+                worstMap = static_cast<int>(seed0 + m);
+            }
+        }
+        if (!ratios.empty())
+            std::printf("JPS length within 2.5%% of the better of RRT* and BIT* on %d of %zu maps; ratio median %.3f, worst %.3f "
+                        "(seed %d)\n",
+                        within, ratios.size(), median(ratios), worst, worstMap);
+        writeChart((std::filesystem::path(out) / "summary.png").string(), "Perlin maps: " + std::to_string(maps), names, tallies);
+    }
+
+    /// The shapes scenes of seeds 1..shapes: their table (its rows appended to the CSV) and chart.
+    void benchmarkShapesScenes(const Settings &settings, const ompl::tools::Benchmark::Request &request, std::ofstream &csv)
+    {
+        const int shapes = settings.shapes;
+        const double corridor = settings.corridor;
+        const std::string &out = settings.out;
+        // The 3D part: the shapes scene (arches, helices, cylinders, cuboids over 40 x 40 x 10 m), from
+        // near one floor corner to near the opposite one at 1.5 m.
+        std::vector<std::string> names3;
+        std::map<std::string, Tally> tallies3;
+        for (int k = 0; k < shapes; ++k)
+        {
+            ShapesSceneOptions options;
+            options.seed = static_cast<std::uint64_t>(k + 1);
+            Problem<3> problem;
+            problem.name = "shapes_" + std::to_string(options.seed);
+            problem.bounds = Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(options.width, options.depth, options.height));
+            problem.tree =
+                std::make_shared<const AdaptiveTree<3>>(generateShapesScene(options), TreeResolution::leafSize(0.25), problem.bounds);
+            problem.start = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(2, 2, 1.5), 0.25);
+            problem.goal = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(options.width - 2, options.depth - 2, 1.5), 0.25);
+            // 1 m cells, partition and polish down to the 0.25 m leaves.
+            problem.jpsBaseDepth = problem.tree->depth() - 2;
+            problem.jpsRefinements = 2;
+            problem.projectionDepth = problem.tree->depth() - 2;
+            std::map<std::string, double> lengths;
+            tally(benchmarkProblem(problem, corridor, static_cast<std::size_t>(k), request, out), names3, tallies3, lengths);
+            std::cerr << "\rshapes scenes " << k + 1 << "/" << shapes << std::flush;
+        }
+        if (shapes > 0)
+        {
+            std::cerr << "\n";
+            std::cout << "\nshapes scene (3D), " << shapes << " scene(s):\n";
+            report("shapes", names3, tallies3, csv);
+            writeChart((std::filesystem::path(out) / "summary_shapes.png").string(), "Shapes scenes (3D): " + std::to_string(shapes),
+                       names3, tallies3);
+        }
+    }
+
+    int runDemo(const std::vector<std::string> &args)
+    {
+        ompl::RNG::setSeed(1);  // first OMPL call: reproducible sampling planners
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        const Settings settings = parseSettings(args);
+        if (settings.help)
+            return 0;
+        std::filesystem::create_directories(settings.out);
+        // No progress sampling (an update period longer than the run): OMPL 1.5 samples BIT*'s vertex
+        // count from another thread without a lock, which crashes now and then in its
+        // nearest-neighbour structure. Final results are unaffected.
+        const ompl::tools::Benchmark::Request request(settings.time, 4096.0, settings.runs, 10.0 * settings.time + 60.0, false,
+                                                      false, true);
+        std::ofstream csv;
+        benchmarkPerlinMaps(settings, request, csv);
+        benchmarkShapesScenes(settings, request, csv);
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    ompl::RNG::setSeed(1);  // first OMPL call: reproducible sampling planners
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const char *usage = "usage: ompl_benchmark_perlin [--maps N >= 1] [--seed0 S] [--shapes K >= 0] [--time T > 0] "
-                        "[--runs R >= 1] [--corridor C >= 0 | inf] --out DIR\n";
-    // A flag's value as a number: a bad one ends the program with exit 2, naming flag and value.
-    const auto number = [&](const char *flag, const char *fallback) {
-        const std::string text = argument(argc, argv, flag, fallback);
-        std::size_t used = 0;
-        double value = std::nan("");
-        try
-        {
-            value = std::stod(text, &used);
-        }
-        catch (const std::logic_error &)  // not a number, or out of range
-        {
-            used = 0;
-        }
-        if (used != text.size() || used == 0)
-        {
-            std::cerr << "ompl_benchmark_perlin: " << flag << " needs a number, not '" << text << "'\n" << usage;
-            std::exit(2);
-        }
-        return value;
-    };
-    const double mapsArg = number("--maps", "10"), seedArg = number("--seed0", "0"), shapesArg = number("--shapes", "1"),
-                 time = number("--time", "1.0"), runsArg = number("--runs", "1");
-    // JpsPlanner's polish corridor in base cells: by default the whole fine grid, which reaches the
-    // neck of map 19's shortest route (the library's default corridor of 2 cells leaves that map
-    // 3.9% longer than RRT*); 0: off, OMPL's simplification then does all.
-    const double corridor = number("--corridor", "inf");
-    const std::string out = argument(argc, argv, "--out", "");
-    const auto count = [](double v, double least) { return v >= least && v == std::floor(v) && v < 1e9; };
-    if (out.empty() || !count(mapsArg, 1) || !count(seedArg, 0) || !count(shapesArg, 0) || !(time > 0) || !count(runsArg, 1) ||
-        !(corridor >= 0))
-    {
-        std::cerr << usage;
-        return 2;
-    }
-    const int maps = static_cast<int>(mapsArg), shapes = static_cast<int>(shapesArg);
-    const auto seed0 = static_cast<std::uint64_t>(seedArg);
-    const auto runs = static_cast<unsigned>(runsArg);
-    std::filesystem::create_directories(out);
-    // No progress sampling (an update period longer than the run): OMPL 1.5 samples BIT*'s vertex
-    // count from another thread without a lock, which crashes now and then in its
-    // nearest-neighbour structure. Final results are unaffected.
-    const ompl::tools::Benchmark::Request request(time, 4096.0, runs, 10.0 * time + 60.0, false, false, true);
-
-    std::vector<std::string> names;
-    std::map<std::string, Tally> tallies;
-    // Per map, the first run's length of each planner that solved it: the length race.
-    std::vector<std::map<std::string, double>> mapLengths(static_cast<std::size_t>(maps));
-    for (int m = 0; m < maps; ++m)
-    {
-        PerlinMapOptions options;
-        options.seed = seed0 + static_cast<std::uint64_t>(m);
-        const PerlinMap map(options);
-        Problem<2> problem;
-        problem.name = "perlin_" + std::to_string(options.seed);
-        problem.bounds = Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
-        problem.tree = std::make_shared<const AdaptiveTree<2>>(map.samplePoints(), TreeResolution::leafSize(kCell / 8), problem.bounds);
-        problem.start = map.start().head<2>();
-        problem.goal = map.goal().head<2>();
-        // 1.5 m cells, partition down to 3/16 m. With the 3 m cells of `aoctomap experiment` the
-        // coarse grid closes necks of the shortest route on 5 of these 17 maps, and the path
-        // found instead is 5-48% longer; at 1.5 m, 1 map.
-        problem.jpsBaseDepth = problem.tree->depth() - 2;
-        problem.projectionDepth = problem.tree->depth() - 3;
-        tally(benchmarkProblem(problem, corridor, static_cast<std::size_t>(m), request, out), names, tallies,
-              mapLengths[static_cast<std::size_t>(m)]);
-        std::cerr << "\rmaps " << m + 1 << "/" << maps << std::flush;
-    }
-    std::cerr << "\n";
-    std::ofstream csv(std::filesystem::path(out) / "summary.csv");
-    csv << "scene,planner,runs,solved,median_time_s,median_length_m\n";
-    report("perlin", names, tallies, csv);
-    // JPS against the better of RRT* and BIT* after the full time, map by map.
-    std::vector<double> ratios;
-    int within = 0, worstMap = -1;
-    double worst = 0;
-    for (std::size_t m = 0; m < mapLengths.size(); ++m)
-    {
-        const auto &lengths = mapLengths[m];
-        const auto jps = lengths.find("JPS"), rrt = lengths.find("RRTstar"), bit = lengths.find("kBITstar");
-        if (jps == lengths.end() || (rrt == lengths.end() && bit == lengths.end()))
-            continue;
-        const double best = std::min(rrt == lengths.end() ? INFINITY : rrt->second, bit == lengths.end() ? INFINITY : bit->second);
-        ratios.push_back(jps->second / best);
-        within += ratios.back() <= 1.025;
-        if (ratios.back() > worst)
-        {
-            worst = ratios.back();
-            worstMap = static_cast<int>(seed0 + m);
-        }
-    }
-    if (!ratios.empty())
-        std::printf("JPS length within 2.5%% of the better of RRT* and BIT* on %d of %zu maps; ratio median %.3f, worst %.3f "
-                    "(seed %d)\n",
-                    within, ratios.size(), median(ratios), worst, worstMap);
-    writeChart((std::filesystem::path(out) / "summary.png").string(), "Perlin maps: " + std::to_string(maps), names, tallies);
-
-    // The 3D part: the shapes scene (arches, helices, cylinders, cuboids over 40 x 40 x 10 m), from
-    // near one floor corner to near the opposite one at 1.5 m.
-    std::vector<std::string> names3;
-    std::map<std::string, Tally> tallies3;
-    for (int k = 0; k < shapes; ++k)
-    {
-        ShapesSceneOptions options;
-        options.seed = static_cast<std::uint64_t>(k + 1);
-        Problem<3> problem;
-        problem.name = "shapes_" + std::to_string(options.seed);
-        problem.bounds = Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(options.width, options.depth, options.height));
-        problem.tree = std::make_shared<const AdaptiveTree<3>>(generateShapesScene(options), TreeResolution::leafSize(0.25), problem.bounds);
-        problem.start = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(2, 2, 1.5), 0.25);
-        problem.goal = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(options.width - 2, options.depth - 2, 1.5), 0.25);
-        // 1 m cells, partition and polish down to the 0.25 m leaves.
-        problem.jpsBaseDepth = problem.tree->depth() - 2;
-        problem.jpsRefinements = 2;
-        problem.projectionDepth = problem.tree->depth() - 2;
-        std::map<std::string, double> lengths;
-        tally(benchmarkProblem(problem, corridor, static_cast<std::size_t>(k), request, out), names3, tallies3, lengths);
-        std::cerr << "\rshapes scenes " << k + 1 << "/" << shapes << std::flush;
-    }
-    if (shapes > 0)
-    {
-        std::cerr << "\n";
-        std::cout << "\nshapes scene (3D), " << shapes << " scene(s):\n";
-        report("shapes", names3, tallies3, csv);
-        writeChart((std::filesystem::path(out) / "summary_shapes.png").string(), "Shapes scenes (3D): " + std::to_string(shapes),
-                   names3, tallies3);
-    }
-    return 0;
+    return cli::runProgram("ompl_benchmark_perlin", argc, argv, runDemo);
 }

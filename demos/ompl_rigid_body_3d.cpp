@@ -22,62 +22,49 @@
 
 #include <Eigen/Geometry>
 
+#include "cli.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <sstream>
-#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace aoctomap;
+namespace po = boost::program_options;
 using ompl_bridge::RigidBody;
 using ompl_bridge::RigidBodyMotionValidator;
 using ompl_bridge::RigidBodyValidityChecker;
 
 namespace
 {
-    const char *const kUsage =
-        "usage: ompl_rigid_body_3d [--cloud FILE] [--start x,y,z] [--goal x,y,z] [--box sx,sy,sz] [--leaf L] [--time T] "
-        "[--seed S] [--out DIR]";
-
-    struct UsageError : std::runtime_error
-    {
-        using std::runtime_error::runtime_error;
-    };
-
     /// "1.5,-2,0.25" -> (1.5, -2, 0.25).
-    Eigen::Vector3d triple(const std::string &flag, const std::string &text)
+    Eigen::Vector3d triple(const po::variables_map &values, const std::string &flag)
     {
+        const std::string text = values[flag].as<std::string>();
         std::istringstream in(text);
         Eigen::Vector3d v;
         char comma1 = 0, comma2 = 0;
         if (!(in >> v.x() >> comma1 >> v.y() >> comma2 >> v.z()) || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof() ||
             !v.allFinite())
-            throw UsageError(flag + " wants three numbers x,y,z, not '" + text + "'");
+            throw cli::UsageError("--" + flag + " " + text + ": expected three numbers x,y,z");
         return v;
     }
 
-    double number(const std::string &flag, const std::string &text)
+    /// A flag's value, cli::UsageError unless it is a finite number > 0.
+    double positive(const po::variables_map &values, const std::string &flag)
     {
-        std::size_t used = 0;
-        double value = 0;
-        try
-        {
-            value = std::stod(text, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (used != text.size() || !std::isfinite(value))
-            throw UsageError(flag + " wants a number, not '" + text + "'");
+        const double value = values[flag].as<double>();
+        if (!(value > 0) || !std::isfinite(value))
+            throw cli::UsageError("--" + flag + " " + cli::shortestNumber(value) + ": expected a number > 0");
         return value;
     }
 
@@ -169,23 +156,20 @@ namespace
         image.writePng(path);
     }
 
-    int run(const std::map<std::string, std::string> &options)
+    int run(const po::variables_map &values)
     {
-        const auto option = [&](const std::string &flag, const std::string &fallback)
-        {
-            const auto it = options.find(flag);
-            return it == options.end() ? fallback : it->second;
-        };
         // The first OMPL call of the program, or runs are not reproducible.
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(number("--seed", option("--seed", "1"))));
+        ompl::RNG::setSeed(values["seed"].as<std::uint32_t>());
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const std::string cloudPath = option("--cloud", std::string(AOCTOMAP_DATA_DIR) + "/pointclouds/room_scan1.pcd");
-        const Eigen::Vector3d startAt = triple("--start", option("--start", "-0.6,1.4,-0.5"));
-        const Eigen::Vector3d goalAt = triple("--goal", option("--goal", "0.5,-3,-0.3"));
-        const Eigen::Vector3d box = triple("--box", option("--box", "0.8,0.5,0.4"));
-        const double leaf = number("--leaf", option("--leaf", "0.1"));
-        const double time = number("--time", option("--time", "10"));
-        const std::string out = option("--out", ".");
+        const std::string cloudPath = values["cloud"].as<std::string>();
+        const Eigen::Vector3d startAt = triple(values, "start");
+        const Eigen::Vector3d goalAt = triple(values, "goal");
+        const Eigen::Vector3d box = triple(values, "box");
+        if (!(box.minCoeff() > 0))
+            throw cli::UsageError("--box " + values["box"].as<std::string>() + ": expected three sides > 0");
+        const double leaf = positive(values, "leaf");
+        const double time = positive(values, "time");
+        const std::string out = values["out"].as<std::string>();
 
         const auto begin = std::chrono::steady_clock::now();
         const PointCloud cloud = readPointCloud(cloudPath);
@@ -267,40 +251,30 @@ namespace
                   << "/" << dense.getStateCount() << " interpolated; wrote " << out << "/ompl_rigid_body_3d{_path.csv,.png}\n";
         return allValid ? 0 : 1;
     }
+
+    int parseAndRun(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("cloud", po::value<std::string>()->default_value(AOCTOMAP_DATA_DIR "/pointclouds/room_scan1.pcd"),
+                              "the scan (.xyz .ply .pcd .bt ...)")(
+            "start", po::value<std::string>()->default_value("-0.6,1.4,-0.5"), "the box's start centre x,y,z")(
+            "goal", po::value<std::string>()->default_value("0.5,-3,-0.3"), "the box's goal centre x,y,z")(
+            "box", po::value<std::string>()->default_value("0.8,0.5,0.4"), "the box's sides sx,sy,sz in metres")(
+            "leaf", po::value<double>()->default_value(0.1, "0.1"), "the tree's leaf edge in metres, > 0")(
+            "time", po::value<double>()->default_value(10), "seconds for RRTConnect, and again for simplifying, > 0")(
+            "seed", po::value<std::uint32_t>()->default_value(1), "OMPL's random seed")(
+            "out", po::value<std::string>()->default_value("."), "where ompl_rigid_body_3d_path.csv and ompl_rigid_body_3d.png go");
+        po::variables_map values;
+        if (!cli::parseOptions("ompl_rigid_body_3d",
+                               "[--cloud FILE] [--start x,y,z] [--goal x,y,z] [--box sx,sy,sz] [--leaf L] [--time T] [--seed S] "
+                               "[--out DIR]",
+                               args, options, values))
+            return 0;
+        return run(values);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::map<std::string, std::string> options;
-    for (int i = 1; i < argc; ++i)
-    {
-        const std::string flag = argv[i];
-        if (flag == "--help" || flag == "-h")
-        {
-            std::cout << kUsage << "\n";
-            return 0;
-        }
-        static const char *const known[] = {"--cloud", "--start", "--goal", "--box", "--leaf", "--time", "--seed", "--out"};
-        const bool isKnown = std::find(std::begin(known), std::end(known), flag) != std::end(known);
-        if (!isKnown || i + 1 >= argc)
-        {
-            std::cerr << (isKnown ? "missing value of " : "unknown option ") << flag << "\n" << kUsage << "\n";
-            return 2;
-        }
-        options[flag] = argv[++i];
-    }
-    try
-    {
-        return run(options);
-    }
-    catch (const UsageError &e)
-    {
-        std::cerr << e.what() << "\n" << kUsage << "\n";
-        return 2;
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "error: " << e.what() << "\n";
-        return 1;
-    }
+    return cli::runProgram("ompl_rigid_body_3d", argc, argv, parseAndRun);
 }

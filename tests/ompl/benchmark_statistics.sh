@@ -11,13 +11,13 @@ mkdir -p "$dir"
 for args in "--maps x" "--maps 0" "--time 1s" "--corridor -1" "--runs 1.5"; do
   status=0
   "$bench" $args --out "$dir" > /dev/null 2> "$dir/bad.txt" || status=$?
-  if [ "$status" != 2 ] || ! grep -q "usage" "$dir/bad.txt"; then
-    echo "ompl_benchmark_perlin $args: exit $status, expected 2 with the usage" >&2
+  if [ "$status" != 2 ] || ! grep -q -- "--help" "$dir/bad.txt"; then
+    echo "ompl_benchmark_perlin $args: exit $status, expected 2 with the --help hint" >&2
     exit 1
   fi
 done
 "$bench" --maps x --out "$dir" > /dev/null 2> "$dir/bad.txt" || true
-if ! grep -q -- "--maps needs a number, not 'x'" "$dir/bad.txt"; then
+if ! grep -q -- "('x') for option '--maps' is invalid" "$dir/bad.txt"; then
   echo "ompl_benchmark_perlin --maps x: the message does not name the flag and value" >&2
   exit 1
 fi
