@@ -35,13 +35,13 @@ namespace aoctomap
         if (grid.dims() != expected.dims() || grid.cellSize() != expected.cellSize() || grid.origin() != expected.origin())
             throw InvalidArgument("mapAdaptive needs the grid of adaptiveGridFor(tree, " + std::to_string(depth) + ")");
 
-        std::vector<detail::RuleCell<D>> marks;
-        std::vector<detail::RuleBox<D>> grown;
+        std::vector<grid_detail::RuleCell<D>> marks;
+        std::vector<grid_detail::RuleBox<D>> grown;
         for (std::size_t i = 0; i < tree.nodes().size(); ++i)
             if (tree.nodes()[i].depth == depth)
             {
                 marks.clear();
-                detail::adaptiveRuleMarks<D>(tree, static_cast<NodeIndex>(i), depth, options.ratio, options.inflation, marks, &grown);
+                grid_detail::adaptiveRuleMarks<D>(tree, static_cast<NodeIndex>(i), depth, options.ratio, options.inflation, marks, &grown);
                 for (const auto &cell : marks)
                     grid.setOccupied(cell);
             }

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <utility>
 
-namespace aoctomap::detail
+namespace aoctomap::grid_detail
 {
     namespace
     {
@@ -326,4 +326,4 @@ namespace aoctomap::detail
                                     std::vector<RuleCell<2>> &, std::vector<RuleBox<2>> *);
     template void fixedRuleMarks<3>(const AdaptiveTree<3> &, AdaptiveTree<3>::NodeIndex, int, double,
                                     std::vector<RuleCell<3>> &, std::vector<RuleBox<3>> *);
-}  // namespace aoctomap::detail
+}  // namespace aoctomap::grid_detail

@@ -13,7 +13,7 @@
 #include <array>
 #include <vector>
 
-namespace aoctomap::detail
+namespace aoctomap::grid_detail
 {
     template <int D>
     using RuleCell = std::array<int, D>;
@@ -71,4 +71,4 @@ namespace aoctomap::detail
         };
         forEachNodeAt<D>(tree, node, AdaptiveTree<D>::kMaxDepth + 1, leafPoints, leafPoints);
     }
-}  // namespace aoctomap::detail
+}  // namespace aoctomap::grid_detail

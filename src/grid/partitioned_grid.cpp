@@ -73,9 +73,9 @@ namespace aoctomap
     void PartitionedGrid<D>::applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const
     {
         if (options_.mapping == GridMapping::Adaptive)
-            detail::adaptiveRuleMarks<D>(*tree_, unit.node, unit.depth, options_.ratio, *options_.inflation, marks, grown);
+            grid_detail::adaptiveRuleMarks<D>(*tree_, unit.node, unit.depth, options_.ratio, *options_.inflation, marks, grown);
         else
-            detail::fixedRuleMarks<D>(*tree_, unit.node, unit.depth, *options_.inflation, marks, grown);
+            grid_detail::fixedRuleMarks<D>(*tree_, unit.node, unit.depth, *options_.inflation, marks, grown);
     }
 
     template <int D>

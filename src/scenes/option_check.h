@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-namespace aoctomap::scene_detail
+namespace aoctomap::scenes_detail
 {
     inline std::string str(double v)
     {
@@ -23,4 +23,4 @@ namespace aoctomap::scene_detail
             throw InvalidArgument(std::string(owner) + "::" + name + " = " + value + " is out of range: expected " +
                                   expected);
     }
-}  // namespace aoctomap::scene_detail
+}  // namespace aoctomap::scenes_detail

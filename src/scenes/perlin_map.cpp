@@ -59,11 +59,11 @@ namespace aoctomap
             return kGradX[hash & 15] * dx + kGradY[hash & 15] * dy;
         }
 
-        using scene_detail::str;
+        using scenes_detail::str;
 
         void check(bool ok, const std::string &name, const std::string &value, const std::string &expected)
         {
-            scene_detail::checkOption(ok, "PerlinMapOptions", name, value, expected);
+            scenes_detail::checkOption(ok, "PerlinMapOptions", name, value, expected);
         }
 
         void validate(const PerlinMapOptions &o)

@@ -31,11 +31,11 @@ namespace aoctomap
         constexpr int kMaxShapesPerKind = 1000;
         constexpr double kMaxPoints = 2e8;
 
-        using scene_detail::str;
+        using scenes_detail::str;
 
         void check(bool ok, const std::string &name, const std::string &value, const std::string &expected)
         {
-            scene_detail::checkOption(ok, "ShapesSceneOptions", name, value, expected);
+            scenes_detail::checkOption(ok, "ShapesSceneOptions", name, value, expected);
         }
 
         void validate(const ShapesSceneOptions &o)
