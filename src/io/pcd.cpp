@@ -71,17 +71,22 @@ namespace aoctomap
             }
         }
 
-        PcdHeader parseHeader(std::string_view bytes, const std::string &name)
+        /// The header's lines as read, before their fields are checked against each other.
+        struct HeaderLines
         {
-            io_detail::LineScanner lines(bytes, name);
-            std::vector<std::string_view> words;
-            std::string_view line;
-            PcdHeader header;
             std::optional<std::uint64_t> declaredPoints;
-            std::size_t sizeLine = 0, typeLine = 0, countLine = 0;
+            std::size_t sizeLine = 0, typeLine = 0, countLine = 0, dataLine = 0;
             std::vector<std::string> sizeWords, typeWords, countWords;
             bool haveWidth = false, haveHeight = false, haveFields = false;
+        };
 
+        /// Reads the keyword lines up to and including DATA into header (field names, WIDTH,
+        /// HEIGHT, DATA) and lines (the rest, checked later).
+        HeaderLines readKeywordLines(io_detail::LineScanner &lines, PcdHeader &header)
+        {
+            HeaderLines read;
+            std::vector<std::string_view> words;
+            std::string_view line;
             auto parseCount = [&](std::string_view word, const char *key) {
                 std::int64_t value;
                 if (!io_detail::parseInt(word, value) || value < 0)
@@ -109,12 +114,12 @@ namespace aoctomap
                     header.fields.clear();
                     for (std::size_t i = 1; i < words.size(); ++i)
                         header.fields.push_back(PcdField{std::string(words[i])});
-                    haveFields = true;
+                    read.haveFields = true;
                 }
                 else if (key == "SIZE" || key == "TYPE" || key == "COUNT")
                 {
-                    std::vector<std::string> &target = key == "SIZE" ? sizeWords : key == "TYPE" ? typeWords : countWords;
-                    (key == "SIZE" ? sizeLine : key == "TYPE" ? typeLine : countLine) = lines.lineNumber();
+                    std::vector<std::string> &target = key == "SIZE" ? read.sizeWords : key == "TYPE" ? read.typeWords : read.countWords;
+                    (key == "SIZE" ? read.sizeLine : key == "TYPE" ? read.typeLine : read.countLine) = lines.lineNumber();
                     target.assign(words.begin() + 1, words.end());
                 }
                 else if (key == "WIDTH")
@@ -122,20 +127,20 @@ namespace aoctomap
                     if (words.size() != 2)
                         lines.fail("expected 'WIDTH <n>'");
                     header.width = parseCount(words[1], "WIDTH");
-                    haveWidth = true;
+                    read.haveWidth = true;
                 }
                 else if (key == "HEIGHT")
                 {
                     if (words.size() != 2)
                         lines.fail("expected 'HEIGHT <n>'");
                     header.height = parseCount(words[1], "HEIGHT");
-                    haveHeight = true;
+                    read.haveHeight = true;
                 }
                 else if (key == "POINTS")
                 {
                     if (words.size() != 2)
                         lines.fail("expected 'POINTS <n>'");
-                    declaredPoints = parseCount(words[1], "POINTS");
+                    read.declaredPoints = parseCount(words[1], "POINTS");
                 }
                 else if (key == "VIEWPOINT")
                 {
@@ -155,77 +160,90 @@ namespace aoctomap
                     else
                         lines.fail("unknown DATA kind " + io_detail::quote(words[1]) +
                                    ", expected ascii, binary or binary_compressed");
-                    break;
+                    read.dataLine = lines.lineNumber();
+                    return read;
                 }
                 else
                     lines.fail("unknown header keyword " + io_detail::quote(key));
             }
-            const std::size_t dataLine = lines.lineNumber();
-            if (!haveFields)
-                lines.fail("no FIELDS line before DATA");
-            if (!haveWidth || !haveHeight)
-                lines.fail("WIDTH and HEIGHT must both appear before DATA");
+        }
+
+        /// Each field's size, type, count and offset from the SIZE, TYPE and COUNT lines.
+        void describeFields(const HeaderLines &read, PcdHeader &header, const std::string &name)
+        {
             const std::size_t n = header.fields.size();
             auto checkLength = [&](const std::vector<std::string> &list, std::size_t where, const char *key) {
                 if (list.size() != n)
-                    throw ParseError(name, ParseError::Unit::Line, where ? where : dataLine,
+                    throw ParseError(name, ParseError::Unit::Line, where ? where : read.dataLine,
                                      std::string(key) + " has " + std::to_string(list.size()) + " entries, FIELDS has " +
                                          std::to_string(n));
             };
-            checkLength(sizeWords, sizeLine, "SIZE");
-            checkLength(typeWords, typeLine, "TYPE");
-            if (!countWords.empty())
-                checkLength(countWords, countLine, "COUNT");
+            checkLength(read.sizeWords, read.sizeLine, "SIZE");
+            checkLength(read.typeWords, read.typeLine, "TYPE");
+            if (!read.countWords.empty())
+                checkLength(read.countWords, read.countLine, "COUNT");
             for (std::size_t i = 0; i < n; ++i)
             {
                 PcdField &field = header.fields[i];
                 std::int64_t value;
-                if (!io_detail::parseInt(sizeWords[i], value) || value <= 0)
-                    throw ParseError(name, ParseError::Unit::Line, sizeLine,
+                if (!io_detail::parseInt(read.sizeWords[i], value) || value <= 0)
+                    throw ParseError(name, ParseError::Unit::Line, read.sizeLine,
                                      "SIZE of field '" + field.name + "': expected 1, 2, 4 or 8, found " +
-                                         io_detail::quote(sizeWords[i]));
+                                         io_detail::quote(read.sizeWords[i]));
                 field.size = static_cast<std::size_t>(value);
-                if (typeWords[i].size() != 1)
-                    throw ParseError(name, ParseError::Unit::Line, typeLine,
+                if (read.typeWords[i].size() != 1)
+                    throw ParseError(name, ParseError::Unit::Line, read.typeLine,
                                      "TYPE of field '" + field.name + "': expected F, I or U, found " +
-                                         io_detail::quote(typeWords[i]));
-                field.type = typeWords[i][0];
+                                         io_detail::quote(read.typeWords[i]));
+                field.type = read.typeWords[i][0];
                 const auto scalar = pcdScalarType(field.type, field.size);
                 if (!scalar)
-                    throw ParseError(name, ParseError::Unit::Line, typeLine,
-                                     "field '" + field.name + "' has TYPE " + typeWords[i] + " with SIZE " +
-                                         sizeWords[i] + ", expected F 4/8, I or U 1/2/4/8");
+                    throw ParseError(name, ParseError::Unit::Line, read.typeLine,
+                                     "field '" + field.name + "' has TYPE " + read.typeWords[i] + " with SIZE " +
+                                         read.sizeWords[i] + ", expected F 4/8, I or U 1/2/4/8");
                 field.scalar = *scalar;
-                if (!countWords.empty())
+                if (!read.countWords.empty())
                 {
-                    if (!io_detail::parseInt(countWords[i], value) || value <= 0 || value > (1 << 20))
-                        throw ParseError(name, ParseError::Unit::Line, countLine,
+                    if (!io_detail::parseInt(read.countWords[i], value) || value <= 0 || value > (1 << 20))
+                        throw ParseError(name, ParseError::Unit::Line, read.countLine,
                                          "COUNT of field '" + field.name + "': expected an integer in 1..2^20, found " +
-                                             io_detail::quote(countWords[i]));
+                                             io_detail::quote(read.countWords[i]));
                     field.count = static_cast<std::size_t>(value);
                 }
                 field.offset = header.recordSize;
                 header.recordSize += field.size * field.count;
             }
+        }
+
+        PcdHeader parseHeader(std::string_view bytes, const std::string &name)
+        {
+            io_detail::LineScanner lines(bytes, name);
+            PcdHeader header;
+            const HeaderLines read = readKeywordLines(lines, header);
+            if (!read.haveFields)
+                lines.fail("no FIELDS line before DATA");
+            if (!read.haveWidth || !read.haveHeight)
+                lines.fail("WIDTH and HEIGHT must both appear before DATA");
+            describeFields(read, header, name);
             const char *axes[3] = {"x", "y", "z"};
             for (int axis = 0; axis < 3; ++axis)
             {
                 std::size_t i = 0;
-                while (i < n && header.fields[i].name != axes[axis])
+                while (i < header.fields.size() && header.fields[i].name != axes[axis])
                     ++i;
-                if (i == n)
-                    throw ParseError(name, ParseError::Unit::Line, dataLine,
+                if (i == header.fields.size())
+                    throw ParseError(name, ParseError::Unit::Line, read.dataLine,
                                      std::string("FIELDS has no '") + axes[axis] + "' field");
                 if (header.fields[i].count != 1)
-                    throw ParseError(name, ParseError::Unit::Line, countLine,
+                    throw ParseError(name, ParseError::Unit::Line, read.countLine,
                                      std::string("field '") + axes[axis] + "' must have COUNT 1");
                 header.xyz[axis] = i;
             }
             if (header.height != 0 && header.width > std::numeric_limits<std::uint64_t>::max() / header.height)
                 lines.fail("WIDTH x HEIGHT overflows");
             header.points = header.width * header.height;
-            if (declaredPoints && *declaredPoints != header.points)
-                lines.fail("POINTS " + std::to_string(*declaredPoints) + " differs from WIDTH x HEIGHT = " +
+            if (read.declaredPoints && *read.declaredPoints != header.points)
+                lines.fail("POINTS " + std::to_string(*read.declaredPoints) + " differs from WIDTH x HEIGHT = " +
                            std::to_string(header.points));
             header.bodyOffset = lines.offset();
             header.bodyLine = lines.lineNumber();
