@@ -67,7 +67,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(AOCTOMAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aoctomap)
-install(TARGETS aoctomap_core aoctomap_cgal aoctomap_planners aoctomap_ompl EXPORT aoctomapTargets
+install(TARGETS aoctomap_core aoctomap_scenes aoctomap_render aoctomap_cgal aoctomap_planners aoctomap_ompl EXPORT aoctomapTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS aoctomap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -84,7 +84,9 @@ install(FILES ${CMAKE_BINARY_DIR}/aoctomapConfig.cmake ${CMAKE_BINARY_DIR}/aocto
 file(RELATIVE_PATH PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 string(REGEX REPLACE "/$" "" PC_TO_PREFIX "${PC_TO_PREFIX}")
 foreach(pc IN ITEMS
-    "core|aoctomap_core|eigen3 tbb libpng freetype2 octomap liblzf||tree, grid, mapping and I/O"
+    "core|aoctomap_core|eigen3 tbb octomap liblzf||tree, grid, mapping and I/O"
+    "scenes|aoctomap_scenes|aoctomap-core tbb||the seeded Perlin maps and shapes scenes"
+    "render|aoctomap_render|aoctomap-core libpng freetype2||PNG pictures of maps, paths and plots"
     "cgal|aoctomap_cgal|aoctomap-core gmpxx gmp mpfr||convex hulls and hull downsampling"
     "planners|aoctomap_planners|aoctomap-core||JPS, A* and the grid planner"
     "ompl|aoctomap_ompl|aoctomap-planners ompl fcl||the OMPL planner and validity checkers")

@@ -17,5 +17,5 @@ add_executable(aoctomap
   aoctomap/plan_scene.cpp
   aoctomap/pictures.cpp
 )
-target_link_libraries(aoctomap PRIVATE aoctomap_cli aoctomap::core aoctomap_warnings)
+target_link_libraries(aoctomap PRIVATE aoctomap_cli aoctomap::scenes aoctomap::render aoctomap::core aoctomap_warnings)
 target_link_libraries(aoctomap PRIVATE aoctomap::planners aoctomap::cgal)

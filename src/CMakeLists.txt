@@ -1,4 +1,5 @@
-# aoctomap::core: tree, grid, mapping, I/O and scene generators. No OMPL here.
+# aoctomap::core: tree, grid, mapping and I/O. No OMPL, and no image library: pictures are
+# aoctomap::render, the seeded test scenes aoctomap::scenes.
 add_library(aoctomap_core
   error.cpp
   point_cloud.cpp
@@ -11,12 +12,6 @@ add_library(aoctomap_core
   io/octomap_bt.cpp
   io/movingai.cpp
   io/mesh_io.cpp
-  scenes/perlin_map.cpp
-  scenes/shapes_scene.cpp
-  render/image.cpp
-  render/text.cpp
-  render/line_plot.cpp
-  render/mesh_view.cpp
   grid/occupancy_grid.cpp
   grid/grid_mapping.cpp
   grid/adaptive_mapping.cpp
@@ -35,7 +30,19 @@ target_include_directories(aoctomap_core
 target_compile_features(aoctomap_core PUBLIC cxx_std_17)
 target_link_libraries(aoctomap_core
   PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:aoctomap_warnings> liblzf::liblzf PNG::PNG Freetype::Freetype aoctomap_octomap TBB::tbb)
+  PRIVATE $<BUILD_INTERFACE:aoctomap_warnings> liblzf::liblzf aoctomap_octomap TBB::tbb)
+
+# aoctomap::scenes: the seeded Perlin maps and 3D shapes scenes.
+add_library(aoctomap_scenes scenes/perlin_map.cpp scenes/shapes_scene.cpp)
+add_library(aoctomap::scenes ALIAS aoctomap_scenes)
+set_target_properties(aoctomap_scenes PROPERTIES OUTPUT_NAME aoctomap_scenes EXPORT_NAME scenes)
+target_link_libraries(aoctomap_scenes PUBLIC aoctomap_core PRIVATE TBB::tbb $<BUILD_INTERFACE:aoctomap_warnings>)
+
+# aoctomap::render: PNG pictures of maps, grids, paths, plots and meshes (libpng, FreeType).
+add_library(aoctomap_render render/image.cpp render/text.cpp render/line_plot.cpp render/mesh_view.cpp)
+add_library(aoctomap::render ALIAS aoctomap_render)
+set_target_properties(aoctomap_render PROPERTIES OUTPUT_NAME aoctomap_render EXPORT_NAME render)
+target_link_libraries(aoctomap_render PUBLIC aoctomap_core PRIVATE PNG::PNG Freetype::Freetype $<BUILD_INTERFACE:aoctomap_warnings>)
 
 # aoctomap::cgal: convex hulls and the downsampling built on them. CGAL stays in this small library,
 # out of public headers: it is slow to compile and adds -frounding-math to every file of a target

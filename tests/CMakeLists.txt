@@ -6,7 +6,7 @@ include(GoogleTest)
 function(aoctomap_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE aoctomap::core GTest::gtest_main GTest::gmock aoctomap_warnings)
+  target_link_libraries(${name} PRIVATE aoctomap::scenes aoctomap::render aoctomap::core GTest::gtest_main GTest::gmock aoctomap_warnings)
   target_compile_definitions(${name} PRIVATE
     AOCTOMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}"

@@ -2,7 +2,7 @@
 # Each reader has its own target; fuzz_tree_plan builds trees and plans on fuzzed points.
 function(aoctomap_add_fuzzer name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE aoctomap::planners)
+  target_link_libraries(${name} PRIVATE aoctomap::planners aoctomap::scenes)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
