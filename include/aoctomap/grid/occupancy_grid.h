@@ -28,6 +28,8 @@ namespace aoctomap
         bool operator!=(const ContentStamp &o) const { return !(*this == o); }
     };
 
+    /// The uniform grid map the planners search (the paper's Data Structure 1): one bit per cell,
+    /// row-major with x fastest.
     template <int D>
     class OccupancyGrid
     {

@@ -68,6 +68,7 @@ namespace aoctomap
         std::size_t maxCells = std::size_t{1} << 24;
     };
 
+    /// The grid a planner searches under the paper's dynamic partition.
     template <int D>
     class PartitionedGrid
     {
@@ -115,7 +116,7 @@ namespace aoctomap
         std::size_t refine(Span<const NodeIndex> nodes, int maxDepth);
 
         /// Keeps the grid cells within r of p (r = 0: the cell holding p) occupied from now on, at
-        /// every depth: a planner's learned obstacle, e.g. the points a path through cell centres
+        /// every depth: a planner's learned obstacle, e.g.\ the points a path through cell centres
         /// came too close to.
         void block(const Vector &p, double r);
 

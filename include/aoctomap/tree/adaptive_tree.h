@@ -60,6 +60,8 @@ namespace aoctomap
     /// L > 0, p > 0 and k > 1 (all finite).
     int depthFor(double L, double p, double k);
 
+    /// The paper's adaptive quadtree (D = 2) / octree (D = 3) over a point cloud: sparse nodes in one
+    /// flat array, leaves owning contiguous ranges of the reordered points.
     template <int D>
     class AdaptiveTree
     {

@@ -42,6 +42,8 @@
 
 namespace aoctomap::ompl_bridge
 {
+    /// The planning pipeline of GridPlanner as an ompl::base::Planner, for RealVectorStateSpace of
+    /// dimension D and the position of SE2 (D = 2) / SE3 (D = 3) states.
     template <int D>
     class JpsPlanner : public ::ompl::base::Planner
     {

@@ -21,6 +21,8 @@ namespace aoctomap::ompl_bridge
     template <int D>
     using TreePtr = std::shared_ptr<const AdaptiveTree<D>>;
 
+    /// For a disc (2D) or sphere (3D) robot of radius r: a state is valid iff it lies in the space's
+    /// bounds and no point lies within r of its position.
     template <int D>
     class TreeValidityChecker : public ::ompl::base::StateValidityChecker
     {
@@ -40,6 +42,9 @@ namespace aoctomap::ompl_bridge
         StatePosition<D> position_;
     };
 
+    /// For a disc (2D) or sphere (3D) robot of radius r: a motion is valid iff its end lies in the
+    /// bounds and no point lies within r of the straight segment between the positions (exact, no
+    /// sampling along the motion).
     template <int D>
     class TreeMotionValidator : public ::ompl::base::MotionValidator
     {

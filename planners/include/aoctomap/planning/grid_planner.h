@@ -158,6 +158,7 @@ namespace aoctomap
         bool found() const { return status == PlanStatus::Exact; }
     };
 
+    /// The paper's planning method end to end, on a const AdaptiveTree.
     template <int D>
     class GridPlanner
     {

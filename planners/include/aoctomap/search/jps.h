@@ -72,6 +72,8 @@ namespace aoctomap
         JumpScan scan = JumpScan::Words;
     };
 
+    /// Jump Point Search (Harabor & Grastien 2011) on `OccupancyGrid<D>`, under the move rules of
+    /// grid_search.h.
     template <int D>
     class JumpPointSearch
     {
