@@ -24,10 +24,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <tuple>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <tuple>
 
 using namespace aoctomap;
 namespace po = boost::program_options;
@@ -56,27 +56,21 @@ namespace
         for (int r = 0; r < repeats; ++r)
         {
             build.push_back(bench::timeMs([&] { const Tree<D> tree(cloud, TreeResolution::depth(kDepth)); }));
-            hull.push_back(bench::timeMs(
-                [&]
-                {
-                    const Tree<D> tree(cloud, TreeResolution::depth(kDepth));
-                    kept = hullDownsample(tree, options).kept.size();
-                }));
-            voxel.push_back(bench::timeMs(
-                [&]
-                {
-                    const Tree<D> tree(cloud, TreeResolution::depth(kDepth));
-                    voxels = voxelGridDownsample(tree, cloud).size();
-                }));
+            hull.push_back(bench::timeMs([&] {
+                const Tree<D> tree(cloud, TreeResolution::depth(kDepth));
+                kept = hullDownsample(tree, options).kept.size();
+            }));
+            voxel.push_back(bench::timeMs([&] {
+                const Tree<D> tree(cloud, TreeResolution::depth(kDepth));
+                voxels = voxelGridDownsample(tree, cloud).size();
+            }));
         }
         row.matchedVoxelLeaf = voxelEdgeForCount<D>(cloud, kept);
         for (int r = 0; r < repeats; ++r)
-            matched.push_back(bench::timeMs(
-                [&]
-                {
-                    const Tree<D> tree(cloud, TreeResolution::leafSize(row.matchedVoxelLeaf));
-                    voxelGridDownsample(tree, cloud);
-                }));
+            matched.push_back(bench::timeMs([&] {
+                const Tree<D> tree(cloud, TreeResolution::leafSize(row.matchedVoxelLeaf));
+                voxelGridDownsample(tree, cloud);
+            }));
         row.buildMs = bench::median(build);
         row.hullMs = bench::median(hull);
         row.voxelMs = bench::median(voxel);
@@ -174,8 +168,8 @@ namespace
 
     /// Three panels of a window of a 2D scene: the original points, the voxel grid and the hull
     /// method at the same retention, each point a dot.
-    void writeComparisonPng(const std::vector<const PointCloud *> &clouds,
-                            const std::vector<std::string> &titles, const Box3 &window, const std::string &path)
+    void writeComparisonPng(const std::vector<const PointCloud *> &clouds, const std::vector<std::string> &titles,
+                            const Box3 &window, const std::string &path)
     {
         const int panel = 700, gap = 12, titleHeight = 44;
         const WorldView view(window, panel, 0);
@@ -203,12 +197,12 @@ namespace
             "csv", po::value<std::string>(), "write PREFIX_scaling.csv and PREFIX_quality.csv")(
             "png", po::value<std::string>(), "write the original / voxel grid / hull picture of a Perlin map window")(
             "repeats", po::value<int>()->default_value(5), "timed runs per scaling size (medians), 1 or more")(
-            "threads", po::value<int>()->default_value(2), "hull method's threads, 0 for every core")(
-            "quick", "3 scaling sizes instead of 9, and one real scan at most");
+            "threads", po::value<int>()->default_value(2),
+            "hull method's threads, 0 for every core")("quick", "3 scaling sizes instead of 9, and one real scan at most");
         po::variables_map values;
         if (!cli::parseOptions("bench_downsampling",
-                               "[--data DIR] [--csv PREFIX] [--png FILE] [--repeats N] [--threads T] [--quick]", args,
-                               options, values))
+                               "[--data DIR] [--csv PREFIX] [--png FILE] [--repeats N] [--threads T] [--quick]", args, options,
+                               values))
             return 0;
         const std::string data = values["data"].as<std::string>();
         const std::string csvPrefix = values.count("csv") ? values["csv"].as<std::string>() : "";
@@ -292,10 +286,12 @@ namespace
             window.extend(Point3(82, 62, 0));
             window.extend(Point3(94, 71, 0));
             char hullTitle[64], voxelTitle[64];
-            std::snprintf(voxelTitle, sizeof voxelTitle, "voxel grid %.2f m: %zu points", quality.front().voxelLeaf, voxels.size());
+            std::snprintf(voxelTitle, sizeof voxelTitle, "voxel grid %.2f m: %zu points", quality.front().voxelLeaf,
+                          voxels.size());
             std::snprintf(hullTitle, sizeof hullTitle, "hull, depth %d: %zu points", kDepth, hull.size());
             writeComparisonPng({&scene.cloud, &voxels, &hull},
-                               {"original: " + std::to_string(scene.cloud.size()) + " points", voxelTitle, hullTitle}, window, png);
+                               {"original: " + std::to_string(scene.cloud.size()) + " points", voxelTitle, hullTitle}, window,
+                               png);
             std::cout << "\npicture: " << png << "\n";
         }
 
@@ -319,8 +315,8 @@ namespace
                   << r.leafCells << ',' << r.planCells << ',' << r.voxelLeaf;
                 for (const MethodQuality *m : {&r.hull, &r.voxel, &r.random})
                     q << ',' << m->kept << ',' << m->ms << ',' << m->distances.chamfer << ',' << m->distances.hausdorff << ','
-                      << m->distances.meanOriginalToSample << ',' << m->leafLost << ',' << m->leafAdded << ',' << m->planLost << ','
-                      << m->planAdded;
+                      << m->distances.meanOriginalToSample << ',' << m->leafLost << ',' << m->leafAdded << ',' << m->planLost
+                      << ',' << m->planAdded;
                 q << '\n';
             }
             std::cout << "CSV: " << csvPrefix << "_scaling.csv, " << csvPrefix << "_quality.csv\n";

@@ -12,10 +12,10 @@
 // The table goes to stdout, progress to stderr; --png draws each family's median speedup against
 // the problem's size (A*'s expansions).
 
+#include "aoctomap/render/line_plot.h"
 #include "aoctomap/search/astar.h"
 #include "aoctomap/search/jps.h"
 #include "aoctomap/search/movingai_grid.h"
-#include "aoctomap/render/line_plot.h"
 
 #include "bench_common.h"
 
@@ -56,8 +56,8 @@ namespace
     };
 
     template <int D, typename Scenario, typename ToCells>
-    void runMap(const OccupancyGrid<D> &grid, const std::vector<Scenario> &scenarios, std::size_t every,
-                std::size_t repeats, const std::string &family, const std::string &name, ToCells toCells, std::vector<Query> &out)
+    void runMap(const OccupancyGrid<D> &grid, const std::vector<Scenario> &scenarios, std::size_t every, std::size_t repeats,
+                const std::string &family, const std::string &name, ToCells toCells, std::vector<Query> &out)
     {
         JumpPointSearch<D> jps;
         AStar<D> astar;
@@ -72,14 +72,13 @@ namespace
         }
         const std::size_t first = out.size();
         for (std::size_t i = 0; i < scenarios.size(); i += every)
-            out.push_back(Query{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, -1, 0, 0, 0,
-                                prepMs, 0, 0, D == 2 && grid.dims()[0] == 512 && grid.dims()[1] == 512});
+            out.push_back(Query{family, name, i, scenarios[i].optimalLength, scenarios[i].tolerance, -1, -1, -1, 0, 0, 0, prepMs,
+                                0, 0, D == 2 && grid.dims()[0] == 512 && grid.dims()[1] == 512});
         // One pass over the map's queries per planner, so that each runs in the cache state its
         // own last query left: interleaved, a JPS query (a few MB touched) ran after an A* query
         // had swept its records (1.4 GB on a Warframe map) through the caches, and read 2-3x
         // slower than in a pass of its own, while A* read the same either way.
-        const auto pass = [&](auto &planner, auto record)
-        {
+        const auto pass = [&](auto &planner, auto record) {
             if (scenarios.empty())
                 return;
             const auto [start, goal] = toCells(scenarios.front());
@@ -101,27 +100,21 @@ namespace
             for (std::size_t k = first; k < out.size(); ++k)
                 record(out[k], results[k - first], fastest[k - first]);
         };
-        pass(jps,
-             [](Query &q, const SearchResult<D> &r, double us)
-             {
-                 q.jpsUs = us;
-                 q.jpsLength = r.found() ? r.cost : -1;
-                 q.jpsExpanded = r.expanded;
-             });
-        pass(astar,
-             [](Query &q, const SearchResult<D> &r, double us)
-             {
-                 q.astarUs = us;
-                 q.astarLength = r.found() ? r.cost : -1;
-                 q.astarExpanded = r.expanded;
-             });
+        pass(jps, [](Query &q, const SearchResult<D> &r, double us) {
+            q.jpsUs = us;
+            q.jpsLength = r.found() ? r.cost : -1;
+            q.jpsExpanded = r.expanded;
+        });
+        pass(astar, [](Query &q, const SearchResult<D> &r, double us) {
+            q.astarUs = us;
+            q.astarLength = r.found() ? r.cost : -1;
+            q.astarExpanded = r.expanded;
+        });
         if constexpr (D == 2)
-            pass(plus,
-                 [](Query &q, const SearchResult<D> &r, double us)
-                 {
-                     q.plusUs = us;
-                     q.plusLength = r.found() ? r.cost : -1;
-                 });
+            pass(plus, [](Query &q, const SearchResult<D> &r, double us) {
+                q.plusUs = us;
+                q.plusLength = r.found() ? r.cost : -1;
+            });
     }
 
     /// Per family, the median of A* time / JPS time over the queries of each half decade of A*
@@ -250,10 +243,12 @@ namespace
                 std::cerr << "2D " << family << " " << map.filename().string() << "\n";
                 const OccupancyGrid<2> grid = toOccupancyGrid(readMovingAiMap(map.string()));
                 const auto scenarios = readMovingAiScenarios(map.string() + ".scen");
-                runMap<2>(grid, scenarios, settings.every2d, settings.repeats, family, map.filename().string(),
-                          [](const Scenario2D &s)
-                          { return std::pair{std::array<int, 2>{s.startX, s.startY}, std::array<int, 2>{s.goalX, s.goalY}}; },
-                          queries);
+                runMap<2>(
+                    grid, scenarios, settings.every2d, settings.repeats, family, map.filename().string(),
+                    [](const Scenario2D &s) {
+                        return std::pair{std::array<int, 2>{s.startX, s.startY}, std::array<int, 2>{s.goalX, s.goalY}};
+                    },
+                    queries);
             }
         }
     }
@@ -278,14 +273,14 @@ namespace
             std::cerr << "3D " << map.filename().string() << "\n";
             const OccupancyGrid<3> grid = toOccupancyGrid(readMovingAi3dMap(map.string()));
             const auto scenarios = readMovingAi3dScenarios(map.string() + ".3dscen");
-            runMap<3>(grid, scenarios, simple ? std::max<std::size_t>(1, settings.every3d / 20) : settings.every3d,
-                      settings.repeats, family, map.filename().string(),
-                      [](const Scenario3D &s)
-                      {
-                          return std::pair{std::array<int, 3>{s.startX, s.startY, s.startZ},
-                                           std::array<int, 3>{s.goalX, s.goalY, s.goalZ}};
-                      },
-                      queries);
+            runMap<3>(
+                grid, scenarios, simple ? std::max<std::size_t>(1, settings.every3d / 20) : settings.every3d, settings.repeats,
+                family, map.filename().string(),
+                [](const Scenario3D &s) {
+                    return std::pair{std::array<int, 3>{s.startX, s.startY, s.startZ},
+                                     std::array<int, 3>{s.goalX, s.goalY, s.goalZ}};
+                },
+                queries);
         }
     }
 
@@ -296,8 +291,9 @@ namespace
         std::vector<double> jt, at, je, ae, pt;
         std::map<std::string, double> prep;
         std::size_t jpsMatches = 0, astarMatches = 0, plusMatches = 0;
-        const auto matches = [](const Query &q, double length)
-        { return length >= 0 && std::abs(length - q.optimal) <= q.tolerance; };
+        const auto matches = [](const Query &q, double length) {
+            return length >= 0 && std::abs(length - q.optimal) <= q.tolerance;
+        };
         for (const Query &q : queries)
         {
             if (!inRow(q))
@@ -324,15 +320,15 @@ namespace
         const double pm = pt.empty() ? -1 : bench::median(pt), pp = pt.empty() ? -1 : bench::percentile(pt, 0.95);
         const double prepMs = pt.empty() ? -1 : bench::median(prepTimes);
         std::printf("%-12s %5zu %7zu %10.1f %10.1f %11.1f %11.1f %8.0f %8.0f %7.1fx %4zu/%zu |", family.c_str(), prep.size(),
-                    jt.size(), jm, bench::percentile(jt, 0.95), am, bench::percentile(at, 0.95), bench::median(je), bench::median(ae),
-                    am / jm, jpsMatches, jt.size());
+                    jt.size(), jm, bench::percentile(jt, 0.95), am, bench::percentile(at, 0.95), bench::median(je),
+                    bench::median(ae), am / jm, jpsMatches, jt.size());
         if (pt.empty())
             std::printf(" %11s %11s %8s %8s %9s\n", "-", "-", "-", "-", "-");
         else
             std::printf(" %11.1f %11.1f %7.1fx %8.1f %4zu/%zu\n", pm, pp, am / pm, prepMs, plusMatches, pt.size());
-        csv << "\"" << family << "\"," << prep.size() << "," << jt.size() << "," << jm << "," << bench::percentile(jt, 0.95) << ","
-            << am << "," << bench::percentile(at, 0.95) << "," << bench::median(je) << "," << bench::median(ae) << "," << am / jm
-            << "," << jpsMatches << "," << astarMatches << "," << pm << "," << pp << "," << (pt.empty() ? -1 : am / pm)
+        csv << "\"" << family << "\"," << prep.size() << "," << jt.size() << "," << jm << "," << bench::percentile(jt, 0.95)
+            << "," << am << "," << bench::percentile(at, 0.95) << "," << bench::median(je) << "," << bench::median(ae) << ","
+            << am / jm << "," << jpsMatches << "," << astarMatches << "," << pm << "," << pp << "," << (pt.empty() ? -1 : am / pm)
             << "," << prepMs << "," << (pt.empty() ? -1 : static_cast<double>(plusMatches)) << "\n";
     }
 
@@ -349,11 +345,13 @@ namespace
                     "JPS med us", "JPS p95 us", "A* med us", "A* p95 us", "JPS exp", "A* exp", "speedup", "matches",
                     "JPS+ med us", "JPS+ p95 us", "speedup", "prep ms", "matches");
         for (const std::string &family : order)
-            writeRow(family, queries, [&family](const Query &q) { return q.family == family; }, csv);
-        writeRow("all 2D", queries,
-                 [](const Query &q) { return std::find(kFamilies2d.begin(), kFamilies2d.end(), q.family) != kFamilies2d.end(); },
-                 csv);
-        writeRow("512 x 512", queries, [](const Query &q) { return q.square512; }, csv);
+            writeRow(
+                family, queries, [&family](const Query &q) { return q.family == family; }, csv);
+        writeRow(
+            "all 2D", queries,
+            [](const Query &q) { return std::find(kFamilies2d.begin(), kFamilies2d.end(), q.family) != kFamilies2d.end(); }, csv);
+        writeRow(
+            "512 x 512", queries, [](const Query &q) { return q.square512; }, csv);
         std::printf("every %zu-th 2D scenario, every %zu-th Warframe scenario, each query's fastest of %zu passes; CSV: %s\n",
                     settings.every2d, settings.every3d, settings.repeats, settings.csvPath.c_str());
     }

@@ -34,7 +34,8 @@ namespace
     {
     public:
         FixedTimePlanner(const ob::SpaceInformationPtr &si, double solveMs)
-          : ob::Planner(si, "solve_" + std::to_string(solveMs).substr(0, 4) + "ms"), solveMs_(solveMs)
+          : ob::Planner(si, "solve_" + std::to_string(solveMs).substr(0, 4) + "ms")
+          , solveMs_(solveMs)
         {
         }
 
@@ -97,7 +98,8 @@ namespace
                 times.push_back(1000 * std::stod(run.at("time REAL")));
             // Nearest-rank median: the runs fall in two modes (escaped or on the floor), and the mean of
             // the middle two would be a time no run took.
-            const double median = bench::percentile(times, 0.5), p10 = bench::percentile(times, 0.1), p90 = bench::percentile(times, 0.9);
+            const double median = bench::percentile(times, 0.5), p10 = bench::percentile(times, 0.1),
+                         p90 = bench::percentile(times, 0.9);
             std::printf("| %.1f | %.3f | %.3f | %.3f |\n", solveMs[i], median, p10, p90);
             if (csv.is_open())
                 csv << solveMs[i] << "," << times.size() << "," << median << "," << p10 << "," << p90 << "\n";

@@ -38,16 +38,14 @@ namespace
         {
             ours.push_back(bench::timeMs(
                 [&] { ourCount = voxelGridDownsample(AdaptiveTree<D>(cloud, TreeResolution::leafSize(edge)), cloud).size(); }));
-            theirs.push_back(bench::timeMs(
-                [&]
-                {
-                    pcl::VoxelGrid<pcl::PointXYZ> filter;
-                    filter.setInputCloud(input);
-                    filter.setLeafSize(static_cast<float>(edge), static_cast<float>(edge), static_cast<float>(edge));
-                    pcl::PointCloud<pcl::PointXYZ> output;
-                    filter.filter(output);
-                    theirCount = output.size();
-                }));
+            theirs.push_back(bench::timeMs([&] {
+                pcl::VoxelGrid<pcl::PointXYZ> filter;
+                filter.setInputCloud(input);
+                filter.setLeafSize(static_cast<float>(edge), static_cast<float>(edge), static_cast<float>(edge));
+                pcl::PointCloud<pcl::PointXYZ> output;
+                filter.filter(output);
+                theirCount = output.size();
+            }));
         }
         const double a = bench::median(ours), b = bench::median(theirs);
         std::printf("%-34s %9zu %8.4f | %9zu %9.2f | %9zu %9.2f | %6.2fx\n", name.c_str(), cloud.size(), edge, ourCount, a,
@@ -58,7 +56,8 @@ namespace
     int runBench(const std::vector<std::string> &args)
     {
         po::options_description options("options");
-        options.add_options()("repeats", po::value<int>()->default_value(7), "timed runs per cloud and library (medians), 1 or more");
+        options.add_options()("repeats", po::value<int>()->default_value(7),
+                              "timed runs per cloud and library (medians), 1 or more");
         po::variables_map values;
         if (!cli::parseOptions("bench_pcl_voxel", "[--repeats N]", args, options, values))
             return 0;

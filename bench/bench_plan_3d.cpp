@@ -20,6 +20,7 @@
 
 #include "bench_common.h"
 
+#include "aoctomap/grid/grid_mapping.h"
 #include "aoctomap/io/point_cloud_io.h"
 #include "aoctomap/ompl/jps_planner.h"
 #include "aoctomap/ompl/tree_checkers.h"
@@ -28,7 +29,6 @@
 #include "aoctomap/render/image.h"
 #include "aoctomap/render/text.h"
 #include "aoctomap/scenes/shapes_scene.h"
-#include "aoctomap/grid/grid_mapping.h"
 #include "aoctomap/search/astar.h"
 
 #include <ompl/base/PlannerData.h>
@@ -69,9 +69,9 @@ namespace
         Box bounds;
     };
 
-    const std::vector<std::string> kScans = {"room_scan1.pcd", "office1.pcd",    "capture0001.pcd", "capture0002.pcd",
-                                             "redwood_livingroom_fragment.pcd", "frag_115.ply", "octomap_scan.dat",
-                                             "geb079.bt"};
+    const std::vector<std::string> kScans = {
+        "room_scan1.pcd", "office1.pcd",      "capture0001.pcd", "capture0002.pcd", "redwood_livingroom_fragment.pcd",
+        "frag_115.ply",   "octomap_scan.dat", "geb079.bt"};
 
     Scene loadScene(const std::string &name)
     {
@@ -100,7 +100,10 @@ namespace
     class Reference
     {
     public:
-        Reference(const AdaptiveTree<3> &tree, const Box &bounds, double r) : tree_(tree), bounds_(bounds), r_(r)
+        Reference(const AdaptiveTree<3> &tree, const Box &bounds, double r)
+          : tree_(tree)
+          , bounds_(bounds)
+          , r_(r)
         {
             grid_ = emptyGridOver<3>(bounds, r / 2);
             mapFixed(tree, r, grid_);
@@ -113,7 +116,9 @@ namespace
                 return false;
             SearchOptions options;
             const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-            options.stop = [&] { return std::chrono::steady_clock::now() > deadline; };
+            options.stop = [&] {
+                return std::chrono::steady_clock::now() > deadline;
+            };
             const SearchResult<3> result = astar_.search(grid_, *a, *b, options);
             if (!result.found())
                 return false;
@@ -237,7 +242,8 @@ namespace
             const bool optimizing = name == "RRT*" || name == "BIT*";
             for (std::size_t q = 0; q < pairs.size(); ++q)
             {
-                std::cerr << "\r" << scene.name << ": " << name << " query " << q + 1 << "/" << pairs.size() << "        " << std::flush;
+                std::cerr << "\r" << scene.name << ": " << name << " query " << q + 1 << "/" << pairs.size() << "        "
+                          << std::flush;
                 Run run;
                 run.scene = scene.name;
                 run.family = scene.family;
@@ -318,8 +324,8 @@ namespace
 
     Box5 box5(std::vector<double> values)
     {
-        return {bench::percentile(values, 0), bench::percentile(values, 0.25), bench::median(values), bench::percentile(values, 0.75),
-                bench::percentile(values, 1)};
+        return {bench::percentile(values, 0), bench::percentile(values, 0.25), bench::median(values),
+                bench::percentile(values, 0.75), bench::percentile(values, 1)};
     }
 
     /// Per family: time on a log axis and length over the best, a box per planner.
@@ -337,7 +343,9 @@ namespace
                 const int left = margin + panel * (panelW + margin);
                 image.strokeRect(left, top, left + panelW, top + panelH, {80, 80, 80});
                 const double lo = panel == 0 ? -2 : 1.0, hi = panel == 0 ? 4 : 1.6;  // log10 ms; length ratio
-                const auto y = [&](double v) { return top + panelH - (std::clamp(v, lo, hi) - lo) / (hi - lo) * panelH; };
+                const auto y = [&](double v) {
+                    return top + panelH - (std::clamp(v, lo, hi) - lo) / (hi - lo) * panelH;
+                };
                 for (double tick = lo; tick <= hi + 1e-9; tick += panel == 0 ? 1.0 : 0.1)
                 {
                     image.drawLine(left, y(tick), left + panelW, y(tick), {225, 225, 225});
@@ -348,8 +356,7 @@ namespace
                 drawText(image, left + 5, top - 10,
                          families[f] + (panel == 0 ? ": query time (first exact solution; RRT*, BIT*: 1 s)"
                                                    : ": length / best (RRTConnect: simplified)"),
-                         15,
-                         {20, 20, 20});
+                         15, {20, 20, 20});
                 for (std::size_t k = 0; k < kPlanners.size(); ++k)
                 {
                     std::vector<double> values;
@@ -366,8 +373,8 @@ namespace
                         continue;
                     const Box5 b = box5(values);
                     image.drawLine(x, y(b.lo), x, y(b.hi), colours[k], 1.5);
-                    image.fillRect(static_cast<int>(x - 18), static_cast<int>(y(b.q3)), static_cast<int>(x + 18), static_cast<int>(y(b.q1)),
-                                   colours[k]);
+                    image.fillRect(static_cast<int>(x - 18), static_cast<int>(y(b.q3)), static_cast<int>(x + 18),
+                                   static_cast<int>(y(b.q1)), colours[k]);
                     image.drawLine(x - 18, y(b.median), x + 18, y(b.median), {0, 0, 0}, 2.0);
                 }
             }
@@ -402,8 +409,8 @@ namespace
                               "(default: the 8 scans and shapes1..shapes5)")(
             "planners", po::value<std::string>(), "comma-separated, of JPS, RRTConnect, KPIECE1, RRT*, BIT* (default: all)")(
             "jps", po::value<std::vector<std::string>>(), "set a JpsPlanner parameter, NAME=VALUE (repeatable)")(
-            "queries", po::value<int>()->default_value(20), "start-goal pairs per scene, 1 or more")(
-            "csv", po::value<std::string>(), "write every run as CSV")(
+            "queries", po::value<int>()->default_value(20),
+            "start-goal pairs per scene, 1 or more")("csv", po::value<std::string>(), "write every run as CSV")(
             "png", po::value<std::string>(), "draw time and length per planner, a panel pair per family")(
             "replot", po::value<std::string>(), "no race: the table and picture from the CSV of an earlier run");
         po::variables_map values;
@@ -480,8 +487,19 @@ namespace
                 for (std::string field; std::getline(fields, field, ',');)
                     f.push_back(field);
                 f.resize(13);
-                Run run{f[0], f[1], f[3], std::stoi(f[2]), f[4] == "1", std::stod(f[5]), std::stod(f[6]), std::stod(f[7]),
-                        std::stod(f[8]), std::stod(f[9]), f[10], f[11], f[12]};
+                Run run{f[0],
+                        f[1],
+                        f[3],
+                        std::stoi(f[2]),
+                        f[4] == "1",
+                        std::stod(f[5]),
+                        std::stod(f[6]),
+                        std::stod(f[7]),
+                        std::stod(f[8]),
+                        std::stod(f[9]),
+                        f[10],
+                        f[11],
+                        f[12]};
                 if (std::find(families.begin(), families.end(), run.family) == families.end())
                     families.push_back(run.family);
                 runs.push_back(run);
@@ -523,10 +541,10 @@ namespace
                 }
                 for (const auto &[name, ms] : setupPerScene)
                     setups.push_back(ms);
-                std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved, total,
-                            bench::median(setups), bench::median(times),
-                            planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-", bench::median(ratios),
-                            ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
+                std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved,
+                            total, bench::median(setups), bench::median(times),
+                            planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-",
+                            bench::median(ratios), ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
             }
         if (!csvPath.empty())
         {
@@ -535,9 +553,8 @@ namespace
             csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
             for (const Run &run : runs)
                 csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << ","
-                    << run.setupMs << ","
-                    << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << "," << run.simplifiedLength << ","
-                    << run.expanded << "," << run.refinements << "," << run.cells << "\n";
+                    << run.setupMs << "," << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << ","
+                    << run.simplifiedLength << "," << run.expanded << "," << run.refinements << "," << run.cells << "\n";
         }
         if (!pngPath.empty())
             writePng(pngPath, runs, families);

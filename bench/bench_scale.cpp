@@ -106,7 +106,8 @@ namespace
         {
             std::cerr << "\r3D shapes, " << n << " points     " << std::flush;
             const PointCloud cloud = selectPoints(dense, randomSample(dense.size(), std::min(n, dense.size()), 1));
-            rows.push_back(measure<3>("shapes 3D", cloud, box3, 0.1, 0.4, 0.1, Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(39, 39, 9)));
+            rows.push_back(
+                measure<3>("shapes 3D", cloud, box3, 0.1, 0.4, 0.1, Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(39, 39, 9)));
         }
         // 2D: Perlin maps of 1 km x 1 km, n points each (the paper's map has 40 points per m^2; 10^7
         // here is 10 per m^2).
@@ -128,16 +129,18 @@ namespace
         }
         std::cerr << "\n";
 
-        std::printf("machine: %s; build on every core, median of 3; map: fixed mapping at the leaf size; plan: one "
-                    "GridPlanner query corner to corner (base cells of 8 leaves in 2D, 4 in 3D; 3 partition levels in 2D, 1 in 3D)\n",
-                    bench::machineName().c_str());
-        std::printf("| scene | points | depth | build (ms) | build ns/pt | map (ms) | plan (ms) | plan | length (m) | tree B/pt | "
-                    "peak RSS (MB) |\n");
+        std::printf(
+            "machine: %s; build on every core, median of 3; map: fixed mapping at the leaf size; plan: one "
+            "GridPlanner query corner to corner (base cells of 8 leaves in 2D, 4 in 3D; 3 partition levels in 2D, 1 in 3D)\n",
+            bench::machineName().c_str());
+        std::printf(
+            "| scene | points | depth | build (ms) | build ns/pt | map (ms) | plan (ms) | plan | length (m) | tree B/pt | "
+            "peak RSS (MB) |\n");
         std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
         for (const Row &r : rows)
-            std::printf("| %s | %zu | %d | %.1f | %.1f | %.2f | %.2f | %s | %.1f | %.1f | %.0f |\n", r.scene.c_str(), r.points, r.depth,
-                        r.buildMs, 1e6 * r.buildMs / static_cast<double>(r.points), r.mapMs, r.planMs, r.planStatus.c_str(),
-                        r.planLength, r.bytesPerPoint, r.peakRssMb);
+            std::printf("| %s | %zu | %d | %.1f | %.1f | %.2f | %.2f | %s | %.1f | %.1f | %.0f |\n", r.scene.c_str(), r.points,
+                        r.depth, r.buildMs, 1e6 * r.buildMs / static_cast<double>(r.points), r.mapMs, r.planMs,
+                        r.planStatus.c_str(), r.planLength, r.bytesPerPoint, r.peakRssMb);
         if (!csvPath.empty())
         {
             std::ofstream csv(csvPath);

@@ -37,8 +37,8 @@ namespace
         std::string scene;
         std::size_t points;
         int depth;
-        double leafSize, buildMs, parallelBuildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, adaptiveMs, adaptiveFromChildrenMs,
-            partitionMs;
+        double leafSize, buildMs, parallelBuildMs, octomapMs, bytesPerPoint, octomapBytesPerPoint, mappingMs, adaptiveMs,
+            adaptiveFromChildrenMs, partitionMs;
     };
 
     double octomapBuildMs(const PointCloud &cloud, double resolution, double &bytesPerPoint)
@@ -50,9 +50,8 @@ namespace
             octomap::OcTree map(resolution);
             ms.push_back(bench::timeMs([&] {
                 for (const Point3 &p : cloud.points)
-                    map.updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                    static_cast<float>(p.z())),
-                                   true);
+                    map.updateNode(
+                        octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), true);
             }));
             bytesPerPoint = static_cast<double>(map.memoryUsage()) / static_cast<double>(cloud.size());
         }
@@ -79,8 +78,9 @@ namespace
             adaptive.push_back(bench::timeMs([&] { mapAdaptive(*tree, AdaptiveMappingOptions{}, staggered); }));
             // The grid one level up, where the nodes' children answer instead of their points.
             OccupancyGrid<D> coarse = adaptiveGridFor(*tree, depth - 1);
-            fromChildren.push_back(
-                bench::timeMs([&] { mapAdaptive(*tree, AdaptiveMappingOptions{depth - 1, 0.5, 0.0}, coarse); }));
+            fromChildren.push_back(bench::timeMs([&] {
+                mapAdaptive(*tree, AdaptiveMappingOptions{depth - 1, 0.5, 0.0}, coarse);
+            }));
             std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
             tree->forEachLeaf([&](auto leaf) { leaves.push_back(leaf); });
             partition.push_back(bench::timeMs([&] { tree->subdivide(leaves); }));
@@ -101,8 +101,8 @@ namespace
         po::options_description options("options");
         options.add_options()("data", po::value<std::string>()->default_value(AOCTOMAP_DATA_DIR),
                               "data directory (the scans in DIR/pointclouds)")(
-            "csv", po::value<std::string>(), "write the table as CSV")(
-            "repeats", po::value<int>()->default_value(5), "builds per scene and depth (medians), 1 or more");
+            "csv", po::value<std::string>(), "write the table as CSV")("repeats", po::value<int>()->default_value(5),
+                                                                       "builds per scene and depth (medians), 1 or more");
         po::variables_map values;
         if (!cli::parseOptions("bench_tree", "[--data DIR] [--csv OUT] [--repeats N]", args, options, values))
             return 0;
@@ -129,7 +129,8 @@ namespace
             {
                 std::cerr << "\r[" << rows.size() + 1 << "/" << total << "] " << scene.name << " depth " << depth << "   "
                           << std::flush;
-                rows.push_back(scene.dim == 2 ? measure<2>(scene, depth, repeats, true) : measure<3>(scene, depth, repeats, true));
+                rows.push_back(scene.dim == 2 ? measure<2>(scene, depth, repeats, true)
+                                              : measure<3>(scene, depth, repeats, true));
             }
         std::cerr << "\r[" << total << "/" << total << "] perlin-1.2M depth 8        " << std::flush;
         const Scene big{"perlin-1.2M", PerlinMap(PerlinMapOptions{}).samplePoints(), 2};
@@ -146,11 +147,11 @@ namespace
                     cores, cores);
         std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for (const Row &r : rows)
-            std::printf("| %s | %zu | %d | %.3f | %.2f | %.1f | %.2f | %.1f | %.1fx | %.1fx | %.1f | %.1f | %.3f | %.2f | %.3f | %.2f |\n",
-                        r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3,
-                        r.parallelBuildMs, r.octomapMs, r.octomapMs / r.buildMs, r.octomapMs / r.parallelBuildMs,
-                        r.bytesPerPoint, r.octomapBytesPerPoint, r.mappingMs, r.adaptiveMs, r.adaptiveFromChildrenMs,
-                        r.partitionMs);
+            std::printf(
+                "| %s | %zu | %d | %.3f | %.2f | %.1f | %.2f | %.1f | %.1fx | %.1fx | %.1f | %.1f | %.3f | %.2f | %.3f | %.2f |\n",
+                r.scene.c_str(), r.points, r.depth, r.leafSize, r.buildMs, r.points / r.buildMs / 1e3, r.parallelBuildMs,
+                r.octomapMs, r.octomapMs / r.buildMs, r.octomapMs / r.parallelBuildMs, r.bytesPerPoint, r.octomapBytesPerPoint,
+                r.mappingMs, r.adaptiveMs, r.adaptiveFromChildrenMs, r.partitionMs);
         if (!csvPath.empty())
         {
             std::ofstream csv(csvPath);

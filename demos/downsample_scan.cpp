@@ -21,8 +21,8 @@ namespace
     {
         po::options_description flags("options");
         flags.add_options()("cloud", po::value<std::string>()->default_value(AOCTOMAP_DATA_DIR "/pointclouds/room_scan1.pcd"),
-                            "the scan (.xyz .ply .pcd .bt ...)")(
-            "out-dir", po::value<std::string>()->default_value("."), "where downsampled.pcd and hulls.ply are written");
+                            "the scan (.xyz .ply .pcd .bt ...)")("out-dir", po::value<std::string>()->default_value("."),
+                                                                 "where downsampled.pcd and hulls.ply are written");
         po::variables_map values;
         if (!aoctomap::cli::parseOptions("downsample_scan", "[CLOUD] [OUT_DIR]", args, flags, values, {"cloud", "out-dir"}))
             return 0;

@@ -47,8 +47,8 @@ namespace
     {
         po::options_description flags("options");
         flags.add_options()("seed", po::value<std::uint64_t>()->default_value(1), "the Perlin map's seed (its small variant)")(
-            "leaf", po::value<double>()->default_value(3.0), "cell edge in metres, > 0")(
-            "out", po::value<std::string>()->default_value("grid_mappings.png"), "the PNG to write");
+            "leaf", po::value<double>()->default_value(3.0),
+            "cell edge in metres, > 0")("out", po::value<std::string>()->default_value("grid_mappings.png"), "the PNG to write");
         po::variables_map values;
         if (!cli::parseOptions("grid_mappings", "[--seed S] [--leaf METRES] [--out PNG]", args, flags, values))
             return 0;

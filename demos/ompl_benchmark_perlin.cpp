@@ -81,7 +81,8 @@ namespace
             image.fillRect(left, y + 8, left + static_cast<int>(rate * 500), y + rowHeight - 8,
                            shown == "JPS" ? Rgb{30, 90, 220} : Rgb{150, 150, 160});
             char text[160];
-            std::snprintf(text, sizeof text, "%d/%d   %.2f ms   %.1f m", t.solved, t.runs, 1000 * median(t.times), median(t.lengths));
+            std::snprintf(text, sizeof text, "%d/%d   %.2f ms   %.1f m", t.solved, t.runs, 1000 * median(t.times),
+                          median(t.lengths));
             drawText(image, left + 520, y + 26, text, 18, {20, 20, 20});
         }
         image.writePng(path);
@@ -104,8 +105,8 @@ namespace
     /// writes OUT/NAME.log and returns what Benchmark recorded.
     template <int D>
     ompl::tools::Benchmark::CompleteExperiment benchmarkProblem(const Problem<D> &problem, double corridor, std::size_t rotation,
-                                                               const ompl::tools::Benchmark::Request &request,
-                                                               const std::string &out)
+                                                                const ompl::tools::Benchmark::Request &request,
+                                                                const std::string &out)
     {
         auto space = std::make_shared<ob::RealVectorStateSpace>(D);
         ob::RealVectorBounds bounds(D);
@@ -134,7 +135,8 @@ namespace
         jps->setInflation(0);  // the paper's mapping, as in `aoctomap experiment`
         jps->setCorridor(corridor);
         auto kpiece = std::make_shared<og::KPIECE1>(si);
-        kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<D>>(space.get(), problem.tree, problem.projectionDepth));
+        kpiece->setProjectionEvaluator(
+            std::make_shared<ompl_bridge::TreeCellProjection<D>>(space.get(), problem.tree, problem.projectionDepth));
         std::vector<ob::PlannerPtr> planners{jps,
                                              std::make_shared<og::RRTConnect>(si),
                                              std::make_shared<og::RRTstar>(si),
@@ -213,7 +215,8 @@ namespace
                         if (std::max({std::abs(i), std::abs(j), std::abs(k)}) != ring)
                             continue;
                         const Eigen::Vector3d p = target + step * Eigen::Vector3d(i, j, k);
-                        const bool inside = (p.array() - keep >= bounds.min().array()).all() && (p.array() + keep <= bounds.max().array()).all();
+                        const bool inside =
+                            (p.array() - keep >= bounds.min().array()).all() && (p.array() + keep <= bounds.max().array()).all();
                         if (inside && !tree.anyPointNear(p, keep) && (!best || (p - target).norm() < (*best - target).norm()))
                             best = p;
                     }
@@ -300,7 +303,8 @@ namespace
             Problem<2> problem;
             problem.name = "perlin_" + std::to_string(options.seed);
             problem.bounds = Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
-            problem.tree = std::make_shared<const AdaptiveTree<2>>(map.samplePoints(), TreeResolution::leafSize(kCell / 8), problem.bounds);
+            problem.tree =
+                std::make_shared<const AdaptiveTree<2>>(map.samplePoints(), TreeResolution::leafSize(kCell / 8), problem.bounds);
             problem.start = map.start().head<2>();
             problem.goal = map.goal().head<2>();
             // 1.5 m cells, partition down to 3/16 m. With the 3 m cells of `aoctomap experiment` the
@@ -326,7 +330,8 @@ namespace
             const auto jps = lengths.find("JPS"), rrt = lengths.find("RRTstar"), bit = lengths.find("kBITstar");
             if (jps == lengths.end() || (rrt == lengths.end() && bit == lengths.end()))
                 continue;
-            const double best = std::min(rrt == lengths.end() ? INFINITY : rrt->second, bit == lengths.end() ? INFINITY : bit->second);
+            const double best =
+                std::min(rrt == lengths.end() ? INFINITY : rrt->second, bit == lengths.end() ? INFINITY : bit->second);
             ratios.push_back(jps->second / best);
             within += ratios.back() <= 1.025;
             if (ratios.back() > worst)
@@ -358,11 +363,13 @@ namespace
             options.seed = static_cast<std::uint64_t>(k + 1);
             Problem<3> problem;
             problem.name = "shapes_" + std::to_string(options.seed);
-            problem.bounds = Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(options.width, options.depth, options.height));
-            problem.tree =
-                std::make_shared<const AdaptiveTree<3>>(generateShapesScene(options), TreeResolution::leafSize(0.25), problem.bounds);
+            problem.bounds =
+                Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(options.width, options.depth, options.height));
+            problem.tree = std::make_shared<const AdaptiveTree<3>>(generateShapesScene(options), TreeResolution::leafSize(0.25),
+                                                                   problem.bounds);
             problem.start = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(2, 2, 1.5), 0.25);
-            problem.goal = freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(options.width - 2, options.depth - 2, 1.5), 0.25);
+            problem.goal =
+                freePointNear(*problem.tree, problem.bounds, Eigen::Vector3d(options.width - 2, options.depth - 2, 1.5), 0.25);
             // 1 m cells, partition and polish down to the 0.25 m leaves.
             problem.jpsBaseDepth = problem.tree->depth() - 2;
             problem.jpsRefinements = 2;
@@ -376,8 +383,8 @@ namespace
             std::cerr << "\n";
             std::cout << "\nshapes scene (3D), " << shapes << " scene(s):\n";
             report("shapes", names3, tallies3, csv);
-            writeChart((std::filesystem::path(out) / "summary_shapes.png").string(), "Shapes scenes (3D): " + std::to_string(shapes),
-                       names3, tallies3);
+            writeChart((std::filesystem::path(out) / "summary_shapes.png").string(),
+                       "Shapes scenes (3D): " + std::to_string(shapes), names3, tallies3);
         }
     }
 

@@ -30,7 +30,8 @@ int main()
     space->setBounds(bounds);
     og::SimpleSetup ss(space);
     const double robotRadius = 0.2;
-    ss.setStateValidityChecker(std::make_shared<ompl_bridge::TreeValidityChecker<2>>(ss.getSpaceInformation(), tree, robotRadius));
+    ss.setStateValidityChecker(
+        std::make_shared<ompl_bridge::TreeValidityChecker<2>>(ss.getSpaceInformation(), tree, robotRadius));
     ss.getSpaceInformation()->setMotionValidator(
         std::make_shared<ompl_bridge::TreeMotionValidator<2>>(ss.getSpaceInformation(), tree, robotRadius));
     auto jps = std::make_shared<ompl_bridge::JpsPlanner<2>>(ss.getSpaceInformation(), tree);
@@ -44,7 +45,7 @@ int main()
     goal[1] = map.goal().y();
     ss.setStartAndGoalStates(start, goal);
     const ob::PlannerStatus status = ss.solve(1.0);
-    std::cout << status.asString() << ": " << ss.getSolutionPath().getStateCount() << " states, "
-              << ss.getSolutionPath().length() << " m, valid " << ss.getSolutionPath().check() << "\n";
+    std::cout << status.asString() << ": " << ss.getSolutionPath().getStateCount() << " states, " << ss.getSolutionPath().length()
+              << " m, valid " << ss.getSolutionPath().check() << "\n";
     return status == ob::PlannerStatus::EXACT_SOLUTION ? 0 : 1;
 }

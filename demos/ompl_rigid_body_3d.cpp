@@ -84,10 +84,10 @@ namespace
     }
 
     /// The box's twelve edges seen from above: its outline is among them.
-    void drawBoxFromAbove(Image &image, const WorldView &view, const Eigen::Isometry3d &pose, const Eigen::Vector3d &size, Rgb colour)
+    void drawBoxFromAbove(Image &image, const WorldView &view, const Eigen::Isometry3d &pose, const Eigen::Vector3d &size,
+                          Rgb colour)
     {
-        const auto corner = [&](int bits)
-        {
+        const auto corner = [&](int bits) {
             const Eigen::Vector3d signs((bits & 1) ? 0.5 : -0.5, (bits & 2) ? 0.5 : -0.5, (bits & 4) ? 0.5 : -0.5);
             return Eigen::Vector3d(pose * signs.cwiseProduct(size));
         };
@@ -118,7 +118,8 @@ namespace
     /// Top view around the path: the points within the heights the box sweeps along the path
     /// (floor and ceiling left out, they would cover everything) grey, the path, outlines of the box
     /// at about a dozen states, start green and goal red.
-    void writeTopView(const std::string &path, const PointCloud &cloud, const og::PathGeometric &dense, const Eigen::Vector3d &box)
+    void writeTopView(const std::string &path, const PointCloud &cloud, const og::PathGeometric &dense,
+                      const Eigen::Vector3d &box)
     {
         double low = INFINITY, high = -INFINITY;
         for (std::size_t i = 0; i < dense.getStateCount(); ++i)
@@ -140,7 +141,9 @@ namespace
         const WorldView view(around, 1600);
         Image image = renderCloudTopView(band, view);
         const std::size_t last = dense.getStateCount() - 1, every = std::max<std::size_t>(1, last / 12);
-        const auto outline = [&](std::size_t i) { drawBoxFromAbove(image, view, poseOf(dense.getState(i)), box, {40, 90, 220}); };
+        const auto outline = [&](std::size_t i) {
+            drawBoxFromAbove(image, view, poseOf(dense.getState(i)), box, {40, 90, 220});
+        };
         for (std::size_t i = 0; i < last; i += every)
             outline(i);
         outline(last);
@@ -149,8 +152,7 @@ namespace
             const Eigen::Vector3d a = poseOf(dense.getState(i)).translation(), b = poseOf(dense.getState(i + 1)).translation();
             image.drawLine(view.px(a.x()), view.py(a.y()), view.px(b.x()), view.py(b.y()), {220, 30, 30}, 2.5);
         }
-        const Eigen::Vector3d start = poseOf(dense.getState(0)).translation(),
-                              goal = poseOf(dense.getState(last)).translation();
+        const Eigen::Vector3d start = poseOf(dense.getState(0)).translation(), goal = poseOf(dense.getState(last)).translation();
         image.fillCircle(view.px(start.x()), view.py(start.y()), 6, {20, 170, 40});
         image.fillCircle(view.px(goal.x()), view.py(goal.y()), 6, {220, 30, 30});
         image.writePng(path);
@@ -224,8 +226,7 @@ namespace
 
         // Checked again, apart from the planner: every state, and the path cut at the motion
         // check's resolution (what the planner's motions were checked at).
-        const auto validStates = [&](const og::PathGeometric &path)
-        {
+        const auto validStates = [&](const og::PathGeometric &path) {
             std::size_t count = 0;
             for (std::size_t i = 0; i < path.getStateCount(); ++i)
                 count += checker->isValid(path.getState(i));
@@ -244,11 +245,12 @@ namespace
         writeTopView(out + "/ompl_rigid_body_3d.png", cloud, dense, box);
 
         std::cout << std::filesystem::path(cloudPath).filename().string() << ": " << cloud.size() << " points, "
-                  << checker->getObstacleCount() << " leaf boxes of " << leaf << " m (tree " << std::setprecision(3) << treeSeconds
-                  << " s, FCL " << checkerSeconds << " s); box " << box.x() << " x " << box.y() << " x " << box.z() << " m; RRTConnect "
-                  << planSeconds << " s, " << rawStates << " states, simplified to " << solution.getStateCount() << " states, "
-                  << travel << " m of travel; valid " << valid << "/" << solution.getStateCount() << " states, " << denseValid
-                  << "/" << dense.getStateCount() << " interpolated; wrote " << out << "/ompl_rigid_body_3d{_path.csv,.png}\n";
+                  << checker->getObstacleCount() << " leaf boxes of " << leaf << " m (tree " << std::setprecision(3)
+                  << treeSeconds << " s, FCL " << checkerSeconds << " s); box " << box.x() << " x " << box.y() << " x " << box.z()
+                  << " m; RRTConnect " << planSeconds << " s, " << rawStates << " states, simplified to "
+                  << solution.getStateCount() << " states, " << travel << " m of travel; valid " << valid << "/"
+                  << solution.getStateCount() << " states, " << denseValid << "/" << dense.getStateCount()
+                  << " interpolated; wrote " << out << "/ompl_rigid_body_3d{_path.csv,.png}\n";
         return allValid ? 0 : 1;
     }
 
@@ -262,8 +264,9 @@ namespace
             "box", po::value<std::string>()->default_value("0.8,0.5,0.4"), "the box's sides sx,sy,sz in metres")(
             "leaf", po::value<double>()->default_value(0.1, "0.1"), "the tree's leaf edge in metres, > 0")(
             "time", po::value<double>()->default_value(10), "seconds for RRTConnect, and again for simplifying, > 0")(
-            "seed", po::value<std::uint32_t>()->default_value(1), "OMPL's random seed")(
-            "out", po::value<std::string>()->default_value("."), "where ompl_rigid_body_3d_path.csv and ompl_rigid_body_3d.png go");
+            "seed", po::value<std::uint32_t>()->default_value(1),
+            "OMPL's random seed")("out", po::value<std::string>()->default_value("."),
+                                  "where ompl_rigid_body_3d_path.csv and ompl_rigid_body_3d.png go");
         po::variables_map values;
         if (!cli::parseOptions("ompl_rigid_body_3d",
                                "[--cloud FILE] [--start x,y,z] [--goal x,y,z] [--box sx,sy,sz] [--leaf L] [--time T] [--seed S] "

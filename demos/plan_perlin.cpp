@@ -18,15 +18,15 @@ int main()
     const aoctomap::AdaptiveTree<2> tree(cloud, aoctomap::TreeResolution::leafSize(3.0 / 8), region);
     aoctomap::GridPlannerOptions planning;
     planning.grid.mapping = aoctomap::GridMapping::Adaptive;
-    planning.grid.depth = tree.depth() - 3;   // cells of 3 m
-    planning.maxRefinements = 3;              // dynamic partition down to 3/8 m
-    planning.radius = 0.2;                    // paths keep more than 0.2 m from every point
-    planning.grid.inflation = 0.0;            // the paper's mapping: cells from the points alone
+    planning.grid.depth = tree.depth() - 3;                    // cells of 3 m
+    planning.maxRefinements = 3;                               // dynamic partition down to 3/8 m
+    planning.radius = 0.2;                                     // paths keep more than 0.2 m from every point
+    planning.grid.inflation = 0.0;                             // the paper's mapping: cells from the points alone
     aoctomap::GridPlanner<2> planner(tree, region, planning);  // const tree: planners may share it
 
     const aoctomap::PlanResult<2> result = planner.plan(map.start().head<2>(), map.goal().head<2>());
-    std::cout << aoctomap::planStatusName(result.status) << ": " << result.path.size() << " waypoints, "
-              << result.length << " m (" << result.gridLength << " m through cell centres), " << result.refinements
-              << " partition rounds, " << result.timeMs << " ms; grid built in " << planner.baseGridMs() << " ms\n";
+    std::cout << aoctomap::planStatusName(result.status) << ": " << result.path.size() << " waypoints, " << result.length
+              << " m (" << result.gridLength << " m through cell centres), " << result.refinements << " partition rounds, "
+              << result.timeMs << " ms; grid built in " << planner.baseGridMs() << " ms\n";
     return result.found() ? 0 : 1;
 }

@@ -18,8 +18,8 @@ int main()
     aoctomap::Point3 start = map.start(), goal = map.goal();  // free, >= 1 m from every point
 
     aoctomap::AdaptiveTree<2> tree(cloud, aoctomap::TreeResolution::mcr(1.5));  // leaves <= 2 x 1.5 m
-    auto leaf = tree.leafAt(Eigen::Vector2d(100, 75));                           // kNone where no points
-    auto nearest = tree.nearest(Eigen::Vector2d(100, 75));                       // exact
+    auto leaf = tree.leafAt(Eigen::Vector2d(100, 75));                          // kNone where no points
+    auto nearest = tree.nearest(Eigen::Vector2d(100, 75));                      // exact
     bool blocked = tree.anyPointNearSegment(start.head<2>(), goal.head<2>(), 0.5);
     if (leaf != aoctomap::AdaptiveTree<2>::kNone)
         tree.subdivide(std::vector{leaf});  // one level deeper, locally
@@ -35,11 +35,10 @@ int main()
     grid.setOccupied(to, false);
     aoctomap::SearchResult<2> path = jps.search(grid, from, to);
 
-    std::cout << cloud.size() << " points, depth " << tree.depth() << ", leaf " << tree.leafSize() << " m, "
-              << tree.leafCount() << " leaves; nearest point to the centre " << nearest.distance
-              << " m away; straight line start-goal " << (blocked ? "blocked" : "free") << "; "
-              << grid.occupiedCount() << " of " << grid.cellCount() << " cells occupied; JPS: "
-              << aoctomap::searchStatusName(path.status) << ", " << path.path.size() << " cells, cost " << path.cost
-              << " cells, " << path.expanded << " jump points expanded\n";
+    std::cout << cloud.size() << " points, depth " << tree.depth() << ", leaf " << tree.leafSize() << " m, " << tree.leafCount()
+              << " leaves; nearest point to the centre " << nearest.distance << " m away; straight line start-goal "
+              << (blocked ? "blocked" : "free") << "; " << grid.occupiedCount() << " of " << grid.cellCount()
+              << " cells occupied; JPS: " << aoctomap::searchStatusName(path.status) << ", " << path.path.size()
+              << " cells, cost " << path.cost << " cells, " << path.expanded << " jump points expanded\n";
     return 0;
 }

@@ -8,19 +8,22 @@ namespace aoctomap
         {
             switch (unit)
             {
-                case ParseError::Unit::Line:
-                    return file + ":" + std::to_string(position) + ": ";
-                case ParseError::Unit::Byte:
-                    return file + ": byte " + std::to_string(position) + ": ";
-                case ParseError::Unit::None:
-                    break;
+            case ParseError::Unit::Line:
+                return file + ":" + std::to_string(position) + ": ";
+            case ParseError::Unit::Byte:
+                return file + ": byte " + std::to_string(position) + ": ";
+            case ParseError::Unit::None:
+                break;
             }
             return file + ": ";
         }
     }  // namespace
 
     ParseError::ParseError(std::string file, Unit unit, std::size_t position, const std::string &message)
-      : Error(locate(file, unit, position) + message), file_(std::move(file)), unit_(unit), position_(position)
+      : Error(locate(file, unit, position) + message)
+      , file_(std::move(file))
+      , unit_(unit)
+      , position_(position)
     {
     }
 }  // namespace aoctomap

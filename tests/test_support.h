@@ -34,7 +34,10 @@ namespace aoctomap::test
         return std::string(AOCTOMAP_DATA_DIR) + "/" + relative;
     }
 
-    inline bool haveFullData() { return std::filesystem::is_directory(AOCTOMAP_DATA_DIR); }
+    inline bool haveFullData()
+    {
+        return std::filesystem::is_directory(AOCTOMAP_DATA_DIR);
+    }
 
     /// Where the staged-data checks read a file: the full set in the long suite, the repository's
     /// copy otherwise.
@@ -63,11 +66,11 @@ namespace aoctomap::test
 
 /// In the long suite: skips the calling test when the full data set is absent, fails it when the
 /// set is there but lacks the file. Outside it: nothing (the file is in the repository).
-#define AOCTOMAP_REQUIRE_STAGED(relative)                                                                   \
-    do                                                                                                      \
-    {                                                                                                       \
-        if (::aoctomap::test::kLongSuite && !::aoctomap::test::haveFullData())                              \
-            GTEST_SKIP() << "the full data set is not at " AOCTOMAP_DATA_DIR " (set AOCTOMAP_DATA_DIR)";    \
-        ASSERT_TRUE(std::filesystem::exists(::aoctomap::test::stagedPath(relative)))                        \
-            << ::aoctomap::test::stagedPath(relative) << " is missing";                                     \
+#define AOCTOMAP_REQUIRE_STAGED(relative)                                                                                        \
+    do                                                                                                                           \
+    {                                                                                                                            \
+        if (::aoctomap::test::kLongSuite && !::aoctomap::test::haveFullData())                                                   \
+            GTEST_SKIP() << "the full data set is not at " AOCTOMAP_DATA_DIR " (set AOCTOMAP_DATA_DIR)";                         \
+        ASSERT_TRUE(std::filesystem::exists(::aoctomap::test::stagedPath(relative)))                                             \
+            << ::aoctomap::test::stagedPath(relative) << " is missing";                                                          \
     } while (0)

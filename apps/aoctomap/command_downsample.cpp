@@ -59,12 +59,13 @@ namespace aoctomap::cli
     {
         po::options_description options("options");
         options.add_options()("in", po::value<std::string>()->required(), "input cloud (.xyz .ply .pcd .bt ...)")(
-            "out", po::value<std::string>()->required(), "output cloud (.xyz .ply .pcd)")(
-            "depth", po::value<int>(), "tree depth of the leaves (default 7)")("leaf", po::value<double>(), "leaf edge in metres")(
-            "method", po::value<std::string>()->default_value("hull"), "hull (Algorithm 3), voxel (centroid per leaf) or random")(
+            "out", po::value<std::string>()->required(), "output cloud (.xyz .ply .pcd)")("depth", po::value<int>(),
+                                                                                          "tree depth of the leaves (default 7)")(
+            "leaf", po::value<double>(), "leaf edge in metres")("method", po::value<std::string>()->default_value("hull"),
+                                                                "hull (Algorithm 3), voxel (centroid per leaf) or random")(
             "ratio", po::value<double>(), "random: the fraction of points to keep, in [0, 1]")(
-            "seed", po::value<std::uint64_t>()->default_value(1), "random: the seed")(
-            "threads", po::value<int>()->default_value(0), "hull: worker threads, 0 for every core")(
+            "seed", po::value<std::uint64_t>()->default_value(1),
+            "random: the seed")("threads", po::value<int>()->default_value(0), "hull: worker threads, 0 for every core")(
             "dim", po::value<int>()->default_value(3), "2 (quadtree, z ignored by the tree) or 3 (octree)")(
             "mesh", po::value<std::string>(), "hull, 3D: write the hull surface of each leaf's kept points (.ply or .off)")(
             "image", po::value<std::string>(), "PNG: the hull surfaces (hull, 3D) or a top view of the kept points");
@@ -98,8 +99,10 @@ namespace aoctomap::cli
             throw UsageError("--mesh writes hull surfaces: it needs --method hull and --dim 3");
         if (values["threads"].as<int>() < 0)
             throw UsageError("--threads " + std::to_string(values["threads"].as<int>()) + ": expected 0 or more");
-        const TreeResolution resolution = values.count("leaf") ? TreeResolution::leafSize(values["leaf"].as<double>())
-                                                               : TreeResolution::depth(checkedTreeDepth(values.count("depth") ? values["depth"].as<int>() : 7, dim));
+        const TreeResolution resolution =
+            values.count("leaf")
+                ? TreeResolution::leafSize(values["leaf"].as<double>())
+                : TreeResolution::depth(checkedTreeDepth(values.count("depth") ? values["depth"].as<int>() : 7, dim));
         // Fail on a bad output name before the work is done.
         StagedOutputs outputs;
         cloudFormatFromPath(values["out"].as<std::string>());

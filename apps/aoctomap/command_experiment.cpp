@@ -31,8 +31,8 @@ namespace aoctomap::cli
         {
             const char *name;
             GridMapping mapping;
-            int finer;   ///< levels below s the grid starts at
-            int refine;  ///< partition levels
+            int finer;            ///< levels below s the grid starts at
+            int refine;           ///< partition levels
             double corridor = 0;  ///< polish corridor half-width in base cells (0: the paper's method)
         };
         // The order of the table's columns; the last is the solvability reference (s/8).
@@ -62,8 +62,8 @@ namespace aoctomap::cli
 
         Outcome outcomeOf(const PlanResult<2> &result, double gridMs)
         {
-            return {result.found(), result.length, result.gridLength, result.timeMs, gridMs,
-                    result.cells, result.refinements, result.expanded};
+            return {result.found(), result.length, result.gridLength,  result.timeMs,
+                    gridMs,         result.cells,  result.refinements, result.expanded};
         }
 
         struct Query
@@ -221,13 +221,14 @@ namespace aoctomap::cli
                     out << " | " << r.successes[m];
                 out << " | " << r.partitionMisses << " | " << fixed(100 * (r.gridLengthRatio - 1), 1) << "% | "
                     << fixed(100 * (r.lengthRatio - 1), 1) << "% | " << fixed(100 * (r.referenceRatioMedian - 1), 1) << "% / "
-                    << fixed(100 * (r.referenceRatioMax - 1), 1) << "% | " << fixed(100 * (r.polishedRatioMedian - 1), 1) << "% / "
-                    << fixed(100 * (r.polishedRatioMax - 1), 1) << "% | " << fixed(r.medianMs[0], 3) << " | "
+                    << fixed(100 * (r.referenceRatioMax - 1), 1) << "% | " << fixed(100 * (r.polishedRatioMedian - 1), 1)
+                    << "% / " << fixed(100 * (r.polishedRatioMax - 1), 1) << "% | " << fixed(r.medianMs[0], 3) << " | "
                     << fixed(r.medianMs[2], 3) << " | " << fixed(r.medianMs[3], 3) << " |\n";
             }
         }
 
-        const Rgb kMethodColours[] = {{200, 60, 50}, {240, 150, 30}, {30, 90, 220}, {20, 170, 200}, {120, 170, 90}, {150, 110, 190}};
+        const Rgb kMethodColours[] = {{200, 60, 50},  {240, 150, 30}, {30, 90, 220},
+                                      {20, 170, 200}, {120, 170, 90}, {150, 110, 190}};
 
         /// Success rate (of the solvable maps) and length change against the fixed grid, against s.
         void writePlot(const std::string &path, const std::vector<CellSummary> &rows, std::size_t maps)
@@ -240,7 +241,8 @@ namespace aoctomap::cli
                 for (const CellSummary &r : rows)
                 {
                     series.x.push_back(r.cell);
-                    series.y.push_back(r.solvable ? 100.0 * static_cast<double>(r.successes[m]) / static_cast<double>(r.solvable) : std::nan(""));
+                    series.y.push_back(r.solvable ? 100.0 * static_cast<double>(r.successes[m]) / static_cast<double>(r.solvable)
+                                                  : std::nan(""));
                 }
                 success.push_back(series);
             }
@@ -258,9 +260,10 @@ namespace aoctomap::cli
                          {"JPS success on " + std::to_string(maps) + " Perlin maps (of those solvable at s/8)", "base cell s (m)",
                           "success %", 0.0, 102.0},
                          success);
-            drawLinePlot(image, 800, 0, 600, 560,
-                         {"adaptive + partition: length vs fixed grid", "base cell s (m)", "length change % (maps both solve)", {}, {}},
-                         length);
+            drawLinePlot(
+                image, 800, 0, 600, 560,
+                {"adaptive + partition: length vs fixed grid", "base cell s (m)", "length change % (maps both solve)", {}, {}},
+                length);
             image.writePng(path);
         }
 
@@ -289,9 +292,11 @@ namespace aoctomap::cli
             for (int y = 8; y < 136; ++y)
                 for (int x = 8; x < 470; ++x)
                     image.blend(x, y, {255, 255, 255}, 0.8);
-            drawText(image, 20, 34, "Perlin map " + std::to_string(seed) + ", base cell " + shortestNumber(s) + " m", font, {20, 20, 20});
+            drawText(image, 20, 34, "Perlin map " + std::to_string(seed) + ", base cell " + shortestNumber(s) + " m", font,
+                     {20, 20, 20});
             drawText(image, 20, 64, label("fixed grid", fixedResult, fixedResult.gridLength), font, kMethodColours[0]);
-            drawText(image, 20, 94, label("adaptive + partition grid path", partition, partition.gridLength), font, kMethodColours[1]);
+            drawText(image, 20, 94, label("adaptive + partition grid path", partition, partition.gridLength), font,
+                     kMethodColours[1]);
             drawText(image, 20, 124, label("after shortcutting", partition, partition.length), font, kMethodColours[2]);
             image.writePng(path);
         }
@@ -301,17 +306,18 @@ namespace aoctomap::cli
     {
         po::options_description options("options");
         options.add_options()("scene", po::value<std::string>()->required(), "perlin (the only experiment so far)")(
-            "maps", po::value<std::size_t>()->default_value(1000), "number of maps")(
-            "seed0", po::value<std::uint64_t>()->default_value(0), "seed of the first map")(
+            "maps", po::value<std::size_t>()->default_value(1000),
+            "number of maps")("seed0", po::value<std::uint64_t>()->default_value(0), "seed of the first map")(
             "cells", po::value<std::string>()->default_value("2.6,2.8,3.0,3.2,3.4"), "base cell sizes in metres")(
             "radius", po::value<double>()->default_value(0.2), "robot radius the paths are checked with (m)")(
-            "threads", po::value<unsigned>()->default_value(std::max(1u, std::thread::hardware_concurrency())), "worker threads")(
-            "csv", po::value<std::string>(), "write one row per map, cell size and method")(
+            "threads", po::value<unsigned>()->default_value(std::max(1u, std::thread::hardware_concurrency())),
+            "worker threads")("csv", po::value<std::string>(), "write one row per map, cell size and method")(
             "plot", po::value<std::string>(), "write a PNG plot of success and length against the cell size")(
             "figure", po::value<std::string>(), "write a PNG of one map with the fixed and adaptive paths");
         po::variables_map values;
-        if (!parseOptions("experiment", "perlin --maps N [--seed0 S] [--cells 2.6,2.8,...] [--threads T] [--csv OUT] "
-                                        "[--plot PNG] [--figure PNG]",
+        if (!parseOptions("experiment",
+                          "perlin --maps N [--seed0 S] [--cells 2.6,2.8,...] [--threads T] [--csv OUT] "
+                          "[--plot PNG] [--figure PNG]",
                           args, options, values, {"scene"}))
             return 0;
         if (values["scene"].as<std::string>() != "perlin")

@@ -11,8 +11,8 @@ namespace aoctomap::cli
     int commandInfo(const std::vector<std::string> &args)
     {
         po::options_description options("options");
-        options.add_options()("file", po::value<std::string>()->required(), "cloud file (.xyz .txt .dat .pts .ply .pcd .bt)")(
-            "json", "print one JSON object instead of text");
+        options.add_options()("file", po::value<std::string>()->required(),
+                              "cloud file (.xyz .txt .dat .pts .ply .pcd .bt)")("json", "print one JSON object instead of text");
         po::variables_map values;
         if (!parseOptions("info", "FILE [--json]", args, options, values, {"file"}))
             return 0;

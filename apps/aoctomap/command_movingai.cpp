@@ -100,12 +100,12 @@ namespace aoctomap::cli
         options.add_options()("map", po::value<std::string>()->required(), "Moving AI map (.map or .3dmap)")(
             "scen", po::value<std::string>()->required(), "scenario file (.map.scen or .3dmap.3dscen)")(
             "planner", po::value<std::string>()->default_value("jps"), "jps, jps+ (2D: precomputed jumps) or astar")(
-            "csv", po::value<std::string>(), "write index,length,expanded,time_us per scenario")(
-            "first", po::value<std::size_t>(), "only the first N scenarios")(
+            "csv", po::value<std::string>(),
+            "write index,length,expanded,time_us per scenario")("first", po::value<std::size_t>(), "only the first N scenarios")(
             "every", po::value<std::size_t>()->default_value(1), "only every K-th scenario (indices stay those of the file)");
         po::variables_map values;
-        if (!parseOptions("movingai", "--map FILE --scen FILE [--planner jps|jps+|astar] [--csv OUT] [--first N] [--every K]", args,
-                          options, values))
+        if (!parseOptions("movingai", "--map FILE --scen FILE [--planner jps|jps+|astar] [--csv OUT] [--first N] [--every K]",
+                          args, options, values))
             return 0;
         const std::string mapPath = values["map"].as<std::string>();
         const std::string scenPath = values["scen"].as<std::string>();
@@ -118,8 +118,8 @@ namespace aoctomap::cli
         if (!is3d && !endsWith(mapPath, ".map"))
             throw UsageError("--map must name a .map or .3dmap file: " + mapPath);
         if (is3d != endsWith(scenPath, ".3dscen"))
-            throw UsageError("--scen " + scenPath + " does not go with --map " + mapPath +
-                             " (expected a ." + (is3d ? "3dmap.3dscen" : "map.scen") + " file)");
+            throw UsageError("--scen " + scenPath + " does not go with --map " + mapPath + " (expected a ." +
+                             (is3d ? "3dmap.3dscen" : "map.scen") + " file)");
         std::optional<std::ofstream> csv;
         if (values.count("csv"))
         {
@@ -135,7 +135,8 @@ namespace aoctomap::cli
         {
             const OccupancyGrid<3> grid = toOccupancyGrid(readMovingAi3dMap(mapPath));
             for (const Scenario3D &s : readMovingAi3dScenarios(scenPath))
-                problems.push_back({0, {s.startX, s.startY, s.startZ}, {s.goalX, s.goalY, s.goalZ}, s.optimalLength, s.tolerance});
+                problems.push_back(
+                    {0, {s.startX, s.startY, s.startZ}, {s.goalX, s.goalY, s.goalZ}, s.optimalLength, s.tolerance});
             problems = select(std::move(problems), values);
             outcomes = runAll<3>(grid, problems, planner, prepMs);
         }
@@ -167,10 +168,11 @@ namespace aoctomap::cli
                               << shortestNumber(problems[i].optimal) << "\n";
             }
             else
-                std::cerr << "scenario " << problems[i].index << ": no path, optimal " << shortestNumber(problems[i].optimal) << "\n";
+                std::cerr << "scenario " << problems[i].index << ": no path, optimal " << shortestNumber(problems[i].optimal)
+                          << "\n";
             if (csv)
-                *csv << problems[i].index << "," << (outcome.length >= 0 ? shortestNumber(outcome.length) : "-1") << "," << outcome.expanded << ","
-                     << shortestNumber(std::round(outcome.timeUs * 1000) / 1000) << "\n";
+                *csv << problems[i].index << "," << (outcome.length >= 0 ? shortestNumber(outcome.length) : "-1") << ","
+                     << outcome.expanded << "," << shortestNumber(std::round(outcome.timeUs * 1000) / 1000) << "\n";
         }
         if (csv && !*csv)
             throw std::runtime_error("failed writing " + values["csv"].as<std::string>());

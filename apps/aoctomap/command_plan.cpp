@@ -71,12 +71,14 @@ namespace aoctomap::cli
                 tree.emplace(scene.cloud, TreeResolution::mcr(p, values["k"].as<double>()));
                 options.minCellSize = p;
             }
-            const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count();
+            const double buildMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count();
             // A start or goal that cannot be is answered from the tree, before any grid is built.
             std::optional<GridPlanner<D>> planner;
             PlanResult<D> result;
             const Eigen::AlignedBox<double, D> region = toBox<D>(scene.region);
-            if (std::string problem = endpointProblem<D>(*tree, region, toVector<D>(*scene.start), options.radius); !problem.empty())
+            if (std::string problem = endpointProblem<D>(*tree, region, toVector<D>(*scene.start), options.radius);
+                !problem.empty())
                 result.status = PlanStatus::InvalidStart, result.message = "the start " + problem;
             else if (problem = endpointProblem<D>(*tree, region, toVector<D>(*scene.goal), options.radius); !problem.empty())
                 result.status = PlanStatus::InvalidGoal, result.message = "the goal " + problem;
@@ -102,7 +104,8 @@ namespace aoctomap::cli
             if (values.count("image"))
             {
                 const WorldView view(scene.region, kPictureSide);
-                Image image = scene.perlin ? drawPerlinMap(*scene.perlin, scene.cloud, view) : renderCloudTopView(scene.cloud, view);
+                Image image =
+                    scene.perlin ? drawPerlinMap(*scene.perlin, scene.cloud, view) : renderCloudTopView(scene.cloud, view);
                 if constexpr (D == 2)
                     if (planner)
                         shadeGrid(image, view, planner->lastGrid().grid(), {230, 120, 60}, 0.25);
@@ -170,18 +173,21 @@ namespace aoctomap::cli
         po::options_description options("options");
         options.add_options()("cloud", po::value<std::string>(), "point cloud file (.xyz .ply .pcd .bt)")(
             "scene", po::value<std::string>(), "perlin:SEED (2D, 200 x 150 m) or shapes:SEED (3D)")(
-            "dim", po::value<int>(), "2 or 3 (default: 2 for perlin, else 3)")(
-            "start", po::value<std::string>(), "x,y[,z] (default on perlin: the map's start)")(
-            "goal", po::value<std::string>(), "x,y[,z] (default on perlin: the map's goal)")(
-            "cell", po::value<double>(), "base grid cell edge in metres")(
+            "dim", po::value<int>(), "2 or 3 (default: 2 for perlin, else 3)")("start", po::value<std::string>(),
+                                                                               "x,y[,z] (default on perlin: the map's start)")(
+            "goal", po::value<std::string>(), "x,y[,z] (default on perlin: the map's goal)")("cell", po::value<double>(),
+                                                                                             "base grid cell edge in metres")(
             "mcr", po::value<double>(), "minimum controllable region p: tree leaves <= k p, cells >= p")(
-            "k", po::value<double>()->default_value(2.0), "MCR factor k > 1")(
-            "mapping", po::value<std::string>()->default_value("adaptive"), "fixed or adaptive")(
+            "k", po::value<double>()->default_value(2.0),
+            "MCR factor k > 1")("mapping", po::value<std::string>()->default_value("adaptive"), "fixed or adaptive")(
             "refine", po::value<int>()->default_value(3), "levels of dynamic partition below the base cell (0: off)")(
-            "radius", po::value<double>(), "robot radius in metres: paths keep more than this from every point "
-                                           "(default 0.2 on perlin, whose samples lie 0.1 m apart, else 0)")(
-            "inflation", po::value<double>(), "how far the grid grows obstacles (default: the radius; perlin: 0, the paper's mapping)")(
-            "time-limit", po::value<double>()->default_value(10.0), "seconds for the tree, the grids and the query (partition and polish included)")(
+            "radius", po::value<double>(),
+            "robot radius in metres: paths keep more than this from every point "
+            "(default 0.2 on perlin, whose samples lie 0.1 m apart, else 0)")(
+            "inflation", po::value<double>(),
+            "how far the grid grows obstacles (default: the radius; perlin: 0, the paper's mapping)")(
+            "time-limit", po::value<double>()->default_value(10.0),
+            "seconds for the tree, the grids and the query (partition and polish included)")(
             "max-cells", po::value<double>()->default_value(16777216.0),
             "cell budget of every grid (the base grid is refused over it; refinement and polish stop at it)")(
             "no-shortcut", "keep the path through the cell centres")(
@@ -191,11 +197,12 @@ namespace aoctomap::cli
             "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
             "image", po::value<std::string>(), "write a PNG top view with the grid and the paths");
         po::variables_map values;
-        if (!parseOptions("plan",
-                          "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
-                          "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
-                          "[--time-limit SEC] [--max-cells N] [--no-shortcut] [--corridor C] [--any-angle] [--path OUT.csv] [--image OUT.png]",
-                          args, options, values))
+        if (!parseOptions(
+                "plan",
+                "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
+                "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
+                "[--time-limit SEC] [--max-cells N] [--no-shortcut] [--corridor C] [--any-angle] [--path OUT.csv] [--image OUT.png]",
+                args, options, values))
             return 0;
         requireOneOf(values, {"cloud", "scene"});
         requireOneOf(values, {"cell", "mcr"});

@@ -15,16 +15,16 @@ namespace aoctomap::cli
     int commandPerlin(const std::vector<std::string> &args)
     {
         po::options_description options("options");
-        options.add_options()("seed", po::value<std::uint64_t>()->required(), "map seed")(
-            "width", po::value<double>()->default_value(200), "map width in metres")(
+        options.add_options()("seed", po::value<std::uint64_t>()->required(),
+                              "map seed")("width", po::value<double>()->default_value(200), "map width in metres")(
             "height", po::value<double>()->default_value(150), "map height in metres")(
             "points", po::value<std::size_t>(), "number of obstacle points (default 1.2 million; --small: 35 thousand)")(
-            "small", "the paper's 35-thousand-point variant")(
-            "out", po::value<std::string>()->required(), "output cloud (.xyz .ply .pcd)")(
-            "image", po::value<std::string>(), "write a PNG picture of the map");
+            "small", "the paper's 35-thousand-point variant")("out", po::value<std::string>()->required(),
+                                                              "output cloud (.xyz .ply .pcd)")("image", po::value<std::string>(),
+                                                                                               "write a PNG picture of the map");
         po::variables_map values;
-        if (!parseOptions("perlin", "--seed S [--width W --height H] [--points N | --small] --out FILE [--image PNG]",
-                          args, options, values))
+        if (!parseOptions("perlin", "--seed S [--width W --height H] [--points N | --small] --out FILE [--image PNG]", args,
+                          options, values))
             return 0;
         const std::uint64_t seed = values["seed"].as<std::uint64_t>();
         PerlinMapOptions mapOptions = values.count("small") ? PerlinMap::small(seed) : PerlinMapOptions{};
@@ -63,8 +63,8 @@ namespace aoctomap::cli
     int commandShapes(const std::vector<std::string> &args)
     {
         po::options_description options("options");
-        options.add_options()("seed", po::value<std::uint64_t>()->required(), "scene seed")(
-            "out", po::value<std::string>()->required(), "output cloud (.xyz .ply .pcd)")(
+        options.add_options()("seed", po::value<std::uint64_t>()->required(),
+                              "scene seed")("out", po::value<std::string>()->required(), "output cloud (.xyz .ply .pcd)")(
             "image", po::value<std::string>(), "write a PNG top view coloured by height");
         po::variables_map values;
         if (!parseOptions("shapes", "--seed S --out FILE [--image PNG]", args, options, values))

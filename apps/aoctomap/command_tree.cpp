@@ -73,8 +73,10 @@ namespace aoctomap::cli
             "out", po::value<std::string>(), "write the tree as an OctoMap .bt (3D)")(
             "image", po::value<std::string>(), "write a PNG top view of the points and leaf cells");
         po::variables_map values;
-        if (!parseOptions("tree", "--in FILE (--depth D | --mcr P [--k K] | --leaf S) [--dim 2|3] [--threads T] [--out FILE.bt] [--image PNG]",
-                          args, options, values))
+        if (!parseOptions(
+                "tree",
+                "--in FILE (--depth D | --mcr P [--k K] | --leaf S) [--dim 2|3] [--threads T] [--out FILE.bt] [--image PNG]",
+                args, options, values))
             return 0;
         requireOneOf(values, {"depth", "mcr", "leaf"});
         const int dim = values["dim"].as<int>();

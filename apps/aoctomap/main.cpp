@@ -19,7 +19,8 @@ namespace
             {"movingai", "run a Moving AI scenario file with JPS or A*", aoctomap::cli::commandMovingAi},
             {"plan", "plan a path: adaptive grid, JPS, dynamic partition, checked", aoctomap::cli::commandPlan},
             {"experiment", "the paper's Perlin planning experiment (table, CSV, plots)", aoctomap::cli::commandExperiment},
-            {"downsample", "downsample a cloud: local convex hulls per leaf, voxel grid or random", aoctomap::cli::commandDownsample},
+            {"downsample", "downsample a cloud: local convex hulls per leaf, voxel grid or random",
+             aoctomap::cli::commandDownsample},
         };
         return all;
     }

@@ -23,8 +23,8 @@ namespace aoctomap::cli
                   double thickness)
     {
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
-            image.drawLine(view.px(path[i][0]), view.py(path[i][1]), view.px(path[i + 1][0]), view.py(path[i + 1][1]),
-                           colour, thickness);
+            image.drawLine(view.px(path[i][0]), view.py(path[i][1]), view.px(path[i + 1][0]), view.py(path[i + 1][1]), colour,
+                           thickness);
     }
 
     void drawEndpoints(Image &image, const WorldView &view, double startX, double startY, double goalX, double goalY);

@@ -21,8 +21,7 @@ namespace aoctomap::cli
     }  // namespace
 
     bool parseOptions(const std::string &command, const std::string &usage, const std::vector<std::string> &args,
-                      po::options_description &options, po::variables_map &values,
-                      const std::vector<std::string> &positional)
+                      po::options_description &options, po::variables_map &values, const std::vector<std::string> &positional)
     {
         options.add_options()("help,h", "show this help");
         po::positional_options_description positions;
@@ -32,7 +31,8 @@ namespace aoctomap::cli
         {
             // No guessing of abbreviations: `--in` is unknown, not `--inflation`.
             const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
-            const po::parsed_options parsed = po::command_line_parser(args).options(options).positional(positions).style(style).run();
+            const po::parsed_options parsed =
+                po::command_line_parser(args).options(options).positional(positions).style(style).run();
             po::store(parsed, values);
             // Boost reads "-5" as a huge unsigned number: counts and seeds refuse a sign.
             for (const po::option &option : parsed.options)
@@ -101,8 +101,8 @@ namespace aoctomap::cli
     {
         const int deepest = dim == 2 ? AdaptiveTree<2>::kMaxDepth : AdaptiveTree<3>::kMaxDepth;
         if (depth < 0 || depth > deepest)
-            throw UsageError("--depth must lie in 0.." + std::to_string(deepest) + " for --dim " + std::to_string(dim) + ", not " +
-                             std::to_string(depth));
+            throw UsageError("--depth must lie in 0.." + std::to_string(deepest) + " for --dim " + std::to_string(dim) +
+                             ", not " + std::to_string(depth));
         return depth;
     }
 
@@ -155,27 +155,27 @@ namespace aoctomap::cli
         {
             switch (c)
             {
-                case '"':
-                    out += "\\\"";
-                    break;
-                case '\\':
-                    out += "\\\\";
-                    break;
-                case '\n':
-                    out += "\\n";
-                    break;
-                case '\t':
-                    out += "\\t";
-                    break;
-                default:
-                    if (static_cast<unsigned char>(c) < 0x20)
-                    {
-                        char buffer[8];
-                        std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-                        out += buffer;
-                    }
-                    else
-                        out += c;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
+            default:
+                if (static_cast<unsigned char>(c) < 0x20)
+                {
+                    char buffer[8];
+                    std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+                    out += buffer;
+                }
+                else
+                    out += c;
             }
         }
         return out + "\"";

@@ -33,14 +33,22 @@ namespace aoctomap
         using iterator = T *;
 
         constexpr Span() noexcept = default;
-        constexpr Span(T *data, std::size_t size) noexcept : data_(data), size_(size) {}
+        constexpr Span(T *data, std::size_t size) noexcept
+          : data_(data)
+          , size_(size)
+        {
+        }
         template <typename C, typename = ViewableContainer<C>>
-        constexpr Span(C &&container) noexcept : data_(std::data(container)), size_(std::size(container))
+        constexpr Span(C &&container) noexcept
+          : data_(std::data(container))
+          , size_(std::size(container))
         {
         }
         /// Span<T> to Span<const T>.
         template <typename U, typename = std::enable_if_t<std::is_convertible_v<U (*)[], T (*)[]>>>
-        constexpr Span(const Span<U> &other) noexcept : data_(other.data()), size_(other.size())
+        constexpr Span(const Span<U> &other) noexcept
+          : data_(other.data())
+          , size_(other.size())
         {
         }
 
@@ -57,4 +65,4 @@ namespace aoctomap
         T *data_ = nullptr;
         std::size_t size_ = 0;
     };
-} // namespace aoctomap
+}  // namespace aoctomap

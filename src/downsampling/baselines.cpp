@@ -22,21 +22,18 @@ namespace aoctomap
     {
         PointCloud out;
         out.points.reserve(tree.leafCount());
-        tree.forEachLeaf(
-            [&](typename AdaptiveTree<D>::NodeIndex leaf)
+        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
+            Point3 sum = Point3::Zero();
+            const Span<const std::uint32_t> indices = tree.leafInputIndices(leaf);
+            for (std::uint32_t index : indices)
             {
-                Point3 sum = Point3::Zero();
-                const Span<const std::uint32_t> indices = tree.leafInputIndices(leaf);
-                for (std::uint32_t index : indices)
-                {
-                    if (index >= cloud.size())
-                        throw InvalidArgument("voxelGridDownsample: the tree holds input index " +
-                                              std::to_string(index) + " but the cloud has " +
-                                              std::to_string(cloud.size()) + " points");
-                    sum += cloud.points[index];
-                }
-                out.points.push_back(sum / static_cast<double>(indices.size()));
-            });
+                if (index >= cloud.size())
+                    throw InvalidArgument("voxelGridDownsample: the tree holds input index " + std::to_string(index) +
+                                          " but the cloud has " + std::to_string(cloud.size()) + " points");
+                sum += cloud.points[index];
+            }
+            out.points.push_back(sum / static_cast<double>(indices.size()));
+        });
         return out;
     }
 
@@ -59,8 +56,7 @@ namespace aoctomap
     std::vector<std::uint32_t> randomSample(std::size_t n, std::size_t keep, std::uint64_t seed)
     {
         if (keep > n)
-            throw InvalidArgument("randomSample: cannot keep " + std::to_string(keep) + " of " + std::to_string(n) +
-                                  " points");
+            throw InvalidArgument("randomSample: cannot keep " + std::to_string(keep) + " of " + std::to_string(n) + " points");
         // Partial Fisher-Yates: the first keep slots of a shuffle.
         std::vector<std::uint32_t> order(n);
         std::iota(order.begin(), order.end(), std::uint32_t{0});
@@ -105,25 +101,22 @@ namespace aoctomap
             constexpr std::size_t kChunk = 4096;
             const std::size_t chunks = (from.size() + kChunk - 1) / kChunk;
             std::vector<Directed> parts(chunks);
-            arena.execute(
-                [&]
-                {
-                    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
-                                      [&](const tbb::blocked_range<std::size_t> &range)
+            arena.execute([&] {
+                tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
+                                  [&](const tbb::blocked_range<std::size_t> &range) {
+                                      for (std::size_t c = range.begin(); c != range.end(); ++c)
                                       {
-                                          for (std::size_t c = range.begin(); c != range.end(); ++c)
+                                          Directed &part = parts[c];
+                                          const std::size_t last = std::min(from.size(), (c + 1) * kChunk);
+                                          for (std::size_t i = c * kChunk; i < last; ++i)
                                           {
-                                              Directed &part = parts[c];
-                                              const std::size_t last = std::min(from.size(), (c + 1) * kChunk);
-                                              for (std::size_t i = c * kChunk; i < last; ++i)
-                                              {
-                                                  const double d = tree.nearest(from.points[i]).distance;
-                                                  part.mean += d;
-                                                  part.max = std::max(part.max, d);
-                                              }
+                                              const double d = tree.nearest(from.points[i]).distance;
+                                              part.mean += d;
+                                              part.max = std::max(part.max, d);
                                           }
-                                      });
-                });
+                                      }
+                                  });
+            });
             Directed total;
             for (const Directed &part : parts)
             {

@@ -157,8 +157,7 @@ namespace aoctomap
         const std::size_t chunks = (leaves.size() + kLeavesPerChunk - 1) / kLeavesPerChunk;
         std::vector<ChunkOutput> outputs(chunks);
 
-        const auto runChunk = [&](std::size_t chunk)
-        {
+        const auto runChunk = [&](std::size_t chunk) {
             LeafScratch<D> scratch;
             ChunkOutput &out = outputs[chunk];
             const std::size_t last = std::min(leaves.size(), (chunk + 1) * kLeavesPerChunk);
@@ -179,16 +178,12 @@ namespace aoctomap
         };
 
         tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
-        arena.execute(
-            [&]
-            {
-                tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
-                                  [&](const tbb::blocked_range<std::size_t> &range)
-                                  {
-                                      for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk)
-                                          runChunk(chunk);
-                                  });
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t> &range) {
+                for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk)
+                    runChunk(chunk);
             });
+        });
 
         HullDownsampleResult result;
         std::size_t total = 0;

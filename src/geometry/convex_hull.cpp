@@ -38,15 +38,13 @@ namespace aoctomap::geometry_detail
         {
             order.resize(pts.size());
             std::iota(order.begin(), order.end(), std::size_t{0});
-            std::sort(order.begin(), order.end(),
-                      [&](std::size_t a, std::size_t b)
-                      {
-                          if (pts[a] < pts[b])
-                              return true;
-                          if (pts[b] < pts[a])
-                              return false;
-                          return a < b;
-                      });
+            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+                if (pts[a] < pts[b])
+                    return true;
+                if (pts[b] < pts[a])
+                    return false;
+                return a < b;
+            });
             order.erase(std::unique(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pts[a] == pts[b]; }),
                         order.end());
         }
@@ -63,8 +61,9 @@ namespace aoctomap::geometry_detail
                 return;
             }
             chain.clear();
-            const auto turnsLeft = [&](std::size_t next)
-            { return CGAL::orientation(pts[chain[chain.size() - 2]], pts[chain.back()], pts[next]) == CGAL::LEFT_TURN; };
+            const auto turnsLeft = [&](std::size_t next) {
+                return CGAL::orientation(pts[chain[chain.size() - 2]], pts[chain.back()], pts[next]) == CGAL::LEFT_TURN;
+            };
             for (std::size_t k = 0; k < n; ++k)
             {
                 while (chain.size() >= 2 && !turnsLeft(order[k]))
@@ -99,8 +98,7 @@ namespace aoctomap::geometry_detail
         /// Extreme points of distinct coplanar (not collinear) points, as positions in d.
         void planarExtremes(const std::vector<P3> &d, std::size_t third, HullScratch &s, std::vector<std::size_t> &out)
         {
-            const auto project = [](const P3 &p, int dropped)
-            {
+            const auto project = [](const P3 &p, int dropped) {
                 return dropped == 0 ? P2(p.y(), p.z()) : dropped == 1 ? P2(p.x(), p.z()) : P2(p.x(), p.y());
             };
             // A coordinate whose dropping keeps the three basis points non-collinear.
@@ -330,8 +328,9 @@ namespace aoctomap::geometry_detail
                      std::vector<std::array<int, 3>> &triangles, bool fanFlat)
     {
         hull3(pts, scratch, extreme, &scratch.surface, fanFlat);
-        const auto rank = [&](std::size_t position)
-        { return static_cast<int>(std::lower_bound(extreme.begin(), extreme.end(), position) - extreme.begin()); };
+        const auto rank = [&](std::size_t position) {
+            return static_cast<int>(std::lower_bound(extreme.begin(), extreme.end(), position) - extreme.begin());
+        };
         triangles.clear();
         for (const Triangle &t : scratch.surface)
             triangles.push_back({rank(t[0]), rank(t[1]), rank(t[2])});
@@ -344,7 +343,7 @@ namespace aoctomap
     {
         template <int D>
         std::vector<geometry_detail::CgalPoint<D>> finiteCgalPoints(Span<const Eigen::Matrix<double, D, 1>> points,
-                                                                     const char *function)
+                                                                    const char *function)
         {
             std::vector<geometry_detail::CgalPoint<D>> pts;
             pts.reserve(points.size());

@@ -81,8 +81,7 @@ namespace aoctomap::geometry_detail
         explicit ExtremalHullInterior(const std::vector<CgalPoint<D>> &e)
         {
             const std::size_t n = e.size();
-            const auto tryPlane = [&](const std::array<CgalPoint<D>, D> &plane)
-            {
+            const auto tryPlane = [&](const std::array<CgalPoint<D>, D> &plane) {
                 bool positive = false, negative = false;
                 for (const CgalPoint<D> &q : e)
                 {

@@ -41,7 +41,8 @@ namespace aoctomap
             if (tree.nodes()[i].depth == depth)
             {
                 marks.clear();
-                grid_detail::adaptiveRuleMarks<D>(tree, static_cast<NodeIndex>(i), depth, options.ratio, options.inflation, marks, &grown);
+                grid_detail::adaptiveRuleMarks<D>(tree, static_cast<NodeIndex>(i), depth, options.ratio, options.inflation, marks,
+                                                  &grown);
                 for (const auto &cell : marks)
                     grid.setOccupied(cell);
             }

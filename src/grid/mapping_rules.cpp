@@ -23,7 +23,8 @@ namespace aoctomap::grid_detail
         {
         public:
             CellsAtDepth(const AdaptiveTree<D> &tree, const typename AdaptiveTree<D>::Node &node, int depth)
-              : origin_(tree.origin()), s_(tree.cellSize(depth))
+              : origin_(tree.origin())
+              , s_(tree.cellSize(depth))
             {
                 const double cellsPerNode = std::ldexp(1.0, depth - node.depth);
                 for (int axis = 0; axis < D; ++axis)
@@ -37,7 +38,8 @@ namespace aoctomap::grid_detail
             {
                 RuleCell<D> cell;
                 for (int axis = 0; axis < D; ++axis)
-                    cell[axis] = static_cast<int>(std::clamp(std::floor((p[axis] - origin_[axis]) / s_), first_[axis], last_[axis]));
+                    cell[axis] =
+                        static_cast<int>(std::clamp(std::floor((p[axis] - origin_[axis]) / s_), first_[axis], last_[axis]));
                 return cell;
             }
 
@@ -119,7 +121,9 @@ namespace aoctomap::grid_detail
         template <int D>
         void appendBoxes(const AdaptiveTree<D> &tree, NodeIndex<D> node, int depth, std::vector<RuleBox<D>> *grown)
         {
-            const auto push = [&](NodeIndex<D> n) { grown->push_back(tree.node(n).nodeBoundary); };
+            const auto push = [&](NodeIndex<D> n) {
+                grown->push_back(tree.node(n).nodeBoundary);
+            };
             forEachNodeAt<D>(tree, node, depth + kBoxLevels, push, push);
         }
 
@@ -263,7 +267,9 @@ namespace aoctomap::grid_detail
                            std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown)
     {
         const std::size_t from = out.size();
-        const auto fromPoints = [&](NodeIndex<D> node) { adaptiveFromPoints<D>(tree, node, depth, ratio, inflation, out, grown); };
+        const auto fromPoints = [&](NodeIndex<D> node) {
+            adaptiveFromPoints<D>(tree, node, depth, ratio, inflation, out, grown);
+        };
         forEachNodeAt<D>(
             tree, index, depth,
             [&](NodeIndex<D> node) {
@@ -292,7 +298,8 @@ namespace aoctomap::grid_detail
                 holds.back().second.extend(p);
             });
             sortAndMerge(
-                holds, [](const auto &hold) { return hold.first; }, [](auto &into, const auto &other) { into.second.extend(other.second); });
+                holds, [](const auto &hold) { return hold.first; },
+                [](auto &into, const auto &other) { into.second.extend(other.second); });
             for (const auto &[key, box] : holds)
             {
                 out.push_back(unpackCell<D>(key));
@@ -322,8 +329,8 @@ namespace aoctomap::grid_detail
                                        std::vector<RuleCell<2>> &, std::vector<RuleBox<2>> *);
     template void adaptiveRuleMarks<3>(const AdaptiveTree<3> &, AdaptiveTree<3>::NodeIndex, int, double, double,
                                        std::vector<RuleCell<3>> &, std::vector<RuleBox<3>> *);
-    template void fixedRuleMarks<2>(const AdaptiveTree<2> &, AdaptiveTree<2>::NodeIndex, int, double,
-                                    std::vector<RuleCell<2>> &, std::vector<RuleBox<2>> *);
-    template void fixedRuleMarks<3>(const AdaptiveTree<3> &, AdaptiveTree<3>::NodeIndex, int, double,
-                                    std::vector<RuleCell<3>> &, std::vector<RuleBox<3>> *);
+    template void fixedRuleMarks<2>(const AdaptiveTree<2> &, AdaptiveTree<2>::NodeIndex, int, double, std::vector<RuleCell<2>> &,
+                                    std::vector<RuleBox<2>> *);
+    template void fixedRuleMarks<3>(const AdaptiveTree<3> &, AdaptiveTree<3>::NodeIndex, int, double, std::vector<RuleCell<3>> &,
+                                    std::vector<RuleBox<3>> *);
 }  // namespace aoctomap::grid_detail

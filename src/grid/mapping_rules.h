@@ -29,15 +29,15 @@ namespace aoctomap::grid_detail
     /// the NodeBoundaries of the tree's nodes two levels below `depth`, or of its leaves where
     /// those are coarser; a leaf that the depth or the quadrants cut is boxed per piece.
     template <int D>
-    void adaptiveRuleMarks(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex node, int depth,
-                           double ratio, double inflation, std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown);
+    void adaptiveRuleMarks(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex node, int depth, double ratio,
+                           double inflation, std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown);
 
     /// The fixed rule: the tree-aligned cells of `depth` (index c = the cell's integer coordinates)
     /// that hold a point below `node`, sorted, without repeats; with inflation > 0 also the boxes
     /// of each such cell's points, appended to `grown` (boxed as above).
     template <int D>
-    void fixedRuleMarks(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex node, int depth,
-                        double inflation, std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown);
+    void fixedRuleMarks(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex node, int depth, double inflation,
+                        std::vector<RuleCell<D>> &out, std::vector<RuleBox<D>> *grown);
 
     /// Calls atDepth(n) for the nodes n below `node` (itself included) that sit at `depth` (or
     /// deeper, when `node` is), and leafAbove(leaf) for the leaves above `depth` on the way there.

@@ -24,21 +24,30 @@ namespace aoctomap
     }  // namespace
 
     template <int D>
-    OccupancyGrid<D>::OccupancyGrid() : stamp_(freshStamp())
+    OccupancyGrid<D>::OccupancyGrid()
+      : stamp_(freshStamp())
     {
     }
 
     template <int D>
     OccupancyGrid<D>::OccupancyGrid(const OccupancyGrid &other)
-      : dims_(other.dims_), cellSize_(other.cellSize_), origin_(other.origin_), wordsPerRow_(other.wordsPerRow_),
-        words_(other.words_), stamp_(freshStamp())
+      : dims_(other.dims_)
+      , cellSize_(other.cellSize_)
+      , origin_(other.origin_)
+      , wordsPerRow_(other.wordsPerRow_)
+      , words_(other.words_)
+      , stamp_(freshStamp())
     {
     }
 
     template <int D>
     OccupancyGrid<D>::OccupancyGrid(OccupancyGrid &&other) noexcept
-      : dims_(other.dims_), cellSize_(other.cellSize_), origin_(other.origin_), wordsPerRow_(other.wordsPerRow_),
-        words_(std::move(other.words_)), stamp_(freshStamp())
+      : dims_(other.dims_)
+      , cellSize_(other.cellSize_)
+      , origin_(other.origin_)
+      , wordsPerRow_(other.wordsPerRow_)
+      , words_(std::move(other.words_))
+      , stamp_(freshStamp())
     {
         other.stamp_ = freshStamp();
     }
@@ -69,7 +78,10 @@ namespace aoctomap
 
     template <int D>
     OccupancyGrid<D>::OccupancyGrid(const Cell &dims, double cellSize, const Vector &origin)
-      : dims_(dims), cellSize_(cellSize), origin_(origin), stamp_(freshStamp())
+      : dims_(dims)
+      , cellSize_(cellSize)
+      , origin_(origin)
+      , stamp_(freshStamp())
     {
         if (!(cellSize > 0) || !std::isfinite(cellSize))
             throw InvalidArgument("grid cell size " + std::to_string(cellSize) + " must be finite and > 0");

@@ -25,7 +25,9 @@ namespace aoctomap
 
     template <int D>
     PartitionedGrid<D>::PartitionedGrid(const Tree &tree, const Box &region, const PartitionedGridOptions &options)
-      : tree_(&tree), region_(region), options_(options)
+      : tree_(&tree)
+      , region_(region)
+      , options_(options)
     {
         if (!(options.ratio >= 0 && options.ratio < 1))
             throw InvalidArgument("mapping ratio " + std::to_string(options.ratio) + " must lie in [0, 1)");

@@ -21,8 +21,7 @@ namespace aoctomap
         /// or line 1 for an empty text.
         [[noreturn]] void failAtEnd(const LineScanner &lines, const std::string &message)
         {
-            throw ParseError(lines.file(), ParseError::Unit::Line, std::max<std::size_t>(lines.lineNumber(), 1),
-                             message);
+            throw ParseError(lines.file(), ParseError::Unit::Line, std::max<std::size_t>(lines.lineNumber(), 1), message);
         }
 
         std::int64_t intField(const LineScanner &lines, std::string_view token, const std::string &what)
@@ -33,13 +32,13 @@ namespace aoctomap
             return value;
         }
 
-        std::int64_t intFieldInRange(const LineScanner &lines, std::string_view token, const std::string &what,
-                                     std::int64_t lo, std::int64_t hi)
+        std::int64_t intFieldInRange(const LineScanner &lines, std::string_view token, const std::string &what, std::int64_t lo,
+                                     std::int64_t hi)
         {
             const std::int64_t value = intField(lines, token, what);
             if (value < lo || value > hi)
-                lines.fail(what + ": expected an integer between " + std::to_string(lo) + " and " +
-                           std::to_string(hi) + ", found " + quote(token));
+                lines.fail(what + ": expected an integer between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                           ", found " + quote(token));
             return value;
         }
 
@@ -69,17 +68,17 @@ namespace aoctomap
         {
             switch (c)
             {
-                case '.':
-                case 'G':
-                case 'S':
-                    return 0;
-                case '@':
-                case 'O':
-                case 'T':
-                case 'W':
-                    return 1;
-                default:
-                    return -1;
+            case '.':
+            case 'G':
+            case 'S':
+                return 0;
+            case '@':
+            case 'O':
+            case 'T':
+            case 'W':
+                return 1;
+            default:
+                return -1;
             }
         }
 
@@ -109,16 +108,16 @@ namespace aoctomap
     {
         for (int size : {sizeX, sizeY, sizeZ})
             if (size < 1 || size > kMovingAiMaxGridSize)
-                throw InvalidArgument("VoxelMap3D: grid size " + std::to_string(sizeX) + " x " + std::to_string(sizeY) +
-                                      " x " + std::to_string(sizeZ) + " is outside 1.." +
-                                      std::to_string(kMovingAiMaxGridSize) + " per axis");
+                throw InvalidArgument("VoxelMap3D: grid size " + std::to_string(sizeX) + " x " + std::to_string(sizeY) + " x " +
+                                      std::to_string(sizeZ) + " is outside 1.." + std::to_string(kMovingAiMaxGridSize) +
+                                      " per axis");
         std::vector<std::uint64_t> keys;
         keys.reserve(blockedVoxels.size());
         for (const auto &v : blockedVoxels)
         {
             if (!inside(v[0], v[1], v[2]))
-                throw InvalidArgument("VoxelMap3D: voxel (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) +
-                                      ", " + std::to_string(v[2]) + ") outside the grid");
+                throw InvalidArgument("VoxelMap3D: voxel (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
+                                      std::to_string(v[2]) + ") outside the grid");
             keys.push_back(key(v[0], v[1], v[2]));
         }
         std::sort(keys.begin(), keys.end());
@@ -235,18 +234,16 @@ namespace aoctomap
         for (std::int64_t row = 1; row <= height; ++row)
         {
             if (!lines.next(line))
-                failAtEnd(lines, "file ends after " + std::to_string(row - 1) + " of " + std::to_string(height) +
-                                     " rows");
+                failAtEnd(lines, "file ends after " + std::to_string(row - 1) + " of " + std::to_string(height) + " rows");
             if (static_cast<std::int64_t>(line.size()) != width)
-                lines.fail("row " + std::to_string(row) + " has " + std::to_string(line.size()) +
-                           " cells, expected width " + std::to_string(width));
+                lines.fail("row " + std::to_string(row) + " has " + std::to_string(line.size()) + " cells, expected width " +
+                           std::to_string(width));
             for (std::size_t x = 0; x < line.size(); ++x)
             {
                 const int cell = terrain(line[x]);
                 if (cell < 0)
-                    lines.fail("row " + std::to_string(row) + ", column " + std::to_string(x + 1) +
-                               ": unexpected character " + describeChar(line[x]) +
-                               ", expected '.', 'G' or 'S' (passable) or '@', 'O', 'T' or 'W' (blocked)");
+                    lines.fail("row " + std::to_string(row) + ", column " + std::to_string(x + 1) + ": unexpected character " +
+                               describeChar(line[x]) + ", expected '.', 'G' or 'S' (passable) or '@', 'O', 'T' or 'W' (blocked)");
                 map.blocked.push_back(static_cast<std::uint8_t>(cell));
             }
         }
@@ -254,8 +251,8 @@ namespace aoctomap
         {
             io_detail::splitWords(line, words);
             if (!words.empty())
-                lines.fail("expected the end of the file after row " + std::to_string(height) +
-                           " (the map's height), found " + quote(line));
+                lines.fail("expected the end of the file after row " + std::to_string(height) + " (the map's height), found " +
+                           quote(line));
         }
         return map;
     }
@@ -298,8 +295,7 @@ namespace aoctomap
                            "optimal length)");
 
             Scenario2D s;
-            s.bucket = static_cast<int>(
-                intFieldInRange(lines, words[0], "bucket", 0, std::numeric_limits<int>::max()));
+            s.bucket = static_cast<int>(intFieldInRange(lines, words[0], "bucket", 0, std::numeric_limits<int>::max()));
             s.map = std::string(words[1]);
             s.mapWidth = static_cast<int>(intFieldInRange(lines, words[2], "map width", 1, kMaxSize));
             s.mapHeight = static_cast<int>(intFieldInRange(lines, words[3], "map height", 1, kMaxSize));
@@ -309,9 +305,8 @@ namespace aoctomap
             const std::int64_t gy = intField(lines, words[7], "goal y");
             const auto checkInside = [&](const char *what, std::int64_t x, std::int64_t y) {
                 if (x < 0 || y < 0 || x >= s.mapWidth || y >= s.mapHeight)
-                    lines.fail(std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) +
-                               ") lies outside the " + std::to_string(s.mapWidth) + " x " +
-                               std::to_string(s.mapHeight) + " map");
+                    lines.fail(std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) + ") lies outside the " +
+                               std::to_string(s.mapWidth) + " x " + std::to_string(s.mapHeight) + " map");
             };
             checkInside("start", sx, sy);
             checkInside("goal", gx, gy);
@@ -355,9 +350,8 @@ namespace aoctomap
                 const std::int64_t z = intField(lines, words[3], "grid size z");
                 for (std::int64_t size : {x, y, z})
                     if (size < 1 || size > kMaxSize)
-                        lines.fail("grid size must be between 1 and " + std::to_string(kMaxSize) +
-                                   " voxels per axis, found " + std::to_string(x) + " x " + std::to_string(y) +
-                                   " x " + std::to_string(z));
+                        lines.fail("grid size must be between 1 and " + std::to_string(kMaxSize) + " voxels per axis, found " +
+                                   std::to_string(x) + " x " + std::to_string(y) + " x " + std::to_string(z));
                 map.sizeX = static_cast<int>(x);
                 map.sizeY = static_cast<int>(y);
                 map.sizeZ = static_cast<int>(z);
@@ -418,8 +412,8 @@ namespace aoctomap
                 // A problem line here means the name line is missing; taking it as the name would
                 // silently drop that problem.
                 if (words.size() != 1)
-                    lines.fail("expected the map file name after the version line, found " +
-                               std::to_string(words.size()) + " fields in " + quote(line));
+                    lines.fail("expected the map file name after the version line, found " + std::to_string(words.size()) +
+                               " fields in " + quote(line));
                 mapName = std::string(words[0]);
                 expect = Expect::Problem;
                 continue;
@@ -428,8 +422,7 @@ namespace aoctomap
                 lines.fail("expected 8 fields, found " + std::to_string(words.size()) +
                            " (start x, start y, start z, goal x, goal y, goal z, optimal length, ratio)");
 
-            static const char *const kCoordinateNames[6] = {"start x", "start y", "start z",
-                                                            "goal x",  "goal y",  "goal z"};
+            static const char *const kCoordinateNames[6] = {"start x", "start y", "start z", "goal x", "goal y", "goal z"};
             int coordinates[6];
             for (int i = 0; i < 6; ++i)
                 coordinates[i] = static_cast<int>(

@@ -104,8 +104,8 @@ namespace aoctomap
                 if (bytes.size() - pos < 2)
                     throw ParseError(name, ParseError::Unit::Byte, pos,
                                      "file ends inside the node stream after " + std::to_string(nodes) + " nodes");
-                stack.push_back(Frame{{static_cast<unsigned char>(bytes[pos]), static_cast<unsigned char>(bytes[pos + 1])},
-                                      depth, 0});
+                stack.push_back(
+                    Frame{{static_cast<unsigned char>(bytes[pos]), static_cast<unsigned char>(bytes[pos + 1])}, depth, 0});
                 pos += 2;
                 ++nodes;
             };
@@ -115,7 +115,8 @@ namespace aoctomap
             if (stack.back().node[0] == 0 && stack.back().node[1] == 0)
                 throw ParseError(name, ParseError::Unit::Byte, offset,
                                  "the root has no children, which octomap reads as one occupied leaf: it expands to "
-                                 "more than " + std::to_string(maxPoints) + " voxels, the limit of points read from a .bt");
+                                 "more than " +
+                                     std::to_string(maxPoints) + " voxels, the limit of points read from a .bt");
             while (!stack.empty())
             {
                 Frame &frame = stack.back();

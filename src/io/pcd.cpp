@@ -53,21 +53,24 @@ namespace aoctomap
         {
             switch (type)
             {
-                case 'F':
-                    return size == 4 ? std::optional(ScalarType::Float32)
-                                     : size == 8 ? std::optional(ScalarType::Float64) : std::nullopt;
-                case 'I':
-                    return size == 1 ? std::optional(ScalarType::Int8)
-                           : size == 2 ? std::optional(ScalarType::Int16)
-                           : size == 4 ? std::optional(ScalarType::Int32)
-                           : size == 8 ? std::optional(ScalarType::Int64) : std::nullopt;
-                case 'U':
-                    return size == 1 ? std::optional(ScalarType::UInt8)
-                           : size == 2 ? std::optional(ScalarType::UInt16)
-                           : size == 4 ? std::optional(ScalarType::UInt32)
-                           : size == 8 ? std::optional(ScalarType::UInt64) : std::nullopt;
-                default:
-                    return std::nullopt;
+            case 'F':
+                return size == 4   ? std::optional(ScalarType::Float32)
+                       : size == 8 ? std::optional(ScalarType::Float64)
+                                   : std::nullopt;
+            case 'I':
+                return size == 1   ? std::optional(ScalarType::Int8)
+                       : size == 2 ? std::optional(ScalarType::Int16)
+                       : size == 4 ? std::optional(ScalarType::Int32)
+                       : size == 8 ? std::optional(ScalarType::Int64)
+                                   : std::nullopt;
+            case 'U':
+                return size == 1   ? std::optional(ScalarType::UInt8)
+                       : size == 2 ? std::optional(ScalarType::UInt16)
+                       : size == 4 ? std::optional(ScalarType::UInt32)
+                       : size == 8 ? std::optional(ScalarType::UInt64)
+                                   : std::nullopt;
+            default:
+                return std::nullopt;
             }
         }
 
@@ -96,8 +99,7 @@ namespace aoctomap
             while (true)
             {
                 if (!lines.next(line))
-                    lines.fail(lines.lineNumber() == 0 ? "empty file, expected a PCD header"
-                                                       : "header ends without a DATA line");
+                    lines.fail(lines.lineNumber() == 0 ? "empty file, expected a PCD header" : "header ends without a DATA line");
                 io_detail::splitWords(line, words);
                 if (words.empty() || words[0].front() == '#')
                     continue;
@@ -118,7 +120,9 @@ namespace aoctomap
                 }
                 else if (key == "SIZE" || key == "TYPE" || key == "COUNT")
                 {
-                    std::vector<std::string> &target = key == "SIZE" ? read.sizeWords : key == "TYPE" ? read.typeWords : read.countWords;
+                    std::vector<std::string> &target = key == "SIZE"   ? read.sizeWords
+                                                       : key == "TYPE" ? read.typeWords
+                                                                       : read.countWords;
                     (key == "SIZE" ? read.sizeLine : key == "TYPE" ? read.typeLine : read.countLine) = lines.lineNumber();
                     target.assign(words.begin() + 1, words.end());
                 }
@@ -243,8 +247,8 @@ namespace aoctomap
                 lines.fail("WIDTH x HEIGHT overflows");
             header.points = header.width * header.height;
             if (read.declaredPoints && *read.declaredPoints != header.points)
-                lines.fail("POINTS " + std::to_string(*read.declaredPoints) + " differs from WIDTH x HEIGHT = " +
-                           std::to_string(header.points));
+                lines.fail("POINTS " + std::to_string(*read.declaredPoints) +
+                           " differs from WIDTH x HEIGHT = " + std::to_string(header.points));
             header.bodyOffset = lines.offset();
             header.bodyLine = lines.lineNumber();
             return header;
@@ -274,7 +278,9 @@ namespace aoctomap
             std::vector<std::string_view> words;
             std::string_view line;
             std::uint64_t read = 0;
-            const auto fail = [&lines] { lines.fail("point has an infinite coordinate"); };
+            const auto fail = [&lines] {
+                lines.fail("point has an infinite coordinate");
+            };
             while (lines.next(line))
             {
                 io_detail::splitWords(line, words);
@@ -299,16 +305,15 @@ namespace aoctomap
                 ++read;
             }
             if (read != header.points)
-                lines.fail("file ends after " + std::to_string(read) + " of " + std::to_string(header.points) +
-                           " points");
+                lines.fail("file ends after " + std::to_string(read) + " of " + std::to_string(header.points) + " points");
         }
 
         /// Reads x, y, z of every point from `data`, where field f of point i sits at
         /// fieldBase(f) + i * fieldStride(f) (array of structs for binary, struct of arrays for
         /// binary_compressed). fileOffset(i) is where point i's record starts in the file.
         template <typename Base, typename Stride, typename Offset>
-        void decodePoints(std::string_view data, const PcdHeader &header, Base fieldBase, Stride fieldStride,
-                          Offset fileOffset, const std::string &name, PointCloud &cloud)
+        void decodePoints(std::string_view data, const PcdHeader &header, Base fieldBase, Stride fieldStride, Offset fileOffset,
+                          const std::string &name, PointCloud &cloud)
         {
             cloud.points.reserve(header.points);
             for (std::uint64_t i = 0; i < header.points; ++i)
@@ -317,8 +322,8 @@ namespace aoctomap
                 for (int axis = 0; axis < 3; ++axis)
                 {
                     const std::size_t f = header.xyz[axis];
-                    p[axis] = io_detail::decodeScalar(data.data() + fieldBase(f) + i * fieldStride(f),
-                                                      header.fields[f].scalar, false);
+                    p[axis] =
+                        io_detail::decodeScalar(data.data() + fieldBase(f) + i * fieldStride(f), header.fields[f].scalar, false);
                 }
                 acceptPoint(p, cloud, [&] {
                     throw ParseError(name, ParseError::Unit::Byte, fileOffset(i),
@@ -347,13 +352,11 @@ namespace aoctomap
             return static_cast<std::uint32_t>(io_detail::decodeScalar(bytes.data() + pos, ScalarType::UInt32, false));
         }
 
-        void readCompressed(std::string_view bytes, const PcdHeader &header, const std::string &name,
-                            PointCloud &cloud)
+        void readCompressed(std::string_view bytes, const PcdHeader &header, const std::string &name, PointCloud &cloud)
         {
             std::size_t pos = header.bodyOffset;
             if (bytes.size() - pos < 8)
-                throw ParseError(name, ParseError::Unit::Byte, pos,
-                                 "file ends before the binary_compressed sizes (two uint32)");
+                throw ParseError(name, ParseError::Unit::Byte, pos, "file ends before the binary_compressed sizes (two uint32)");
             const std::uint32_t compressedSize = readUint32(bytes, pos);
             const std::uint32_t uncompressedSize = readUint32(bytes, pos + 4);
             pos += 8;
@@ -371,8 +374,8 @@ namespace aoctomap
             // before the buffer is allocated.
             if (uncompressedSize > 128ull * compressedSize + 64)
                 throw ParseError(name, ParseError::Unit::Byte, header.bodyOffset + 4,
-                                 "uncompressed size " + std::to_string(uncompressedSize) +
-                                     " is impossible for LZF data of " + std::to_string(compressedSize) + " bytes");
+                                 "uncompressed size " + std::to_string(uncompressedSize) + " is impossible for LZF data of " +
+                                     std::to_string(compressedSize) + " bytes");
             std::string data(uncompressedSize, '\0');
             if (uncompressedSize > 0)
             {
@@ -400,15 +403,15 @@ namespace aoctomap
         PointCloud cloud;
         switch (header.data)
         {
-            case PcdData::Ascii:
-                readAscii(bytes, header, name, cloud);
-                break;
-            case PcdData::Binary:
-                readBinary(bytes, header, name, cloud);
-                break;
-            case PcdData::BinaryCompressed:
-                readCompressed(bytes, header, name, cloud);
-                break;
+        case PcdData::Ascii:
+            readAscii(bytes, header, name, cloud);
+            break;
+        case PcdData::Binary:
+            readBinary(bytes, header, name, cloud);
+            break;
+        case PcdData::BinaryCompressed:
+            readCompressed(bytes, header, name, cloud);
+            break;
         }
         return cloud;
     }
@@ -418,24 +421,23 @@ namespace aoctomap
         const char *data = nullptr;
         switch (encoding)
         {
-            case CloudEncoding::Ascii:
-                data = "ascii";
-                break;
-            case CloudEncoding::Binary:
-                data = "binary";
-                break;
-            case CloudEncoding::BinaryCompressed:
-                data = "binary_compressed";
-                break;
-            case CloudEncoding::BinaryBigEndian:
-                throw InvalidArgument("PCD is little endian only; use ascii, binary or binary_compressed");
+        case CloudEncoding::Ascii:
+            data = "ascii";
+            break;
+        case CloudEncoding::Binary:
+            data = "binary";
+            break;
+        case CloudEncoding::BinaryCompressed:
+            data = "binary_compressed";
+            break;
+        case CloudEncoding::BinaryBigEndian:
+            throw InvalidArgument("PCD is little endian only; use ascii, binary or binary_compressed");
         }
         const std::size_t size = doublePrecision ? 8 : 4;
         const std::string n = std::to_string(cloud.size());
-        std::string out = "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE " +
-                          std::to_string(size) + " " + std::to_string(size) + " " + std::to_string(size) +
-                          "\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n +
-                          "\nDATA " + data + "\n";
+        std::string out = "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE " + std::to_string(size) +
+                          " " + std::to_string(size) + " " + std::to_string(size) + "\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + n +
+                          "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA " + data + "\n";
         if (encoding == CloudEncoding::Ascii)
             io_detail::appendAsciiPoints(out, cloud, doublePrecision);
         else if (encoding == CloudEncoding::Binary)

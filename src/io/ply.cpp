@@ -8,8 +8,8 @@
 #include "scalar_codec.h"
 #include "text_scanner.h"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -53,11 +53,21 @@ namespace aoctomap
         std::optional<ScalarType> plyScalarType(std::string_view name)
         {
             static constexpr std::array<std::pair<std::string_view, ScalarType>, 16> names{{
-                {"char", ScalarType::Int8},     {"int8", ScalarType::Int8},     {"uchar", ScalarType::UInt8},
-                {"uint8", ScalarType::UInt8},   {"short", ScalarType::Int16},   {"int16", ScalarType::Int16},
-                {"ushort", ScalarType::UInt16}, {"uint16", ScalarType::UInt16}, {"int", ScalarType::Int32},
-                {"int32", ScalarType::Int32},   {"uint", ScalarType::UInt32},   {"uint32", ScalarType::UInt32},
-                {"float", ScalarType::Float32}, {"float32", ScalarType::Float32}, {"double", ScalarType::Float64},
+                {"char", ScalarType::Int8},
+                {"int8", ScalarType::Int8},
+                {"uchar", ScalarType::UInt8},
+                {"uint8", ScalarType::UInt8},
+                {"short", ScalarType::Int16},
+                {"int16", ScalarType::Int16},
+                {"ushort", ScalarType::UInt16},
+                {"uint16", ScalarType::UInt16},
+                {"int", ScalarType::Int32},
+                {"int32", ScalarType::Int32},
+                {"uint", ScalarType::UInt32},
+                {"uint32", ScalarType::UInt32},
+                {"float", ScalarType::Float32},
+                {"float32", ScalarType::Float32},
+                {"double", ScalarType::Float64},
                 {"float64", ScalarType::Float64},
             }};
             for (const auto &[text, type] : names)
@@ -179,15 +189,14 @@ namespace aoctomap
                 throw ParseError(name, unit, position, "vertex " + std::to_string(vertex) + " has a non-finite coordinate");
         }
 
-        void readBinaryBody(std::string_view bytes, const PlyHeader &header, const std::string &name,
-                            PointCloud &cloud)
+        void readBinaryBody(std::string_view bytes, const PlyHeader &header, const std::string &name, PointCloud &cloud)
         {
             const bool bigEndian = header.encoding == PlyEncoding::BigEndian;
             std::size_t pos = header.bodyOffset;
             auto truncated = [&](const PlyElement &element, std::uint64_t record) -> ParseError {
                 return ParseError(name, ParseError::Unit::Byte, pos,
-                                  "file ends inside element '" + element.name + "' record " + std::to_string(record) +
-                                      " of " + std::to_string(element.count));
+                                  "file ends inside element '" + element.name + "' record " + std::to_string(record) + " of " +
+                                      std::to_string(element.count));
             };
             for (const PlyElement &element : header.elements)
             {
@@ -208,9 +217,8 @@ namespace aoctomap
                     const std::size_t remaining = bytes.size() - pos;
                     if (recordSize > 0 && element.count > remaining / recordSize)
                         throw ParseError(name, ParseError::Unit::Byte, bytes.size(),
-                                         "file ends inside element '" + element.name + "': " +
-                                             std::to_string(element.count) + " records of " +
-                                             std::to_string(recordSize) + " bytes need " +
+                                         "file ends inside element '" + element.name + "': " + std::to_string(element.count) +
+                                             " records of " + std::to_string(recordSize) + " bytes need " +
                                              std::to_string(element.count * recordSize) + " bytes from byte " +
                                              std::to_string(pos) + ", " + std::to_string(remaining) + " present");
                     if (!isVertex)
@@ -265,16 +273,15 @@ namespace aoctomap
             }
         }
 
-        void readAsciiBody(std::string_view bytes, const PlyHeader &header, const std::string &name,
-                           PointCloud &cloud)
+        void readAsciiBody(std::string_view bytes, const PlyHeader &header, const std::string &name, PointCloud &cloud)
         {
             io_detail::WordScanner words(io_detail::LineScanner(bytes, name, header.bodyOffset, header.bodyLine));
             std::string_view word;
             auto number = [&](const PlyElement &element, std::uint64_t record, const PlyProperty &property) {
                 if (!words.next(word))
                     throw ParseError(name, ParseError::Unit::Line, words.lines().lineNumber(),
-                                     "file ends inside element '" + element.name + "' record " +
-                                         std::to_string(record) + " of " + std::to_string(element.count));
+                                     "file ends inside element '" + element.name + "' record " + std::to_string(record) + " of " +
+                                         std::to_string(element.count));
                 double value;
                 if (!io_detail::parseDouble(word, value))
                     words.fail("property '" + property.name + "': expected a number, found " + io_detail::quote(word));
@@ -312,8 +319,7 @@ namespace aoctomap
                     }
                     if (words.lineHasMore())
                         words.fail("element '" + element.name + "' record " + std::to_string(record) +
-                                   " has more values than its " + std::to_string(element.properties.size()) +
-                                   " properties");
+                                   " has more values than its " + std::to_string(element.properties.size()) + " properties");
                     if (isVertex)
                     {
                         const Point3 p(values[xyz[0]], values[xyz[1]], values[xyz[2]]);
@@ -328,8 +334,8 @@ namespace aoctomap
     PointCloud parsePly(std::string_view bytes, const std::string &name)
     {
         const PlyHeader header = parseHeader(bytes, name);
-        const auto vertex = std::find_if(header.elements.begin(), header.elements.end(),
-                                         [](const PlyElement &e) { return e.name == "vertex"; });
+        const auto vertex =
+            std::find_if(header.elements.begin(), header.elements.end(), [](const PlyElement &e) { return e.name == "vertex"; });
         if (vertex == header.elements.end())
             throw ParseError(name, ParseError::Unit::Line, header.bodyLine, "no 'element vertex' in the header");
         PointCloud cloud;
@@ -345,22 +351,22 @@ namespace aoctomap
         const char *format = nullptr;
         switch (encoding)
         {
-            case CloudEncoding::Ascii:
-                format = "ascii";
-                break;
-            case CloudEncoding::Binary:
-                format = "binary_little_endian";
-                break;
-            case CloudEncoding::BinaryBigEndian:
-                format = "binary_big_endian";
-                break;
-            case CloudEncoding::BinaryCompressed:
-                throw InvalidArgument("PLY has no compressed encoding; use ascii, binary or binary big endian");
+        case CloudEncoding::Ascii:
+            format = "ascii";
+            break;
+        case CloudEncoding::Binary:
+            format = "binary_little_endian";
+            break;
+        case CloudEncoding::BinaryBigEndian:
+            format = "binary_big_endian";
+            break;
+        case CloudEncoding::BinaryCompressed:
+            throw InvalidArgument("PLY has no compressed encoding; use ascii, binary or binary big endian");
         }
         const char *type = doublePrecision ? "double" : "float";
         std::string out = "ply\nformat " + std::string(format) + " 1.0\ncomment aoctomap\nelement vertex " +
-                          std::to_string(cloud.size()) + "\nproperty " + type + " x\nproperty " + type +
-                          " y\nproperty " + type + " z\nend_header\n";
+                          std::to_string(cloud.size()) + "\nproperty " + type + " x\nproperty " + type + " y\nproperty " + type +
+                          " z\nend_header\n";
         if (encoding == CloudEncoding::Ascii)
             io_detail::appendAsciiPoints(out, cloud, doublePrecision);
         else

@@ -32,22 +32,21 @@ namespace aoctomap
             return CloudFormat::Pcd;
         if (ext == ".bt")
             return CloudFormat::OctomapBt;
-        throw Error(path + ": unknown point-cloud extension '" + ext +
-                    "', expected .xyz/.txt/.dat/.pts, .ply, .pcd or .bt");
+        throw Error(path + ": unknown point-cloud extension '" + ext + "', expected .xyz/.txt/.dat/.pts, .ply, .pcd or .bt");
     }
 
     std::string_view cloudFormatName(CloudFormat format)
     {
         switch (format)
         {
-            case CloudFormat::Xyz:
-                return "xyz";
-            case CloudFormat::Ply:
-                return "ply";
-            case CloudFormat::Pcd:
-                return "pcd";
-            case CloudFormat::OctomapBt:
-                return "bt";
+        case CloudFormat::Xyz:
+            return "xyz";
+        case CloudFormat::Ply:
+            return "ply";
+        case CloudFormat::Pcd:
+            return "pcd";
+        case CloudFormat::OctomapBt:
+            return "bt";
         }
         return "unknown";
     }
@@ -56,14 +55,14 @@ namespace aoctomap
     {
         switch (format)
         {
-            case CloudFormat::Xyz:
-                return parseXyz(bytes, name);
-            case CloudFormat::Ply:
-                return parsePly(bytes, name);
-            case CloudFormat::Pcd:
-                return parsePcd(bytes, name);
-            case CloudFormat::OctomapBt:
-                return parseOctomapBt(bytes, name);
+        case CloudFormat::Xyz:
+            return parseXyz(bytes, name);
+        case CloudFormat::Ply:
+            return parsePly(bytes, name);
+        case CloudFormat::Pcd:
+            return parsePcd(bytes, name);
+        case CloudFormat::OctomapBt:
+            return parseOctomapBt(bytes, name);
         }
         throw Error(name + ": unknown format");
     }
@@ -78,15 +77,14 @@ namespace aoctomap
     {
         switch (format)
         {
-            case CloudFormat::Xyz:
-                return formatXyz(cloud);
-            case CloudFormat::Ply:
-                return formatPly(cloud, options.encoding.value_or(CloudEncoding::Binary), options.doublePrecision);
-            case CloudFormat::Pcd:
-                return formatPcd(cloud, options.encoding.value_or(CloudEncoding::BinaryCompressed),
-                                 options.doublePrecision);
-            case CloudFormat::OctomapBt:
-                break;
+        case CloudFormat::Xyz:
+            return formatXyz(cloud);
+        case CloudFormat::Ply:
+            return formatPly(cloud, options.encoding.value_or(CloudEncoding::Binary), options.doublePrecision);
+        case CloudFormat::Pcd:
+            return formatPcd(cloud, options.encoding.value_or(CloudEncoding::BinaryCompressed), options.doublePrecision);
+        case CloudFormat::OctomapBt:
+            break;
         }
         throw Error("writing point clouds as OctoMap .bt is done from a tree, not from a cloud");
     }

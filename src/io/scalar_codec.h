@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <string_view>
 #include <string>
+#include <string_view>
 
 namespace aoctomap::io_detail
 {
@@ -31,20 +31,20 @@ namespace aoctomap::io_detail
     {
         switch (type)
         {
-            case ScalarType::Int8:
-            case ScalarType::UInt8:
-                return 1;
-            case ScalarType::Int16:
-            case ScalarType::UInt16:
-                return 2;
-            case ScalarType::Int32:
-            case ScalarType::UInt32:
-            case ScalarType::Float32:
-                return 4;
-            case ScalarType::Int64:
-            case ScalarType::UInt64:
-            case ScalarType::Float64:
-                return 8;
+        case ScalarType::Int8:
+        case ScalarType::UInt8:
+            return 1;
+        case ScalarType::Int16:
+        case ScalarType::UInt16:
+            return 2;
+        case ScalarType::Int32:
+        case ScalarType::UInt32:
+        case ScalarType::Float32:
+            return 4;
+        case ScalarType::Int64:
+        case ScalarType::UInt64:
+        case ScalarType::Float64:
+            return 8;
         }
         return 0;
     }
@@ -73,26 +73,26 @@ namespace aoctomap::io_detail
         };
         switch (type)
         {
-            case ScalarType::Int8:
-                return as(std::int8_t{});
-            case ScalarType::UInt8:
-                return as(std::uint8_t{});
-            case ScalarType::Int16:
-                return as(std::int16_t{});
-            case ScalarType::UInt16:
-                return as(std::uint16_t{});
-            case ScalarType::Int32:
-                return as(std::int32_t{});
-            case ScalarType::UInt32:
-                return as(std::uint32_t{});
-            case ScalarType::Int64:
-                return as(std::int64_t{});
-            case ScalarType::UInt64:
-                return as(std::uint64_t{});
-            case ScalarType::Float32:
-                return as(float{});
-            case ScalarType::Float64:
-                return as(double{});
+        case ScalarType::Int8:
+            return as(std::int8_t{});
+        case ScalarType::UInt8:
+            return as(std::uint8_t{});
+        case ScalarType::Int16:
+            return as(std::int16_t{});
+        case ScalarType::UInt16:
+            return as(std::uint16_t{});
+        case ScalarType::Int32:
+            return as(std::int32_t{});
+        case ScalarType::UInt32:
+            return as(std::uint32_t{});
+        case ScalarType::Int64:
+            return as(std::int64_t{});
+        case ScalarType::UInt64:
+            return as(std::uint64_t{});
+        case ScalarType::Float32:
+            return as(float{});
+        case ScalarType::Float64:
+            return as(double{});
         }
         return 0.0;
     }

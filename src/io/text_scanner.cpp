@@ -54,7 +54,10 @@ namespace aoctomap::io_detail
     }
 
     LineScanner::LineScanner(std::string_view text, std::string file, std::size_t startOffset, std::size_t startLine)
-      : text_(text), file_(std::move(file)), pos_(startOffset), line_(startLine)
+      : text_(text)
+      , file_(std::move(file))
+      , pos_(startOffset)
+      , line_(startLine)
     {
     }
 

@@ -49,7 +49,10 @@ namespace aoctomap::io_detail
     class WordScanner
     {
     public:
-        explicit WordScanner(LineScanner lines) : lines_(std::move(lines)) {}
+        explicit WordScanner(LineScanner lines)
+          : lines_(std::move(lines))
+        {
+        }
 
         /// The next word; false at the end of the text.
         bool next(std::string_view &word);

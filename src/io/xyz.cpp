@@ -40,16 +40,14 @@ namespace aoctomap
                 if (!parseDouble(words[axis], v))
                     lines.fail("column " + std::to_string(axis + 1) + ": expected a number, found " + quote(words[axis]));
                 if (!std::isfinite(v))
-                    lines.fail("column " + std::to_string(axis + 1) + ": coordinate " + quote(words[axis]) +
-                               " is not finite");
+                    lines.fail("column " + std::to_string(axis + 1) + ": coordinate " + quote(words[axis]) + " is not finite");
                 p[axis] = v;
             }
             for (std::size_t extra = 3; extra < columns; ++extra)
             {
                 double ignored;
                 if (!parseDouble(words[extra], ignored))
-                    lines.fail("column " + std::to_string(extra + 1) + ": expected a number, found " +
-                               quote(words[extra]));
+                    lines.fail("column " + std::to_string(extra + 1) + ": expected a number, found " + quote(words[extra]));
             }
             cloud.points.push_back(p);
         }

@@ -148,15 +148,16 @@ namespace aoctomap::detail
                 if (mapped == MAP_FAILED)
                     return nullptr;
                 char *start = static_cast<char *>(mapped);
-                char *aligned = reinterpret_cast<char *>((reinterpret_cast<std::uintptr_t>(start) + kHugePage - 1) / kHugePage * kHugePage);
+                char *aligned =
+                    reinterpret_cast<char *>((reinterpret_cast<std::uintptr_t>(start) + kHugePage - 1) / kHugePage * kHugePage);
                 if (aligned > start)
                     munmap(start, static_cast<std::size_t>(aligned - start));
                 const std::size_t tail = kHugePage - static_cast<std::size_t>(aligned - start);
                 if (tail > 0)
                     munmap(aligned + bytes, tail);
-        #if defined(MADV_HUGEPAGE)
+#if defined(MADV_HUGEPAGE)
                 madvise(aligned, bytes, MADV_HUGEPAGE);  // advice only: failure just means small pages
-        #endif
+#endif
                 return aligned;
             }
 

@@ -10,7 +10,9 @@
 
 namespace aoctomap
 {
-    Image::Image(int width, int height, Rgb background) : width_(width), height_(height)
+    Image::Image(int width, int height, Rgb background)
+      : width_(width)
+      , height_(height)
     {
         if (width < 1 || height < 1 || width > 16384 || height > 16384)
             throw InvalidArgument("image size " + std::to_string(width) + " x " + std::to_string(height) +
@@ -107,7 +109,8 @@ namespace aoctomap
         }
     }
 
-    WorldView::WorldView(const Box3 &world, int maxSide, int margin) : margin_(margin)
+    WorldView::WorldView(const Box3 &world, int maxSide, int margin)
+      : margin_(margin)
     {
         if (world.empty())
             throw InvalidArgument("cannot draw an empty box");
@@ -127,7 +130,9 @@ namespace aoctomap
         const double s = std::clamp(t, 0.0, 1.0) * (stops.size() - 1);
         const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(s), stops.size() - 2);
         const double f = s - i;
-        auto mix = [f](std::uint8_t a, std::uint8_t b) { return static_cast<std::uint8_t>(std::lround(a + (b - a) * f)); };
+        auto mix = [f](std::uint8_t a, std::uint8_t b) {
+            return static_cast<std::uint8_t>(std::lround(a + (b - a) * f));
+        };
         return {mix(stops[i].r, stops[i + 1].r), mix(stops[i].g, stops[i + 1].g), mix(stops[i].b, stops[i + 1].b)};
     }
 

@@ -58,7 +58,8 @@ namespace aoctomap
         const Rgb ink{40, 40, 40}, grid{225, 225, 225};
         const double font = 15;
         // The plotting area inside the rectangle, leaving room for labels and the legend.
-        const int x0 = left + 70, x1 = left + width - 20, y0 = top + 64, y1 = top + height - 60 - 20 * static_cast<int>((series.size() + 2) / 3);
+        const int x0 = left + 70, x1 = left + width - 20, y0 = top + 64,
+                  y1 = top + height - 60 - 20 * static_cast<int>((series.size() + 2) / 3);
         Range xs, ys;
         for (const PlotSeries &s : series)
         {
@@ -73,8 +74,12 @@ namespace aoctomap
             ys.lo = *options.yMin;
         if (options.yMax)
             ys.hi = *options.yMax;
-        const auto px = [&](double x) { return x0 + (x - xs.lo) / (xs.hi - xs.lo) * (x1 - x0); };
-        const auto py = [&](double y) { return y1 - (y - ys.lo) / (ys.hi - ys.lo) * (y1 - y0); };
+        const auto px = [&](double x) {
+            return x0 + (x - xs.lo) / (xs.hi - xs.lo) * (x1 - x0);
+        };
+        const auto py = [&](double y) {
+            return y1 - (y - ys.lo) / (ys.hi - ys.lo) * (y1 - y0);
+        };
 
         const double yStep = tickStep(ys.hi - ys.lo, 6), xStep = tickStep(xs.hi - xs.lo, 6);
         for (double y = std::ceil(ys.lo / yStep) * yStep; y <= ys.hi + 1e-9 * yStep; y += yStep)

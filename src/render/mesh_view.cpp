@@ -51,8 +51,7 @@ namespace aoctomap
         std::vector<double> depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
                                   -std::numeric_limits<double>::infinity());
 
-        const auto project = [&](const Eigen::Vector3d &v)
-        {
+        const auto project = [&](const Eigen::Vector3d &v) {
             return Eigen::Vector3d(margin + (v.dot(right) - extent.min().x()) * scale,
                                    height - 1 - margin - (v.dot(up) - extent.min().y()) * scale, v.dot(toViewer));
         };
@@ -87,7 +86,8 @@ namespace aoctomap
                     if (wa < 0 || wb < 0 || wc < 0)
                         continue;
                     const double z = wa * a.z() + wb * b.z() + wc * c.z();
-                    double &stored = depth[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
+                    double &stored =
+                        depth[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
                     if (z <= stored)
                         continue;
                     stored = z;

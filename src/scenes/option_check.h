@@ -20,7 +20,6 @@ namespace aoctomap::scenes_detail
                             const std::string &expected)
     {
         if (!ok)
-            throw InvalidArgument(std::string(owner) + "::" + name + " = " + value + " is out of range: expected " +
-                                  expected);
+            throw InvalidArgument(std::string(owner) + "::" + name + " = " + value + " is out of range: expected " + expected);
     }
 }  // namespace aoctomap::scenes_detail

@@ -70,24 +70,20 @@ namespace aoctomap
         {
             check(std::isfinite(o.width) && o.width > 0, "width", str(o.width), "a finite value > 0 (metres)");
             check(std::isfinite(o.height) && o.height > 0, "height", str(o.height), "a finite value > 0 (metres)");
-            check(o.width < kMaxCoordinate && o.height < kMaxCoordinate, "width/height",
-                  str(std::max(o.width, o.height)), "less than 1e15 metres");
-            check(o.points > 0 && o.points <= 100'000'000, "points", std::to_string(o.points),
-                  "1 <= points <= 100000000");
-            check(std::isfinite(o.obstacleFraction) && o.obstacleFraction > 0 && o.obstacleFraction < 1,
-                  "obstacleFraction", str(o.obstacleFraction), "0 < obstacleFraction < 1");
+            check(o.width < kMaxCoordinate && o.height < kMaxCoordinate, "width/height", str(std::max(o.width, o.height)),
+                  "less than 1e15 metres");
+            check(o.points > 0 && o.points <= 100'000'000, "points", std::to_string(o.points), "1 <= points <= 100000000");
+            check(std::isfinite(o.obstacleFraction) && o.obstacleFraction > 0 && o.obstacleFraction < 1, "obstacleFraction",
+                  str(o.obstacleFraction), "0 < obstacleFraction < 1");
             // The lattice holds points / obstacleFraction sites; bound it so memory stays sane.
             check(static_cast<double>(o.points) / o.obstacleFraction <= 4e8, "points / obstacleFraction",
                   str(static_cast<double>(o.points) / o.obstacleFraction), "at most 4e8 lattice sites");
             check(std::isfinite(o.firstPeriod) && o.firstPeriod > 0, "firstPeriod", str(o.firstPeriod),
                   "a finite value > 0 (metres)");
             check(o.octaves >= 1 && o.octaves <= 16, "octaves", std::to_string(o.octaves), "1 <= octaves <= 16");
-            check(std::isfinite(o.lacunarity) && o.lacunarity > 0, "lacunarity", str(o.lacunarity),
-                  "a finite value > 0");
-            check(std::isfinite(o.persistence) && o.persistence > 0, "persistence", str(o.persistence),
-                  "a finite value > 0");
-            check(std::isfinite(o.clearance) && o.clearance >= 0, "clearance", str(o.clearance),
-                  "a finite value >= 0 (metres)");
+            check(std::isfinite(o.lacunarity) && o.lacunarity > 0, "lacunarity", str(o.lacunarity), "a finite value > 0");
+            check(std::isfinite(o.persistence) && o.persistence > 0, "persistence", str(o.persistence), "a finite value > 0");
+            check(std::isfinite(o.clearance) && o.clearance >= 0, "clearance", str(o.clearance), "a finite value >= 0 (metres)");
         }
 
         // Largest r >= 0 with r * r <= v.
@@ -104,7 +100,8 @@ namespace aoctomap
         }
     }  // namespace
 
-    PerlinMap::PerlinMap(const PerlinMapOptions &options) : options_(options)
+    PerlinMap::PerlinMap(const PerlinMapOptions &options)
+      : options_(options)
     {
         validate(options_);
 
@@ -142,8 +139,8 @@ namespace aoctomap
                                   " m: expected less than " + str(coordinateLimit_));
         jitterKey_ = streamKey(options_.seed, 2);
 
-        const double spacing = std::sqrt(options_.width * options_.height * options_.obstacleFraction /
-                                         static_cast<double>(options_.points));
+        const double spacing =
+            std::sqrt(options_.width * options_.height * options_.obstacleFraction / static_cast<double>(options_.points));
         columns_ = static_cast<std::size_t>(std::max(1.0, std::round(options_.width / spacing)));
         rows_ = static_cast<std::size_t>(std::max(1.0, std::round(options_.height / spacing)));
         cellWidth_ = options_.width / static_cast<double>(columns_);
@@ -164,8 +161,7 @@ namespace aoctomap
         // k sites must end up strictly above the threshold: put it halfway between the largest
         // value that stays free and the smallest that becomes obstacle.
         const auto wanted = static_cast<std::size_t>(
-            std::clamp(std::round(options_.obstacleFraction * static_cast<double>(sites)), 0.0,
-                       static_cast<double>(sites)));
+            std::clamp(std::round(options_.obstacleFraction * static_cast<double>(sites)), 0.0, static_cast<double>(sites)));
         if (wanted == 0)
             threshold_ = *std::max_element(magnitude.begin(), magnitude.end());
         else if (wanted == sites)
@@ -221,8 +217,7 @@ namespace aoctomap
     {
         if (!(std::abs(x) < coordinateLimit_ && std::abs(y) < coordinateLimit_))
             throw InvalidArgument("PerlinMap::noise: (" + str(x) + ", " + str(y) +
-                                  ") is out of range: expected finite coordinates with |x|, |y| < " +
-                                  str(coordinateLimit_));
+                                  ") is out of range: expected finite coordinates with |x|, |y| < " + str(coordinateLimit_));
         return fractal(x, y);
     }
 
@@ -305,17 +300,24 @@ namespace aoctomap
 
         const double clearanceSquared = clearance * clearance;
         // Offsets (in steps) that keep the candidate inside the box shrunk by the clearance.
-        const auto lowSteps = [](double v) { return static_cast<long long>(std::ceil(v / kSpotStep)); };
-        const auto highSteps = [](double v) { return static_cast<long long>(std::floor(v / kSpotStep)); };
+        const auto lowSteps = [](double v) {
+            return static_cast<long long>(std::ceil(v / kSpotStep));
+        };
+        const auto highSteps = [](double v) {
+            return static_cast<long long>(std::floor(v / kSpotStep));
+        };
         const long long iLo = lowSteps(clearance - x), iHi = highSteps(w - clearance - x);
         const long long jLo = lowSteps(clearance - y), jHi = highSteps(h - clearance - y);
         if (iLo > iHi || jLo > jHi)
-            throw Error("PerlinMap::freeSpotNear: a clearance of " + str(clearance) + " m leaves no room in the " +
-                        str(w) + " x " + str(h) + " m map");
-        const auto nearest = [](long long lo, long long hi) { return std::clamp(0LL, lo, hi); };
-        const auto farthest = [](long long lo, long long hi) { return std::max(std::abs(lo), std::abs(hi)); };
-        const long long minSteps =
-            isqrtFloor(nearest(iLo, iHi) * nearest(iLo, iHi) + nearest(jLo, jHi) * nearest(jLo, jHi));
+            throw Error("PerlinMap::freeSpotNear: a clearance of " + str(clearance) + " m leaves no room in the " + str(w) +
+                        " x " + str(h) + " m map");
+        const auto nearest = [](long long lo, long long hi) {
+            return std::clamp(0LL, lo, hi);
+        };
+        const auto farthest = [](long long lo, long long hi) {
+            return std::max(std::abs(lo), std::abs(hi));
+        };
+        const long long minSteps = isqrtFloor(nearest(iLo, iHi) * nearest(iLo, iHi) + nearest(jLo, jHi) * nearest(jLo, jHi));
         const long long maxSteps =
             isqrtFloor(farthest(iLo, iHi) * farthest(iLo, iHi) + farthest(jLo, jHi) * farthest(jLo, jHi)) + 1;
 

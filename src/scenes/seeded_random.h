@@ -41,7 +41,10 @@ namespace aoctomap::scenes_detail
     class SplitMix64
     {
     public:
-        explicit constexpr SplitMix64(std::uint64_t key) : state_(key) {}
+        explicit constexpr SplitMix64(std::uint64_t key)
+          : state_(key)
+        {
+        }
 
         constexpr std::uint64_t next()
         {

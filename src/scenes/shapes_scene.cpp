@@ -40,10 +40,8 @@ namespace aoctomap
 
         void validate(const ShapesSceneOptions &o)
         {
-            check(std::isfinite(o.width) && o.width >= 1 && o.width <= 1e6, "width", str(o.width),
-                  "1 <= width <= 1e6 (metres)");
-            check(std::isfinite(o.depth) && o.depth >= 1 && o.depth <= 1e6, "depth", str(o.depth),
-                  "1 <= depth <= 1e6 (metres)");
+            check(std::isfinite(o.width) && o.width >= 1 && o.width <= 1e6, "width", str(o.width), "1 <= width <= 1e6 (metres)");
+            check(std::isfinite(o.depth) && o.depth >= 1 && o.depth <= 1e6, "depth", str(o.depth), "1 <= depth <= 1e6 (metres)");
             check(std::isfinite(o.height) && o.height >= 2 && o.height <= 1e6, "height", str(o.height),
                   "2 <= height <= 1e6 (metres), so arches and helices fit");
             check(std::isfinite(o.spacing) && o.spacing > 0 && o.spacing <= 1, "spacing", str(o.spacing),
@@ -68,7 +66,12 @@ namespace aoctomap
             Point3 base;
             double c, s;
 
-            explicit Frame(const Shape &shape) : base(shape.base), c(std::cos(shape.yaw)), s(std::sin(shape.yaw)) {}
+            explicit Frame(const Shape &shape)
+              : base(shape.base)
+              , c(std::cos(shape.yaw))
+              , s(std::sin(shape.yaw))
+            {
+            }
 
             Point3 toWorld(const Point3 &l) const
             {
@@ -88,7 +91,10 @@ namespace aoctomap
             double radius, rise, z0, tMax;
 
             explicit HelixCurve(const Shape &h)
-                : radius(h.radius), rise(h.pitch / kTwoPi), z0(h.tubeRadius), tMax(kTwoPi * h.turns)
+              : radius(h.radius)
+              , rise(h.pitch / kTwoPi)
+              , z0(h.tubeRadius)
+              , tMax(kTwoPi * h.turns)
             {
             }
 
@@ -230,7 +236,9 @@ namespace aoctomap
         {
         public:
             SurfaceSampler(std::vector<Point3> &out, double spacing, SplitMix64 &rng)
-                : out_(out), spacing_(spacing), rng_(rng)
+              : out_(out)
+              , spacing_(spacing)
+              , rng_(rng)
             {
             }
 
@@ -389,8 +397,8 @@ namespace aoctomap
             if (!placed)
                 throw InvalidArgument("buildShapesScene: no room for " + std::string(shapeKindName(kind)) + " #" +
                                       std::to_string(scene.shapes.size() + 1) + " (footprint radius " +
-                                      str(shape.footprintRadius) + " m) in a " + str(options.width) + " x " +
-                                      str(options.depth) + " m box with " + std::to_string(scene.shapes.size()) +
+                                      str(shape.footprintRadius) + " m) in a " + str(options.width) + " x " + str(options.depth) +
+                                      " m box with " + std::to_string(scene.shapes.size()) +
                                       " shapes placed: expected a larger box or fewer shapes");
             expectedPoints += surfaceArea(shape) / (options.spacing * options.spacing);
             scene.shapes.push_back(shape);
@@ -448,9 +456,8 @@ namespace aoctomap
         {
             const Point3 left(-shape.radius, 0, 0);
             const Point3 right(shape.radius, 0, 0);
-            const double centre = l.z() >= 0
-                                      ? std::hypot(std::hypot(l.x(), l.z()) - shape.radius, l.y())
-                                      : std::min((l - left).norm(), (l - right).norm());
+            const double centre = l.z() >= 0 ? std::hypot(std::hypot(l.x(), l.z()) - shape.radius, l.y())
+                                             : std::min((l - left).norm(), (l - right).norm());
             return std::abs(centre - shape.tubeRadius);
         }
         case Shape::Kind::Helix:

@@ -110,13 +110,14 @@ namespace aoctomap
     }
 
     template <int D>
-    AdaptiveTree<D>::AdaptiveTree() : keyScale_(std::ldexp(1.0, kMaxDepth))
+    AdaptiveTree<D>::AdaptiveTree()
+      : keyScale_(std::ldexp(1.0, kMaxDepth))
     {
     }
 
     template <int D>
-    AdaptiveTree<D>::AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution,
-                                  const std::optional<Box> &domain, int threads)
+    AdaptiveTree<D>::AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution, const std::optional<Box> &domain,
+                                  int threads)
     {
         const std::size_t n = cloud.size();
         if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
@@ -168,7 +169,8 @@ namespace aoctomap
             }
             extent = n > 0 ? (bounds.max() - origin_).maxCoeff() : 0.0;
             // Pad so no point lies on the far faces (relative and absolute, for large offsets).
-            const double magnitude = n > 0 ? std::max(bounds.min().cwiseAbs().maxCoeff(), bounds.max().cwiseAbs().maxCoeff()) : 0.0;
+            const double magnitude =
+                n > 0 ? std::max(bounds.min().cwiseAbs().maxCoeff(), bounds.max().cwiseAbs().maxCoeff()) : 0.0;
             const double base = resolution.kind == TreeResolution::Kind::Depth ? 1.0
                                 : resolution.kind == TreeResolution::Kind::Mcr ? resolution.k * resolution.value
                                                                                : resolution.value;
@@ -179,26 +181,26 @@ namespace aoctomap
 
         switch (resolution.kind)
         {
-            case TreeResolution::Kind::Depth:
-                if (resolution.value != std::floor(resolution.value) || resolution.value > kMaxDepth)
-                    throw InvalidArgument("tree depth " + std::to_string(resolution.value) + " is not an integer in 0.." +
-                                          std::to_string(kMaxDepth));
-                depth_ = static_cast<int>(resolution.value);
-                size_ = extent;
-                break;
-            case TreeResolution::Kind::Mcr:
-                depth_ = depthFor(extent, resolution.value, resolution.k);
-                size_ = extent;
-                break;
-            case TreeResolution::Kind::LeafSize:
-            {
-                // The smallest depth whose leaves of the given edge cover the extent.
-                depth_ = std::max(0, static_cast<int>(std::ceil(std::log2(extent / resolution.value))));
-                while (depth_ < 64 && std::ldexp(resolution.value, depth_) < extent)
-                    ++depth_;
-                size_ = std::ldexp(resolution.value, depth_);
-                break;
-            }
+        case TreeResolution::Kind::Depth:
+            if (resolution.value != std::floor(resolution.value) || resolution.value > kMaxDepth)
+                throw InvalidArgument("tree depth " + std::to_string(resolution.value) + " is not an integer in 0.." +
+                                      std::to_string(kMaxDepth));
+            depth_ = static_cast<int>(resolution.value);
+            size_ = extent;
+            break;
+        case TreeResolution::Kind::Mcr:
+            depth_ = depthFor(extent, resolution.value, resolution.k);
+            size_ = extent;
+            break;
+        case TreeResolution::Kind::LeafSize:
+        {
+            // The smallest depth whose leaves of the given edge cover the extent.
+            depth_ = std::max(0, static_cast<int>(std::ceil(std::log2(extent / resolution.value))));
+            while (depth_ < 64 && std::ldexp(resolution.value, depth_) < extent)
+                ++depth_;
+            size_ = std::ldexp(resolution.value, depth_);
+            break;
+        }
         }
         if (depth_ > kMaxDepth)
             throw InvalidArgument("the resolution asks for depth " + std::to_string(depth_) + ", deeper than the " +
@@ -278,8 +280,7 @@ namespace aoctomap
 
     template <int D>
     template <typename Prefix>
-    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, tree_detail::ChunkRunner &runner,
-                                         LargeArray<LevelNode> &leaves)
+    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves)
     {
         // Only the top D * depth_ bits of a key, its leaf prefix, decide the leaf, so only they are
         // sorted, stably (points keep their input order within a leaf). Every pass over the input
@@ -291,7 +292,9 @@ namespace aoctomap
         // which would reload them for every point.
         const tree_detail::CellQuantizer<D, Vector> quantizer(origin_, keyScale_, kMaxDepth, depth_);
         const Point3 *in = cloud.points.data();
-        const auto prefixOf = [&](std::size_t i) { return static_cast<Prefix>(quantizer.prefix(Vector(project<D>(in[i])))); };
+        const auto prefixOf = [&](std::size_t i) {
+            return static_cast<Prefix>(quantizer.prefix(Vector(project<D>(in[i]))));
+        };
         points_.resize(n);
         inputIndex_.resize(n);
         Vector *points = points_.data();

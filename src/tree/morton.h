@@ -56,7 +56,10 @@ namespace aoctomap::tree_detail
     {
     public:
         CellQuantizer(const Vector &origin, double fullScale, int bits, int depth)
-            : origin_(origin), scale_(std::ldexp(fullScale, depth - bits)), last_(std::ldexp(1.0, depth) - 1), depth_(depth)
+          : origin_(origin)
+          , scale_(std::ldexp(fullScale, depth - bits))
+          , last_(std::ldexp(1.0, depth) - 1)
+          , depth_(depth)
         {
         }
 
@@ -71,9 +74,8 @@ namespace aoctomap::tree_detail
             const __m128d zero = _mm_setzero_pd(), last = _mm_set1_pd(last_), scale = _mm_set1_pd(scale_);
             for (; axis + 2 <= D; axis += 2)
             {
-                const __m128d c = _mm_mul_pd(_mm_sub_pd(_mm_set_pd(p[axis + 1], p[axis]),
-                                                        _mm_set_pd(origin_[axis + 1], origin_[axis])),
-                                             scale);
+                const __m128d c =
+                    _mm_mul_pd(_mm_sub_pd(_mm_set_pd(p[axis + 1], p[axis]), _mm_set_pd(origin_[axis + 1], origin_[axis])), scale);
                 const __m128i k = _mm_cvttpd_epi32(_mm_min_pd(_mm_max_pd(c, zero), last));
                 q[axis] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(k));
                 q[axis + 1] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_shuffle_epi32(k, 1)));
@@ -94,7 +96,10 @@ namespace aoctomap::tree_detail
 
         /// The cell's coordinates interleaved: the prefix naming p's cell, equal to the top
         /// D * depth bits of p's full-depth key.
-        std::uint64_t prefix(const Vector &p) const { return interleaveLow<D>(cell(p), depth_); }
+        std::uint64_t prefix(const Vector &p) const
+        {
+            return interleaveLow<D>(cell(p), depth_);
+        }
 
     private:
         Vector origin_;

@@ -26,7 +26,9 @@ namespace aoctomap
         template <typename Vector>
         struct PreparedSegment
         {
-            PreparedSegment(const Vector &from, const Vector &to) : a(from), d(to - from)
+            PreparedSegment(const Vector &from, const Vector &to)
+              : a(from)
+              , d(to - from)
             {
                 length2 = d.squaredNorm();
                 for (int axis = 0; axis < a.size(); ++axis)
@@ -247,16 +249,16 @@ namespace aoctomap
     }
 
     // The class itself is instantiated in adaptive_tree.cpp; here only the members defined above.
-#define AOCTOMAP_INSTANTIATE_TREE_QUERIES(D)                                                                       \
-    template AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::leafAt(const AdaptiveTree<D>::Vector &) const;             \
-    template void AdaptiveTree<D>::visitNodes(const AdaptiveTree<D>::Box &,                                        \
-                                              const std::function<bool(AdaptiveTree<D>::NodeIndex)> &) const;      \
-    template std::vector<AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::leavesInBox(const AdaptiveTree<D>::Box &) const; \
-    template void AdaptiveTree<D>::forEachLeaf(const std::function<void(AdaptiveTree<D>::NodeIndex)> &) const;      \
-    template AdaptiveTree<D>::NearestPoint AdaptiveTree<D>::nearest(const AdaptiveTree<D>::Vector &) const;         \
-    template bool AdaptiveTree<D>::anyPointNearSegment(const AdaptiveTree<D>::Vector &, const AdaptiveTree<D>::Vector &, \
-                                                       double) const;                                              \
-    template std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(const AdaptiveTree<D>::Vector &,            \
+#define AOCTOMAP_INSTANTIATE_TREE_QUERIES(D)                                                                                     \
+    template AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::leafAt(const AdaptiveTree<D>::Vector &) const;                          \
+    template void AdaptiveTree<D>::visitNodes(const AdaptiveTree<D>::Box &,                                                      \
+                                              const std::function<bool(AdaptiveTree<D>::NodeIndex)> &) const;                    \
+    template std::vector<AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::leavesInBox(const AdaptiveTree<D>::Box &) const;           \
+    template void AdaptiveTree<D>::forEachLeaf(const std::function<void(AdaptiveTree<D>::NodeIndex)> &) const;                   \
+    template AdaptiveTree<D>::NearestPoint AdaptiveTree<D>::nearest(const AdaptiveTree<D>::Vector &) const;                      \
+    template bool AdaptiveTree<D>::anyPointNearSegment(const AdaptiveTree<D>::Vector &, const AdaptiveTree<D>::Vector &, double) \
+        const;                                                                                                                   \
+    template std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(const AdaptiveTree<D>::Vector &,                        \
                                                                          const AdaptiveTree<D>::Vector &, double) const;
     AOCTOMAP_INSTANTIATE_TREE_QUERIES(2)
     AOCTOMAP_INSTANTIATE_TREE_QUERIES(3)

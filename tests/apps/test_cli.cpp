@@ -16,10 +16,10 @@ using ::testing::HasSubstr;
 
 namespace
 {
+    using aoctomap::test::jsonInteger;
     using aoctomap::test::lastLine;
     using aoctomap::test::runTool;
     using aoctomap::test::ToolRun;
-    using aoctomap::test::jsonInteger;
 }  // namespace
 
 TEST(Cli, UsageErrorsExitTwo)
@@ -71,8 +71,7 @@ TEST(Cli, RuntimeErrorsExitOneWithTheFileInTheMessage)
 
 TEST(Cli, InfoJsonCountsEveryCloudInTheRepository)
 {
-    const std::map<std::string, long long> expected{
-        {"frag_115.ply", 64365}, {"geb079.bt", 185673}, {"room_scan1.pcd", 112586}};
+    const std::map<std::string, long long> expected{{"frag_115.ply", 64365}, {"geb079.bt", 185673}, {"room_scan1.pcd", 112586}};
     std::size_t seen = 0;
     for (const auto &entry : std::filesystem::directory_iterator(aoctomap::test::dataPath("pointclouds")))
     {

@@ -21,8 +21,8 @@ int main()
     options.points = 35000;
     const aoctomap::PerlinMap map(options);
     const Eigen::AlignedBox2d region(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
-    auto tree = std::make_shared<const aoctomap::AdaptiveTree<2>>(map.samplePoints(),
-                                                                  aoctomap::TreeResolution::leafSize(0.5), region);
+    auto tree =
+        std::make_shared<const aoctomap::AdaptiveTree<2>>(map.samplePoints(), aoctomap::TreeResolution::leafSize(0.5), region);
 
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     ob::RealVectorBounds bounds(2);
@@ -35,8 +35,9 @@ int main()
         std::make_shared<aoctomap::ompl_bridge::TreeValidityChecker<2>>(ss.getSpaceInformation(), tree, 0.2));
     ss.getSpaceInformation()->setMotionValidator(
         std::make_shared<aoctomap::ompl_bridge::TreeMotionValidator<2>>(ss.getSpaceInformation(), tree, 0.2));
-    const ob::PlannerAllocator allocator = [tree](const ob::SpaceInformationPtr &si)
-    { return std::make_shared<aoctomap::ompl_bridge::JpsPlanner<2>>(si, tree); };
+    const ob::PlannerAllocator allocator = [tree](const ob::SpaceInformationPtr &si) {
+        return std::make_shared<aoctomap::ompl_bridge::JpsPlanner<2>>(si, tree);
+    };
     ss.setPlannerAllocator(allocator);
 
     ob::ScopedState<> start(space), goal(space);

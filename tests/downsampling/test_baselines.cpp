@@ -58,8 +58,9 @@ TEST(VoxelGridDownsample, CentroidPerVoxelOnTheWorldGrid)
     std::vector<Point3> expected;
     for (const auto &[key, entry] : voxels)
         expected.push_back(entry.first / entry.second);
-    const auto lexLess = [](const Point3 &a, const Point3 &b)
-    { return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3); };
+    const auto lexLess = [](const Point3 &a, const Point3 &b) {
+        return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    };
     std::vector<Point3> got = out.points;
     std::sort(expected.begin(), expected.end(), lexLess);
     std::sort(got.begin(), got.end(), lexLess);

@@ -76,13 +76,13 @@ TEST(DownsampleCli, HullOnARealScanKeepsInputPointsAndWritesAMesh)
 TEST(DownsampleCli, VoxelAndRandom)
 {
     const std::string in = test::dataPath("pointclouds/room_scan1.pcd");
-    const test::ToolRun voxel = test::runTool("downsample --in " + in + " --out " + test::tmpPath("v.pcd") +
-                                              " --method voxel --leaf 0.1");
+    const test::ToolRun voxel =
+        test::runTool("downsample --in " + in + " --out " + test::tmpPath("v.pcd") + " --method voxel --leaf 0.1");
     ASSERT_EQ(voxel.status, 0) << voxel.err;
     const AdaptiveTree<3> tree(readPointCloud(in), TreeResolution::leafSize(0.1));
     EXPECT_THAT(test::lastLine(voxel.out), HasSubstr("\"out\":" + std::to_string(tree.leafCount()) + ","));
-    const test::ToolRun random = test::runTool("downsample --in " + in + " --out " + test::tmpPath("r.ply") +
-                                               " --method random --ratio 0.25");
+    const test::ToolRun random =
+        test::runTool("downsample --in " + in + " --out " + test::tmpPath("r.ply") + " --method random --ratio 0.25");
     ASSERT_EQ(random.status, 0) << random.err;
     EXPECT_THAT(test::lastLine(random.out), HasSubstr("\"out\":28147,"));  // round(0.25 * 112586)
 }
@@ -132,7 +132,8 @@ TEST(MeshIo, PlyAndOffTextAndErrors)
     mesh.triangles = {{0, 1, 2}};
     EXPECT_EQ(formatMesh(mesh, "off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 0.5 0\n3 0 1 2\n");
     EXPECT_THAT(formatMesh(mesh, "ply"), HasSubstr("element vertex 3\n"));
-    EXPECT_THAT(formatMesh(mesh, "ply"), HasSubstr("element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"));
+    EXPECT_THAT(formatMesh(mesh, "ply"),
+                HasSubstr("element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"));
     EXPECT_THROW(writeMesh(test::tmpPath("m.stl"), mesh), Error);
     mesh.triangles.push_back({0, 1, 3});
     EXPECT_THROW(formatMesh(mesh, "off"), Error);

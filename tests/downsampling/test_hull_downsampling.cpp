@@ -218,31 +218,28 @@ namespace
 
         std::size_t next = 0;
         PointCloud keptCloud;
-        tree.forEachLeaf(
-            [&](typename AdaptiveTree<D>::NodeIndex leaf)
-            {
-                const auto points = tree.leafPoints(leaf);
-                const auto inputs = tree.leafInputIndices(leaf);
-                std::vector<std::uint32_t> expected;
-                for (std::size_t position : leafHullPoints<D>(points, tree.splitBoundary(leaf).center()))
-                    expected.push_back(inputs[position]);
-                std::sort(expected.begin(), expected.end());
-                ASSERT_LE(next + expected.size(), result.kept.size());
-                const std::vector<std::uint32_t> got(result.kept.begin() + static_cast<std::ptrdiff_t>(next),
-                                                     result.kept.begin() + static_cast<std::ptrdiff_t>(next + expected.size()));
-                ASSERT_EQ(got, expected) << "leaf " << leaf;
-                next += expected.size();
+        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
+            const auto points = tree.leafPoints(leaf);
+            const auto inputs = tree.leafInputIndices(leaf);
+            std::vector<std::uint32_t> expected;
+            for (std::size_t position : leafHullPoints<D>(points, tree.splitBoundary(leaf).center()))
+                expected.push_back(inputs[position]);
+            std::sort(expected.begin(), expected.end());
+            ASSERT_LE(next + expected.size(), result.kept.size());
+            const std::vector<std::uint32_t> got(result.kept.begin() + static_cast<std::ptrdiff_t>(next),
+                                                 result.kept.begin() + static_cast<std::ptrdiff_t>(next + expected.size()));
+            ASSERT_EQ(got, expected) << "leaf " << leaf;
+            next += expected.size();
 
-                Eigen::AlignedBox<double, D> box;
-                for (std::uint32_t index : got)
-                {
-                    box.extend(cloud.points[index].template head<D>());
-                    keptCloud.points.push_back(cloud.points[index]);
-                }
-                EXPECT_TRUE(box.min() == tree.node(leaf).nodeBoundary.min() &&
-                            box.max() == tree.node(leaf).nodeBoundary.max())
-                    << "leaf " << leaf << " lost a bound of its NodeBoundary";
-            });
+            Eigen::AlignedBox<double, D> box;
+            for (std::uint32_t index : got)
+            {
+                box.extend(cloud.points[index].template head<D>());
+                keptCloud.points.push_back(cloud.points[index]);
+            }
+            EXPECT_TRUE(box.min() == tree.node(leaf).nodeBoundary.min() && box.max() == tree.node(leaf).nodeBoundary.max())
+                << "leaf " << leaf << " lost a bound of its NodeBoundary";
+        });
         EXPECT_EQ(next, result.kept.size());
         std::set<std::uint32_t> distinct(result.kept.begin(), result.kept.end());
         EXPECT_EQ(distinct.size(), result.kept.size());
@@ -258,8 +255,14 @@ namespace
     }
 }  // namespace
 
-TEST(LeafHullPoints, MatchesBruteForce2D) { checkLeafRuleAgainstBruteForce<2>(); }
-TEST(LeafHullPoints, MatchesBruteForce3D) { checkLeafRuleAgainstBruteForce<3>(); }
+TEST(LeafHullPoints, MatchesBruteForce2D)
+{
+    checkLeafRuleAgainstBruteForce<2>();
+}
+TEST(LeafHullPoints, MatchesBruteForce3D)
+{
+    checkLeafRuleAgainstBruteForce<3>();
+}
 
 TEST(LeafHullPoints, DegenerateLeavesKeepTheirExtremalPoints)
 {

@@ -60,7 +60,8 @@ namespace
             fuzz::require(tree.nearest(mid).distance == bruteNearest(mid), "nearest point differs from brute force");
             double segment = std::numeric_limits<double>::infinity();
             for (const Point3 &q : cloud.points)
-                segment = std::min(segment, test::bruteSegmentDistance(Vector(q.template head<D>()), mid, Vector(b + Vector::Constant(0.5))));
+                segment = std::min(
+                    segment, test::bruteSegmentDistance(Vector(q.template head<D>()), mid, Vector(b + Vector::Constant(0.5))));
             const bool near = tree.anyPointNearSegment(mid, Vector(b + Vector::Constant(0.5)), r);
             // Rounding may differ in the last bits between two correct distance formulas.
             if (segment < r - 1e-9)

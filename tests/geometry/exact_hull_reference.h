@@ -26,25 +26,55 @@ namespace aoctomap::test::exact
         Wide x, y, z;
     };
 
-    inline I2 exact(const V2 &p) { return {static_cast<Wide>(p.x()), static_cast<Wide>(p.y())}; }
+    inline I2 exact(const V2 &p)
+    {
+        return {static_cast<Wide>(p.x()), static_cast<Wide>(p.y())};
+    }
     inline I3 exact(const V3 &p)
     {
         return {static_cast<Wide>(p.x()), static_cast<Wide>(p.y()), static_cast<Wide>(p.z())};
     }
 
-    inline I2 operator-(const I2 &a, const I2 &b) { return {a.x - b.x, a.y - b.y}; }
-    inline I3 operator-(const I3 &a, const I3 &b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-    inline bool operator==(const I2 &a, const I2 &b) { return a.x == b.x && a.y == b.y; }
-    inline bool operator==(const I3 &a, const I3 &b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
-    inline Wide dot(const I2 &a, const I2 &b) { return a.x * b.x + a.y * b.y; }
-    inline Wide dot(const I3 &a, const I3 &b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-    inline Wide cross(const I2 &a, const I2 &b) { return a.x * b.y - a.y * b.x; }
+    inline I2 operator-(const I2 &a, const I2 &b)
+    {
+        return {a.x - b.x, a.y - b.y};
+    }
+    inline I3 operator-(const I3 &a, const I3 &b)
+    {
+        return {a.x - b.x, a.y - b.y, a.z - b.z};
+    }
+    inline bool operator==(const I2 &a, const I2 &b)
+    {
+        return a.x == b.x && a.y == b.y;
+    }
+    inline bool operator==(const I3 &a, const I3 &b)
+    {
+        return a.x == b.x && a.y == b.y && a.z == b.z;
+    }
+    inline Wide dot(const I2 &a, const I2 &b)
+    {
+        return a.x * b.x + a.y * b.y;
+    }
+    inline Wide dot(const I3 &a, const I3 &b)
+    {
+        return a.x * b.x + a.y * b.y + a.z * b.z;
+    }
+    inline Wide cross(const I2 &a, const I2 &b)
+    {
+        return a.x * b.y - a.y * b.x;
+    }
     inline I3 cross(const I3 &a, const I3 &b)
     {
         return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
     }
-    inline bool isZero(const I3 &a) { return a.x == 0 && a.y == 0 && a.z == 0; }
-    inline int sign(Wide v) { return (v > 0) - (v < 0); }
+    inline bool isZero(const I3 &a)
+    {
+        return a.x == 0 && a.y == 0 && a.z == 0;
+    }
+    inline int sign(Wide v)
+    {
+        return (v > 0) - (v < 0);
+    }
 
     /// Sign of det[b - a, c - a, d - a]: positive when d is on the side the right-hand normal of
     /// the triangle abc points to.
@@ -63,8 +93,7 @@ namespace aoctomap::test::exact
         const int o = sign(cross(b - a, c - a));
         if (o == 0)
             return inSegment(p, a, b) || inSegment(p, b, c) || inSegment(p, a, c);
-        return sign(cross(b - a, p - a)) * o >= 0 && sign(cross(c - b, p - b)) * o >= 0 &&
-               sign(cross(a - c, p - c)) * o >= 0;
+        return sign(cross(b - a, p - a)) * o >= 0 && sign(cross(c - b, p - b)) * o >= 0 && sign(cross(a - c, p - c)) * o >= 0;
     }
 
     // Closed simplices in 3D; a degenerate simplex is the union of its facets (Carathéodory in the
@@ -80,17 +109,15 @@ namespace aoctomap::test::exact
             return inSegment(p, a, b) || inSegment(p, b, c) || inSegment(p, a, c);
         if (dot(n, p - a) != 0)
             return false;
-        return dot(cross(b - a, p - a), n) >= 0 && dot(cross(c - b, p - b), n) >= 0 &&
-               dot(cross(a - c, p - c), n) >= 0;
+        return dot(cross(b - a, p - a), n) >= 0 && dot(cross(c - b, p - b), n) >= 0 && dot(cross(a - c, p - c), n) >= 0;
     }
     inline bool inTetrahedron(const I3 &p, const I3 &a, const I3 &b, const I3 &c, const I3 &d)
     {
         const int o = orientation(a, b, c, d);
         if (o == 0)
-            return inTriangle(p, a, b, c) || inTriangle(p, a, b, d) || inTriangle(p, a, c, d) ||
-                   inTriangle(p, b, c, d);
-        return orientation(p, b, c, d) * o >= 0 && orientation(a, p, c, d) * o >= 0 &&
-               orientation(a, b, p, d) * o >= 0 && orientation(a, b, c, p) * o >= 0;
+            return inTriangle(p, a, b, c) || inTriangle(p, a, b, d) || inTriangle(p, a, c, d) || inTriangle(p, b, c, d);
+        return orientation(p, b, c, d) * o >= 0 && orientation(a, p, c, d) * o >= 0 && orientation(a, b, p, d) * o >= 0 &&
+               orientation(a, b, c, p) * o >= 0;
     }
 
     /// Hull vertices by definition: the lowest index of its coordinates, and not in the closed
@@ -146,8 +173,7 @@ namespace aoctomap::test::exact
                 for (std::size_t b = a; b < m && vertex; ++b)
                     for (std::size_t c = b; c < m && vertex; ++c)
                         for (std::size_t d = c; d < m && vertex; ++d)
-                            vertex = !inTetrahedron(p[i], p[others[a]], p[others[b]], p[others[c]],
-                                                    p[others[d]]);
+                            vertex = !inTetrahedron(p[i], p[others[a]], p[others[b]], p[others[c]], p[others[d]]);
             if (vertex)
                 result.push_back(i);
         }

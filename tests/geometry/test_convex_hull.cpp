@@ -29,8 +29,7 @@ namespace
 
     /// Everything a hull mesh promises, checked against the input and the expected vertices.
     /// solid says whether the points span 3D, i.e. whether the mesh must have triangles.
-    void checkMesh(const std::vector<V3> &points, const HullMesh &mesh, const std::vector<std::size_t> &expected,
-                   bool solid)
+    void checkMesh(const std::vector<V3> &points, const HullMesh &mesh, const std::vector<std::size_t> &expected, bool solid)
     {
         ASSERT_EQ(mesh.vertices.size(), expected.size());
         for (std::size_t k = 0; k < expected.size(); ++k)
@@ -106,8 +105,7 @@ namespace
 
     /// Integer points on the plane through base spanned by integer directions u and w, or on the
     /// line base + s u when w is zero.
-    std::vector<V3> randomFlat(std::mt19937_64 &rng, std::size_t n, int range, const V3 &base, const V3 &u,
-                               const V3 &w)
+    std::vector<V3> randomFlat(std::mt19937_64 &rng, std::size_t n, int range, const V3 &base, const V3 &u, const V3 &w)
     {
         std::uniform_int_distribution<int> s(-range, range);
         std::vector<V3> points;
@@ -116,9 +114,18 @@ namespace
         return points;
     }
 
-    std::vector<std::size_t> hull(const std::vector<V2> &points) { return convexHullVertices(points); }
-    std::vector<std::size_t> hull(const std::vector<V3> &points) { return convexHullVertices(points); }
-    HullMesh mesh(const std::vector<V3> &points) { return convexHullMesh(points); }
+    std::vector<std::size_t> hull(const std::vector<V2> &points)
+    {
+        return convexHullVertices(points);
+    }
+    std::vector<std::size_t> hull(const std::vector<V3> &points)
+    {
+        return convexHullVertices(points);
+    }
+    HullMesh mesh(const std::vector<V3> &points)
+    {
+        return convexHullMesh(points);
+    }
 
     /// Coordinate ranges from "everything collides" to "almost general position".
     constexpr int kRanges[] = {1, 2, 3, 5, 10, 1000};
@@ -135,8 +142,7 @@ TEST(ConvexHull2, EmptySingleAndIdentical)
 
 TEST(ConvexHull2, DuplicatesKeepTheLowestIndex)
 {
-    const std::vector<V2> points{V2(0.5, 0.5), V2(1, 0), V2(0, 0), V2(1, 1), V2(1, 0),
-                                 V2(0, 1),     V2(0, 0), V2(0, 1), V2(1, 1)};
+    const std::vector<V2> points{V2(0.5, 0.5), V2(1, 0), V2(0, 0), V2(1, 1), V2(1, 0), V2(0, 1), V2(0, 0), V2(0, 1), V2(1, 1)};
     EXPECT_THAT(hull(points), testing::ElementsAre(1u, 2u, 3u, 5u));
 }
 
@@ -166,8 +172,7 @@ TEST(ConvexHull2, NonFiniteThrowsNamingTheIndex)
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<V2> points{V2(0, 0), V2(1, 0), V2(0, 1), V2(nan, 0)};
-    EXPECT_THAT([&] { hull(points); },
-                testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 3")));
+    EXPECT_THAT([&] { hull(points); }, testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 3")));
     points[3] = V2(0, -inf);
     EXPECT_THROW(hull(points), InvalidArgument);
 }
@@ -295,10 +300,8 @@ TEST(ConvexHull3, NonFiniteThrowsNamingTheIndex)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<V3> points{V3(0, 0, 0), V3(1, 0, 0), V3(0, 1, 0), V3(0, 0, 1), V3(0, 0, nan)};
-    EXPECT_THAT([&] { hull(points); },
-                testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 4")));
-    EXPECT_THAT([&] { mesh(points); },
-                testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 4")));
+    EXPECT_THAT([&] { hull(points); }, testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 4")));
+    EXPECT_THAT([&] { mesh(points); }, testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("point 4")));
     points[4] = V3(std::numeric_limits<double>::infinity(), 0, 0);
     EXPECT_THROW(hull(points), InvalidArgument);
 }
@@ -329,7 +332,7 @@ TEST(ConvexHull3, MatchesBruteForceOnFlatClouds)
 {
     // Coplanar and collinear clouds in general directions, including planes that are parallel to
     // a coordinate axis and ones through awkward integer directions.
-    const V3 directions[] = {V3(1, 0, 0), V3(0, 1, 0), V3(0, 0, 1), V3(1, 1, 0),  V3(1, 2, 3),
+    const V3 directions[] = {V3(1, 0, 0),  V3(0, 1, 0),  V3(0, 0, 1),  V3(1, 1, 0), V3(1, 2, 3),
                              V3(-2, 1, 1), V3(3, -1, 2), V3(0, 1, -1), V3(5, 7, -3)};
     const std::size_t count = std::size(directions);
     for (unsigned seed = 0; seed < 300; ++seed)
@@ -395,8 +398,9 @@ TEST(ConvexHull3, LargeBallMeshContainsEveryPoint)
             EXPECT_TRUE(vertexSet.count(i)) << "farthest point " << i << " is not a vertex";
         }
     }
-    const auto lexLess = [](const V3 &a, const V3 &b)
-    { return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z()); };
+    const auto lexLess = [](const V3 &a, const V3 &b) {
+        return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+    };
     // min_element and max_element both return the first of equal elements, the index kept.
     const auto lo = std::min_element(points.begin(), points.end(), lexLess);
     const auto hi = std::max_element(points.begin(), points.end(), lexLess);

@@ -91,6 +91,5 @@ TEST(FixedMapping, RejectsBadArguments)
     const AdaptiveTree<2> tree;
     OccupancyGrid<2> grid({4, 4}, 1.0, Eigen::Vector2d::Zero());
     EXPECT_THROW(mapFixed(tree, -1.0, grid), InvalidArgument);
-    EXPECT_THROW(emptyGridOver<2>(Eigen::AlignedBox2d(Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()), 0.0),
-                 InvalidArgument);
+    EXPECT_THROW(emptyGridOver<2>(Eigen::AlignedBox2d(Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()), 0.0), InvalidArgument);
 }

@@ -74,8 +74,7 @@ TEST(OccupancyGrid, ContentStampChangesWithTheContents)
     // Each grid names its own contents, even when they are equal.
     EXPECT_NE(grid.contentStamp(), untouched.contentStamp());
     ContentStamp last = grid.contentStamp();
-    const auto expectChanged = [&](const char *what)
-    {
+    const auto expectChanged = [&](const char *what) {
         EXPECT_NE(grid.contentStamp(), last) << what;
         last = grid.contentStamp();
     };
@@ -160,15 +159,21 @@ namespace
     }
 }  // namespace
 
-TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce2D) { nearBoxAgainstBruteForce<2>(); }
-TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce3D) { nearBoxAgainstBruteForce<3>(); }
+TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce2D)
+{
+    nearBoxAgainstBruteForce<2>();
+}
+TEST(OccupancyGrid, MarkCellsNearBoxMatchesBruteForce3D)
+{
+    nearBoxAgainstBruteForce<3>();
+}
 
 TEST(OccupancyGrid, RowWordWritesKeepThePaddingOccupied)
 {
     // 70 columns: the second word of a row holds cells 64..69 and 58 padding bits.
     OccupancyGrid<2> grid({70, 3}, 1.0, Eigen::Vector2d::Zero());
     ASSERT_EQ(grid.wordsPerRow(), 2u);
-    grid.setRowWord({0, 1}, 1, 0);                 // all free, padding included as written
+    grid.setRowWord({0, 1}, 1, 0);                      // all free, padding included as written
     grid.setRowWord({0, 2}, 0, std::uint64_t{1} << 5);  // cell (5, 2) only
     EXPECT_EQ(grid.rowWords({0, 1})[1], ~std::uint64_t{0} << 6) << "padding bits past column 69 stay set";
     for (int x = 0; x < 70; ++x)

@@ -19,8 +19,8 @@ namespace aoctomap::test
         std::size_t problems;
         int minBucket;
         int maxBucket;
-        int decimals;     ///< most decimals printed in the optimal lengths
-        bool fixedPoint;  ///< every length has exactly `decimals` decimals (2- and 8-decimal files)
+        int decimals;         ///< most decimals printed in the optimal lengths
+        bool fixedPoint;      ///< every length has exactly `decimals` decimals (2- and 8-decimal files)
         bool inRepo = false;  ///< tests/data has a copy
     };
 
@@ -55,9 +55,8 @@ namespace aoctomap::test
     };
 
     inline const Map3dCase kMaps3d[] = {
-        {"A1.3dmap", 896, 390, 255, 123236},  {"A2.3dmap", 896, 390, 255, 122818},
-        {"BC1.3dmap", 853, 245, 321, 222663}, {"DA1.3dmap", 389, 313, 511, 140501},
-        {"EB1.3dmap", 445, 306, 617, 163948}, {"Simple.3dmap", 105, 132, 105, 512, true},
+        {"A1.3dmap", 896, 390, 255, 123236},  {"A2.3dmap", 896, 390, 255, 122818},  {"BC1.3dmap", 853, 245, 321, 222663},
+        {"DA1.3dmap", 389, 313, 511, 140501}, {"EB1.3dmap", 445, 306, 617, 163948}, {"Simple.3dmap", 105, 132, 105, 512, true},
     };
     inline constexpr std::size_t kProblems3d = 10000;
 
@@ -73,6 +72,12 @@ namespace aoctomap::test
         return name;
     }
 
-    inline void PrintTo(const Map2dCase &c, std::ostream *os) { *os << c.family << "/" << c.file; }
-    inline void PrintTo(const Map3dCase &c, std::ostream *os) { *os << c.file; }
+    inline void PrintTo(const Map2dCase &c, std::ostream *os)
+    {
+        *os << c.family << "/" << c.file;
+    }
+    inline void PrintTo(const Map3dCase &c, std::ostream *os)
+    {
+        *os << c.file;
+    }
 }  // namespace aoctomap::test

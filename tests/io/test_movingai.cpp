@@ -52,14 +52,14 @@ namespace aoctomap
         }
 
 // Expects `expr` to throw ParseError at 1-based `line` with `phrase` in its message.
-#define EXPECT_PARSE_ERROR(expr, line, phrase)                                      \
-    do                                                                              \
-    {                                                                               \
-        const Failure failure_ = failureOf([&] { (void)(expr); });                  \
-        ASSERT_TRUE(failure_.thrown) << #expr " did not throw ParseError";          \
-        EXPECT_EQ(failure_.unit, ParseError::Unit::Line) << failure_.what;          \
-        EXPECT_EQ(failure_.position, std::size_t{line}) << failure_.what;           \
-        EXPECT_THAT(failure_.what, HasSubstr(phrase));                              \
+#define EXPECT_PARSE_ERROR(expr, line, phrase)                                                                                   \
+    do                                                                                                                           \
+    {                                                                                                                            \
+        const Failure failure_ = failureOf([&] { (void)(expr); });                                                               \
+        ASSERT_TRUE(failure_.thrown) << #expr " did not throw ParseError";                                                       \
+        EXPECT_EQ(failure_.unit, ParseError::Unit::Line) << failure_.what;                                                       \
+        EXPECT_EQ(failure_.position, std::size_t{line}) << failure_.what;                                                        \
+        EXPECT_THAT(failure_.what, HasSubstr(phrase));                                                                           \
     } while (0)
 
         std::string readBytes(const std::string &path)
@@ -145,8 +145,7 @@ namespace aoctomap
                                "no 'width <W>' line before 'map'");
             EXPECT_PARSE_ERROR(parseMovingAiMap("height 1\nwidth 2\nmap\n..\n", "m.map"), 3,
                                "no 'type octile' line before 'map'");
-            EXPECT_PARSE_ERROR(parseMovingAiMap("type octile\nheight 4\n", "m.map"), 2,
-                               "file ends before the 'map' line");
+            EXPECT_PARSE_ERROR(parseMovingAiMap("type octile\nheight 4\n", "m.map"), 2, "file ends before the 'map' line");
         }
 
         TEST(MovingAiMap, MalformedRows)
@@ -159,8 +158,7 @@ namespace aoctomap
                                "row 2, column 2: unexpected character 'x'");
             EXPECT_PARSE_ERROR(parseMovingAiMap(kHeader + "....\n....\n..\t.\n", "m.map"), 7,
                                "row 3, column 3: unexpected character byte 0x09");
-            EXPECT_PARSE_ERROR(parseMovingAiMap(kHeader + "....\n....\n", "m.map"), 6,
-                               "file ends after 2 of 3 rows");
+            EXPECT_PARSE_ERROR(parseMovingAiMap(kHeader + "....\n....\n", "m.map"), 6, "file ends after 2 of 3 rows");
             EXPECT_PARSE_ERROR(parseMovingAiMap(kHeader, "m.map"), 4, "file ends after 0 of 3 rows");
             EXPECT_PARSE_ERROR(parseMovingAiMap(kHeader + "....\n....\n....\n....\n", "m.map"), 8,
                                "expected the end of the file after row 3");
@@ -173,8 +171,8 @@ namespace aoctomap
         // does not hold (a 2^40-cell allocation would throw bad_alloc, not ParseError).
         TEST(MovingAiMap, HugeDeclaredSizeWithoutData)
         {
-            EXPECT_PARSE_ERROR(parseMovingAiMap("type octile\nheight 1048576\nwidth 1048576\nmap\n....\n", "h.map"),
-                               5, "row 1 has 4 cells, expected width 1048576");
+            EXPECT_PARSE_ERROR(parseMovingAiMap("type octile\nheight 1048576\nwidth 1048576\nmap\n....\n", "h.map"), 5,
+                               "row 1 has 4 cells, expected width 1048576");
             EXPECT_PARSE_ERROR(parseMovingAiMap("type octile\nheight 1048576\nwidth 4\nmap\n....\n", "h.map"), 5,
                                "file ends after 1 of 1048576 rows");
             EXPECT_PARSE_ERROR(parseMovingAiMap("type octile\nheight 1048577\nwidth 4\nmap\n", "h.map"), 2,
@@ -196,10 +194,10 @@ namespace aoctomap
 
         TEST(MovingAiScenarios, ParsesFieldsWithTabsSpacesAndBlankLines)
         {
-            const std::vector<Scenario2D> s = parseMovingAiScenarios(
-                "version 1.0\n\n3 maps/bgmaps/AR0011SR.map 512 512 210 395 87 201 244.95\r\n\n" + kProblem +
-                    "7\tarena2.map\t281\t209\t99\t159\t101\t162\t3.82842712\n\n",
-                "s.scen");
+            const std::vector<Scenario2D> s =
+                parseMovingAiScenarios("version 1.0\n\n3 maps/bgmaps/AR0011SR.map 512 512 210 395 87 201 244.95\r\n\n" +
+                                           kProblem + "7\tarena2.map\t281\t209\t99\t159\t101\t162\t3.82842712\n\n",
+                                       "s.scen");
             ASSERT_EQ(s.size(), 3u);
             EXPECT_EQ(s[0].bucket, 3);
             EXPECT_EQ(s[0].map, "maps/bgmaps/AR0011SR.map");
@@ -231,12 +229,12 @@ namespace aoctomap
                                "expected the header 'version 1', found 'hello world'");
             EXPECT_PARSE_ERROR(parseMovingAiScenarios("version 2\n" + kProblem, "x.scen"), 1,
                                "expected 'version 1' or 'version 1.0', found 'version 2'");
-            EXPECT_PARSE_ERROR(parseMovingAiScenarios(v + kProblem + "0\tarena.map\t49\t49\t1\t11\t1\n", "x.scen"),
-                               3, "x.scen:3: expected 9 fields, found 7");
+            EXPECT_PARSE_ERROR(parseMovingAiScenarios(v + kProblem + "0\tarena.map\t49\t49\t1\t11\t1\n", "x.scen"), 3,
+                               "x.scen:3: expected 9 fields, found 7");
             // Skipped blank lines still count for the line number.
-            EXPECT_PARSE_ERROR(parseMovingAiScenarios(v + "\n" + kProblem + "\n\n" + kProblem + "0 a 49 49 1 1 1 1 1 9\n",
-                                                      "x.scen"),
-                               7, "expected 9 fields, found 10");
+            EXPECT_PARSE_ERROR(
+                parseMovingAiScenarios(v + "\n" + kProblem + "\n\n" + kProblem + "0 a 49 49 1 1 1 1 1 9\n", "x.scen"), 7,
+                "expected 9 fields, found 10");
             EXPECT_PARSE_ERROR(parseMovingAiScenarios(v + "0\tarena.map\t49\t49\t1\ta\t1\t12\t1\n", "x.scen"), 2,
                                "start y: expected an integer, found 'a'");
             EXPECT_PARSE_ERROR(parseMovingAiScenarios(v + "0\tarena.map\t49\t49\t1\t11\t1.5\t12\t1\n", "x.scen"), 2,
@@ -308,8 +306,7 @@ namespace aoctomap
             EXPECT_PARSE_ERROR(parseMovingAi3dMap("voxel 100000000 100000000 100000000\n0 0 0\n", "x.3dmap"), 1,
                                "grid size must be between 1 and 1048576 voxels per axis, found 100000000 x "
                                "100000000 x 100000000");
-            EXPECT_PARSE_ERROR(parseMovingAi3dMap("voxel 10 0 10\n", "x.3dmap"), 1,
-                               "found 10 x 0 x 10");
+            EXPECT_PARSE_ERROR(parseMovingAi3dMap("voxel 10 0 10\n", "x.3dmap"), 1, "found 10 x 0 x 10");
             EXPECT_PARSE_ERROR(parseMovingAi3dMap("voxel 10 10\n", "x.3dmap"), 1,
                                "expected the header 'voxel <X> <Y> <Z>', found 'voxel 10 10'");
             EXPECT_PARSE_ERROR(parseMovingAi3dMap("1 2 3\n", "x.3dmap"), 1, "expected the header 'voxel <X> <Y> <Z>'");
@@ -383,8 +380,7 @@ namespace aoctomap
                                "expected 'version 1', found 'Simple.3dmap'");
             EXPECT_PARSE_ERROR(parseMovingAi3dScenarios("version 1\n" + kProblem3d, "x.3dscen"), 2,
                                "expected the map file name after the version line, found 8 fields");
-            EXPECT_PARSE_ERROR(parseMovingAi3dScenarios("version 1\n", "x.3dscen"), 1,
-                               "file ends before the map file name line");
+            EXPECT_PARSE_ERROR(parseMovingAi3dScenarios("version 1\n", "x.3dscen"), 1, "file ends before the map file name line");
 
             const std::string head = "version 1\nSimple.3dmap\n";
             EXPECT_PARSE_ERROR(parseMovingAi3dScenarios(head + kProblem3d + "56 76 52 48 85 45 15.3\n", "x.3dscen"), 4,

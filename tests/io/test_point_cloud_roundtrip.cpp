@@ -83,8 +83,7 @@ TEST_P(RoundTrip, ReadsBackWhatWasWritten)
         const PointCloud expected = e.doublePrecision ? cloud : asFloat(cloud);
         // ctest runs the cases in parallel: one file name per case.
         const std::string path = test::tmpPath("roundtrip_" + std::to_string(static_cast<int>(e.encoding)) +
-                                               (e.doublePrecision ? "_double_" : "_float_") + std::to_string(n) +
-                                               e.extension);
+                                               (e.doublePrecision ? "_double_" : "_float_") + std::to_string(n) + e.extension);
         writePointCloud(path, cloud, CloudWriteOptions{e.encoding, e.doublePrecision});
         const PointCloud back = readPointCloud(path);
         ASSERT_EQ(back.size(), n);
@@ -104,9 +103,8 @@ TEST(RoundTrip, RealScanSurvivesEveryEncoding)
     for (const Encoding &e : encodings)
     {
         // The scan's coordinates are floats, so even float writers must reproduce them exactly.
-        const PointCloud back =
-            parsePointCloud(formatPointCloud(scan, e.format, CloudWriteOptions{e.encoding, e.doublePrecision}),
-                            e.format, "memory");
+        const PointCloud back = parsePointCloud(
+            formatPointCloud(scan, e.format, CloudWriteOptions{e.encoding, e.doublePrecision}), e.format, "memory");
         ASSERT_EQ(back.points, scan.points) << cloudFormatName(e.format);
     }
 }
@@ -114,10 +112,8 @@ TEST(RoundTrip, RealScanSurvivesEveryEncoding)
 TEST(RoundTrip, WriterRejectsEncodingTheFormatLacks)
 {
     const PointCloud cloud = randomCloud(3, 1);
-    EXPECT_THROW(formatPointCloud(cloud, CloudFormat::Ply, CloudWriteOptions{CloudEncoding::BinaryCompressed}),
-                 InvalidArgument);
-    EXPECT_THROW(formatPointCloud(cloud, CloudFormat::Pcd, CloudWriteOptions{CloudEncoding::BinaryBigEndian}),
-                 InvalidArgument);
+    EXPECT_THROW(formatPointCloud(cloud, CloudFormat::Ply, CloudWriteOptions{CloudEncoding::BinaryCompressed}), InvalidArgument);
+    EXPECT_THROW(formatPointCloud(cloud, CloudFormat::Pcd, CloudWriteOptions{CloudEncoding::BinaryBigEndian}), InvalidArgument);
 }
 
 TEST(RoundTrip, FailedWriteLeavesNoFile)

@@ -33,7 +33,10 @@ namespace
         {"octomap_scan.dat", CloudFormat::Xyz, 88206, {-0.08, -15.10, -1.04}, {27.16, 16.46, 10.11}},
     };
 
-    void PrintTo(const RealCloud &cloud, std::ostream *out) { *out << cloud.file; }
+    void PrintTo(const RealCloud &cloud, std::ostream *out)
+    {
+        *out << cloud.file;
+    }
 
     class RealCloudTest : public ::testing::TestWithParam<RealCloud>
     {
@@ -59,12 +62,10 @@ TEST_P(RealCloudTest, CountAndBoundsMatchSources)
         ASSERT_TRUE(p.allFinite());
 }
 
-INSTANTIATE_TEST_SUITE_P(Staged, RealCloudTest, ::testing::ValuesIn(test::stagedCases(realClouds)),
-                         [](const auto &testInfo) {
-                             std::string name = testInfo.param.file;
-                             for (char &c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return name;
-                         });
-
+INSTANTIATE_TEST_SUITE_P(Staged, RealCloudTest, ::testing::ValuesIn(test::stagedCases(realClouds)), [](const auto &testInfo) {
+    std::string name = testInfo.param.file;
+    for (char &c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
+    return name;
+});

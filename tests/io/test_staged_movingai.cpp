@@ -49,7 +49,6 @@ namespace aoctomap
             return (d[0] - d[1]) + std::sqrt(2.0) * (d[1] - d[2]) + std::sqrt(3.0) * d[2];
         }
 
-
         class MovingAi2dDataTest : public ::testing::TestWithParam<Map2dCase>
         {
         };
@@ -89,9 +88,9 @@ namespace aoctomap
                                 s.optimalLength + s.tolerance >= octile2d(s.goalX - s.startX, s.goalY - s.startY) &&
                                 sameCell == (s.optimalLength <= s.tolerance) && s.tolerance > 0.0;
                 if (!ok && bad++ == 0)
-                    ADD_FAILURE() << relative << ".scen problem " << i << ": map " << s.map << " " << s.mapWidth
-                                  << "x" << s.mapHeight << ", (" << s.startX << ", " << s.startY << ") -> ("
-                                  << s.goalX << ", " << s.goalY << "), length " << s.optimalLength;
+                    ADD_FAILURE() << relative << ".scen problem " << i << ": map " << s.map << " " << s.mapWidth << "x"
+                                  << s.mapHeight << ", (" << s.startX << ", " << s.startY << ") -> (" << s.goalX << ", "
+                                  << s.goalY << "), length " << s.optimalLength;
             }
             EXPECT_EQ(bad, 0u);
             EXPECT_EQ(minBucket, c.minBucket);
@@ -140,16 +139,14 @@ namespace aoctomap
                 const double h = octile3d(s.goalX - s.startX, s.goalY - s.startY, s.goalZ - s.startZ);
                 // ratio is printed with 3 decimals, so it matches length / h to within 0.0005.
                 const bool ok = s.map == c.file && map.inside(s.startX, s.startY, s.startZ) &&
-                                map.inside(s.goalX, s.goalY, s.goalZ) &&
-                                !map.isBlocked(s.startX, s.startY, s.startZ) &&
-                                !map.isBlocked(s.goalX, s.goalY, s.goalZ) && h > 0.0 &&
-                                s.optimalLength + s.tolerance >= h &&
+                                map.inside(s.goalX, s.goalY, s.goalZ) && !map.isBlocked(s.startX, s.startY, s.startZ) &&
+                                !map.isBlocked(s.goalX, s.goalY, s.goalZ) && h > 0.0 && s.optimalLength + s.tolerance >= h &&
                                 std::abs(s.optimalLength / h - s.ratio) <= 0.0005 + 1e-9 &&
                                 std::abs(s.tolerance - (6e-9 + 1e-8 * s.optimalLength)) < 1e-15;
                 if (!ok && bad++ == 0)
-                    ADD_FAILURE() << relative << ".3dscen problem " << i << ": (" << s.startX << ", " << s.startY
-                                  << ", " << s.startZ << ") -> (" << s.goalX << ", " << s.goalY << ", " << s.goalZ
-                                  << "), length " << s.optimalLength << ", ratio " << s.ratio;
+                    ADD_FAILURE() << relative << ".3dscen problem " << i << ": (" << s.startX << ", " << s.startY << ", "
+                                  << s.startZ << ") -> (" << s.goalX << ", " << s.goalY << ", " << s.goalZ << "), length "
+                                  << s.optimalLength << ", ratio " << s.ratio;
             }
             EXPECT_EQ(bad, 0u);
         }

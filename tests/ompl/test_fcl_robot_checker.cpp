@@ -71,19 +71,17 @@ namespace
     std::vector<Aabb> leafBoxes(const AdaptiveTree<D> &tree)
     {
         std::vector<Aabb> boxes;
-        tree.forEachLeaf(
-            [&](auto leaf)
+        tree.forEachLeaf([&](auto leaf) {
+            Aabb box;
+            if (D == 2)
+                box.lo.z() = box.hi.z() = 0;
+            for (const auto &p : tree.leafPoints(leaf))
             {
-                Aabb box;
-                if (D == 2)
-                    box.lo.z() = box.hi.z() = 0;
-                for (const auto &p : tree.leafPoints(leaf))
-                {
-                    box.lo.head<D>() = box.lo.head<D>().cwiseMin(p);
-                    box.hi.head<D>() = box.hi.head<D>().cwiseMax(p);
-                }
-                boxes.push_back(box);
-            });
+                box.lo.head<D>() = box.lo.head<D>().cwiseMin(p);
+                box.hi.head<D>() = box.hi.head<D>().cwiseMax(p);
+            }
+            boxes.push_back(box);
+        });
         return boxes;
     }
 
@@ -108,7 +106,10 @@ namespace
         return pose;
     }
 
-    Vec3 clampTo(const Aabb &box, const Vec3 &p) { return p.cwiseMax(box.lo).cwiseMin(box.hi); }
+    Vec3 clampTo(const Aabb &box, const Vec3 &p)
+    {
+        return p.cwiseMax(box.lo).cwiseMin(box.hi);
+    }
 
     /// The separating-axis test of a turned box (half sizes `half` along the pose's axes) and an
     /// axis-aligned one: the largest gap between their projections on the candidate axes. > 0: apart;
@@ -142,7 +143,10 @@ namespace
         return gap;
     }
 
-    Verdict fromGap(double gap) { return gap > kMargin ? Verdict::Clear : gap < -kMargin ? Verdict::Hit : Verdict::Unsure; }
+    Verdict fromGap(double gap)
+    {
+        return gap > kMargin ? Verdict::Clear : gap < -kMargin ? Verdict::Hit : Verdict::Unsure;
+    }
 
     /// A cylinder (axis along the pose's z) and a box: alternating projections between them. The
     /// cylinder shrunk by kMargin reaching the box is a certain hit; a plane normal to the nearest
@@ -150,8 +154,7 @@ namespace
     Verdict cylinderVerdict(const Pose &pose, double radius, double halfLength, const Aabb &box)
     {
         const Vec3 c = pose.position, u = pose.rotation.col(2);
-        const auto ontoCylinder = [&](const Vec3 &p, double r, double l)
-        {
+        const auto ontoCylinder = [&](const Vec3 &p, double r, double l) {
             const Vec3 d = p - c;
             const double t = d.dot(u);
             Vec3 radial = d - t * u;
@@ -159,8 +162,7 @@ namespace
                 radial *= r / radial.norm();
             return Vec3(c + std::clamp(t, -l, l) * u + radial);
         };
-        const auto gapAlong = [&](const Vec3 &n)
-        {
+        const auto gapAlong = [&](const Vec3 &n) {
             // n points from the box to the cylinder.
             const double lowest = n.dot(c) - halfLength * std::abs(n.dot(u)) - radius * (n - n.dot(u) * u).norm();
             double highest = 0;
@@ -205,7 +207,8 @@ namespace
 
     /// In the bounds (closed) and no box met.
     template <int D>
-    Verdict bruteVerdict(const std::vector<Aabb> &boxes, const RigidBody &body, const ob::State *state, const ob::RealVectorBounds &bounds)
+    Verdict bruteVerdict(const std::vector<Aabb> &boxes, const RigidBody &body, const ob::State *state,
+                         const ob::RealVectorBounds &bounds)
     {
         const Pose pose = poseOf<D>(state);
         for (int a = 0; a < D; ++a)
@@ -231,7 +234,8 @@ namespace
         for (const Aabb &box : boxes)
         {
             if (D == 2)
-                nearest = std::min(nearest, (clampTo(box, pose.position) - pose.position).template head<2>().norm() - body.radius);
+                nearest =
+                    std::min(nearest, (clampTo(box, pose.position) - pose.position).template head<2>().norm() - body.radius);
             else
             {
                 const Vec3 lo = pose.position - body.size / 2, hi = pose.position + body.size / 2;
@@ -294,12 +298,16 @@ namespace
         }
     }
 
-    Eigen::Quaterniond aboutZ(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitZ())); }
+    Eigen::Quaterniond aboutZ(double angle)
+    {
+        return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitZ()));
+    }
 
     template <int D>
     std::shared_ptr<const AdaptiveTree<D>> treeOf(const PointCloud &cloud, double leaf, double extent)
     {
-        const Eigen::AlignedBox<double, D> domain(Eigen::Matrix<double, D, 1>::Zero(), Eigen::Matrix<double, D, 1>::Constant(extent));
+        const Eigen::AlignedBox<double, D> domain(Eigen::Matrix<double, D, 1>::Zero(),
+                                                  Eigen::Matrix<double, D, 1>::Constant(extent));
         return std::make_shared<const AdaptiveTree<D>>(cloud, TreeResolution::leafSize(leaf), domain);
     }
 
@@ -396,15 +404,28 @@ namespace
         {
             const Vec3 p(u(rng), u(rng), D == 3 ? u(rng) : 0.0);
             setPose<D>(state.get(), p, D == 2 ? aboutZ(u(rng)) : Eigen::Quaterniond::Identity());
-            EXPECT_NEAR(checker.clearance(state.get()), bruteDistance<D>(boxes, body, poseOf<D>(state.get())), tolerance) << p.transpose();
+            EXPECT_NEAR(checker.clearance(state.get()), bruteDistance<D>(boxes, body, poseOf<D>(state.get())), tolerance)
+                << p.transpose();
         }
     }
 }  // namespace
 
-TEST(FclRobotChecker, Se2BoxMatchesBruteForce) { randomStatesMatch<2>(kBox); }
-TEST(FclRobotChecker, Se2DiscMatchesBruteForce) { randomStatesMatch<2>(kCylinder); }
-TEST(FclRobotChecker, Se3BoxMatchesBruteForce) { randomStatesMatch<3>(kBox); }
-TEST(FclRobotChecker, Se3CylinderMatchesBruteForce) { randomStatesMatch<3>(kCylinder); }
+TEST(FclRobotChecker, Se2BoxMatchesBruteForce)
+{
+    randomStatesMatch<2>(kBox);
+}
+TEST(FclRobotChecker, Se2DiscMatchesBruteForce)
+{
+    randomStatesMatch<2>(kCylinder);
+}
+TEST(FclRobotChecker, Se3BoxMatchesBruteForce)
+{
+    randomStatesMatch<3>(kBox);
+}
+TEST(FclRobotChecker, Se3CylinderMatchesBruteForce)
+{
+    randomStatesMatch<3>(kCylinder);
+}
 
 TEST(FclRobotChecker, RoomScanMatchesBruteForce)
 {
@@ -510,8 +531,7 @@ TEST(FclRobotChecker, BadArgumentsAreNamed)
     const auto tree3 = treeOf<3>(scatteredScene<3>(1, 8), 0.5, 8);
     auto se2 = std::make_shared<ob::SpaceInformation>(space<2>(Vec3::Zero(), Vec3::Constant(8)));
     auto se3 = std::make_shared<ob::SpaceInformation>(space<3>(Vec3::Zero(), Vec3::Constant(8)));
-    const auto message = [](const auto &make)
-    {
+    const auto message = [](const auto &make) {
         try
         {
             make();
@@ -523,12 +543,14 @@ TEST(FclRobotChecker, BadArgumentsAreNamed)
         return std::string("no InvalidArgument");
     };
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se3, tree3, RigidBody::box(Vec3(0.5, -1, 0.2))); }), HasSubstr("-1"));
-    EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se3, tree3, RigidBody::box(Vec3(0.5, 0.3, 0))); }), HasSubstr("0.3, 0)"));
+    EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se3, tree3, RigidBody::box(Vec3(0.5, 0.3, 0))); }),
+                HasSubstr("0.3, 0)"));
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se3, tree3, RigidBody::box(Vec3(NAN, 1, 1))); }), HasSubstr("nan"));
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se3, tree3, RigidBody::cylinder(0, 1)); }), HasSubstr("radius"));
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se3, tree3, RigidBody::cylinder(0.2, kInf)); }), HasSubstr("length"));
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<2>(se2, tree2, RigidBody::cylinder(0.2, NAN)); }), HasSubstr("length"));
-    EXPECT_THAT(message([&] { RigidBodyValidityChecker<2>(se2, tree2, RigidBody::box(Vec3(0.5, 0, 0))); }), HasSubstr("(0.5, 0, 0)"));
+    EXPECT_THAT(message([&] { RigidBodyValidityChecker<2>(se2, tree2, RigidBody::box(Vec3(0.5, 0, 0))); }),
+                HasSubstr("(0.5, 0, 0)"));
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se3, nullptr, kBox); }), HasSubstr("null"));
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<3>(se2, tree3, kBox); }), HasSubstr("SE3"));
     EXPECT_THAT(message([&] { RigidBodyValidityChecker<2>(se3, tree2, kBox); }), HasSubstr("SE2"));
@@ -562,8 +584,7 @@ namespace
         std::uniform_real_distribution<double> turn(-M_PI, M_PI), unit(-1, 1);
         ob::ScopedState<> a(si), b(si), between(si);
         // Anywhere, or near a leaf box (so that many motions head for an obstacle).
-        const auto randomPose = [&](ob::State *state, bool nearBox)
-        {
+        const auto randomPose = [&](ob::State *state, bool nearBox) {
             do
             {
                 const Aabb &near = boxes[std::uniform_int_distribution<std::size_t>(0, boxes.size() - 1)(rng)];

@@ -10,8 +10,8 @@
 #include "aoctomap/ompl/tree_projection.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
-#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
@@ -55,7 +55,8 @@ namespace
     {
         Scene<D> s;
         s.cloud = test::obstacleCloud<D>(seed, kExtent, D == 2 ? 14 : 10, D == 2 ? 0.15 : 0.3);
-        const Eigen::AlignedBox<double, D> box(Eigen::Matrix<double, D, 1>::Zero(), Eigen::Matrix<double, D, 1>::Constant(kExtent));
+        const Eigen::AlignedBox<double, D> box(Eigen::Matrix<double, D, 1>::Zero(),
+                                               Eigen::Matrix<double, D, 1>::Constant(kExtent));
         s.tree = std::make_shared<const AdaptiveTree<D>>(s.cloud, TreeResolution::leafSize(0.25), box);
         return s;
     }
@@ -130,7 +131,8 @@ namespace
                 vertices.push_back(positionOf<D>(state));
             EXPECT_EQ(vertices.front(), positionOf<D>(start.get()));
             EXPECT_EQ(vertices.back(), positionOf<D>(goal.get()));
-            const Eigen::AlignedBox<double, D> box(Eigen::Matrix<double, D, 1>::Zero(), Eigen::Matrix<double, D, 1>::Constant(kExtent));
+            const Eigen::AlignedBox<double, D> box(Eigen::Matrix<double, D, 1>::Zero(),
+                                                   Eigen::Matrix<double, D, 1>::Constant(kExtent));
             EXPECT_EQ(test::brutePathProblem<D>(s.cloud, vertices, r, box), "") << "seed " << seed;
             ob::PlannerData data(ss.getSpaceInformation());
             ss.getPlannerData(data);
@@ -173,8 +175,8 @@ TEST(OmplBridge, ExactMotionCheckSeesAThinWallTheDiscreteOneSkips)
     PointCloud cloud;
     for (double y = 0; y <= kExtent; y += 0.01)
         cloud.points.emplace_back(12, y, 0);
-    auto tree = std::make_shared<const AdaptiveTree<2>>(cloud, TreeResolution::leafSize(0.25),
-                                                        Eigen::AlignedBox2d(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent)));
+    auto tree = std::make_shared<const AdaptiveTree<2>>(
+        cloud, TreeResolution::leafSize(0.25), Eigen::AlignedBox2d(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent)));
     auto si = std::make_shared<ob::SpaceInformation>(boxSpace<2>());
     si->setStateValidityChecker(std::make_shared<TreeValidityChecker<2>>(si, tree, 0.01));
     si->setup();
@@ -197,10 +199,22 @@ TEST(OmplBridge, ExactMotionCheckSeesAThinWallTheDiscreteOneSkips)
     EXPECT_TRUE(exact.checkMotion(a.get(), b.get()));
 }
 
-TEST(OmplBridge, JpsPlannerSolves2d) { solvesAndChecks<2>(); }
-TEST(OmplBridge, JpsPlannerSolves3d) { solvesAndChecks<3>(); }
-TEST(OmplBridge, JpsPlannerWithTheAnyAngleRouteSolves2d) { solvesAndChecks<2>(true); }
-TEST(OmplBridge, JpsPlannerWithTheAnyAngleRouteSolves3d) { solvesAndChecks<3>(true); }
+TEST(OmplBridge, JpsPlannerSolves2d)
+{
+    solvesAndChecks<2>();
+}
+TEST(OmplBridge, JpsPlannerSolves3d)
+{
+    solvesAndChecks<3>();
+}
+TEST(OmplBridge, JpsPlannerWithTheAnyAngleRouteSolves2d)
+{
+    solvesAndChecks<2>(true);
+}
+TEST(OmplBridge, JpsPlannerWithTheAnyAngleRouteSolves3d)
+{
+    solvesAndChecks<3>(true);
+}
 
 TEST(OmplBridge, JpsPlannerOnSe2KeepsTheStartOrientation)
 {
@@ -350,7 +364,8 @@ namespace
     public:
         ZoneChecker(const ob::SpaceInformationPtr &si, std::shared_ptr<const AdaptiveTree<D>> tree, double r,
                     const Eigen::AlignedBox<double, D> &zone)
-          : TreeValidityChecker<D>(si, std::move(tree), r), zone_(zone)
+          : TreeValidityChecker<D>(si, std::move(tree), r)
+          , zone_(zone)
         {
         }
         bool isValid(const ob::State *state) const override
@@ -364,10 +379,13 @@ namespace
 
     /// A plain function checker: the tree's answer and a forbidden zone, not a TreeValidityChecker.
     template <int D>
-    ob::StateValidityCheckerFn zoneFunction(const og::SimpleSetup &ss, const Scene<D> &s, double r, const Eigen::AlignedBox<double, D> &zone)
+    ob::StateValidityCheckerFn zoneFunction(const og::SimpleSetup &ss, const Scene<D> &s, double r,
+                                            const Eigen::AlignedBox<double, D> &zone)
     {
         auto tree = std::make_shared<TreeValidityChecker<D>>(ss.getSpaceInformation(), s.tree, r);
-        return [tree, zone](const ob::State *state) { return !zone.contains(positionOf<D>(state)) && tree->isValid(state); };
+        return [tree, zone](const ob::State *state) {
+            return !zone.contains(positionOf<D>(state)) && tree->isValid(state);
+        };
     }
 
     double solutionLength(og::SimpleSetup &ss)
@@ -434,9 +452,8 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     const Scene<2> s = scene<2>(0);
     auto planner = std::make_shared<JpsPlanner<2>>(std::make_shared<ob::SpaceInformation>(boxSpace<2>()), s.tree);
     const std::vector<std::pair<std::string, std::string>> bad{
-        {"base_depth", "99"},   {"base_depth", "-5"}, {"max_refinements", "-5"}, {"max_refinements", "40"},
-        {"robot_radius", "-5"}, {"inflation", "-2"},  {"corridor", "-1"},        {"max_cells", "0"},
-        {"max_cells", "-3"}};
+        {"base_depth", "99"}, {"base_depth", "-5"}, {"max_refinements", "-5"}, {"max_refinements", "40"}, {"robot_radius", "-5"},
+        {"inflation", "-2"},  {"corridor", "-1"},   {"max_cells", "0"},        {"max_cells", "-3"}};
     for (const auto &[name, value] : bad)
     {
         const std::string before = planner->params()[name].getValue();
@@ -503,7 +520,8 @@ TEST(OmplBridge, RandomConfigurationsNeverThrowOrReturnABadPath)
         const double r = u(rng) < 0.3 ? 0.0 : 0.4 * u(rng);
         og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), r);
         if (u(rng) < 0.25)
-            ss.setStateValidityChecker(zoneFunction<2>(ss, s, r, Eigen::AlignedBox2d(Eigen::Vector2d(8, 0), Eigen::Vector2d(10, 16))));
+            ss.setStateValidityChecker(
+                zoneFunction<2>(ss, s, r, Eigen::AlignedBox2d(Eigen::Vector2d(8, 0), Eigen::Vector2d(10, 16))));
         ob::ParamSet &params = ss.getPlanner()->params();
         const auto maybeSet = [&](const std::string &name, const std::string &value) {
             if (u(rng) < 0.5)

@@ -49,7 +49,8 @@ TEST(CorridorGrid, FreeCellsKeepTheInflationAndStayNearThePath)
         EXPECT_TRUE(fine.free(c)) << "the corridor frees no obstacle cell";
         double nearest = 1e9;
         for (std::size_t k = 0; k + 1 < path.size(); ++k)
-            nearest = std::min(nearest, test::bruteSegmentDistance<Eigen::Vector2d>(corridor.cellCentre(c), path[k], path[k + 1]));
+            nearest =
+                std::min(nearest, test::bruteSegmentDistance<Eigen::Vector2d>(corridor.cellCentre(c), path[k], path[k + 1]));
         // Boxes around pieces of at most halfWidth: a centre lies within sqrt(2) (halfWidth + piece/2) plus a cell.
         EXPECT_LE(nearest, std::sqrt(2.0) * 1.5 * halfWidth + cell) << "cell " << c[0] << "," << c[1];
     }

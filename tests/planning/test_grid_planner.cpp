@@ -80,12 +80,30 @@ namespace
     }
 }  // namespace
 
-TEST(GridPlanner, FixedPathsPassBruteForce2d) { reportedPathsPassBruteForce<2>(GridMapping::Fixed, 0, 0.1, 0.1); }
-TEST(GridPlanner, AdaptivePathsPassBruteForce2d) { reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 0, 0.1, 0.0); }
-TEST(GridPlanner, PartitionPathsPassBruteForce2d) { reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 3, 0.3, 0.0); }
-TEST(GridPlanner, PartitionPathsPassBruteForceInflated2d) { reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 3, 0.3, 0.3); }
-TEST(GridPlanner, PartitionPathsPassBruteForce3d) { reportedPathsPassBruteForce<3>(GridMapping::Adaptive, 2, 0.2, 0.0); }
-TEST(GridPlanner, FixedPathsPassBruteForce3d) { reportedPathsPassBruteForce<3>(GridMapping::Fixed, 1, 0.2, 0.2); }
+TEST(GridPlanner, FixedPathsPassBruteForce2d)
+{
+    reportedPathsPassBruteForce<2>(GridMapping::Fixed, 0, 0.1, 0.1);
+}
+TEST(GridPlanner, AdaptivePathsPassBruteForce2d)
+{
+    reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 0, 0.1, 0.0);
+}
+TEST(GridPlanner, PartitionPathsPassBruteForce2d)
+{
+    reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 3, 0.3, 0.0);
+}
+TEST(GridPlanner, PartitionPathsPassBruteForceInflated2d)
+{
+    reportedPathsPassBruteForce<2>(GridMapping::Adaptive, 3, 0.3, 0.3);
+}
+TEST(GridPlanner, PartitionPathsPassBruteForce3d)
+{
+    reportedPathsPassBruteForce<3>(GridMapping::Adaptive, 2, 0.2, 0.0);
+}
+TEST(GridPlanner, FixedPathsPassBruteForce3d)
+{
+    reportedPathsPassBruteForce<3>(GridMapping::Fixed, 1, 0.2, 0.2);
+}
 
 namespace
 {
@@ -148,8 +166,14 @@ namespace
     }
 }  // namespace
 
-TEST(GridPlanner, PolishNeverLengthensAndStaysValid2d) { polishNeverLengthens<2>(); }
-TEST(GridPlanner, PolishNeverLengthensAndStaysValid3d) { polishNeverLengthens<3>(); }
+TEST(GridPlanner, PolishNeverLengthensAndStaysValid2d)
+{
+    polishNeverLengthens<2>();
+}
+TEST(GridPlanner, PolishNeverLengthensAndStaysValid3d)
+{
+    polishNeverLengthens<3>();
+}
 
 TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
 {
@@ -372,7 +396,8 @@ TEST(GridPlanner, DefaultDepthsFollowTheRadiusAndTheBudget)
     EXPECT_LE(PartitionedGrid<3>::cellsOver(tree, region, GridMapping::Adaptive, tight.base), 5000);
     EXPECT_NO_THROW(PartitionedGrid<3>(tree, region, {GridMapping::Adaptive, tight.base, 0.5, 0.2, 5000}));
     EXPECT_LT(tight.base, defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0.2, std::size_t{1} << 24).base);
-    EXPECT_EQ(defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0, std::size_t{1} << 24).base, tree.depth()) << "r = 0: the leaves";
+    EXPECT_EQ(defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0, std::size_t{1} << 24).base, tree.depth())
+        << "r = 0: the leaves";
     // A given base is kept; 3 m cells and r = 0.2 m: 3 levels (r / 4 would take 5).
     const GridDepths given = defaultGridDepths<3>(tree, region, GridMapping::Adaptive, 0.2, std::size_t{1} << 24, 3);
     EXPECT_EQ(given.base, 3);

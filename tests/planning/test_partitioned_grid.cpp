@@ -142,12 +142,30 @@ namespace
     }
 }  // namespace
 
-TEST(PartitionedGrid, FixedLevelsMatchBruteForce2d) { fixedLevels<2>(0); }
-TEST(PartitionedGrid, FixedLevelsMatchBruteForceInflated2d) { fixedLevels<2>(0.3); }
-TEST(PartitionedGrid, FixedLevelsMatchBruteForce3d) { fixedLevels<3>(0); }
-TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptive2d) { adaptiveLevels<2>(0); }
-TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptiveInflated2d) { adaptiveLevels<2>(0.2); }
-TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptive3d) { adaptiveLevels<3>(0); }
+TEST(PartitionedGrid, FixedLevelsMatchBruteForce2d)
+{
+    fixedLevels<2>(0);
+}
+TEST(PartitionedGrid, FixedLevelsMatchBruteForceInflated2d)
+{
+    fixedLevels<2>(0.3);
+}
+TEST(PartitionedGrid, FixedLevelsMatchBruteForce3d)
+{
+    fixedLevels<3>(0);
+}
+TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptive2d)
+{
+    adaptiveLevels<2>(0);
+}
+TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptiveInflated2d)
+{
+    adaptiveLevels<2>(0.2);
+}
+TEST(PartitionedGrid, AdaptiveLevelsMatchMapAdaptive3d)
+{
+    adaptiveLevels<3>(0);
+}
 
 TEST(PartitionedGrid, PartialRefinementOfTheFixedGridLiesBetweenItsLevels)
 {

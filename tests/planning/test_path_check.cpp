@@ -55,14 +55,21 @@ namespace
     }
 }  // namespace
 
-TEST(PathCheck, MatchesBruteForce2d) { checkAgainstBruteForce<2>(); }
-TEST(PathCheck, MatchesBruteForce3d) { checkAgainstBruteForce<3>(); }
+TEST(PathCheck, MatchesBruteForce2d)
+{
+    checkAgainstBruteForce<2>();
+}
+TEST(PathCheck, MatchesBruteForce3d)
+{
+    checkAgainstBruteForce<3>();
+}
 
 TEST(PathCheck, VertexOutsideRegionAndEmptyPath)
 {
     PointCloud cloud;
     cloud.points.emplace_back(5, 5, 0);
-    const AdaptiveTree<2> tree(cloud, TreeResolution::depth(2), Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10)));
+    const AdaptiveTree<2> tree(cloud, TreeResolution::depth(2),
+                               Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10)));
     const Eigen::AlignedBox2d region(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10));
     const auto outside = checkPath<2>(tree, {Eigen::Vector2d(1, 1), Eigen::Vector2d(11, 1)}, 0.1, region);
     EXPECT_FALSE(outside.valid);

@@ -118,7 +118,8 @@ TEST(PlanCli, BadFlagsAreUsageErrors)
           std::string("plan --scene shapes:1 --cell 1"), std::string("plan --scene perlin:1 --cell 3 --mapping foo"),
           std::string("plan --scene perlin:1 --cell 3 --mcr 1"), std::string("plan --scene perlin:1"),
           std::string("plan --scene perlin:1 --cell 3 --start 1,2"), std::string("plan --scene perlin:1 --cell 3 --radius -1"),
-          std::string("plan --scene perlin:1 --cell 3 --time-limit 0"), std::string("plan --scene perlin:1 --cell 3 --corridor -1"),
+          std::string("plan --scene perlin:1 --cell 3 --time-limit 0"),
+          std::string("plan --scene perlin:1 --cell 3 --corridor -1"),
           std::string("plan --scene perlin:1 --cell 3 --corridor nan"), std::string("experiment moon"),
           std::string("experiment perlin --maps 1 --cells 3,x"), std::string("experiment perlin --maps 0")})
     {

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <utility>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace aoctomap
@@ -44,8 +44,7 @@ namespace aoctomap
 
         bool identical(const PointCloud &a, const PointCloud &b)
         {
-            return a.size() == b.size() &&
-                   std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(Point3)) == 0;
+            return a.size() == b.size() && std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(Point3)) == 0;
         }
 
         double nearestDistance(const PointCloud &cloud, const Point3 &p)
@@ -310,7 +309,9 @@ namespace aoctomap
         }
         for (float &c : clearance)
             c = std::sqrt(c);
-        const auto at = [&](int i, int j) { return clearance[static_cast<std::size_t>(j) * nx + i]; };
+        const auto at = [&](int i, int j) {
+            return clearance[static_cast<std::size_t>(j) * nx + i];
+        };
 
         double neckLength = 0;  // metres of ridge with 1 m <= clearance <= 2 m (necks 2-4 m wide)
         double freeCells = 0;
@@ -349,23 +350,57 @@ namespace aoctomap
         const double nan = std::numeric_limits<double>::quiet_NaN();
         const double inf = std::numeric_limits<double>::infinity();
         PerlinMapOptions o;
-        o = {}; o.width = 0; expectInvalid(o, "width = 0");
-        o = {}; o.width = -3; expectInvalid(o, "width = -3");
-        o = {}; o.width = nan; expectInvalid(o, "width = nan");
-        o = {}; o.height = inf; expectInvalid(o, "height = inf");
-        o = {}; o.height = -1; expectInvalid(o, "height = -1");
-        o = {}; o.points = 0; expectInvalid(o, "points = 0");
-        o = {}; o.obstacleFraction = 0; expectInvalid(o, "obstacleFraction = 0");
-        o = {}; o.obstacleFraction = 1; expectInvalid(o, "obstacleFraction = 1");
-        o = {}; o.obstacleFraction = 1.5; expectInvalid(o, "0 < obstacleFraction < 1");
-        o = {}; o.obstacleFraction = nan; expectInvalid(o, "obstacleFraction = nan");
-        o = {}; o.octaves = 0; expectInvalid(o, "octaves = 0");
-        o = {}; o.octaves = -2; expectInvalid(o, "1 <= octaves");
-        o = {}; o.firstPeriod = 0; expectInvalid(o, "firstPeriod = 0");
-        o = {}; o.firstPeriod = -48; expectInvalid(o, "firstPeriod = -48");
-        o = {}; o.lacunarity = 0; expectInvalid(o, "lacunarity = 0");
-        o = {}; o.persistence = nan; expectInvalid(o, "persistence = nan");
-        o = {}; o.clearance = -1; expectInvalid(o, "clearance = -1");
+        o = {};
+        o.width = 0;
+        expectInvalid(o, "width = 0");
+        o = {};
+        o.width = -3;
+        expectInvalid(o, "width = -3");
+        o = {};
+        o.width = nan;
+        expectInvalid(o, "width = nan");
+        o = {};
+        o.height = inf;
+        expectInvalid(o, "height = inf");
+        o = {};
+        o.height = -1;
+        expectInvalid(o, "height = -1");
+        o = {};
+        o.points = 0;
+        expectInvalid(o, "points = 0");
+        o = {};
+        o.obstacleFraction = 0;
+        expectInvalid(o, "obstacleFraction = 0");
+        o = {};
+        o.obstacleFraction = 1;
+        expectInvalid(o, "obstacleFraction = 1");
+        o = {};
+        o.obstacleFraction = 1.5;
+        expectInvalid(o, "0 < obstacleFraction < 1");
+        o = {};
+        o.obstacleFraction = nan;
+        expectInvalid(o, "obstacleFraction = nan");
+        o = {};
+        o.octaves = 0;
+        expectInvalid(o, "octaves = 0");
+        o = {};
+        o.octaves = -2;
+        expectInvalid(o, "1 <= octaves");
+        o = {};
+        o.firstPeriod = 0;
+        expectInvalid(o, "firstPeriod = 0");
+        o = {};
+        o.firstPeriod = -48;
+        expectInvalid(o, "firstPeriod = -48");
+        o = {};
+        o.lacunarity = 0;
+        expectInvalid(o, "lacunarity = 0");
+        o = {};
+        o.persistence = nan;
+        expectInvalid(o, "persistence = nan");
+        o = {};
+        o.clearance = -1;
+        expectInvalid(o, "clearance = -1");
 
         const PerlinMap map(PerlinMap::small(0));
         EXPECT_THROW(map.noise(nan, 0), InvalidArgument);

@@ -21,8 +21,7 @@ namespace aoctomap
 
         bool identical(const PointCloud &a, const PointCloud &b)
         {
-            return a.size() == b.size() &&
-                   std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(Point3)) == 0;
+            return a.size() == b.size() && std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(Point3)) == 0;
         }
 
         const ShapesScene &defaultScene()
@@ -107,8 +106,7 @@ namespace aoctomap
     TEST(ShapesScene, AllPointsAreInsideTheBox)
     {
         for (const Point3 &p : defaultScene().cloud.points)
-            ASSERT_TRUE(p.x() >= 0 && p.x() <= 40 && p.y() >= 0 && p.y() <= 40 && p.z() >= 0 && p.z() <= 10)
-                << p.transpose();
+            ASSERT_TRUE(p.x() >= 0 && p.x() <= 40 && p.y() >= 0 && p.y() <= 40 && p.z() >= 0 && p.z() <= 10) << p.transpose();
     }
 
     TEST(ShapesScene, EveryPointLiesOnItsShapesSurface)
@@ -249,8 +247,7 @@ namespace aoctomap
             const Point3 &p = scene.cloud.points[i];
             ASSERT_TRUE(p.z() == 0 && p.x() >= 0 && p.x() <= 40 && p.y() >= 0 && p.y() <= 40);
         }
-        EXPECT_EQ(scene.shapes.back().firstPoint + scene.shapes.back().pointCount,
-                  scene.cloud.size() - scene.floorPoints);
+        EXPECT_EQ(scene.shapes.back().firstPoint + scene.shapes.back().pointCount, scene.cloud.size() - scene.floorPoints);
     }
 
     TEST(ShapesScene, LowBoxesScaleTheShapesDown)
@@ -286,15 +283,34 @@ namespace aoctomap
             }
         };
         ShapesSceneOptions o;
-        o = {}; o.width = 0; expectInvalid(o, "width = 0");
-        o = {}; o.depth = std::numeric_limits<double>::quiet_NaN(); expectInvalid(o, "depth = nan");
-        o = {}; o.height = 1; expectInvalid(o, "height = 1");
-        o = {}; o.spacing = 0; expectInvalid(o, "spacing = 0");
-        o = {}; o.spacing = -0.1; expectInvalid(o, "spacing = -0.1");
-        o = {}; o.arches = -1; expectInvalid(o, "arches = -1");
-        o = {}; o.cuboids = 5000; expectInvalid(o, "cuboids = 5000");
-        o = {}; o.spacing = 0.001; expectInvalid(o, "spacing = 0.001");
-        o = {}; o.width = 6; o.depth = 6; expectInvalid(o, "no room");
+        o = {};
+        o.width = 0;
+        expectInvalid(o, "width = 0");
+        o = {};
+        o.depth = std::numeric_limits<double>::quiet_NaN();
+        expectInvalid(o, "depth = nan");
+        o = {};
+        o.height = 1;
+        expectInvalid(o, "height = 1");
+        o = {};
+        o.spacing = 0;
+        expectInvalid(o, "spacing = 0");
+        o = {};
+        o.spacing = -0.1;
+        expectInvalid(o, "spacing = -0.1");
+        o = {};
+        o.arches = -1;
+        expectInvalid(o, "arches = -1");
+        o = {};
+        o.cuboids = 5000;
+        expectInvalid(o, "cuboids = 5000");
+        o = {};
+        o.spacing = 0.001;
+        expectInvalid(o, "spacing = 0.001");
+        o = {};
+        o.width = 6;
+        o.depth = 6;
+        expectInvalid(o, "no room");
     }
 
     TEST(ShapesScene, NoShapesGiveAnEmptyCloud)

@@ -81,13 +81,17 @@ TEST(GridSearch, StopCallbackEndsTheSearch)
     int polls = 0;
     SearchOptions options;
     options.stopInterval = 4;
-    options.stop = [&] { return ++polls >= 3; };
+    options.stop = [&] {
+        return ++polls >= 3;
+    };
     EXPECT_EQ(astarSearch<2>(grid, {0, 0}, {198, 199}, options).status, SearchStatus::Stopped);
     EXPECT_EQ(polls, 3);
     polls = 0;
     EXPECT_EQ(jpsSearch<2>(grid, {0, 0}, {198, 199}, options).status, SearchStatus::Stopped);
     EXPECT_EQ(polls, 3);
-    options.stop = [] { return false; };
+    options.stop = [] {
+        return false;
+    };
     EXPECT_TRUE(jpsSearch<2>(grid, {0, 0}, {198, 199}, options).found());
 }
 

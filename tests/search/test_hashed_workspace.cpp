@@ -131,12 +131,10 @@ TEST(SuccessorCache, ComputesEachKeyOnceAndMatchesAMap)
         const std::uint64_t window = i % 2 == 0 ? rng() : std::uint64_t{1} << (i % 64);
         const int code = static_cast<int>(rng() % 27);
         const std::uint32_t value = static_cast<std::uint32_t>(rng());
-        const std::uint32_t got = cache.get(window, code,
-                                            [&]
-                                            {
-                                                ++computed;
-                                                return value;
-                                            });
+        const std::uint32_t got = cache.get(window, code, [&] {
+            ++computed;
+            return value;
+        });
         const auto [it, inserted] = expected.try_emplace({window, code}, value);
         ASSERT_EQ(got, it->second) << "window " << window << ", direction " << code;
     }

@@ -19,8 +19,8 @@ using namespace aoctomap;
 namespace
 {
     template <int D>
-    void expectPathMatches(const OccupancyGrid<D> &grid, const SearchResult<D> &result,
-                           const std::array<int, D> &start, const std::array<int, D> &goal, const char *name)
+    void expectPathMatches(const OccupancyGrid<D> &grid, const SearchResult<D> &result, const std::array<int, D> &start,
+                           const std::array<int, D> &goal, const char *name)
     {
         ASSERT_FALSE(result.path.empty()) << name;
         EXPECT_EQ(result.path.front(), start) << name;
@@ -32,8 +32,7 @@ namespace
 
     /// Runs `queries` random free start/goal pairs; returns how many had a path.
     template <int D>
-    int compareOnGrid(const OccupancyGrid<D> &grid, int queries, std::mt19937 &rng, bool withDijkstra,
-                      const std::string &label)
+    int compareOnGrid(const OccupancyGrid<D> &grid, int queries, std::mt19937 &rng, bool withDijkstra, const std::string &label)
     {
         const auto cells = test::freeCells(grid);
         if (cells.size() < 2)
@@ -109,8 +108,8 @@ namespace
     /// start/goal pairs, the searcher's status, cost and path against A*'s; returns how many had
     /// a path.
     template <int D>
-    int compareAfterChange(JumpPointSearch<D> &jps, AStar<D> &astar, const OccupancyGrid<D> &grid, int queries,
-                           std::mt19937 &rng, int round)
+    int compareAfterChange(JumpPointSearch<D> &jps, AStar<D> &astar, const OccupancyGrid<D> &grid, int queries, std::mt19937 &rng,
+                           int round)
     {
         const auto cells = test::freeCells(grid);
         std::uniform_int_distribution<std::size_t> pickFree(0, cells.size() - 1);

@@ -46,7 +46,9 @@ TEST(JpsRules, TwoDimensionalRuleIsTheClassicNoCornerCuttingRule)
                         outside = true;
             if (outside)
                 continue;
-            const auto blocked = [&](int x, int y) { return windowBlocked2(window, x, y); };
+            const auto blocked = [&](int x, int y) {
+                return windowBlocked2(window, x, y);
+            };
             // The step p -> n must have been allowed.
             if (blocked(px, py) || blocked(nx, ny) || blocked(px + a[0], py) || blocked(px, py + a[1]))
                 continue;
@@ -100,7 +102,9 @@ TEST(JpsRules, BlockedBesideParentForcesTurns3D)
     // parent at +y: the turns +y and +x+y (and their z-tilted variants) become successors.
     const Directions<3> &dirs = Directions<3>::get();
     const int code = Directions<3>::codeOf({1, 0, 0});
-    const auto bit = [](int x, int y, int z) { return std::uint64_t{1} << (x + 4 * y + 16 * z); };
+    const auto bit = [](int x, int y, int z) {
+        return std::uint64_t{1} << (x + 4 * y + 16 * z);
+    };
     const std::uint32_t kept = jpsSuccessors<3>(bit(1, 2, 1), code);
     EXPECT_TRUE(kept & (1u << Directions<3>::codeOf({0, 1, 0})));
     EXPECT_TRUE(kept & (1u << Directions<3>::codeOf({1, 1, 0})));

@@ -43,8 +43,8 @@ TEST(MovingAiCli, WholeScenarioFileMatchesWithBothPlanners)
     for (const std::string planner : {"jps", "jps+", "astar"})
     {
         const std::string csv = aoctomap::test::tmpPath("arena_" + planner + ".csv");
-        const ToolRun run = runTool(mapArgs("movingai2d/dao/arena.map", "movingai2d/dao/arena.map.scen") +
-                                    " --planner " + planner + " --csv " + csv);
+        const ToolRun run = runTool(mapArgs("movingai2d/dao/arena.map", "movingai2d/dao/arena.map.scen") + " --planner " +
+                                    planner + " --csv " + csv);
         ASSERT_EQ(run.status, 0) << run.err;
         const std::string summary = lastLine(run.out);
         EXPECT_THAT(summary, HasSubstr("\"planner\":\"" + planner + "\""));

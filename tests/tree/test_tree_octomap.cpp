@@ -59,8 +59,7 @@ TEST(OctomapExport, RoomScanLeavesAreTheOccupiedVoxels)
         {
             const double size = it.getSize();
             const int span = static_cast<int>(std::lround(size / edge));
-            const Eigen::Vector3d corner =
-                Eigen::Vector3d(it.getX(), it.getY(), it.getZ()) - Eigen::Vector3d::Constant(size / 2);
+            const Eigen::Vector3d corner = Eigen::Vector3d(it.getX(), it.getY(), it.getZ()) - Eigen::Vector3d::Constant(size / 2);
             for (int i = 0; i < span; ++i)
                 for (int j = 0; j < span; ++j)
                     for (int k = 0; k < span; ++k)

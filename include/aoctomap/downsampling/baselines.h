@@ -5,8 +5,8 @@
 // how much geometry a downsampled cloud lost.
 
 #include "aoctomap/point_cloud.h"
-#include "aoctomap/tree/adaptive_tree.h"
 #include "aoctomap/span.h"
+#include "aoctomap/tree/adaptive_tree.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -19,8 +19,8 @@
 // The implementation uses CGAL; this header does not (see geometry/convex_hull.h).
 
 #include "aoctomap/geometry/convex_hull.h"
-#include "aoctomap/tree/adaptive_tree.h"
 #include "aoctomap/span.h"
+#include "aoctomap/tree/adaptive_tree.h"
 
 #include <Eigen/Core>
 

@@ -201,10 +201,7 @@ namespace aoctomap
                 row = row * static_cast<std::size_t>(dims_[axis]) + static_cast<std::size_t>(cell[axis]);
             return row * wordsPerRow_;
         }
-        std::size_t bitIndex(const Cell &cell) const
-        {
-            return rowOffset(cell) * 64 + static_cast<std::size_t>(cell[0]);
-        }
+        std::size_t bitIndex(const Cell &cell) const { return rowOffset(cell) * 64 + static_cast<std::size_t>(cell[0]); }
 
         Cell dims_{};
         double cellSize_ = 1.0;

@@ -23,8 +23,8 @@
 // centres stays inside it.
 
 #include "aoctomap/grid/occupancy_grid.h"
-#include "aoctomap/tree/adaptive_tree.h"
 #include "aoctomap/span.h"
+#include "aoctomap/tree/adaptive_tree.h"
 
 #include <cstdint>
 #include <optional>

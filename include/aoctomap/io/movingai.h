@@ -79,10 +79,7 @@ namespace aoctomap
         /// The blocked voxels in file order, each (x, y, z).
         std::vector<std::array<int, 3>> blockedVoxels;
 
-        bool inside(int x, int y, int z) const
-        {
-            return x >= 0 && y >= 0 && z >= 0 && x < sizeX && y < sizeY && z < sizeZ;
-        }
+        bool inside(int x, int y, int z) const { return x >= 0 && y >= 0 && z >= 0 && x < sizeX && y < sizeY && z < sizeZ; }
 
         /// Voxels outside the grid count as blocked, like GridMap2D::isBlocked(). O(log n).
         bool isBlocked(int x, int y, int z) const;

@@ -16,9 +16,9 @@ namespace aoctomap
 {
     enum class CloudFormat
     {
-        Xyz,  ///< text, "x y z" per line, '#' starts a comment (.xyz, .txt, .dat, .pts)
-        Ply,  ///< .ply
-        Pcd,  ///< .pcd
+        Xyz,       ///< text, "x y z" per line, '#' starts a comment (.xyz, .txt, .dat, .pts)
+        Ply,       ///< .ply
+        Pcd,       ///< .pcd
         OctomapBt  ///< .bt, read only
     };
 
@@ -26,9 +26,9 @@ namespace aoctomap
     enum class CloudEncoding
     {
         Ascii,
-        Binary,            ///< PLY binary_little_endian, PCD binary
-        BinaryBigEndian,   ///< PLY binary_big_endian
-        BinaryCompressed   ///< PCD binary_compressed (LZF)
+        Binary,           ///< PLY binary_little_endian, PCD binary
+        BinaryBigEndian,  ///< PLY binary_big_endian
+        BinaryCompressed  ///< PCD binary_compressed (LZF)
     };
 
     /// Format from the extension (case-insensitive); throws Error for an unknown extension.

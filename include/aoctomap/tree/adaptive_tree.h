@@ -99,7 +99,6 @@ namespace aoctomap
             }
         };
 
-
         struct NearestPoint
         {
             std::size_t slot = 0;  ///< into point()
@@ -201,8 +200,7 @@ namespace aoctomap
         /// The construction's steps after the checks of the cloud: origin_, size_ and the depths
         /// from the resolution and the domain (or the points' bounds); then the nodes from the
         /// sorted leaves, level by level.
-        void chooseRootCell(const TreeResolution &resolution, const std::optional<Box> &domain, const Box &bounds,
-                            std::size_t n);
+        void chooseRootCell(const TreeResolution &resolution, const std::optional<Box> &domain, const Box &bounds, std::size_t n);
         void buildNodes(LargeArray<LevelNode> leaves);
         Key keyOf(const Vector &p) const;
         int childDigit(Key key, int parentDepth) const;

@@ -36,7 +36,10 @@ namespace aoctomap::ompl_bridge
             return text.str();
         }
 
-        bool positive(double value) { return std::isfinite(value) && value > 0; }
+        bool positive(double value)
+        {
+            return std::isfinite(value) && value > 0;
+        }
 
         /// The body must have a size on every axis the dimension uses; an unused one must still be
         /// finite, so a NaN never hides in a shape.
@@ -54,10 +57,11 @@ namespace aoctomap::ompl_bridge
             else if (body.shape == RigidBody::Shape::Cylinder)
             {
                 if (!positive(body.radius))
-                    throw InvalidArgument("aoctomap: the cylinder's radius must be finite and > 0, not " + std::to_string(body.radius));
+                    throw InvalidArgument("aoctomap: the cylinder's radius must be finite and > 0, not " +
+                                          std::to_string(body.radius));
                 if (!(D == 2 ? std::isfinite(body.length) : positive(body.length)))
-                    throw InvalidArgument(std::string("aoctomap: the cylinder's length must be finite") + (D == 2 ? "" : " and > 0") +
-                                          ", not " + std::to_string(body.length));
+                    throw InvalidArgument(std::string("aoctomap: the cylinder's length must be finite") +
+                                          (D == 2 ? "" : " and > 0") + ", not " + std::to_string(body.length));
             }
             else
                 throw InvalidArgument("aoctomap: unknown rigid body shape " + std::to_string(static_cast<int>(body.shape)));
@@ -69,8 +73,9 @@ namespace aoctomap::ompl_bridge
         {
             const ob::StateSpace *space = si ? si->getStateSpace().get() : nullptr;
             if (space == nullptr || space->getType() != (D == 2 ? ob::STATE_SPACE_SE2 : ob::STATE_SPACE_SE3))
-                throw InvalidArgument(std::string("aoctomap: a rigid body in ") + (D == 2 ? "2D needs an SE2" : "3D needs an SE3") +
-                                      " state space, not '" + (space ? space->getName() : std::string("none")) + "'");
+                throw InvalidArgument(std::string("aoctomap: a rigid body in ") +
+                                      (D == 2 ? "2D needs an SE2" : "3D needs an SE3") + " state space, not '" +
+                                      (space ? space->getName() : std::string("none")) + "'");
             return space;
         }
 
@@ -114,20 +119,20 @@ namespace aoctomap::ompl_bridge
         /// 2D: every box spans z in [-slab / 2, slab / 2], so boxes meet in 3D iff their footprints do.
         double slab = 1;
 
-        Fcl(const AdaptiveTree<D> &tree, const RigidBody &shape) : body(shape), slab(tree.domainSize())
+        Fcl(const AdaptiveTree<D> &tree, const RigidBody &shape)
+          : body(shape)
+          , slab(tree.domainSize())
         {
             obstacles.reserve(tree.leafCount());
-            tree.forEachLeaf(
-                [&](typename AdaptiveTree<D>::NodeIndex leaf)
-                {
-                    const auto &box = tree.node(leaf).nodeBoundary;
-                    Eigen::Vector3d size = Eigen::Vector3d::Constant(slab), centre = Eigen::Vector3d::Zero();
-                    size.template head<D>() = box.sizes();
-                    centre.template head<D>() = box.center();
-                    fcl::Transform3d pose = fcl::Transform3d::Identity();
-                    pose.translation() = centre;
-                    obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size), pose));
-                });
+            tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
+                const auto &box = tree.node(leaf).nodeBoundary;
+                Eigen::Vector3d size = Eigen::Vector3d::Constant(slab), centre = Eigen::Vector3d::Zero();
+                size.template head<D>() = box.sizes();
+                centre.template head<D>() = box.center();
+                fcl::Transform3d pose = fcl::Transform3d::Identity();
+                pose.translation() = centre;
+                obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size), pose));
+            });
             std::vector<fcl::CollisionObjectd *> objects;
             objects.reserve(obstacles.size());
             for (const auto &object : obstacles)
@@ -143,8 +148,7 @@ namespace aoctomap::ompl_bridge
         template <typename Visit>
         void atPose(const fcl::Transform3d &pose, Visit &&visit) const
         {
-            const auto with = [&](auto shape)
-            {
+            const auto with = [&](auto shape) {
                 fcl::CollisionObjectd object(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &shape), pose);
                 visit(object);
             };
@@ -202,8 +206,12 @@ namespace aoctomap::ompl_bridge
     }  // namespace
 
     template <int D>
-    RigidBodyValidityChecker<D>::RigidBodyValidityChecker(const ob::SpaceInformationPtr &si, TreePtr<D> tree, const RigidBody &body)
-      : ob::StateValidityChecker(si), tree_(std::move(tree)), body_(body), position_(rigidBodySpace<D>(si))
+    RigidBodyValidityChecker<D>::RigidBodyValidityChecker(const ob::SpaceInformationPtr &si, TreePtr<D> tree,
+                                                          const RigidBody &body)
+      : ob::StateValidityChecker(si)
+      , tree_(std::move(tree))
+      , body_(body)
+      , position_(rigidBodySpace<D>(si))
     {
         if (!tree_)
             throw InvalidArgument("aoctomap: the tree is null");

@@ -3,13 +3,13 @@
 #include "aoctomap/ompl/tree_checkers.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/base/ScopedState.h>
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
@@ -24,11 +24,10 @@ namespace aoctomap::ompl_bridge
         template <int D>
         Eigen::AlignedBox<double, D> positionBounds(const ob::StateSpace *space)
         {
-            const ob::RealVectorBounds &bounds = space->getType() == ob::STATE_SPACE_REAL_VECTOR
-                                                     ? space->as<ob::RealVectorStateSpace>()->getBounds()
-                                                 : space->getType() == ob::STATE_SPACE_SE2
-                                                     ? space->as<ob::SE2StateSpace>()->getBounds()
-                                                     : space->as<ob::SE3StateSpace>()->getBounds();
+            const ob::RealVectorBounds &bounds =
+                space->getType() == ob::STATE_SPACE_REAL_VECTOR ? space->as<ob::RealVectorStateSpace>()->getBounds()
+                : space->getType() == ob::STATE_SPACE_SE2       ? space->as<ob::SE2StateSpace>()->getBounds()
+                                                                : space->as<ob::SE3StateSpace>()->getBounds();
             Eigen::AlignedBox<double, D> box;
             for (int a = 0; a < D; ++a)
             {
@@ -41,7 +40,8 @@ namespace aoctomap::ompl_bridge
 
     template <int D>
     JpsPlanner<D>::JpsPlanner(const ob::SpaceInformationPtr &si, std::shared_ptr<const AdaptiveTree<D>> tree)
-      : ob::Planner(si, "JPS"), tree_(std::move(tree))
+      : ob::Planner(si, "JPS")
+      , tree_(std::move(tree))
     {
         if (!tree_)
             throw ::ompl::Exception("JpsPlanner: the tree is null");
@@ -103,7 +103,8 @@ namespace aoctomap::ompl_bridge
     template <int D>
     void JpsPlanner<D>::setMaxRefinements(int levels)
     {
-        assignChecked(maxRefinements_, levels, levels >= -1 && levels <= 12, "max_refinements", "-1 (chosen from the radius) or 0..12");
+        assignChecked(maxRefinements_, levels, levels >= -1 && levels <= 12, "max_refinements",
+                      "-1 (chosen from the radius) or 0..12");
     }
 
     template <int D>
@@ -183,8 +184,9 @@ namespace aoctomap::ompl_bridge
         GridPlannerOptions options = options_;
         options.radius = effectiveRadius();
         const auto bounds = positionBounds<D>(si_->getStateSpace().get());
-        const GridDepths automatic = defaultGridDepths<D>(*tree_, bounds, options.grid.mapping, options.radius, options.grid.maxCells,
-                                                          baseDepth_ >= 0 ? std::optional<int>(baseDepth_) : std::nullopt);
+        const GridDepths automatic =
+            defaultGridDepths<D>(*tree_, bounds, options.grid.mapping, options.radius, options.grid.maxCells,
+                                 baseDepth_ >= 0 ? std::optional<int>(baseDepth_) : std::nullopt);
         options.grid.depth = automatic.base;
         options.maxRefinements = maxRefinements_ >= 0 ? maxRefinements_ : automatic.refinements;
         if (inflation_ >= 0)

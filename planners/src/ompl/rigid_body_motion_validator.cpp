@@ -13,7 +13,8 @@ namespace aoctomap::ompl_bridge
     template <int D>
     RigidBodyMotionValidator<D>::RigidBodyMotionValidator(const ob::SpaceInformationPtr &si,
                                                           std::shared_ptr<const RigidBodyValidityChecker<D>> checker)
-      : ob::MotionValidator(si), checker_(std::move(checker))
+      : ob::MotionValidator(si)
+      , checker_(std::move(checker))
     {
         if (!checker_)
             throw InvalidArgument("aoctomap: the rigid body motion validator needs a checker, not null");

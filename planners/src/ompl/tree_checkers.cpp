@@ -23,7 +23,10 @@ namespace aoctomap::ompl_bridge
 
     template <int D>
     TreeValidityChecker<D>::TreeValidityChecker(const ob::SpaceInformationPtr &si, TreePtr<D> tree, double robotRadius)
-      : ob::StateValidityChecker(si), tree_(std::move(tree)), robotRadius_(robotRadius), position_(si->getStateSpace().get())
+      : ob::StateValidityChecker(si)
+      , tree_(std::move(tree))
+      , robotRadius_(robotRadius)
+      , position_(si->getStateSpace().get())
     {
         checkArguments<D>(tree_, robotRadius_);
         specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
@@ -45,7 +48,10 @@ namespace aoctomap::ompl_bridge
 
     template <int D>
     TreeMotionValidator<D>::TreeMotionValidator(const ob::SpaceInformationPtr &si, TreePtr<D> tree, double robotRadius)
-      : ob::MotionValidator(si), tree_(std::move(tree)), robotRadius_(robotRadius), position_(si->getStateSpace().get())
+      : ob::MotionValidator(si)
+      , tree_(std::move(tree))
+      , robotRadius_(robotRadius)
+      , position_(si->getStateSpace().get())
     {
         checkArguments<D>(tree_, robotRadius_);
     }
@@ -67,7 +73,8 @@ namespace aoctomap::ompl_bridge
     }
 
     template <int D>
-    bool TreeMotionValidator<D>::checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &lastValid) const
+    bool TreeMotionValidator<D>::checkMotion(const ob::State *s1, const ob::State *s2,
+                                             std::pair<ob::State *, double> &lastValid) const
     {
         if (checkMotion(s1, s2))
             return true;

@@ -9,7 +9,10 @@ namespace aoctomap::ompl_bridge
     template <int D>
     TreeCellProjection<D>::TreeCellProjection(const ::ompl::base::StateSpace *space, std::shared_ptr<const AdaptiveTree<D>> tree,
                                               int depth)
-      : ::ompl::base::ProjectionEvaluator(space), tree_(std::move(tree)), depth_(depth), position_(space)
+      : ::ompl::base::ProjectionEvaluator(space)
+      , tree_(std::move(tree))
+      , depth_(depth)
+      , position_(space)
     {
         if (!tree_)
             throw ::ompl::Exception("TreeCellProjection: the tree is null");

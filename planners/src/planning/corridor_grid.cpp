@@ -68,18 +68,18 @@ namespace aoctomap::planning_detail
         out.fillBox(Cell{}, top);
         const double piece = std::max(halfWidth, fine.cellSize());
         for (const WorldPath<D> *path : paths)
-        for (std::size_t i = 0; i + 1 < path->size(); ++i)
-        {
-            const Vector &a = (*path)[i], &b = (*path)[i + 1];
-            const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / piece)));
-            for (int k = 0; k < pieces; ++k)
+            for (std::size_t i = 0; i + 1 < path->size(); ++i)
             {
-                const Vector p = a + (b - a) * (static_cast<double>(k) / pieces);
-                const Vector q = a + (b - a) * (static_cast<double>(k + 1) / pieces);
-                out.fillBox(out.cellOf(Vector(p.cwiseMin(q).array() - halfWidth)),
-                            out.cellOf(Vector(p.cwiseMax(q).array() + halfWidth)), false);
+                const Vector &a = (*path)[i], &b = (*path)[i + 1];
+                const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / piece)));
+                for (int k = 0; k < pieces; ++k)
+                {
+                    const Vector p = a + (b - a) * (static_cast<double>(k) / pieces);
+                    const Vector q = a + (b - a) * (static_cast<double>(k + 1) / pieces);
+                    out.fillBox(out.cellOf(Vector(p.cwiseMin(q).array() - halfWidth)),
+                                out.cellOf(Vector(p.cwiseMax(q).array() + halfWidth)), false);
+                }
             }
-        }
         out |= fine;
     }
 

@@ -17,11 +17,16 @@ namespace aoctomap
     {
         switch (status)
         {
-        case PlanStatus::Exact: return "exact";
-        case PlanStatus::NoPath: return "no_path";
-        case PlanStatus::InvalidStart: return "invalid_start";
-        case PlanStatus::InvalidGoal: return "invalid_goal";
-        case PlanStatus::Timeout: return "timeout";
+        case PlanStatus::Exact:
+            return "exact";
+        case PlanStatus::NoPath:
+            return "no_path";
+        case PlanStatus::InvalidStart:
+            return "invalid_start";
+        case PlanStatus::InvalidGoal:
+            return "invalid_goal";
+        case PlanStatus::Timeout:
+            return "timeout";
         }
         return "unknown";
     }
@@ -39,7 +44,10 @@ namespace aoctomap
             {
                 const char *separator = a ? ", " : "";
                 where.append(separator).append(std::to_string(p[a]));
-                box.append(separator).append(std::to_string(region.min()[a])).append(" .. ").append(std::to_string(region.max()[a]));
+                box.append(separator)
+                    .append(std::to_string(region.min()[a]))
+                    .append(" .. ")
+                    .append(std::to_string(region.max()[a]));
             }
             return where + box + "]";
         }
@@ -48,10 +56,10 @@ namespace aoctomap
         return {};
     }
 
-    template std::string endpointProblem<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &, const Eigen::Vector2d &,
-                                            double);
-    template std::string endpointProblem<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &, const Eigen::Vector3d &,
-                                            double);
+    template std::string endpointProblem<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox<double, 2> &,
+                                            const Eigen::Vector2d &, double);
+    template std::string endpointProblem<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &,
+                                            const Eigen::Vector3d &, double);
 
     template <int D>
     GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, GridMapping mapping,
@@ -148,7 +156,8 @@ namespace aoctomap
         /// start, the centres of `cells` on `grid`, goal.
         template <int D>
         WorldPath<D> throughCells(const Eigen::Matrix<double, D, 1> &start, const OccupancyGrid<D> &grid,
-                                  const std::vector<typename OccupancyGrid<D>::Cell> &cells, const Eigen::Matrix<double, D, 1> &goal)
+                                  const std::vector<typename OccupancyGrid<D>::Cell> &cells,
+                                  const Eigen::Matrix<double, D, 1> &goal)
         {
             WorldPath<D> path;
             path.reserve(cells.size() + 2);
@@ -162,13 +171,15 @@ namespace aoctomap
 
     template <int D>
     GridPlanner<D>::GridPlanner(const Tree &tree, const Box &region, const GridPlannerOptions &options)
-      : tree_(&tree), options_(checked(options)), base_([&] {
-            const auto start = Clock::now();
-            PartitionedGrid<D> grid(tree, region, gridOptions(options));
-            baseGridMs_ = msSince(start);
-            return grid;
-        }()),
-        jps_(std::make_unique<JumpPointSearch<D>>())
+      : tree_(&tree)
+      , options_(checked(options))
+      , base_([&] {
+          const auto start = Clock::now();
+          PartitionedGrid<D> grid(tree, region, gridOptions(options));
+          baseGridMs_ = msSince(start);
+          return grid;
+      }())
+      , jps_(std::make_unique<JumpPointSearch<D>>())
     {
         jps_->prepare(base_.grid());
         if (options_.shortcut && options_.corridorCells > 0)
@@ -182,7 +193,8 @@ namespace aoctomap
             wholeGrid_ = options_.corridorCells * base_.grid().cellSize() >= base_.region().diagonal().norm();
             if (!wholeGrid_)
             {
-                corridor_ = OccupancyGrid<D>(fine_->dims(), fine_->cellSize(), fine_->origin());  // redrawn, not reallocated, per query
+                corridor_ =
+                    OccupancyGrid<D>(fine_->dims(), fine_->cellSize(), fine_->origin());  // redrawn, not reallocated, per query
                 // The corridor grid is redrawn before every polish search and mostly blocked.
                 polishJps_->setOptions({D == 2, JumpScan::Cells});
             }
@@ -279,14 +291,13 @@ namespace aoctomap
         SearchOptions searchOptions;    // polls stopNow
         int maxDepth = 0;
         const PartitionedGrid<D> *grid = nullptr;
-        bool aligned = false;  // on the fixed-rule grid of the finest level (the last resort)
+        bool aligned = false;                   // on the fixed-rule grid of the finest level (the last resort)
         std::vector<Cell> fromStart, fromGoal;  // where start and goal join this round's grid
         std::vector<Cell> queue;                // the floods' stack
         // The floods' grids, sized only when a search fails: a found path allocates none.
         OccupancyGrid<D> reached, startFrontier, goalFrontier;
         PlanResult<D> result;
     };
-
 
     template <int D>
     PlanResult<D> GridPlanner<D>::plan(const Vector &start, const Vector &goal, const std::function<bool()> &stop)
@@ -300,10 +311,13 @@ namespace aoctomap
         std::optional<Ending> ending = answerBeforeSearch(query, stop);
         if (!ending)
         {
-            const auto deadline = std::isfinite(options_.timeLimit)
-                                      ? query.began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.timeLimit))
-                                      : Clock::time_point::max();
-            query.stopNow = [deadline, &stop] { return Clock::now() > deadline || (stop && stop()); };
+            const auto deadline =
+                std::isfinite(options_.timeLimit)
+                    ? query.began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.timeLimit))
+                    : Clock::time_point::max();
+            query.stopNow = [deadline, &stop] {
+                return Clock::now() > deadline || (stop && stop());
+            };
             query.searchOptions.stop = query.stopNow;
             query.maxDepth = finestDepth();
             ending = searchRounds(query);
@@ -434,7 +448,8 @@ namespace aoctomap
             {
                 // No connection at all: the leaves whose cells lie around the endpoint.
                 const double s = cells.cellSize(), r = options_.radius;
-                for (const auto leaf : tree.leavesInBox(Box(Vector(side.array() - 1.5 * s - r), Vector(side.array() + 1.5 * s + r))))
+                for (const auto leaf :
+                     tree.leavesInBox(Box(Vector(side.array() - 1.5 * s - r), Vector(side.array() + 1.5 * s + r))))
                     units.push_back(query.grid->unitOf(leaf));
             }
             std::sort(units.begin(), units.end());
@@ -444,7 +459,8 @@ namespace aoctomap
         const auto startUnits = blockingUnits(query.start, query.fromStart, query.startFrontier);
         const auto goalUnits = blockingUnits(query.goal, query.fromGoal, query.goalFrontier);
         std::vector<typename Tree::NodeIndex> between, all;
-        std::set_intersection(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(), std::back_inserter(between));
+        std::set_intersection(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(),
+                              std::back_inserter(between));
         std::set_union(startUnits.begin(), startUnits.end(), goalUnits.begin(), goalUnits.end(), std::back_inserter(all));
         std::erase(between, Tree::kNone);
         std::erase(all, Tree::kNone);

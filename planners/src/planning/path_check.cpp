@@ -29,8 +29,8 @@ namespace aoctomap
         // The region is convex, so segments between vertices inside it stay inside it.
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
             if (tree.anyPointNearSegment(path[i], path[i + 1], radius))
-                return fail(i, "segment " + std::to_string(i) + " passes within the robot radius " +
-                                   std::to_string(radius) + " of a point");
+                return fail(i, "segment " + std::to_string(i) + " passes within the robot radius " + std::to_string(radius) +
+                                   " of a point");
         if (path.size() == 1 && tree.anyPointNear(path[0], radius))
             return fail(0, "vertex 0 lies within the robot radius of a point");
         return check;
@@ -53,7 +53,9 @@ namespace aoctomap
         if (path.empty())
             return std::nullopt;
         out.push_back(path.front());
-        const auto clear = [&](std::size_t a, std::size_t b) { return !tree.anyPointNearSegment(path[a], path[b], radius); };
+        const auto clear = [&](std::size_t a, std::size_t b) {
+            return !tree.anyPointNearSegment(path[a], path[b], radius);
+        };
         std::size_t i = 0;
         while (i + 1 < path.size())
         {
@@ -120,8 +122,10 @@ namespace aoctomap
         return path;
     }
 
-    template PathCheck<2> checkPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, const Eigen::AlignedBox<double, 2> &);
-    template PathCheck<3> checkPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, const Eigen::AlignedBox<double, 3> &);
+    template PathCheck<2> checkPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double,
+                                       const Eigen::AlignedBox<double, 2> &);
+    template PathCheck<3> checkPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double,
+                                       const Eigen::AlignedBox<double, 3> &);
     template double pathLength<2>(const WorldPath<2> &);
     template double pathLength<3>(const WorldPath<3> &);
     template std::optional<std::size_t> shortcutPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, WorldPath<2> &);

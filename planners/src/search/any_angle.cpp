@@ -76,7 +76,8 @@ namespace aoctomap
     }
 
     template <int D>
-    AnyAngleSearch<D>::AnyAngleSearch() : workspace_(std::make_unique<SearchWorkspace>())
+    AnyAngleSearch<D>::AnyAngleSearch()
+      : workspace_(std::make_unique<SearchWorkspace>())
     {
     }
     template <int D>

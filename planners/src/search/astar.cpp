@@ -11,7 +11,8 @@ namespace aoctomap
     using search_detail::SearchWorkspace;
 
     template <int D>
-    AStar<D>::AStar() : workspace_(std::make_unique<SearchWorkspace>())
+    AStar<D>::AStar()
+      : workspace_(std::make_unique<SearchWorkspace>())
     {
     }
     template <int D>
@@ -44,7 +45,9 @@ namespace aoctomap
             }
             indexStep[code] = step;
         }
-        const auto heuristic = [&](const Cell &cell) { return useHeuristic_ ? octileDistance<D>(cell, goal) : 0.0; };
+        const auto heuristic = [&](const Cell &cell) {
+            return useHeuristic_ ? octileDistance<D>(cell, goal) : 0.0;
+        };
 
         SearchWorkspace &ws = *workspace_;
         ws.begin(grid.cellCount());
@@ -100,8 +103,8 @@ namespace aoctomap
     }
 
     template <int D>
-    SearchResult<D> astarSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
-                                const std::array<int, D> &goal, const SearchOptions &options)
+    SearchResult<D> astarSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start, const std::array<int, D> &goal,
+                                const SearchOptions &options)
     {
         AStar<D> astar;
         return astar.search(grid, start, goal, options);
@@ -109,8 +112,8 @@ namespace aoctomap
 
     template class AStar<2>;
     template class AStar<3>;
-    template SearchResult<2> astarSearch<2>(const OccupancyGrid<2> &, const std::array<int, 2> &,
-                                            const std::array<int, 2> &, const SearchOptions &);
-    template SearchResult<3> astarSearch<3>(const OccupancyGrid<3> &, const std::array<int, 3> &,
-                                            const std::array<int, 3> &, const SearchOptions &);
+    template SearchResult<2> astarSearch<2>(const OccupancyGrid<2> &, const std::array<int, 2> &, const std::array<int, 2> &,
+                                            const SearchOptions &);
+    template SearchResult<3> astarSearch<3>(const OccupancyGrid<3> &, const std::array<int, 3> &, const std::array<int, 3> &,
+                                            const SearchOptions &);
 }  // namespace aoctomap

@@ -28,8 +28,7 @@ namespace aoctomap::search_detail
             return ~std::uint64_t{0};
         const long word = x >= 0 ? x / 64 : -((63 - x) / 64);
         const unsigned shift = static_cast<unsigned>(x - word * 64);
-        const auto at = [&](long w) -> std::uint64_t
-        {
+        const auto at = [&](long w) -> std::uint64_t {
             return w >= 0 && static_cast<std::size_t>(w) < wordsPerRow ? row[w] : ~std::uint64_t{0};
         };
         const std::uint64_t low = at(word);

@@ -12,18 +12,18 @@ namespace aoctomap
     {
         switch (status)
         {
-            case SearchStatus::Found:
-                return "found";
-            case SearchStatus::NoPath:
-                return "no path";
-            case SearchStatus::StartBlocked:
-                return "start blocked";
-            case SearchStatus::GoalBlocked:
-                return "goal blocked";
-            case SearchStatus::OutOfBounds:
-                return "out of bounds";
-            case SearchStatus::Stopped:
-                return "stopped";
+        case SearchStatus::Found:
+            return "found";
+        case SearchStatus::NoPath:
+            return "no path";
+        case SearchStatus::StartBlocked:
+            return "start blocked";
+        case SearchStatus::GoalBlocked:
+            return "goal blocked";
+        case SearchStatus::OutOfBounds:
+            return "out of bounds";
+        case SearchStatus::Stopped:
+            return "stopped";
         }
         return "unknown";
     }
@@ -74,8 +74,7 @@ namespace aoctomap
     template <int D>
     bool pathValid(const OccupancyGrid<D> &grid, const std::vector<std::array<int, D>> &path, std::string *reason)
     {
-        const auto fail = [&](const std::string &why)
-        {
+        const auto fail = [&](const std::string &why) {
             if (reason)
                 *reason = why;
             return false;
@@ -105,8 +104,7 @@ namespace aoctomap
     }
 
     template <int D>
-    SearchStatus checkEndpoints(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
-                                const std::array<int, D> &goal)
+    SearchStatus checkEndpoints(const OccupancyGrid<D> &grid, const std::array<int, D> &start, const std::array<int, D> &goal)
     {
         if (!grid.inside(start) || !grid.inside(goal))
             return SearchStatus::OutOfBounds;
@@ -117,13 +115,12 @@ namespace aoctomap
         return SearchStatus::Found;
     }
 
-#define AOCTOMAP_INSTANTIATE(D)                                                                                    \
-    template double octileDistance<D>(const std::array<int, D> &, const std::array<int, D> &);                     \
-    template bool stepAllowed<D>(const OccupancyGrid<D> &, const std::array<int, D> &, const std::array<int, D> &); \
-    template bool pathValid<D>(const OccupancyGrid<D> &, const std::vector<std::array<int, D>> &, std::string *);    \
-    template double pathCost<D>(const std::vector<std::array<int, D>> &);                                          \
-    template SearchStatus checkEndpoints<D>(const OccupancyGrid<D> &, const std::array<int, D> &,                 \
-                                            const std::array<int, D> &);
+#define AOCTOMAP_INSTANTIATE(D)                                                                                                  \
+    template double octileDistance<D>(const std::array<int, D> &, const std::array<int, D> &);                                   \
+    template bool stepAllowed<D>(const OccupancyGrid<D> &, const std::array<int, D> &, const std::array<int, D> &);              \
+    template bool pathValid<D>(const OccupancyGrid<D> &, const std::vector<std::array<int, D>> &, std::string *);                \
+    template double pathCost<D>(const std::vector<std::array<int, D>> &);                                                        \
+    template SearchStatus checkEndpoints<D>(const OccupancyGrid<D> &, const std::array<int, D> &, const std::array<int, D> &);
     AOCTOMAP_INSTANTIATE(2)
     AOCTOMAP_INSTANTIATE(3)
 #undef AOCTOMAP_INSTANTIATE

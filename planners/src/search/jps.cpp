@@ -3,9 +3,9 @@
 #include "aoctomap/error.h"
 
 #include "grid_access.h"
+#include "hashed_workspace.h"
 #include "jps_rules.h"
 #include "jump_tables.h"
-#include "hashed_workspace.h"
 #include "successor_cache.h"
 
 #include <algorithm>
@@ -51,8 +51,7 @@ namespace aoctomap
                 properSub_[code] = dirs_.natural[code] & ~(1u << code);
         }
 
-        SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
-                               const SearchOptions &options);
+        SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal, const SearchOptions &options);
 
         std::vector<Cell> jumpPoints_;
         JpsOptions<D> options_;
@@ -129,7 +128,8 @@ namespace aoctomap
         /// TLB miss). 2D: the array, whose 6 MB for a 512 x 512 map stay mostly in cache and which
         /// was as fast or faster (room, maze and random maps, every 8th query: hashed, the medians
         /// read 0.9-1.4x and the p95 1.2-1.6x the array's).
-        std::conditional_t<D == 3, search_detail::HashedSearchWorkspace<Arrivals>, search_detail::BasicSearchWorkspace<Arrivals>> ws_;
+        std::conditional_t<D == 3, search_detail::HashedSearchWorkspace<Arrivals>, search_detail::BasicSearchWorkspace<Arrivals>>
+            ws_;
         /// Successor masks by (code, window): a full table in 2D (16-bit windows), a cache in 3D.
         std::vector<std::uint16_t> table2_;
         /// swapped_[a - 1]: the grid with x and axis a swapped, so that jumps along y (and z)
@@ -239,8 +239,7 @@ namespace aoctomap
     }
 
     template <int D>
-    bool JumpPointSearch<D>::Impl::jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps,
-                                           int axis)
+    bool JumpPointSearch<D>::Impl::jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps, int axis)
     {
         // Bit j of each word is cell 64 w + j. A cell can only have a forced neighbour where a
         // cell beside the node is free and the one behind it, beside the parent, is blocked (in
@@ -423,8 +422,7 @@ namespace aoctomap
         const std::size_t wpr = grid_->wordsPerRow();
         const long x = n[0] - 1;
         const bool oneWord = x >= 0 && (x & 63) <= 61;
-        const auto bits3 = [&](const Cell &rowCell) -> std::uint32_t
-        {
+        const auto bits3 = [&](const Cell &rowCell) -> std::uint32_t {
             const std::uint64_t *row = rowOf<D>(*grid_, rowCell);
             if (row == nullptr)
                 return 7u;
@@ -512,8 +510,8 @@ namespace aoctomap
                 const int sub = std::countr_zero(subs);
                 Cell probe = n;
                 int probeSteps = 0;
-                const bool found = dirs_.support[sub] == 1 ? jumpFace(probe, sub, probeSteps)
-                                                           : jumpDiagonal(probe, sub, probeSteps);
+                const bool found =
+                    dirs_.support[sub] == 1 ? jumpFace(probe, sub, probeSteps) : jumpDiagonal(probe, sub, probeSteps);
                 if (found)
                     return true;
             }
@@ -549,8 +547,8 @@ namespace aoctomap
     }
 
     template <int D>
-    SearchResult<D> JumpPointSearch<D>::Impl::search(const OccupancyGrid<D> &grid, const Cell &start,
-                                                      const Cell &goal, const SearchOptions &options)
+    SearchResult<D> JumpPointSearch<D>::Impl::search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal,
+                                                     const SearchOptions &options)
     {
         SearchResult<D> result;
         jumpPoints_.clear();
@@ -640,7 +638,8 @@ namespace aoctomap
     }
 
     template <int D>
-    JumpPointSearch<D>::JumpPointSearch(const JpsOptions<D> &options) : impl_(std::make_unique<Impl>())
+    JumpPointSearch<D>::JumpPointSearch(const JpsOptions<D> &options)
+      : impl_(std::make_unique<Impl>())
     {
         impl_->setOptions(options);
     }
@@ -683,8 +682,8 @@ namespace aoctomap
     }
 
     template <int D>
-    SearchResult<D> jpsSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
-                              const std::array<int, D> &goal, const SearchOptions &options)
+    SearchResult<D> jpsSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start, const std::array<int, D> &goal,
+                              const SearchOptions &options)
     {
         JumpPointSearch<D> jps;
         return jps.search(grid, start, goal, options);
@@ -728,10 +727,10 @@ namespace aoctomap
 
     template class JumpPointSearch<2>;
     template class JumpPointSearch<3>;
-    template SearchResult<2> jpsSearch<2>(const OccupancyGrid<2> &, const std::array<int, 2> &,
-                                          const std::array<int, 2> &, const SearchOptions &);
-    template SearchResult<3> jpsSearch<3>(const OccupancyGrid<3> &, const std::array<int, 3> &,
-                                          const std::array<int, 3> &, const SearchOptions &);
+    template SearchResult<2> jpsSearch<2>(const OccupancyGrid<2> &, const std::array<int, 2> &, const std::array<int, 2> &,
+                                          const SearchOptions &);
+    template SearchResult<3> jpsSearch<3>(const OccupancyGrid<3> &, const std::array<int, 3> &, const std::array<int, 3> &,
+                                          const SearchOptions &);
     template std::vector<std::array<int, 2>> expandJumpPoints<2>(const std::vector<std::array<int, 2>> &);
     template std::vector<std::array<int, 3>> expandJumpPoints<3>(const std::vector<std::array<int, 3>> &);
 }  // namespace aoctomap

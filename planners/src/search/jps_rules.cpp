@@ -143,8 +143,7 @@ namespace aoctomap::search_detail
                     continue;
                 const int secondCode = Directions<D>::codeOf(second);
                 const double cost = dirs.cost[first] + dirs.cost[secondCode];
-                const bool better = cost < original - eps ||
-                                    (cost <= original + eps && dirs.support[first] > dirs.support[code]);
+                const bool better = cost < original - eps || (cost <= original + eps && dirs.support[first] > dirs.support[code]);
                 if (!better || !window.allowed(p, first))
                     continue;
                 std::array<int, D> via = p;

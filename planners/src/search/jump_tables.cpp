@@ -19,16 +19,16 @@ namespace aoctomap::search_detail
         for (int y = 0; y < height; ++y)
             for (int x = 0; x < width; ++x)
                 blocked[static_cast<std::size_t>(y + 1) * stride + x + 1] = grid.occupied({x, y}) ? 1 : 0;
-        const auto isBlocked = [&](int x, int y) { return blocked[static_cast<std::size_t>(y + 1) * stride + x + 1] != 0; };
-        const auto entry = [&](int x, int y, int code) -> std::int16_t &
-        {
+        const auto isBlocked = [&](int x, int y) {
+            return blocked[static_cast<std::size_t>(y + 1) * stride + x + 1] != 0;
+        };
+        const auto entry = [&](int x, int y, int code) -> std::int16_t & {
             return entries_[(static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(x)) * 8 +
                             static_cast<std::size_t>(slot(code))];
         };
         // An entry depends on the one a step further along its direction, so each direction
         // sweeps from its far end; straight tables first, since diagonal ones read them.
-        const auto sweep = [&](int dx, int dy, auto &&value)
-        {
+        const auto sweep = [&](int dx, int dy, auto &&value) {
             const int code = Directions<2>::codeOf({dx, dy});
             for (int yi = 0; yi < height; ++yi)
             {
@@ -41,38 +41,36 @@ namespace aoctomap::search_detail
                 }
             }
         };
-        const auto extend = [](int further) { return static_cast<std::int16_t>(further > 0 ? further + 1 : further - 1); };
+        const auto extend = [](int further) {
+            return static_cast<std::int16_t>(further > 0 ? further + 1 : further - 1);
+        };
         for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}})
-            sweep(d[0], d[1],
-                  [&](int x, int y, int code) -> std::int16_t
-                  {
-                      const int nx = x + d[0], ny = y + d[1];
-                      if (isBlocked(nx, ny))
-                          return 0;
-                      // Forced: a cell beside the next one is free while the one beside this
-                      // cell (behind it) is blocked, the 2D rule of no corner cutting.
-                      for (int s = -1; s <= 1; s += 2)
-                      {
-                          const int sx = d[1] * s, sy = d[0] * s;
-                          if (!isBlocked(nx + sx, ny + sy) && isBlocked(x + sx, y + sy))
-                              return 1;
-                      }
-                      return extend(entry(nx, ny, code));
-                  });
+            sweep(d[0], d[1], [&](int x, int y, int code) -> std::int16_t {
+                const int nx = x + d[0], ny = y + d[1];
+                if (isBlocked(nx, ny))
+                    return 0;
+                // Forced: a cell beside the next one is free while the one beside this
+                // cell (behind it) is blocked, the 2D rule of no corner cutting.
+                for (int s = -1; s <= 1; s += 2)
+                {
+                    const int sx = d[1] * s, sy = d[0] * s;
+                    if (!isBlocked(nx + sx, ny + sy) && isBlocked(x + sx, y + sy))
+                        return 1;
+                }
+                return extend(entry(nx, ny, code));
+            });
         for (const Cell d : {Cell{1, 1}, Cell{-1, 1}, Cell{1, -1}, Cell{-1, -1}})
         {
             const int alongX = Directions<2>::codeOf({d[0], 0});
             const int alongY = Directions<2>::codeOf({0, d[1]});
-            sweep(d[0], d[1],
-                  [&](int x, int y, int code) -> std::int16_t
-                  {
-                      const int nx = x + d[0], ny = y + d[1];
-                      if (isBlocked(nx, ny) || isBlocked(nx, y) || isBlocked(x, ny))
-                          return 0;
-                      if (entry(nx, ny, alongX) > 0 || entry(nx, ny, alongY) > 0)
-                          return 1;
-                      return extend(entry(nx, ny, code));
-                  });
+            sweep(d[0], d[1], [&](int x, int y, int code) -> std::int16_t {
+                const int nx = x + d[0], ny = y + d[1];
+                if (isBlocked(nx, ny) || isBlocked(nx, y) || isBlocked(x, ny))
+                    return 0;
+                if (entry(nx, ny, alongX) > 0 || entry(nx, ny, alongY) > 0)
+                    return 1;
+                return extend(entry(nx, ny, code));
+            });
         }
     }
 

@@ -40,7 +40,9 @@ namespace aoctomap::search_detail
     struct OpenEntry
     {
         OpenEntry(double fValue, double gValue, std::uint32_t cell)
-          : fKey(static_cast<std::int64_t>(std::nearbyint(fValue * kFScale))), g(gValue), index(cell)
+          : fKey(static_cast<std::int64_t>(std::nearbyint(fValue * kFScale)))
+          , g(gValue)
+          , index(cell)
         {
         }
 

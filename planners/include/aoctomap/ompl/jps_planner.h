@@ -98,7 +98,8 @@ namespace aoctomap::ompl_bridge
         void assignChecked(T &member, V value, bool valid, const char *name, const char *expected)
         {
             if (!valid)
-                throw ::ompl::Exception(std::string("JpsPlanner: ") + name + " must be " + expected + ", not " + std::to_string(value));
+                throw ::ompl::Exception(std::string("JpsPlanner: ") + name + " must be " + expected + ", not " +
+                                        std::to_string(value));
             member = static_cast<T>(value);
             planner_.reset();
         }

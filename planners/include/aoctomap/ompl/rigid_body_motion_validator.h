@@ -46,8 +46,7 @@ namespace aoctomap::ompl_bridge
     private:
         /// Whether the motion is clear. With wantFraction, clearUpTo gets the fraction up to which
         /// it was proved clear (else it may stay 0 when a colliding state turned up first).
-        bool advance(const ::ompl::base::State *s1, const ::ompl::base::State *s2, double &clearUpTo,
-                     bool wantFraction) const;
+        bool advance(const ::ompl::base::State *s1, const ::ompl::base::State *s2, double &clearUpTo, bool wantFraction) const;
 
         std::shared_ptr<const RigidBodyValidityChecker<D>> checker_;
         double margin_ = 0;

@@ -43,8 +43,8 @@ namespace aoctomap
 
     /// One-shot A* (allocates its workspace; use AStar<D> for repeated queries).
     template <int D>
-    SearchResult<D> astarSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
-                                const std::array<int, D> &goal, const SearchOptions &options = {});
+    SearchResult<D> astarSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start, const std::array<int, D> &goal,
+                                const SearchOptions &options = {});
 
     extern template class AStar<2>;
     extern template class AStar<3>;

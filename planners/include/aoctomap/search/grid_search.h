@@ -69,8 +69,7 @@ namespace aoctomap
 
     /// Checks that path is a sequence of allowed unit steps; on failure says why in *reason.
     template <int D>
-    bool pathValid(const OccupancyGrid<D> &grid, const std::vector<std::array<int, D>> &path,
-                   std::string *reason = nullptr);
+    bool pathValid(const OccupancyGrid<D> &grid, const std::vector<std::array<int, D>> &path, std::string *reason = nullptr);
 
     /// Sum of the step costs along path (which must consist of unit steps).
     template <int D>
@@ -78,6 +77,5 @@ namespace aoctomap
 
     /// The status for a query whose endpoints are unusable, or Found when both are usable.
     template <int D>
-    SearchStatus checkEndpoints(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
-                                const std::array<int, D> &goal);
+    SearchStatus checkEndpoints(const OccupancyGrid<D> &grid, const std::array<int, D> &start, const std::array<int, D> &goal);
 }  // namespace aoctomap

@@ -106,8 +106,8 @@ namespace aoctomap
 
     /// One-shot JPS (allocates its workspace; use JumpPointSearch<D> for repeated queries).
     template <int D>
-    SearchResult<D> jpsSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start,
-                              const std::array<int, D> &goal, const SearchOptions &options = {});
+    SearchResult<D> jpsSearch(const OccupancyGrid<D> &grid, const std::array<int, D> &start, const std::array<int, D> &goal,
+                              const SearchOptions &options = {});
 
     /// Cells between consecutive waypoints that lie on lines of unit steps (as jump points do),
     /// both ends included. Throws InvalidArgument when two waypoints are not on such a line.
