@@ -93,3 +93,6 @@ target_link_libraries(test_long PRIVATE aoctomap::planners)
 # tests/data is what its SOURCES.md says: every file listed, every checksum matching.
 add_test(NAME TestData.FilesMatchTheirSources
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_data_checksums.sh ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# The README's C++ examples are the code of the demos the suite builds.
+add_test(NAME Docs.ReadmeExamplesAreTheDemos
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_examples.sh ${PROJECT_SOURCE_DIR})
