@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the benchmark executables: timing, medians, the machine's name, CSV output, and the
-// checks of their flags (parsed with the project's aoctomap_cli, see apps/common/cli.h).
+// Shared by the benchmark executables: timing, medians, the machine's name and CSV output (their
+// flags are parsed with the project's aoctomap_cli, see apps/common/cli.h).
 
 #include "cli.h"
 
@@ -11,7 +11,6 @@
 #include <cmath>
 #include <fstream>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace aoctomap::bench
@@ -27,18 +26,6 @@ namespace aoctomap::bench
 
     using detail::median;
     using detail::percentile;
-
-    /// The value of an integer flag, or cli::UsageError ("--repeats 0: expected 1 or more") below
-    /// `least`.
-    template <typename T>
-    T atLeast(const boost::program_options::variables_map &values, const std::string &flag, T least)
-    {
-        static_assert(std::is_integral_v<T>, "integer flags only");
-        const T value = values[flag].as<T>();
-        if (value < least)
-            throw cli::UsageError("--" + flag + " " + std::to_string(value) + ": expected " + std::to_string(least) + " or more");
-        return value;
-    }
 
     /// The CPU model from /proc/cpuinfo and the core count, for the tables.
     inline std::string machineName()

@@ -207,7 +207,7 @@ namespace
         const std::string data = values["data"].as<std::string>();
         const std::string csvPrefix = values.count("csv") ? values["csv"].as<std::string>() : "";
         const std::string png = values.count("png") ? values["png"].as<std::string>() : "";
-        const int repeats = bench::atLeast(values, "repeats", 1), threads = bench::atLeast(values, "threads", 0);
+        const int repeats = cli::atLeast(values, "repeats", 1), threads = cli::atLeast(values, "threads", 0);
         const bool quick = values.count("quick") > 0;
         std::cout << "machine: " << bench::machineName() << ", hull threads " << threads << "\n\n";
 

@@ -193,9 +193,9 @@ namespace
             settings.queriesCsvPath = values["queries-csv"].as<std::string>();
         if (values.count("png"))
             settings.pngPath = values["png"].as<std::string>();
-        settings.every2d = bench::atLeast<std::size_t>(values, "every2d", 1);
-        settings.every3d = bench::atLeast<std::size_t>(values, "every3d", 1);
-        settings.repeats = bench::atLeast<std::size_t>(values, "repeats", 1);
+        settings.every2d = cli::atLeast<std::size_t>(values, "every2d", 1);
+        settings.every3d = cli::atLeast<std::size_t>(values, "every3d", 1);
+        settings.repeats = cli::atLeast<std::size_t>(values, "repeats", 1);
         if (values.count("families"))
             for (const std::string &given : values["families"].as<std::vector<std::string>>())
             {

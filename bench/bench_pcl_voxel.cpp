@@ -61,7 +61,7 @@ namespace
         po::variables_map values;
         if (!cli::parseOptions("bench_pcl_voxel", "[--repeats N]", args, options, values))
             return 0;
-        const int repeats = bench::atLeast(values, "repeats", 1);
+        const int repeats = cli::atLeast(values, "repeats", 1);
         std::cout << "machine: " << bench::machineName() << "\n";
         std::printf("%-34s %9s %8s | %9s %9s | %9s %9s | %7s\n", "cloud", "points", "edge m", "ours out", "ours ms", "PCL out",
                     "PCL ms", "PCL/ours");

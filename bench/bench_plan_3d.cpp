@@ -451,7 +451,7 @@ namespace
                     throw cli::UsageError("--jps " + param + ": expected PARAM=VALUE");
                 jpsParams.emplace_back(param.substr(0, equals), param.substr(equals + 1));
             }
-        settings.queries = bench::atLeast(values, "queries", 1);
+        settings.queries = cli::atLeast(values, "queries", 1);
         if (values.count("csv"))
             settings.csvPath = values["csv"].as<std::string>();
         if (values.count("png"))

@@ -89,7 +89,7 @@ namespace
             return 0;
         const std::string csvPath = values.count("csv") ? values["csv"].as<std::string>() : "";
         const std::string pngPath = values.count("png") ? values["png"].as<std::string>() : "";
-        const std::size_t maxPoints = bench::atLeast<std::size_t>(values, "max", 100'000);
+        const std::size_t maxPoints = cli::atLeast<std::size_t>(values, "max", 100'000);
         std::vector<std::size_t> sizes;
         for (std::size_t n : {100'000ul, 300'000ul, 1'000'000ul, 3'000'000ul, 10'000'000ul})
             if (n <= maxPoints)

@@ -108,7 +108,7 @@ namespace
             return 0;
         const std::string data = values["data"].as<std::string>();
         const std::string csvPath = values.count("csv") ? values["csv"].as<std::string>() : "";
-        const int repeats = bench::atLeast(values, "repeats", 1);
+        const int repeats = cli::atLeast(values, "repeats", 1);
 
         std::vector<Scene> scenes;
         scenes.push_back({"perlin-35k", PerlinMap(PerlinMap::small(1)).samplePoints(), 2});

@@ -242,15 +242,6 @@ namespace
         std::string out;
     };
 
-    /// An integer flag of at least `least`, or cli::UsageError naming the flag and the value.
-    int atLeast(const po::variables_map &values, const std::string &flag, int least)
-    {
-        const int value = values[flag].as<int>();
-        if (value < least)
-            throw cli::UsageError("--" + flag + " " + std::to_string(value) + ": expected " + std::to_string(least) + " or more");
-        return value;
-    }
-
     Settings parseSettings(const std::vector<std::string> &args)
     {
         po::options_description options("options");
@@ -269,13 +260,13 @@ namespace
             settings.help = true;
             return settings;
         }
-        settings.maps = atLeast(values, "maps", 1);
-        settings.seed0 = static_cast<std::uint64_t>(atLeast(values, "seed0", 0));
-        settings.shapes = atLeast(values, "shapes", 0);
+        settings.maps = cli::atLeast(values, "maps", 1);
+        settings.seed0 = static_cast<std::uint64_t>(cli::atLeast(values, "seed0", 0));
+        settings.shapes = cli::atLeast(values, "shapes", 0);
         settings.time = values["time"].as<double>();
         if (!(settings.time > 0) || !std::isfinite(settings.time))
             throw cli::UsageError("--time " + std::to_string(settings.time) + ": expected a number of seconds > 0");
-        settings.runs = static_cast<unsigned>(atLeast(values, "runs", 1));
+        settings.runs = static_cast<unsigned>(cli::atLeast(values, "runs", 1));
         settings.corridor = values["corridor"].as<double>();
         if (!(settings.corridor >= 0))
             throw cli::UsageError("--corridor " + std::to_string(settings.corridor) + ": expected a number >= 0 or inf");

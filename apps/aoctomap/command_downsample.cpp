@@ -97,8 +97,7 @@ namespace aoctomap::cli
             throw UsageError("--dim " + std::to_string(dim) + ": expected 2 or 3");
         if (values.count("mesh") && (method != "hull" || dim != 3))
             throw UsageError("--mesh writes hull surfaces: it needs --method hull and --dim 3");
-        if (values["threads"].as<int>() < 0)
-            throw UsageError("--threads " + std::to_string(values["threads"].as<int>()) + ": expected 0 or more");
+        atLeast(values, "threads", 0);
         const TreeResolution resolution =
             values.count("leaf")
                 ? TreeResolution::leafSize(values["leaf"].as<double>())

@@ -82,8 +82,7 @@ namespace aoctomap::cli
         const int dim = values["dim"].as<int>();
         if (dim != 2 && dim != 3)
             throw UsageError("--dim " + std::to_string(dim) + ": expected 2 or 3");
-        if (values["threads"].as<int>() < 0)
-            throw UsageError("--threads " + std::to_string(values["threads"].as<int>()) + ": expected 0 or more");
+        atLeast(values, "threads", 0);
         if (values.count("depth"))
             checkedTreeDepth(values["depth"].as<int>(), dim);
         if (values.count("out") && dim != 3)

@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace aoctomap::cli
@@ -39,6 +40,17 @@ namespace aoctomap::cli
 
     /// --depth D for a tree of dimension dim: UsageError unless 0 <= D <= the tree's deepest level.
     int checkedTreeDepth(int depth, int dim);
+
+    /// The value of an integer flag, or UsageError ("--repeats 0: expected 1 or more") below `least`.
+    template <typename T>
+    T atLeast(const po::variables_map &values, const std::string &flag, T least)
+    {
+        static_assert(std::is_integral_v<T>, "integer flags only");
+        const T value = values[flag].as<T>();
+        if (value < least)
+            throw UsageError("--" + flag + " " + std::to_string(value) + ": expected " + std::to_string(least) + " or more");
+        return value;
+    }
 
     /// Throws UsageError unless exactly one of the flags is present.
     void requireOneOf(const po::variables_map &values, std::initializer_list<const char *> flags);
