@@ -55,10 +55,6 @@ namespace aoctomap
 
         std::vector<Cell> jumpPoints_;
         JpsOptions<D> options_;
-        // What options_ asks of the jumps.
-        bool diagonalJumps_ = D == 2;
-        bool precomputed_ = false;
-        bool transposedCopy_ = true;
         /// Cell-by-cell jumps along y and z stop after this many cells in 3D (JumpScan::Cells).
         static constexpr int kMaxCellJump = D == 2 ? 0 : 4;
 
@@ -67,9 +63,6 @@ namespace aoctomap
             if (D != 2 && options.scan == JumpScan::Tables)
                 throw InvalidArgument("JPS jump tables are 2D only (in 3D they would take 52 bytes a cell)");
             options_ = options;
-            diagonalJumps_ = options.diagonalJumps;
-            precomputed_ = options.scan == JumpScan::Tables;
-            transposedCopy_ = options.scan != JumpScan::Cells;  // the tables fall back on the copies
         }
 
         /// JumpPointSearch::prepare.
@@ -137,7 +130,7 @@ namespace aoctomap
         std::array<OccupancyGrid<D>, D - 1> swapped_;
         /// A row of blocked cells, read for the rows beside a jump that lie outside the grid.
         std::vector<std::uint64_t> border_;
-        /// 2D only: the jump tables, when precomputed_ asks for them.
+        /// 2D only: the jump tables, when options_.scan asks for them.
         search_detail::JumpTables tables_;
         /// Whether each cache holds the contents cachedStamp_ names (each is built only when first
         /// wanted). A stamp, not a copy of the words: comparing a Warframe map's 11 MB would cost
@@ -222,9 +215,9 @@ namespace aoctomap
     bool JumpPointSearch<D>::Impl::jump(Cell &n, int code, int &steps)
     {
         if constexpr (D == 2)
-            if (useTables_ && (diagonalJumps_ || dirs_.support[code] == 1))
+            if (useTables_ && (options_.diagonalJumps || dirs_.support[code] == 1))
                 return tables_.jump(n, code, goal_, steps);
-        if (!diagonalJumps_ && dirs_.support[code] >= 2)
+        if (!options_.diagonalJumps && dirs_.support[code] >= 2)
         {
             // Without diagonal jumps every cell a diagonal step reaches is a node; expanding it
             // runs what the jump would have run from there, so optimality is unaffected.
@@ -342,9 +335,9 @@ namespace aoctomap
         const Cell dims = grid.dims();
         bool wantTables = false;
         if constexpr (D == 2)
-            wantTables = precomputed_ && search_detail::JumpTables::fits(dims);
+            wantTables = options_.scan == JumpScan::Tables && search_detail::JumpTables::fits(dims);
         // The tables answer every jump, so the copies are needed only without them.
-        const bool wantSwapped = transposedCopy_ && !wantTables;
+        const bool wantSwapped = options_.scan != JumpScan::Cells && !wantTables;  // the tables fall back on the copies
         useTables_ = wantTables;
         if (!wantTables && !wantSwapped)
             return;  // nothing cached is read
@@ -456,7 +449,7 @@ namespace aoctomap
         if (d[0] != 0)
             return jumpRow(*grid_, goal_, n, d[0], steps, 0);
         const int axis = d[1] != 0 ? 1 : 2;
-        if (transposedCopy_)
+        if (options_.scan != JumpScan::Cells)
         {
             // Along the swapped copy's x, a word at a time like a jump along x.
             Cell t = n;
