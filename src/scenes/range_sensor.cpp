@@ -121,22 +121,20 @@ namespace aoctomap
     {
         if (!origin.allFinite() || !orientation.coeffs().allFinite() || !(orientation.norm() > 0))
             throw InvalidArgument("range sensor: the pose must be finite, with a non-zero quaternion");
-        const Eigen::Matrix3d rotation = orientation.normalized().toRotationMatrix();
+        Eigen::Matrix3d rotation = orientation.normalized().toRotationMatrix();
+        if constexpr (D == 2)
+        {
+            // Only the heading turns a planar scanner (that of its x axis): beams stay in the plane.
+            const double heading = std::atan2(rotation(1, 0), rotation(0, 0));
+            rotation = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        }
         const Eigen::Matrix<double, D, 1> from = origin.head<D>();
         const std::uint64_t noiseKey = scenes_detail::streamKey(options_.seed, frame);
         PointCloud hits;
         hits.points.reserve(pattern_.directions.size());
         for (std::size_t beam = 0; beam < pattern_.directions.size(); ++beam)
         {
-            Eigen::Vector3d d = rotation * pattern_.directions[beam];
-            if constexpr (D == 2)
-            {
-                // Only the heading turns a planar scanner: the beam stays in the plane.
-                d.z() = 0;
-                if (!(d.norm() > 0))
-                    continue;
-                d.normalize();
-            }
+            const Eigen::Vector3d d = rotation * pattern_.directions[beam];
             const Eigen::Matrix<double, D, 1> direction = d.head<D>();
             double range = firstHit(world, from, direction);
             if (range < 0)

@@ -168,6 +168,18 @@ namespace aoctomap
         EXPECT_NEAR(ahead.points[0].y(), 1, 1e-12);
         const Eigen::Quaterniond left(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()));
         EXPECT_TRUE(sensor.scan(tree, Eigen::Vector3d(2, 1, 0), left).empty());
+        // Pitch and roll do not tilt a planar scanner: only the heading of its x axis counts.
+        const RangeSensor<2> fan(planarBeams(31, 120));
+        const Eigen::Quaterniond tilted = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ())) *
+                                          Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()) *
+                                          Eigen::AngleAxisd(-0.7, Eigen::Vector3d::UnitX());
+        const Eigen::Quaterniond heading(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+        const PointCloud level = fan.scan(tree, Eigen::Vector3d(2, 1, 0), heading);
+        const PointCloud tiltedScan = fan.scan(tree, Eigen::Vector3d(2, 1, 0), tilted);
+        ASSERT_GT(level.size(), 10u);
+        ASSERT_EQ(tiltedScan.size(), level.size());
+        for (std::size_t i = 0; i < level.size(); ++i)
+            EXPECT_TRUE(tiltedScan.points[i].isApprox(level.points[i], 1e-12)) << i;
     }
 
     TEST(RangeSensor, NoiseIsSeededAndHasItsSigma)
