@@ -64,6 +64,10 @@ namespace aoctomap
     void PartitionedGrid<D>::mapUnit(UnitMarks &unit, int depth)
     {
         liveMarks_ -= unit.end - unit.begin;
+        if (unit.depth > baseDepth_)
+            --refinedUnits_;
+        if (depth > baseDepth_)
+            ++refinedUnits_;
         unit.depth = depth;
         unit.begin = static_cast<std::uint32_t>(marks_.size());
         applyRule(unit, marks_, nullptr);
@@ -224,8 +228,7 @@ namespace aoctomap
     template <int D>
     std::size_t PartitionedGrid<D>::refinedUnitCount() const
     {
-        return static_cast<std::size_t>(
-            std::count_if(units_.begin(), units_.end(), [&](const UnitMarks &unit) { return unit.depth > baseDepth_; }));
+        return refinedUnits_;
     }
 
     template <int D>

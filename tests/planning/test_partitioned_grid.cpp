@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 using namespace aoctomap;
 
@@ -192,6 +193,32 @@ TEST(PartitionedGrid, PartialRefinementOfTheFixedGridLiesBetweenItsLevels)
         freed += coarseBit && !p.occupied(cell) ? 1 : 0;
     }
     EXPECT_GT(freed, 0u);
+}
+
+TEST(PartitionedGrid, RefinedUnitCountMatchesTheUnitsMappedDeeper)
+{
+    // The count is kept as units change depth; recount it from mappedDepth() after refining some
+    // units once, some twice and some already at the limit.
+    const PointCloud cloud = test::obstacleCloud<2>(3, 16, 6, 0.3);
+    const AdaptiveTree<2> tree(cloud, TreeResolution::leafSize(0.5));
+    const int base = tree.depth() - 2;
+    PartitionedGrid<2> grid(tree, tree.domain(), {GridMapping::Fixed, base, 0.5, 0});
+    const auto recount = [&] {
+        std::set<AdaptiveTree<2>::NodeIndex> units;
+        for (const auto node : allNodes(tree))
+            if (grid.unitOf(node) != AdaptiveTree<2>::kNone && grid.mappedDepth(node) > base)
+                units.insert(grid.unitOf(node));
+        return units.size();
+    };
+    auto leaves = allNodes(tree);
+    leaves.resize(leaves.size() / 2);
+    grid.refine(leaves, base + 1);
+    EXPECT_EQ(grid.refinedUnitCount(), recount());
+    leaves.resize(leaves.size() / 2);
+    grid.refine(leaves, base + 2);
+    grid.refine(allNodes(tree), base + 1);
+    EXPECT_GT(grid.refinedUnitCount(), 0u);
+    EXPECT_EQ(grid.refinedUnitCount(), recount());
 }
 
 TEST(PartitionedGrid, BadArgumentsThrowAndChangeNothing)

@@ -149,6 +149,7 @@ namespace aoctomap
         std::vector<UnitMarks> units_;  ///< in node order
         std::vector<Cell> marks_;
         std::size_t liveMarks_ = 0;
+        std::size_t refinedUnits_ = 0;  ///< units mapped deeper than baseDepth_: planners read it after every query
         std::vector<std::pair<Vector, double>> blocked_;
         OccupancyGrid<D> grid_;
         std::array<std::int64_t, D> windowLo_{};  ///< full-domain index of grid() cell 0
