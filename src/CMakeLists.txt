@@ -19,6 +19,7 @@ add_library(aoctomap_core
   grid/partitioned_grid.cpp
   tree/adaptive_tree.cpp
   tree/tree_queries.cpp
+  tree/tree_removal.cpp
   tree/tree_octomap.cpp
   downsampling/baselines.cpp
 )

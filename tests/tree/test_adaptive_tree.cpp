@@ -35,14 +35,17 @@ namespace
         return cloud;
     }
 
-    /// Every structural invariant, checked by walking the nodes and the input.
+    /// Every structural invariant, checked by walking the nodes and the input; with `alive`, the
+    /// tree holds exactly the input points marked alive (the others were removed).
     template <int D>
-    void checkInvariants(const Tree<D> &tree, const PointCloud &input)
+    void checkInvariants(const Tree<D> &tree, const PointCloud &input, const std::vector<bool> *alive = nullptr)
     {
         using Vector = typename Tree<D>::Vector;
         using Box = typename Tree<D>::Box;
-        ASSERT_EQ(tree.pointCount(), input.size());
-        if (input.empty())
+        const std::size_t held = alive ? static_cast<std::size_t>(std::count(alive->begin(), alive->end(), true)) : input.size();
+        ASSERT_EQ(tree.pointCount(), held);
+        ASSERT_EQ(tree.nodeCount(), tree.nodes().size());
+        if (held == 0)
         {
             EXPECT_TRUE(tree.empty());
             return;
@@ -109,7 +112,7 @@ namespace
         }
         EXPECT_EQ(leaves, tree.leafCount());
         for (std::size_t i = 0; i < seen.size(); ++i)
-            ASSERT_EQ(seen[i], 1) << "input point " << i << " held " << seen[i] << " times";
+            ASSERT_EQ(seen[i], !alive || (*alive)[i] ? 1 : 0) << "input point " << i << " held " << seen[i] << " times";
     }
 
     template <int D>
@@ -354,6 +357,105 @@ TEST(AdaptiveTree, InsertKeepsInvariants)
         }
         checkQueries(tree, all, seed);
     }
+}
+
+namespace
+{
+    template <int D>
+    void removalKeepsInvariants(unsigned seed)
+    {
+        using Vector = typename Tree<D>::Vector;
+        using Box = typename Tree<D>::Box;
+        PointCloud all = randomCloud(3000, seed + 70, 0, 10, D);
+        const Box domain(Vector::Zero(), Vector::Constant(10));
+        Tree<D> tree(all, TreeResolution::depth(D == 2 ? 5 : 4), domain);
+        std::vector<typename Tree<D>::NodeIndex> some;
+        tree.forEachLeaf([&](auto leaf) {
+            if (some.size() < 10)
+                some.push_back(leaf);
+        });
+        tree.subdivide(some);
+        std::vector<bool> alive(all.size(), true);
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0, 10);
+        const auto holding = [&] {
+            PointCloud held;
+            for (std::size_t i = 0; i < all.size(); ++i)
+                if (alive[i])
+                    held.points.push_back(all.points[i]);
+            return held;
+        };
+        bool nodesWent = false;
+        for (int round = 0; round < 6; ++round)
+        {
+            const std::size_t nodesBefore = tree.nodeCount();
+            // A ball (sometimes big enough to empty leaves and whole branches), then every third
+            // point of a box by slot: the callback sees each point of the leaves it is asked about.
+            Vector centre;
+            for (int a = 0; a < D; ++a)
+                centre[a] = u(rng);
+            const double radius = round % 3 == 2 ? 4.0 : 1.5;
+            const Box ball(Vector(centre.array() - radius), Vector(centre.array() + radius));
+            std::size_t expected = 0;
+            for (std::size_t i = 0; i < all.size(); ++i)
+                if (alive[i] && (Vector(all.points[i].template head<D>()) - centre).norm() <= radius)
+                {
+                    alive[i] = false;
+                    ++expected;
+                }
+            EXPECT_EQ(tree.removePointsIf(ball, [&](const Vector &p, std::size_t) { return (p - centre).norm() <= radius; }),
+                      expected);
+            checkInvariants(tree, all, &alive);
+            nodesWent = nodesWent || tree.nodeCount() < nodesBefore;
+            const Box band(Vector::Zero(), Vector(Vector::Constant(10).array() * 0.5));
+            std::vector<std::size_t> thirds;
+            const std::size_t removed = tree.removePointsIf(band, [&](const Vector &, std::size_t slot) {
+                if (slot % 3 != 0)
+                    return false;
+                thirds.push_back(slot);
+                return true;
+            });
+            EXPECT_EQ(removed, thirds.size());
+            std::size_t stillAlive = 0;
+            for (std::size_t i = 0; i < all.size(); ++i)
+                stillAlive += alive[i] ? 1 : 0;
+            ASSERT_EQ(tree.pointCount(), stillAlive - removed);
+            // The slots removed are the tree's business; which points went is read back from the
+            // input indices, and none that went before may come back.
+            std::vector<bool> held(all.size(), false);
+            tree.forEachLeaf([&](auto leaf) {
+                for (const std::uint32_t i : tree.leafInputIndices(leaf))
+                    held[i] = true;
+            });
+            for (std::size_t i = 0; i < all.size(); ++i)
+                ASSERT_TRUE(!held[i] || alive[i]) << "input point " << i << " came back";
+            alive = held;
+            checkInvariants(tree, all, &alive);
+            checkQueries(tree, holding(), seed + round);
+        }
+        EXPECT_TRUE(nodesWent) << "no ball emptied a leaf: the renumbering went untested";
+        // Everything: the tree is empty, and takes points again.
+        const std::size_t before = tree.pointCount();
+        EXPECT_EQ(tree.removePointsIf(domain, [](const Vector &, std::size_t) { return true; }), before);
+        EXPECT_TRUE(tree.empty());
+        EXPECT_EQ(tree.leafCount(), 0u);
+        PointCloud batch = randomCloud(400, seed + 90, 0, 10, D);
+        tree.insert(batch);
+        EXPECT_EQ(tree.pointCount(), batch.size());
+        checkQueries(tree, batch, seed);
+    }
+}  // namespace
+
+TEST(AdaptiveTree, RemovalKeepsInvariants2D)
+{
+    for (unsigned seed = 0; seed < 3; ++seed)
+        removalKeepsInvariants<2>(seed);
+}
+
+TEST(AdaptiveTree, RemovalKeepsInvariants3D)
+{
+    for (unsigned seed = 0; seed < 3; ++seed)
+        removalKeepsInvariants<3>(seed);
 }
 
 TEST(AdaptiveTree, InsertIntoAnEmptyTree)

@@ -179,6 +179,15 @@ namespace aoctomap
         /// down to depth() where there were none. Throws InvalidArgument (and changes nothing) for
         /// a non-finite point or one outside the domain.
         void insert(const PointCloud &cloud);
+        /// Removes every point of the leaves whose SplitBoundary intersects `box` for which
+        /// remove(point, slot) is true (slot: the point's index into point() before the call).
+        /// Leaves and ancestors left without points go, and the nodes that remain are renumbered
+        /// in their order: a NodeIndex held from before is stale after a call that removed a node
+        /// (nodeCount() tells). The counts and NodeBoundary boxes of the leaves concerned and their
+        /// ancestors are recomputed. Returns the number of points removed.
+        std::size_t removePointsIf(const Box &box, const std::function<bool(const Vector &, std::size_t)> &remove);
+        /// Nodes in nodes(): changes when a removal takes nodes away or an insertion adds some.
+        std::size_t nodeCount() const { return nodes_.size(); }
 
     private:
         using Key = std::uint64_t;
@@ -210,6 +219,9 @@ namespace aoctomap
         template <typename Prefix>
         void sortIntoLeaves(const PointCloud &cloud, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
         void compact();
+        /// Drops the nodes marked dead (an empty leaf and its emptied ancestors) and renumbers
+        /// the rest in order.
+        void dropNodes(const std::vector<bool> &dead);
 
         Vector origin_ = Vector::Zero();
         double size_ = 1;
