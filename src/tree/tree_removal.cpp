@@ -2,17 +2,35 @@
 
 #include "aoctomap/tree/adaptive_tree.h"
 
+#include "aoctomap/error.h"
+
 #include <algorithm>
+#include <string>
 
 namespace aoctomap
 {
     template <int D>
     std::size_t AdaptiveTree<D>::removePointsIf(const Box &box, const std::function<bool(const Vector &, std::size_t)> &remove)
     {
+        const std::vector<NodeIndex> leaves = leavesInBox(box);
+        return removePointsIf(Span<const NodeIndex>(leaves), remove);
+    }
+
+    template <int D>
+    std::size_t AdaptiveTree<D>::removePointsIf(Span<const NodeIndex> listed,
+                                                const std::function<bool(const Vector &, std::size_t)> &remove)
+    {
+        // Each leaf once: a second pass would see slots the first one moved.
+        std::vector<NodeIndex> leaves(listed.begin(), listed.end());
+        std::sort(leaves.begin(), leaves.end());
+        leaves.erase(std::unique(leaves.begin(), leaves.end()), leaves.end());
+        for (const NodeIndex leaf : leaves)
+            if (leaf < 0 || static_cast<std::size_t>(leaf) >= nodes_.size() || !node(leaf).isLeaf())
+                throw InvalidArgument("removePointsIf: node " + std::to_string(leaf) + " is not a leaf of the tree");
         std::size_t removed = 0;
         std::vector<bool> dead;
         std::vector<NodeIndex> touched;  // ancestors whose boxes change
-        for (const NodeIndex leaf : leavesInBox(box))
+        for (const NodeIndex leaf : leaves)
         {
             Node &n = nodes_[static_cast<std::size_t>(leaf)];
             // Kept points move down over the removed ones; the leaf's range only shrinks.
@@ -108,6 +126,10 @@ namespace aoctomap
 
     template std::size_t AdaptiveTree<2>::removePointsIf(const Box &, const std::function<bool(const Vector &, std::size_t)> &);
     template std::size_t AdaptiveTree<3>::removePointsIf(const Box &, const std::function<bool(const Vector &, std::size_t)> &);
+    template std::size_t AdaptiveTree<2>::removePointsIf(Span<const NodeIndex>,
+                                                         const std::function<bool(const Vector &, std::size_t)> &);
+    template std::size_t AdaptiveTree<3>::removePointsIf(Span<const NodeIndex>,
+                                                         const std::function<bool(const Vector &, std::size_t)> &);
     template void AdaptiveTree<2>::dropNodes(const std::vector<bool> &);
     template void AdaptiveTree<3>::dropNodes(const std::vector<bool> &);
 }  // namespace aoctomap

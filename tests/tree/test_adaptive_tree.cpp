@@ -434,6 +434,18 @@ namespace
             checkQueries(tree, holding(), seed + round);
         }
         EXPECT_TRUE(nodesWent) << "no ball emptied a leaf: the renumbering went untested";
+        // A node that is not a leaf is refused, and nothing changes.
+        const std::size_t held = tree.pointCount();
+        const std::vector<typename Tree<D>::NodeIndex> notLeaves{tree.root(),
+                                                                 static_cast<typename Tree<D>::NodeIndex>(tree.nodeCount())};
+        for (const auto bad : notLeaves)
+        {
+            const std::vector<typename Tree<D>::NodeIndex> one{bad};
+            EXPECT_THROW(tree.removePointsIf(Span<const typename Tree<D>::NodeIndex>(one),
+                                             [](const Vector &, std::size_t) { return true; }),
+                         InvalidArgument);
+        }
+        EXPECT_EQ(tree.pointCount(), held);
         // Everything: the tree is empty, and takes points again.
         const std::size_t before = tree.pointCount();
         EXPECT_EQ(tree.removePointsIf(domain, [](const Vector &, std::size_t) { return true; }), before);

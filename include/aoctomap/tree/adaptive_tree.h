@@ -186,6 +186,9 @@ namespace aoctomap
         /// (nodeCount() tells). The counts and NodeBoundary boxes of the leaves concerned and their
         /// ancestors are recomputed. Returns the number of points removed.
         std::size_t removePointsIf(const Box &box, const std::function<bool(const Vector &, std::size_t)> &remove);
+        /// The same over the given leaves. Throws InvalidArgument (changing nothing) if an index
+        /// is not a leaf.
+        std::size_t removePointsIf(Span<const NodeIndex> leaves, const std::function<bool(const Vector &, std::size_t)> &remove);
         /// Nodes in nodes(): changes when a removal takes nodes away or an insertion adds some.
         std::size_t nodeCount() const { return nodes_.size(); }
 
