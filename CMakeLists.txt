@@ -67,7 +67,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(AOCTOMAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aoctomap)
-install(TARGETS aoctomap_core aoctomap_scenes aoctomap_render aoctomap_cgal aoctomap_planners aoctomap_ompl EXPORT aoctomapTargets
+install(TARGETS aoctomap_core aoctomap_scenes aoctomap_render aoctomap_cgal aoctomap_online aoctomap_planners aoctomap_ompl EXPORT aoctomapTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS aoctomap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -88,6 +88,7 @@ foreach(pc IN ITEMS
     "scenes|aoctomap_scenes|aoctomap-core tbb||the seeded Perlin maps and shapes scenes"
     "render|aoctomap_render|aoctomap-core libpng freetype2||PNG pictures of maps, paths and plots"
     "cgal|aoctomap_cgal|aoctomap-core gmpxx gmp mpfr||convex hulls and hull downsampling"
+    "online|aoctomap_online|aoctomap-core aoctomap-cgal||map updates from scans with free-space clearing"
     "planners|aoctomap_planners|aoctomap-core||JPS, A* and the grid planner"
     "ompl|aoctomap_ompl|aoctomap-planners ompl fcl||the OMPL planner and validity checkers")
   string(REPLACE "|" ";" fields "${pc}")

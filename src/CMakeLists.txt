@@ -56,3 +56,10 @@ target_include_directories(aoctomap_cgal
 target_link_libraries(aoctomap_cgal
   PUBLIC aoctomap_core
   PRIVATE CGAL::CGAL TBB::tbb $<BUILD_INTERFACE:aoctomap_warnings>)
+
+# aoctomap::online: map updates from a moving sensor's scans, free space cleared along the rays;
+# full leaves are compacted by hull downsampling (aoctomap::cgal).
+add_library(aoctomap_online online/ray_index.cpp online/scan_update.cpp)
+add_library(aoctomap::online ALIAS aoctomap_online)
+set_target_properties(aoctomap_online PROPERTIES OUTPUT_NAME aoctomap_online EXPORT_NAME online)
+target_link_libraries(aoctomap_online PUBLIC aoctomap_core PRIVATE aoctomap_cgal $<BUILD_INTERFACE:aoctomap_warnings>)

@@ -44,6 +44,8 @@ add_dependencies(test_cli aoctomap)
 aoctomap_add_test(test_grid grid/test_occupancy_grid.cpp grid/test_grid_mapping.cpp grid/test_adaptive_mapping.cpp)
 aoctomap_add_test(test_tree tree/test_adaptive_tree.cpp tree/test_tree_octomap.cpp)
 target_link_libraries(test_tree PRIVATE aoctomap_octomap)
+aoctomap_add_test(test_online online/test_scan_update.cpp)
+target_link_libraries(test_online PRIVATE aoctomap::online aoctomap::cgal)
 aoctomap_add_test(test_geometry geometry/test_convex_hull.cpp)
 target_link_libraries(test_geometry PRIVATE aoctomap::cgal)
 aoctomap_add_test(test_downsampling downsampling/test_hull_downsampling.cpp downsampling/test_baselines.cpp

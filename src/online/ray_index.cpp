@@ -1,0 +1,240 @@
+#include "ray_index.h"
+
+#include <bit>
+
+namespace aoctomap::online_detail
+{
+    namespace
+    {
+        constexpr double kPi = 3.14159265358979323846;
+
+        int floorToInt(double x, int lo, int hi)
+        {
+            return static_cast<int>(std::clamp(std::floor(x), double(lo), double(hi)));
+        }
+
+        /// a - b wrapped into (-pi, pi].
+        double angleDifference(double a, double b)
+        {
+            double d = std::remainder(a - b, 2 * kPi);
+            return d <= -kPi ? d + 2 * kPi : d;
+        }
+    }  // namespace
+
+    template <int D>
+    RayIndex<D>::RayIndex(const Vector &origin, const std::vector<Vector> &hits)
+      : origin_(origin)
+    {
+        direction_.reserve(hits.size());
+        length_.reserve(hits.size());
+        for (const Vector &h : hits)
+        {
+            const Vector v = h - origin;
+            const double length = v.norm();
+            if (!(length > 0))
+                continue;
+            direction_.push_back(v / length);
+            length_.push_back(length);
+        }
+        const std::size_t n = length_.size();
+        // About one ray per bin where the rays are (a 2D scan), or a few (a 3D sensor covers a
+        // band of elevations only).
+        if constexpr (D == 2)
+            azBins_ = static_cast<int>(std::bit_ceil(std::clamp<std::size_t>(n, 16, 1 << 16)));
+        else
+        {
+            elBins_ = static_cast<int>(std::bit_ceil(
+                std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) / 2))), 8, 512)));
+            azBins_ = 2 * elBins_;
+        }
+        const std::size_t bins = static_cast<std::size_t>(azBins_) * static_cast<std::size_t>(elBins_);
+        std::vector<std::uint32_t> binOfRay(n);
+        binStart_.assign(bins + 1, 0);
+        std::vector<float> longest(bins, 0.0f);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            double azimuth, elevation;
+            angles(direction_[i], azimuth, elevation);
+            const auto bin = static_cast<std::uint32_t>(binOf(azimuth, elevation));
+            binOfRay[i] = bin;
+            ++binStart_[bin + 1];
+            // Rounded up, so that the pyramid never says a ray is shorter than it is.
+            longest[bin] = std::max(longest[bin], std::nextafter(static_cast<float>(length_[i]), 1e30f));
+        }
+        for (std::size_t b = 0; b < bins; ++b)
+            binStart_[b + 1] += binStart_[b];
+        rayOrder_.resize(n);
+        std::vector<std::uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
+        for (std::size_t i = 0; i < n; ++i)
+            rayOrder_[fill[binOfRay[i]]++] = static_cast<std::uint32_t>(i);
+        // The pyramid: each level halves both axes (elevation down to one bin).
+        longest_.push_back(std::move(longest));
+        for (int level = 1; (azBins_ >> (level - 1)) > 1; ++level)
+        {
+            const int az = azBins_ >> level, el = std::max(1, elBins_ >> level);
+            const int belowAz = azBins_ >> (level - 1), belowEl = std::max(1, elBins_ >> (level - 1));
+            const std::vector<float> &below = longest_.back();
+            std::vector<float> next(static_cast<std::size_t>(az) * static_cast<std::size_t>(el), 0.0f);
+            for (int e = 0; e < belowEl; ++e)
+                for (int a = 0; a < belowAz; ++a)
+                {
+                    float &cell = next[static_cast<std::size_t>(std::min(e >> 1, el - 1)) * az + (a >> 1)];
+                    cell = std::max(cell, below[static_cast<std::size_t>(e) * belowAz + a]);
+                }
+            longest_.push_back(std::move(next));
+        }
+    }
+
+    template <int D>
+    void RayIndex<D>::angles(const Vector &v, double &azimuth, double &elevation)
+    {
+        azimuth = std::atan2(v[1], v[0]);
+        if constexpr (D == 3)
+            elevation = std::atan2(v[2], std::hypot(v[0], v[1]));
+        else
+            elevation = 0;
+    }
+
+    template <int D>
+    std::size_t RayIndex<D>::binOf(double azimuth, double elevation) const
+    {
+        const int a = floorToInt((azimuth + kPi) / (2 * kPi) * azBins_, 0, azBins_ - 1);
+        const int e = D == 3 ? floorToInt((elevation + kPi / 2) / kPi * elBins_, 0, elBins_ - 1) : 0;
+        return static_cast<std::size_t>(e) * static_cast<std::size_t>(azBins_) + static_cast<std::size_t>(a);
+    }
+
+    template <int D>
+    Directions RayIndex<D>::around(double azimuth, double elevation, double alpha) const
+    {
+        Directions d;
+        if (alpha >= kPi)
+        {
+            d.all = true;
+            return d;
+        }
+        d.elLo = elevation - alpha;
+        d.elHi = elevation + alpha;
+        double spread = alpha;
+        if constexpr (D == 3)
+        {
+            // Directions within alpha of one at elevation el differ in azimuth by at most
+            // asin(sin alpha / cos el), while no pole is within reach.
+            const double steepest = std::max(std::abs(d.elLo), std::abs(d.elHi));
+            spread = steepest >= kPi / 2 ? kPi : std::asin(std::min(1.0, std::sin(alpha) / std::cos(steepest)));
+        }
+        d.azLo = azimuth - spread;
+        d.azHi = azimuth + spread;
+        return d;
+    }
+
+    template <int D>
+    Directions RayIndex<D>::around(const Eigen::AlignedBox<double, D> &box, double alpha) const
+    {
+        Directions d;
+        if (alpha >= kPi || box.contains(origin_))
+        {
+            d.all = true;
+            return d;
+        }
+        const Eigen::Vector2d lo = box.min().template head<2>() - origin_.template head<2>();
+        const Eigen::Vector2d hi = box.max().template head<2>() - origin_.template head<2>();
+        const Eigen::Vector2d nearest = Eigen::Vector2d::Zero().cwiseMax(lo).cwiseMin(hi);
+        const double nearXY = nearest.norm();
+        const double farXY = lo.cwiseAbs().cwiseMax(hi.cwiseAbs()).norm();
+        double centreAz = 0, azLo = -kPi, azHi = kPi;
+        if (nearXY > 0)
+        {
+            // The rectangle misses the vertical through the origin: it subtends less than pi,
+            // and its corners span its azimuths.
+            const Eigen::Vector2d centre = (lo + hi) / 2;
+            centreAz = std::atan2(centre[1], centre[0]);
+            double minD = 0, maxD = 0;
+            for (int corner = 0; corner < 4; ++corner)
+            {
+                const double x = corner & 1 ? hi[0] : lo[0], y = corner & 2 ? hi[1] : lo[1];
+                const double diff = angleDifference(std::atan2(y, x), centreAz);
+                minD = std::min(minD, diff);
+                maxD = std::max(maxD, diff);
+            }
+            azLo = centreAz + minD;
+            azHi = centreAz + maxD;
+        }
+        double elLo = 0, elHi = 0;
+        if constexpr (D == 3)
+        {
+            // atan2(z, rho) is least at the lowest z with the nearest rho if z < 0 (else the
+            // farthest), greatest at the highest z with the nearest rho if z > 0.
+            const double zLo = box.min()[2] - origin_[2], zHi = box.max()[2] - origin_[2];
+            elLo = std::atan2(zLo, zLo < 0 ? nearXY : farXY);
+            elHi = std::atan2(zHi, zHi > 0 ? nearXY : farXY);
+        }
+        d.elLo = elLo - alpha;
+        d.elHi = elHi + alpha;
+        if (nearXY == 0)
+        {
+            d.azLo = -kPi;
+            d.azHi = 3 * kPi;  // every azimuth
+            return d;
+        }
+        double spread = alpha;
+        if constexpr (D == 3)
+        {
+            const double steepest = std::max(std::abs(d.elLo), std::abs(d.elHi));
+            spread = steepest >= kPi / 2 ? kPi : std::asin(std::min(1.0, std::sin(alpha) / std::cos(steepest)));
+        }
+        d.azLo = azLo - spread;
+        d.azHi = azHi + spread;
+        return d;
+    }
+
+    template <int D>
+    typename RayIndex<D>::BinRange RayIndex<D>::binsOf(const Directions &d, int level) const
+    {
+        BinRange r;
+        const int az = std::max(1, azBins_ >> level), el = std::max(1, elBins_ >> level);
+        if (d.all || d.azHi - d.azLo >= 2 * kPi)
+        {
+            r.a0 = 0;
+            r.aCount = az;
+        }
+        else
+        {
+            // Unwrapped bin numbers; the caller wraps them (the counts are powers of two).
+            const int a0 = static_cast<int>(std::floor((d.azLo + kPi) / (2 * kPi) * azBins_));
+            const int a1 = static_cast<int>(std::floor((d.azHi + kPi) / (2 * kPi) * azBins_));
+            r.a0 = a0 >> level;
+            r.aCount = std::min(az, (a1 >> level) - r.a0 + 1);
+        }
+        if (d.all || D == 2)
+        {
+            r.e0 = 0;
+            r.e1 = el - 1;
+        }
+        else
+        {
+            r.e0 = floorToInt((d.elLo + kPi / 2) / kPi * elBins_, 0, elBins_ - 1) >> level;
+            r.e1 = std::min(el - 1, floorToInt((d.elHi + kPi / 2) / kPi * elBins_, 0, elBins_ - 1) >> level);
+        }
+        return r;
+    }
+
+    template <int D>
+    double RayIndex<D>::longestIn(const Directions &d) const
+    {
+        // The finest level at which the directions span at most three blocks per axis.
+        int level = 0;
+        BinRange r = binsOf(d, level);
+        while (level + 1 < static_cast<int>(longest_.size()) && (r.aCount > 3 || r.e1 - r.e0 > 2))
+            r = binsOf(d, ++level);
+        const int az = std::max(1, azBins_ >> level);
+        const std::vector<float> &cells = longest_[static_cast<std::size_t>(level)];
+        float best = 0;
+        for (int e = r.e0; e <= r.e1; ++e)
+            for (int k = 0; k < r.aCount; ++k)
+                best = std::max(best, cells[static_cast<std::size_t>(e) * az + static_cast<std::size_t>((r.a0 + k) & (az - 1))]);
+        return best;
+    }
+
+    template class RayIndex<2>;
+    template class RayIndex<3>;
+}  // namespace aoctomap::online_detail

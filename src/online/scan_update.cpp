@@ -1,0 +1,367 @@
+#include "aoctomap/online/scan_update.h"
+
+#include "aoctomap/downsampling/hull_downsampling.h"
+#include "aoctomap/error.h"
+#include "ray_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+namespace aoctomap
+{
+    namespace
+    {
+        using online_detail::Directions;
+        using online_detail::RayIndex;
+        constexpr double kPi = 3.14159265358979323846;
+
+        /// The options with the tree's defaults filled in, after the range checks.
+        struct Settings
+        {
+            double rayRadius, tanAngle, margin, grazing, spacing;  // grazing = 1 / tan(grazingAngle)
+            std::size_t leafBudget;
+        };
+
+        template <int D>
+        Settings settle(const AdaptiveTree<D> &tree, const ScanUpdateOptions &o)
+        {
+            const auto finiteOrDefault = [](double v, const char *name, const char *what) {
+                if (!(v == -1 || (v >= 0 && std::isfinite(v))))
+                    throw InvalidArgument(std::string("scan update: ") + name + " " + std::to_string(v) + " must be " + what);
+            };
+            finiteOrDefault(o.rayRadius, "rayRadius", "-1 (half the leaf size) or finite and >= 0");
+            finiteOrDefault(o.margin, "margin", "-1 (half the leaf size) or finite and >= 0");
+            if (!(o.grazingAngle > 0 && o.grazingAngle <= kPi / 2))
+                throw InvalidArgument("scan update: grazingAngle " + std::to_string(o.grazingAngle) +
+                                      " must be in (0, pi/2] radians");
+            finiteOrDefault(o.minSpacing, "minSpacing", "-1 (a quarter of the leaf size) or finite and >= 0");
+            if (!(o.rayAngle >= 0 && o.rayAngle < kPi / 4))
+                throw InvalidArgument("scan update: rayAngle " + std::to_string(o.rayAngle) + " must be in [0, pi/4) radians");
+            const double leaf = tree.leafSize();
+            return {o.rayRadius < 0 ? leaf / 2 : o.rayRadius,   std::tan(o.rayAngle),
+                    o.margin < 0 ? leaf / 2 : o.margin,         o.grazingAngle >= kPi / 2 ? 0.0 : 1 / std::tan(o.grazingAngle),
+                    o.minSpacing < 0 ? leaf / 4 : o.minSpacing, o.leafBudget};
+        }
+
+        template <int D>
+        Box3 toBox3(const Eigen::AlignedBox<double, D> &box)
+        {
+            Box3 out;
+            if (box.isEmpty())
+                return out;
+            Point3 lo = Point3::Zero(), hi = Point3::Zero();
+            lo.head<D>() = box.min();
+            hi.head<D>() = box.max();
+            out.extend(lo);
+            out.extend(hi);
+            return out;
+        }
+
+        void merge(Box3 &into, const Box3 &box)
+        {
+            if (box.empty())
+                return;
+            into.extend(box.min);
+            into.extend(box.max);
+        }
+
+        /// Where ray i's free part ends (t beyond it never clears), by the header's rule.
+        template <int D>
+        double freeEnd(const RayIndex<D> &rays, const Settings &s, std::uint32_t ray)
+        {
+            const double length = rays.length(ray);
+            return length - s.margin - (s.rayRadius + length * s.tanAngle) * s.grazing;
+        }
+
+        /// Whether the segment o + t u, t in [0, end], meets the box (slab test).
+        template <int D>
+        bool segmentMeetsBox(const Eigen::Matrix<double, D, 1> &o, const Eigen::Matrix<double, D, 1> &u, double end,
+                             const Eigen::AlignedBox<double, D> &box)
+        {
+            double lo = 0, hi = end;
+            for (int a = 0; a < D; ++a)
+            {
+                if (u[a] == 0)
+                {
+                    if (o[a] < box.min()[a] || o[a] > box.max()[a])
+                        return false;
+                    continue;
+                }
+                double t0 = (box.min()[a] - o[a]) / u[a], t1 = (box.max()[a] - o[a]) / u[a];
+                if (t0 > t1)
+                    std::swap(t0, t1);
+                lo = std::max(lo, t0);
+                hi = std::min(hi, t1);
+                if (lo > hi)
+                    return false;
+            }
+            return true;
+        }
+
+        /// The rays that may clear a point of the box: those among the directions around it whose
+        /// free part meets the box grown by the ray's widest radius.
+        template <int D>
+        void raysNearBox(const RayIndex<D> &rays, const Settings &s, const Eigen::AlignedBox<double, D> &box,
+                         const Directions &around, std::vector<std::uint32_t> &candidates)
+        {
+            candidates.clear();
+            rays.anyRayIn(around, [&](std::uint32_t ray) {
+                const double end = freeEnd(rays, s, ray);
+                if (end <= 0)
+                    return false;
+                const double widest = s.rayRadius + end * s.tanAngle;
+                const Eigen::AlignedBox<double, D> grown(Eigen::Matrix<double, D, 1>(box.min().array() - widest),
+                                                         Eigen::Matrix<double, D, 1>(box.max().array() + widest));
+                if (segmentMeetsBox<D>(rays.origin(), rays.direction(ray), end, grown))
+                    candidates.push_back(ray);
+                return false;
+            });
+        }
+
+        /// The free-space rule of the header for one map point against the candidate rays.
+        template <int D>
+        bool shownFree(const RayIndex<D> &rays, const Settings &s, const std::vector<std::uint32_t> &candidates,
+                       const Eigen::Matrix<double, D, 1> &p)
+        {
+            const Eigen::Matrix<double, D, 1> v = p - rays.origin();
+            const double rho2 = v.squaredNorm();
+            for (const std::uint32_t ray : candidates)
+            {
+                const double t = v.dot(rays.direction(ray));
+                if (t < 0 || t > freeEnd(rays, s, ray))
+                    continue;
+                const double w = s.rayRadius + t * s.tanAngle;
+                if (rho2 - t * t <= w * w)
+                    return true;
+            }
+            return false;
+        }
+
+        /// The slots of the map points the rays show to be free, their leaves and the leaves' box. The
+        /// walk skips a node when no ray in the directions of its box reaches it past the margin.
+        template <int D>
+        std::vector<std::size_t> freeSlots(const AdaptiveTree<D> &tree, const RayIndex<D> &rays, const Settings &s,
+                                           std::vector<typename AdaptiveTree<D>::NodeIndex> &leaves,
+                                           Eigen::AlignedBox<double, D> &box)
+        {
+            using Tree = AdaptiveTree<D>;
+            std::vector<std::size_t> slots;
+            leaves.clear();
+            box.setEmpty();
+            if (tree.empty() || rays.rayCount() == 0)
+                return slots;
+            std::vector<typename Tree::NodeIndex> stack{tree.root()};
+            std::vector<std::uint32_t> candidates;
+            while (!stack.empty())
+            {
+                const auto index = stack.back();
+                stack.pop_back();
+                const auto &node = tree.node(index);
+                const auto &bounds = node.nodeBoundary;
+                const typename Tree::Vector o = rays.origin();
+                const double near = bounds.exteriorDistance(o);
+                const double far = (bounds.min() - o).cwiseAbs().cwiseMax((bounds.max() - o).cwiseAbs()).norm();
+                const double widest = s.rayRadius + far * s.tanAngle;
+                const double alpha = near > widest ? std::asin(widest / near) : kPi;
+                // A point of the box on a ray's free part has t >= sqrt(near^2 - widest^2), and
+                // the free part ends at L - margin or before.
+                const Directions around = rays.around(bounds, alpha);
+                const double reach = rays.longestIn(around) - s.margin;
+                if (reach <= 0 || (near > widest && near * near - widest * widest > reach * reach))
+                    continue;
+                if (!node.isLeaf())
+                {
+                    for (const auto child : node.children)
+                        if (child != Tree::kNone)
+                            stack.push_back(child);
+                    continue;
+                }
+                raysNearBox(rays, s, bounds, around, candidates);
+                if (candidates.empty())
+                    continue;
+                bool any = false;
+                for (std::uint32_t slot = node.begin; slot < node.end; ++slot)
+                    if (shownFree(rays, s, candidates, tree.point(slot)))
+                    {
+                        slots.push_back(slot);
+                        any = true;
+                    }
+                if (any)
+                {
+                    leaves.push_back(index);
+                    box.extend(tree.splitBoundary(index));
+                }
+            }
+            std::sort(slots.begin(), slots.end());
+            return slots;
+        }
+
+        /// Hashes the cell of edge 2 spacing at integer coordinates `cell`, for the scan's own
+        /// near-duplicates: the points within `spacing` of a point lie in at most 2^D such cells.
+        template <int D>
+        std::uint64_t hashCell(const Eigen::Matrix<long long, D, 1> &cell)
+        {
+            std::uint64_t h = 0;
+            for (int a = 0; a < D; ++a)
+                h = h * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(cell[a]);
+            return h;
+        }
+
+        /// The hits to insert: inside the domain, and (with a spacing) not within it of a map point
+        /// of their leaf or of a hit kept before them.
+        template <int D>
+        PointCloud hitsToInsert(const AdaptiveTree<D> &tree, const std::vector<Eigen::Matrix<double, D, 1>> &hits, double spacing,
+                                ScanUpdateResult &result)
+        {
+            using Vector = Eigen::Matrix<double, D, 1>;
+            const auto domain = tree.domain();
+            PointCloud batch;
+            batch.points.reserve(hits.size());
+            std::vector<Vector> kept;
+            std::vector<std::uint32_t> next;  // kept hits by cell: a chain from cells' head
+            std::unordered_map<std::uint64_t, std::uint32_t> cells;
+            constexpr std::uint32_t kEnd = ~0u;
+            const double spacing2 = spacing * spacing;
+            for (const Vector &h : hits)
+            {
+                if (!domain.contains(h))
+                {
+                    ++result.outsideDomain;
+                    continue;
+                }
+                if (spacing > 0)
+                {
+                    const auto leaf = tree.leafAt(h);
+                    bool near = false;
+                    if (leaf != AdaptiveTree<D>::kNone)
+                        for (const Vector &q : tree.leafPoints(leaf))
+                            if ((q - h).squaredNorm() <= spacing2)
+                            {
+                                near = true;
+                                break;
+                            }
+                    // Earlier hits in the cells that [h - spacing, h + spacing] meets.
+                    Eigen::Matrix<long long, D, 1> lo, hi, own;
+                    for (int a = 0; a < D; ++a)
+                    {
+                        lo[a] = static_cast<long long>(std::floor((h[a] - spacing) / (2 * spacing)));
+                        hi[a] = static_cast<long long>(std::floor((h[a] + spacing) / (2 * spacing)));
+                        own[a] = static_cast<long long>(std::floor(h[a] / (2 * spacing)));
+                    }
+                    for (int n = 0; !near && n < (1 << D); ++n)
+                    {
+                        Eigen::Matrix<long long, D, 1> cell;
+                        bool repeat = false;
+                        for (int a = 0; a < D; ++a)
+                        {
+                            cell[a] = (n >> a) & 1 ? hi[a] : lo[a];
+                            repeat = repeat || ((n >> a) & 1 && hi[a] == lo[a]);
+                        }
+                        if (repeat)
+                            continue;
+                        const auto found = cells.find(hashCell<D>(cell));
+                        if (found == cells.end())
+                            continue;
+                        for (std::uint32_t k = found->second; !near && k != kEnd; k = next[k])
+                            near = (kept[k] - h).squaredNorm() <= spacing2;
+                    }
+                    if (near)
+                    {
+                        ++result.nearMap;
+                        continue;
+                    }
+                    const auto [head, added] = cells.try_emplace(hashCell<D>(own), kEnd);
+                    next.push_back(head->second);
+                    head->second = static_cast<std::uint32_t>(kept.size());
+                    kept.push_back(h);
+                }
+                Point3 p = Point3::Zero();
+                p.head<D>() = h;
+                batch.points.push_back(p);
+            }
+            return batch;
+        }
+
+        /// Hull downsampling of every leaf holding an inserted point and more than the budget.
+        template <int D>
+        void compactLeaves(AdaptiveTree<D> &tree, const PointCloud &inserted, std::size_t budget, ScanUpdateResult &result)
+        {
+            using Tree = AdaptiveTree<D>;
+            std::vector<typename Tree::NodeIndex> full;
+            for (const Point3 &p : inserted.points)
+            {
+                const auto leaf = tree.leafAt(p.head<D>());
+                if (leaf != Tree::kNone && tree.node(leaf).end - tree.node(leaf).begin > budget)
+                    full.push_back(leaf);
+            }
+            std::sort(full.begin(), full.end());
+            full.erase(std::unique(full.begin(), full.end()), full.end());
+            std::vector<std::size_t> drop;
+            typename Tree::Box box;
+            box.setEmpty();
+            for (const auto leaf : full)
+            {
+                const auto points = tree.leafPoints(leaf);
+                std::vector<bool> keep(points.size(), false);
+                for (const std::size_t k : leafHullPoints<D>(points, tree.splitBoundary(leaf).center()))
+                    keep[k] = true;
+                for (std::size_t k = 0; k < points.size(); ++k)
+                    if (!keep[k])
+                        drop.push_back(tree.node(leaf).begin + k);
+                box.extend(tree.splitBoundary(leaf));
+            }
+            if (drop.empty())
+                return;
+            std::sort(drop.begin(), drop.end());
+            result.compactedLeaves = full.size();
+            result.compactedPoints = tree.removePointsIf(Span<const typename Tree::NodeIndex>(full),
+                                                         [&](const typename Tree::Vector &, std::size_t slot) {
+                                                             return std::binary_search(drop.begin(), drop.end(), slot);
+                                                         });
+            merge(result.changed, toBox3<D>(box));
+        }
+    }  // namespace
+
+    template <int D>
+    ScanUpdateResult updateWithScan(AdaptiveTree<D> &tree, const PointCloud &scan, const Point3 &origin,
+                                    const ScanUpdateOptions &options)
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
+        const Settings settings = settle(tree, options);
+        if (!origin.allFinite())
+            throw InvalidArgument("scan update: the sensor origin is not finite");
+        std::vector<Vector> hits;
+        hits.reserve(scan.size());
+        for (std::size_t i = 0; i < scan.size(); ++i)
+        {
+            if (!scan.points[i].allFinite())
+                throw InvalidArgument("scan update: hit " + std::to_string(i) + " has a non-finite coordinate");
+            hits.push_back(scan.points[i].template head<D>());
+        }
+        ScanUpdateResult result;
+        const RayIndex<D> rays(origin.template head<D>(), hits);
+        std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
+        typename AdaptiveTree<D>::Box cleared;
+        const std::vector<std::size_t> free = freeSlots(tree, rays, settings, leaves, cleared);
+        if (!free.empty())
+        {
+            result.cleared = tree.removePointsIf(
+                Span<const typename AdaptiveTree<D>::NodeIndex>(leaves),
+                [&](const Vector &, std::size_t slot) { return std::binary_search(free.begin(), free.end(), slot); });
+            merge(result.changed, toBox3<D>(cleared));
+        }
+        const PointCloud batch = hitsToInsert(tree, hits, settings.spacing, result);
+        tree.insert(batch);
+        result.inserted = batch.size();
+        for (const Point3 &p : batch.points)
+            result.changed.extend(p);
+        if (settings.leafBudget > 0)
+            compactLeaves(tree, batch, settings.leafBudget, result);
+        return result;
+    }
+
+    template ScanUpdateResult updateWithScan<2>(AdaptiveTree<2> &, const PointCloud &, const Point3 &, const ScanUpdateOptions &);
+    template ScanUpdateResult updateWithScan<3>(AdaptiveTree<3> &, const PointCloud &, const Point3 &, const ScanUpdateOptions &);
+}  // namespace aoctomap

@@ -1,0 +1,302 @@
+// updateWithScan against brute force: the free-space rule over every (map point, ray) pair on
+// random maps and on room_scan1 scanned by a 32-ring sensor, the spacing rule for hits, the hull
+// compaction of full leaves, and bad settings.
+
+#include "aoctomap/online/scan_update.h"
+
+#include "aoctomap/downsampling/hull_downsampling.h"
+#include "aoctomap/error.h"
+#include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/scenes/range_sensor.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+using namespace aoctomap;
+
+namespace
+{
+    struct Rule
+    {
+        double rayRadius, tanAngle, margin, grazingAngle;
+    };
+
+    /// The header's rule for one point and one ray, written out independently: the foot of the
+    /// perpendicular from p on the ray's line, and the distance to it.
+    template <int D>
+    bool clearsBrute(const Eigen::Matrix<double, D, 1> &o, const Eigen::Matrix<double, D, 1> &h,
+                     const Eigen::Matrix<double, D, 1> &p, const Rule &rule)
+    {
+        const Eigen::Matrix<double, D, 1> ray = h - o;
+        const double length = ray.norm();
+        if (length == 0)
+            return false;
+        const Eigen::Matrix<double, D, 1> u = ray / length;
+        const double t = (p - o).dot(u);
+        const double freeEnd = length - rule.margin - (rule.rayRadius + length * rule.tanAngle) / std::tan(rule.grazingAngle);
+        if (t < 0 || t > freeEnd)
+            return false;
+        const double w = rule.rayRadius + t * rule.tanAngle;
+        return (p - (o + t * u)).norm() <= w;
+    }
+
+    /// The map's input indices still held.
+    template <int D>
+    std::set<std::uint32_t> heldInputs(const AdaptiveTree<D> &tree)
+    {
+        std::set<std::uint32_t> held;
+        tree.forEachLeaf([&](auto leaf) {
+            for (const std::uint32_t i : tree.leafInputIndices(leaf))
+                held.insert(i);
+        });
+        return held;
+    }
+
+    /// Random map and scan; hits land beyond random map points (so rays pass through the map),
+    /// short of others, and in empty space. Checks which map points went against brute force.
+    template <int D>
+    void randomScansClearAsTheRuleSays(unsigned seed, double rayAngle)
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0, 10);
+        PointCloud map;
+        for (int i = 0; i < 4000; ++i)
+        {
+            Point3 p(u(rng), u(rng), D == 3 ? u(rng) : 0.0);
+            map.points.push_back(p);
+        }
+        const Eigen::AlignedBox<double, D> domain(Vector::Zero(), Vector::Constant(10));
+        AdaptiveTree<D> tree(map, TreeResolution::depth(D == 2 ? 6 : 4), domain);
+        Point3 origin(u(rng), u(rng), D == 3 ? u(rng) : 0.0);
+        PointCloud scan;
+        for (int i = 0; i < (D == 2 ? 400 : 1500); ++i)
+        {
+            const Point3 &through = map.points[rng() % map.size()];
+            const double stretch = std::uniform_real_distribution<double>(0.3, 1.6)(rng);
+            scan.points.push_back(origin + stretch * (through - origin));
+        }
+        ScanUpdateOptions options;
+        options.rayRadius = 0.08;
+        options.rayAngle = rayAngle;
+        options.margin = 0.2;
+        options.grazingAngle = seed % 2 ? 0.3 : 1.0;
+        options.minSpacing = 0;
+        options.leafBudget = 0;
+        const Rule rule{0.08, std::tan(rayAngle), 0.2, options.grazingAngle};
+        std::set<std::uint32_t> expectedHeld;
+        for (std::uint32_t i = 0; i < map.size(); ++i)
+        {
+            bool cleared = false;
+            for (const Point3 &h : scan.points)
+                cleared = cleared || clearsBrute<D>(origin.head<D>(), h.head<D>(), map.points[i].head<D>(), rule);
+            if (!cleared)
+                expectedHeld.insert(i);
+        }
+        // Hits inside the domain go in, numbered after the map's points in scan order.
+        auto next = static_cast<std::uint32_t>(map.size());
+        for (const Point3 &h : scan.points)
+            if (domain.contains(Vector(h.head<D>())))
+                expectedHeld.insert(next++);
+        ASSERT_GT(map.size() + scan.size() - expectedHeld.size(), 50u) << "the scan must clear something to test";
+        const ScanUpdateResult result = updateWithScan(tree, scan, origin, options);
+        const std::set<std::uint32_t> held = heldInputs(tree);
+        for (const std::uint32_t i : expectedHeld)
+            EXPECT_TRUE(held.count(i)) << "point " << i << " was cleared; the rule keeps it";
+        for (const std::uint32_t i : held)
+            EXPECT_TRUE(expectedHeld.count(i)) << "point " << i << " was kept; the rule clears it";
+        std::size_t clearedExpected = 0;
+        for (std::uint32_t i = 0; i < map.size(); ++i)
+            clearedExpected += expectedHeld.count(i) ? 0 : 1;
+        EXPECT_EQ(result.cleared, clearedExpected);
+        EXPECT_EQ(result.inserted + result.outsideDomain, scan.size());
+        EXPECT_EQ(tree.pointCount(), expectedHeld.size());
+    }
+}  // namespace
+
+TEST(ScanUpdate, RandomScansClearAsTheRuleSays2D)
+{
+    for (unsigned seed = 0; seed < 4; ++seed)
+        randomScansClearAsTheRuleSays<2>(seed, seed % 2 ? 0.01 : 0.0);
+}
+
+TEST(ScanUpdate, RandomScansClearAsTheRuleSays3D)
+{
+    for (unsigned seed = 0; seed < 3; ++seed)
+        randomScansClearAsTheRuleSays<3>(seed, seed % 2 ? 0.01 : 0.0);
+}
+
+TEST(ScanUpdate, TheRealRoomClearsAsTheRuleSays)
+{
+    // room_scan1 as the map; a box of points stands in it where the scan's world has none (an
+    // obstacle that moved away). The scan of the world without it, from a 32-ring sensor, must
+    // clear the ghost points its rays pass and nothing the brute force keeps: checked on every
+    // ghost point and on a seeded sample of 3000 room points.
+    const PointCloud room = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
+    const Box3 bounds = room.bounds();
+    const Point3 centre = (bounds.min + bounds.max) / 2;
+    PointCloud map = room;
+    const std::size_t ghostFirst = map.size();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-0.4, 0.4);
+    const Point3 ghostCentre = centre + Point3(2.0, 0.5, -0.3);
+    for (int i = 0; i < 2000; ++i)
+        map.points.push_back(ghostCentre + Point3(u(rng), u(rng), u(rng)));
+    const AdaptiveTree<3> world(room, TreeResolution::leafSize(0.1));
+    AdaptiveTree<3> tree(map, TreeResolution::leafSize(0.1), world.domain());
+    const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 512), {30, 0.05, 0, 1});
+    const PointCloud scan = sensor.scan(world, centre, Eigen::Quaterniond::Identity());
+    ASSERT_GT(scan.size(), 10000u);
+    ScanUpdateOptions options;
+    options.rayAngle = 0.5 * 1.33 * M_PI / 180;
+    options.minSpacing = 0;
+    options.leafBudget = 0;
+    const Rule rule{tree.leafSize() / 2, std::tan(options.rayAngle), tree.leafSize() / 2, options.grazingAngle};
+    const ScanUpdateResult result = updateWithScan(tree, scan, centre, options);
+    const std::set<std::uint32_t> held = heldInputs(tree);
+    std::vector<std::uint32_t> sample;
+    for (std::uint32_t i = static_cast<std::uint32_t>(ghostFirst); i < map.size(); ++i)
+        sample.push_back(i);
+    for (int k = 0; k < 3000; ++k)
+        sample.push_back(static_cast<std::uint32_t>(rng() % ghostFirst));
+    std::size_t ghostsCleared = 0, roomCleared = 0;
+    for (const std::uint32_t i : sample)
+    {
+        bool cleared = false;
+        for (const Point3 &h : scan.points)
+            if (clearsBrute<3>(centre, h, map.points[i], rule))
+            {
+                cleared = true;
+                break;
+            }
+        ASSERT_EQ(held.count(i) == 0, cleared) << "map point " << i << (i >= ghostFirst ? " (ghost)" : " (room)");
+        (i >= ghostFirst ? ghostsCleared : roomCleared) += cleared ? 1 : 0;
+    }
+    // The rays that passed the ghost's place cleared most of it, and the room keeps its walls.
+    EXPECT_GT(ghostsCleared, 1000u);
+    EXPECT_LT(roomCleared, 300u);
+    EXPECT_GE(result.cleared, ghostsCleared);
+}
+
+TEST(ScanUpdate, HitsKeepTheirSpacing)
+{
+    // Each hit kept lies more than minSpacing from the map points of its leaf and from the hits
+    // kept before it; each one dropped lies within it of one of those.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0, 4);
+    PointCloud map, scan;
+    for (int i = 0; i < 3000; ++i)
+        map.points.emplace_back(u(rng), u(rng), u(rng));
+    for (int i = 0; i < 3000; ++i)
+        scan.points.push_back(i % 2 ? map.points[rng() % map.size()] + Point3::Constant(0.01) : Point3(u(rng), u(rng), u(rng)));
+    const AdaptiveTree<3>::Box domain(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(4));
+    AdaptiveTree<3> tree(map, TreeResolution::depth(4), domain);
+    const AdaptiveTree<3> before = tree;
+    ScanUpdateOptions options;
+    options.minSpacing = 0.06;
+    options.leafBudget = 0;
+    options.margin = 1e9;  // no clearing: only the spacing rule acts
+    const ScanUpdateResult result = updateWithScan(tree, scan, Point3(2, 2, 2), options);
+    EXPECT_EQ(result.cleared, 0u);
+    std::vector<Eigen::Vector3d> kept;
+    std::size_t dropped = 0;
+    for (const Point3 &h : scan.points)
+    {
+        if (!domain.contains(Eigen::Vector3d(h)))
+            continue;
+        bool near = false;
+        const auto leaf = before.leafAt(h);
+        if (leaf != AdaptiveTree<3>::kNone)
+            for (const auto &q : before.leafPoints(leaf))
+                near = near || (q - h).norm() <= 0.06;
+        for (const auto &k : kept)
+            near = near || (k - h).norm() <= 0.06;
+        if (near)
+            ++dropped;
+        else
+            kept.push_back(h);
+    }
+    EXPECT_EQ(result.nearMap, dropped);
+    EXPECT_EQ(result.inserted, kept.size());
+    EXPECT_GT(dropped, 1400u);
+    EXPECT_EQ(tree.pointCount(), map.size() + kept.size());
+}
+
+TEST(ScanUpdate, FullLeavesAreCompactedToTheirHulls)
+{
+    // Dense hits on a wall patch: every leaf over the budget keeps exactly its hull points
+    // (leafHullPoints), and its NodeBoundary.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0, 2);
+    PointCloud scan;
+    for (int i = 0; i < 20000; ++i)
+        scan.points.emplace_back(1.0 + 0.002 * u(rng), u(rng), u(rng));
+    const AdaptiveTree<3>::Box domain(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(2));
+    AdaptiveTree<3> tree(PointCloud{}, TreeResolution::depth(3), domain);
+    AdaptiveTree<3> reference = tree;
+    ScanUpdateOptions options;
+    options.minSpacing = 0;
+    options.leafBudget = 64;
+    const ScanUpdateResult result = updateWithScan(tree, scan, Point3(0.1, 1, 1), options);
+    reference.insert(scan);
+    EXPECT_GT(result.compactedLeaves, 0u);
+    EXPECT_EQ(tree.pointCount() + result.compactedPoints, reference.pointCount());
+    std::size_t checked = 0;
+    reference.forEachLeaf([&](auto leaf) {
+        const auto points = reference.leafPoints(leaf);
+        const auto mine = tree.leafAt(points[0]);
+        ASSERT_NE(mine, AdaptiveTree<3>::kNone);
+        const auto &n = tree.node(mine);
+        ASSERT_TRUE(n.nodeBoundary.min() == reference.node(leaf).nodeBoundary.min() &&
+                    n.nodeBoundary.max() == reference.node(leaf).nodeBoundary.max());
+        if (points.size() <= options.leafBudget)
+            return;
+        const auto hull = leafHullPoints<3>(points, reference.splitBoundary(leaf).center());
+        EXPECT_EQ(tree.leafPoints(mine).size(), hull.size());
+        ++checked;
+    });
+    EXPECT_GT(checked, 0u);
+}
+
+TEST(ScanUpdate, BadSettingsChangeNothing)
+{
+    const PointCloud map = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
+    AdaptiveTree<3> tree(map, TreeResolution::leafSize(0.1));
+    const std::size_t points = tree.pointCount();
+    PointCloud scan;
+    scan.points.push_back(map.points[0]);
+    const Point3 origin = (map.bounds().min + map.bounds().max) / 2;
+    const auto refused = [&](ScanUpdateOptions options, const Point3 &o, const PointCloud &s) {
+        EXPECT_THROW(updateWithScan(tree, s, o, options), InvalidArgument);
+        EXPECT_EQ(tree.pointCount(), points);
+    };
+    ScanUpdateOptions o;
+    o.rayRadius = -0.5;
+    refused(o, origin, scan);
+    o = {};
+    o.rayAngle = 1.0;
+    refused(o, origin, scan);
+    o = {};
+    o.margin = std::nan("");
+    refused(o, origin, scan);
+    o = {};
+    o.grazingAngle = 0;
+    refused(o, origin, scan);
+    o = {};
+    o.minSpacing = INFINITY;
+    refused(o, origin, scan);
+    refused({}, Point3(0, std::nan(""), 0), scan);
+    PointCloud bad = scan;
+    bad.points.emplace_back(0, 0, INFINITY);
+    refused({}, origin, bad);
+    // A hit outside the domain is dropped and counted, not an error.
+    PointCloud far;
+    far.points.emplace_back(1e6, 0, 0);
+    const ScanUpdateResult result = updateWithScan(tree, far, origin);
+    EXPECT_EQ(result.outsideDomain, 1u);
+    EXPECT_EQ(result.inserted, 0u);
+}
