@@ -26,3 +26,7 @@ target_link_libraries(bench_ompl_floor PRIVATE aoctomap_cli aoctomap::scenes aoc
 add_executable(bench_plan_3d bench_plan_3d.cpp)
 target_link_libraries(bench_plan_3d PRIVATE aoctomap_cli aoctomap::scenes aoctomap::render aoctomap::ompl aoctomap::planners aoctomap::core aoctomap_warnings)
 target_compile_definitions(bench_plan_3d PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}")
+
+add_executable(bench_online bench_online.cpp)
+target_link_libraries(bench_online PRIVATE aoctomap_cli aoctomap::online aoctomap::scenes aoctomap::core aoctomap_octomap aoctomap_warnings)
+target_compile_definitions(bench_online PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}")
