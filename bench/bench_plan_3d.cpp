@@ -342,7 +342,7 @@ namespace
             {
                 const int left = margin + panel * (panelW + margin);
                 image.strokeRect(left, top, left + panelW, top + panelH, {80, 80, 80});
-                const double lo = panel == 0 ? -2 : 1.0, hi = panel == 0 ? 4 : 1.6;  // log10 ms; length ratio
+                const double lo = panel == 0 ? -3 : 1.0, hi = panel == 0 ? 4 : 1.6;  // log10 ms (1 us .. 10 s); length ratio
                 const auto y = [&](double v) {
                     return top + panelH - (std::clamp(v, lo, hi) - lo) / (hi - lo) * panelH;
                 };
