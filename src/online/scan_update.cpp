@@ -68,11 +68,22 @@ namespace aoctomap
         }
 
         /// Where ray i's free part ends (t beyond it never clears), by the header's rule.
+        double freeEnd(const Settings &s, double length)
+        {
+            return length - s.margin - (s.rayRadius + length * s.tanAngle) * s.grazing;
+        }
+
         template <int D>
         double freeEnd(const RayIndex<D> &rays, const Settings &s, std::uint32_t ray)
         {
-            const double length = rays.length(ray);
-            return length - s.margin - (s.rayRadius + length * s.tanAngle) * s.grazing;
+            return freeEnd(s, rays.length(ray));
+        }
+
+        /// The farthest free end of the rays no longer than `longest`: the free end grows with
+        /// the length while tan(rayAngle) / tan(grazingAngle) < 1, and is negative otherwise.
+        double farthestFreeEnd(const Settings &s, double longest)
+        {
+            return s.tanAngle * s.grazing < 1 ? freeEnd(s, longest) : -1;
         }
 
         /// Whether the segment o + t u, t in [0, end], meets the box (slab test).
@@ -140,7 +151,7 @@ namespace aoctomap
         }
 
         /// The slots of the map points the rays show to be free, their leaves and the leaves' box. The
-        /// walk skips a node when no ray in the directions of its box reaches it past the margin.
+        /// walk skips a node when no ray in the directions of its box has its free part reach it.
         template <int D>
         std::vector<std::size_t> freeSlots(const AdaptiveTree<D> &tree, const RayIndex<D> &rays, const Settings &s,
                                            std::vector<typename AdaptiveTree<D>::NodeIndex> &leaves,
@@ -165,10 +176,9 @@ namespace aoctomap
                 const double far = (bounds.min() - o).cwiseAbs().cwiseMax((bounds.max() - o).cwiseAbs()).norm();
                 const double widest = s.rayRadius + far * s.tanAngle;
                 const double alpha = near > widest ? std::asin(widest / near) : kPi;
-                // A point of the box on a ray's free part has t >= sqrt(near^2 - widest^2), and
-                // the free part ends at L - margin or before.
+                // A point of the box on a ray's free part has t >= sqrt(near^2 - widest^2).
                 const Directions around = rays.around(bounds, alpha);
-                const double reach = rays.longestIn(around) - s.margin;
+                const double reach = farthestFreeEnd(s, rays.longestIn(around));
                 if (reach <= 0 || (near > widest && near * near - widest * widest > reach * reach))
                     continue;
                 if (!node.isLeaf())
