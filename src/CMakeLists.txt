@@ -34,7 +34,7 @@ target_link_libraries(aoctomap_core
   PRIVATE $<BUILD_INTERFACE:aoctomap_warnings> liblzf::liblzf aoctomap_octomap TBB::tbb)
 
 # aoctomap::scenes: the seeded Perlin maps and 3D shapes scenes, and a simulated range sensor.
-add_library(aoctomap_scenes scenes/perlin_map.cpp scenes/shapes_scene.cpp scenes/range_sensor.cpp)
+add_library(aoctomap_scenes scenes/perlin_map.cpp scenes/shapes_scene.cpp scenes/range_sensor.cpp scenes/moving_obstacles.cpp)
 add_library(aoctomap::scenes ALIAS aoctomap_scenes)
 set_target_properties(aoctomap_scenes PROPERTIES OUTPUT_NAME aoctomap_scenes EXPORT_NAME scenes)
 target_link_libraries(aoctomap_scenes PUBLIC aoctomap_core PRIVATE TBB::tbb $<BUILD_INTERFACE:aoctomap_warnings>)

@@ -35,7 +35,8 @@ aoctomap_add_test(test_io
   io/test_staged_clouds.cpp
 )
 target_link_libraries(test_io PRIVATE aoctomap_octomap)
-aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scene.cpp scenes/test_range_sensor.cpp)
+aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scene.cpp scenes/test_range_sensor.cpp
+  scenes/test_moving_obstacles.cpp)
 target_link_libraries(test_scenes PRIVATE TBB::tbb)
 aoctomap_add_test(test_render render/test_image.cpp)
 target_link_libraries(test_render PRIVATE PNG::PNG)

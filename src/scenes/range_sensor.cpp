@@ -119,6 +119,16 @@ namespace aoctomap
     PointCloud RangeSensor<D>::scan(const AdaptiveTree<D> &world, const Eigen::Vector3d &origin,
                                     const Eigen::Quaterniond &orientation, std::uint64_t frame) const
     {
+        return scan(world, {}, 0, origin, orientation, frame);
+    }
+
+    template <int D>
+    PointCloud RangeSensor<D>::scan(const AdaptiveTree<D> &world, const std::vector<MovingObstacle> &obstacles, double t,
+                                    const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation,
+                                    std::uint64_t frame) const
+    {
+        if (!std::isfinite(t))
+            throw InvalidArgument("range sensor: the time must be finite");
         if (!origin.allFinite() || !orientation.coeffs().allFinite() || !(orientation.norm() > 0))
             throw InvalidArgument("range sensor: the pose must be finite, with a non-zero quaternion");
         Eigen::Matrix3d rotation = orientation.normalized().toRotationMatrix();
@@ -137,6 +147,14 @@ namespace aoctomap
             const Eigen::Vector3d d = rotation * pattern_.directions[beam];
             const Eigen::Matrix<double, D, 1> direction = d.head<D>();
             double range = firstHit(world, from, direction);
+            for (const MovingObstacle &obstacle : obstacles)
+            {
+                Point3 along = Point3::Zero();
+                along.head<D>() = direction;
+                const double hit = obstacle.rayHit(origin, along, t, D);
+                if (hit >= 0 && hit <= options_.maxRange && (range < 0 || hit < range))
+                    range = hit;
+            }
             if (range < 0)
                 continue;
             if (options_.noiseSigma > 0)

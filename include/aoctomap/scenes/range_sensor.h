@@ -15,6 +15,7 @@
 //   scan costs about what the ranges it measures cost, not maxRange for every beam.
 
 #include "aoctomap/point_cloud.h"
+#include "aoctomap/scenes/moving_obstacles.h"
 #include "aoctomap/tree/adaptive_tree.h"
 
 #include <Eigen/Geometry>
@@ -66,6 +67,10 @@ namespace aoctomap
         /// the noise. Throws InvalidArgument for a non-finite pose.
         PointCloud scan(const AdaptiveTree<D> &world, const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation,
                         std::uint64_t frame = 0) const;
+        /// The same among moving obstacles at time t (seconds): a beam returns the nearer of the
+        /// world's hit and the obstacles' surfaces (cast exactly).
+        PointCloud scan(const AdaptiveTree<D> &world, const std::vector<MovingObstacle> &obstacles, double t,
+                        const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation, std::uint64_t frame = 0) const;
 
         /// The range of one beam in world coordinates (direction of unit length), without noise;
         /// negative when nothing lies within maxRange.
