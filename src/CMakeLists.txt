@@ -12,6 +12,7 @@ add_library(aoctomap_core
   io/octomap_bt.cpp
   io/movingai.cpp
   io/mesh_io.cpp
+  io/scan_sequence.cpp
   grid/occupancy_grid.cpp
   grid/grid_mapping.cpp
   grid/adaptive_mapping.cpp

@@ -33,6 +33,7 @@ aoctomap_add_test(test_io
   io/test_movingai.cpp
   io/test_staged_movingai.cpp
   io/test_staged_clouds.cpp
+  io/test_scan_sequence.cpp
 )
 target_link_libraries(test_io PRIVATE aoctomap_octomap)
 aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scene.cpp scenes/test_range_sensor.cpp
