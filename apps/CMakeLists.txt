@@ -12,10 +12,12 @@ add_executable(aoctomap
   aoctomap/command_tree.cpp
   aoctomap/command_movingai.cpp
   aoctomap/command_plan.cpp
+  aoctomap/command_online.cpp
+  aoctomap/online_loop.cpp
   aoctomap/command_experiment.cpp
   aoctomap/command_downsample.cpp
   aoctomap/plan_scene.cpp
   aoctomap/pictures.cpp
 )
 target_link_libraries(aoctomap PRIVATE aoctomap_cli aoctomap::scenes aoctomap::render aoctomap::core aoctomap_warnings)
-target_link_libraries(aoctomap PRIVATE aoctomap::planners aoctomap::cgal)
+target_link_libraries(aoctomap PRIVATE aoctomap::planners aoctomap::cgal aoctomap::online)

@@ -41,7 +41,7 @@ aoctomap_add_test(test_scenes scenes/test_perlin_map.cpp scenes/test_shapes_scen
 target_link_libraries(test_scenes PRIVATE TBB::tbb)
 aoctomap_add_test(test_render render/test_image.cpp)
 target_link_libraries(test_render PRIVATE PNG::PNG)
-aoctomap_add_test(test_cli apps/test_cli.cpp apps/test_determinism.cpp apps/test_statistics.cpp)
+aoctomap_add_test(test_cli apps/test_cli.cpp apps/test_determinism.cpp apps/test_statistics.cpp apps/test_online_cli.cpp)
 add_dependencies(test_cli aoctomap)
 aoctomap_add_test(test_grid grid/test_occupancy_grid.cpp grid/test_grid_mapping.cpp grid/test_adaptive_mapping.cpp)
 aoctomap_add_test(test_tree tree/test_adaptive_tree.cpp tree/test_tree_octomap.cpp)

@@ -19,6 +19,7 @@ namespace
             {"movingai", "run a Moving AI scenario file with JPS or A*", aoctomap::cli::commandMovingAi},
             {"plan", "plan a path: adaptive grid, JPS, dynamic partition, checked", aoctomap::cli::commandPlan},
             {"experiment", "the paper's Perlin planning experiment (table, CSV, plots)", aoctomap::cli::commandExperiment},
+            {"online", "map online from a moving sensor among moving obstacles, and replan", aoctomap::cli::commandOnline},
             {"downsample", "downsample a cloud: local convex hulls per leaf, voxel grid or random",
              aoctomap::cli::commandDownsample},
         };

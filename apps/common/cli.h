@@ -121,6 +121,7 @@ namespace aoctomap::cli
     int commandConvert(const std::vector<std::string> &args);
     int commandPerlin(const std::vector<std::string> &args);
     int commandShapes(const std::vector<std::string> &args);
+    int commandOnline(const std::vector<std::string> &args);
     int commandTree(const std::vector<std::string> &args);
     int commandMovingAi(const std::vector<std::string> &args);
     int commandPlan(const std::vector<std::string> &args);

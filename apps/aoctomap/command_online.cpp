@@ -1,0 +1,174 @@
+// aoctomap online: the closed loop of online_loop.h, with its outputs: a per-frame CSV, the
+// recorded sequence, a strip of frame pictures and an animation, and a JSON summary on stdout.
+
+#include "cli.h"
+#include "online_loop.h"
+
+#include "aoctomap/render/image.h"
+
+#include "aoctomap/detail/statistics.h"
+#include "aoctomap/error.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace aoctomap::cli
+{
+    namespace
+    {
+        /// "perlin:7" or "shapes:3" into the config.
+        void parseScene(const std::string &text, OnlineConfig &config)
+        {
+            const auto colon = text.find(':');
+            const std::string kind = text.substr(0, colon);
+            std::int64_t seed = -1;
+            if (colon != std::string::npos)
+            {
+                try
+                {
+                    std::size_t used = 0;
+                    seed = std::stoll(text.substr(colon + 1), &used);
+                    if (used != text.size() - colon - 1)
+                        seed = -1;
+                }
+                catch (const std::exception &)
+                {
+                    seed = -1;
+                }
+            }
+            if ((kind != "perlin" && kind != "shapes") || seed < 0)
+                throw UsageError("--scene " + text + ": expected perlin:SEED or shapes:SEED (SEED a whole number >= 0)");
+            config.scene = kind;
+            config.seed = static_cast<std::uint64_t>(seed);
+        }
+
+        void writeFramesCsv(const std::string &path, const OnlineRun &run)
+        {
+            std::ofstream csv(path);
+            csv << "frame,t,scan_points,update_ms,replan_ms,status,path_length,clearance,world_clearance,obstacle_clearance,moved,"
+                   "map_points,map_bytes\n";
+            for (const OnlineFrame &f : run.frames)
+            {
+                csv << f.frame << ',' << f.t << ',' << f.scanPoints << ',' << f.updateMs << ',';
+                if (f.replanMs >= 0)
+                    csv << f.replanMs;
+                csv << ',' << f.status << ',' << f.pathLength << ',' << f.clearance << ',' << f.worldClearance << ','
+                    << f.obstacleClearance << ',' << (f.moved ? 1 : 0) << ',' << f.mapPoints << ',' << f.mapBytes << '\n';
+            }
+            if (!csv)
+                throw Error("cannot write " + path);
+        }
+
+        /// Six of the kept panels, evenly over the run, side by side.
+        void writeStrip(const std::string &path, const std::vector<Image> &kept)
+        {
+            if (kept.empty())
+                return;
+            const std::size_t count = std::min<std::size_t>(6, kept.size());
+            const int gap = 6, w = kept[0].width(), h = kept[0].height();
+            Image strip(static_cast<int>(count) * (w + gap) - gap, h, Rgb{200, 200, 200});
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                const Image &panel = kept[count == 1 ? 0 : k * (kept.size() - 1) / (count - 1)];
+                const int left = static_cast<int>(k) * (w + gap);
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x)
+                        strip.set(left + x, y, panel.at(x, y));
+            }
+            strip.writePng(path);
+        }
+
+        void writeAnimation(const std::string &dir)
+        {
+            const std::string command = "ffmpeg -y -loglevel error -framerate 10 -i '" + dir + "/panels/%06d.png' -vf " +
+                                        "'split[a][b];[a]palettegen[p];[b][p]paletteuse' '" + dir + "/animation.gif'";
+            if (std::system(command.c_str()) != 0)
+                std::cerr << "aoctomap online: no animation.gif (ffmpeg is missing or failed); the panels are in " << dir
+                          << "/panels\n";
+        }
+    }  // namespace
+
+    int commandOnline(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("scene", po::value<std::string>()->required(), "perlin:SEED (2D) or shapes:SEED (3D)")(
+            "frames", po::value<int>()->default_value(600),
+            "frames at most (a scan every 0.1 s)")("speed", po::value<double>()->default_value(1.0), "robot speed, m/s")(
+            "obstacles", po::value<int>()->default_value(5),
+            "moving obstacles")("noise", po::value<double>()->default_value(0.01),
+                                "range noise sigma, m")("out", po::value<std::string>(), "write the run into this new folder")(
+            "sequence", po::value<std::string>(), "replay a recorded folder instead of the simulator");
+        po::variables_map values;
+        if (!parseOptions("online",
+                          "--scene perlin:SEED|shapes:SEED [--frames N] [--speed V] [--obstacles K] [--noise SIGMA] "
+                          "[--out DIR] [--sequence DIR]",
+                          args, options, values))
+            return 0;
+        OnlineConfig config;
+        parseScene(values["scene"].as<std::string>(), config);
+        config.frames = atLeast(values, "frames", 1);
+        config.speed = values["speed"].as<double>();
+        if (!(config.speed > 0 && config.speed <= 10))
+            throw UsageError("--speed " + std::to_string(config.speed) + ": expected (0, 10] m/s");
+        config.obstacles = atLeast(values, "obstacles", 0);
+        config.noise = values["noise"].as<double>();
+        if (!(config.noise >= 0 && config.noise <= 1))
+            throw UsageError("--noise " + std::to_string(config.noise) + ": expected [0, 1] m");
+        if (values.count("sequence"))
+            config.sequence = values["sequence"].as<std::string>();
+        std::string dir;
+        if (values.count("out"))
+        {
+            dir = values["out"].as<std::string>();
+            if (std::filesystem::exists(dir) && !std::filesystem::is_empty(dir))
+                throw UsageError("--out " + dir + ": the folder exists and is not empty");
+            std::filesystem::create_directories(dir + "/panels");
+            config.record = dir + "/sequence";
+            config.panelEvery = 1;
+        }
+        std::vector<Image> kept;  // every 10th panel, for the strip
+        const OnlineRun run = runOnline(config, [&](int frame, const Image *panel) {
+            std::cerr << "\ronline: frame " << frame + 1 << "/" << config.frames << std::flush;
+            if (!panel)
+                return;
+            char name[32];
+            std::snprintf(name, sizeof name, "/panels/%06d.png", frame);
+            panel->writePng(dir + name);
+            if (frame % 10 == 0)
+                kept.push_back(*panel);
+        });
+        std::cerr << "\n";
+        std::vector<double> update, replan;
+        for (const OnlineFrame &f : run.frames)
+        {
+            update.push_back(f.updateMs);
+            if (f.replanMs >= 0)
+                replan.push_back(f.replanMs);
+        }
+        if (!dir.empty())
+        {
+            writeFramesCsv(dir + "/frames.csv", run);
+            writeStrip(dir + "/strip.png", kept);
+            writeAnimation(dir);
+        }
+        std::cout << JsonObject()
+                         .add("scene", values["scene"].as<std::string>())
+                         .add("frames", run.frames.size())
+                         .add("static_path", run.staticPath)
+                         .add("reached_goal", run.reachedGoal)
+                         .add("collisions", run.collisions)
+                         .add("obstacle_hits", run.obstacleHits)
+                         .add("update_ms_median", update.empty() ? 0.0 : detail::median(update))
+                         .add("replan_ms_median", replan.empty() ? 0.0 : detail::median(replan))
+                         .add("replans", replan.size())
+                         .add("leaf_size", run.leafSize)
+                         .add("tree_bytes_first", run.frames.front().mapBytes)
+                         .add("tree_bytes_last", run.frames.back().mapBytes)
+                         .str()
+                  << "\n";
+        return 0;
+    }
+}  // namespace aoctomap::cli

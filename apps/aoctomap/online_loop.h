@@ -1,0 +1,78 @@
+#pragma once
+// The closed loop of `aoctomap online`: a robot with a range sensor in a simulated scene among
+// moving obstacles, or a recorded scan sequence, mapping online and replanning.
+//
+// Per frame (every dt seconds): scan (the simulator at time t, or the recorded frame), update the
+// map (updateWithScan: free space cleared, hits added), replan from the robot's position when the
+// robot has no path or its remaining path comes within the planning radius of a map point, then
+// move the robot along its path by speed * dt. The planner is a GridPlanner over the current map
+// with radius r + 0.25 m (an obstacle and the robot close up to 0.25 m per frame), or r + 0.02 m
+// where that finds no path (the robot stands nearer a wall, or a passage is narrower); a path is
+// blocked when it comes within r + 0.02 m of a map point. A frame's clearance is
+// the robot's true distance to the world's points and the obstacles (at the end of the frame)
+// less r; below 0 is a collision, counted apart (obstacleHits) when the robot would have been hit
+// where it stood before the frame's move too: an obstacle drove into it.
+
+#include "aoctomap/io/scan_sequence.h"
+#include "aoctomap/point_cloud.h"
+#include "aoctomap/render/image.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace aoctomap::cli
+{
+    struct OnlineConfig
+    {
+        std::string scene = "perlin";  ///< "perlin" (2D) or "shapes" (3D)
+        std::uint64_t seed = 1;
+        int frames = 600;
+        double speed = 1.0;
+        int obstacles = 5;
+        double noise = 0.01;
+        double radius = 0.2;
+        double dt = 0.1;
+        /// Replay this recorded folder instead of the simulator: in each frame the robot scans
+        /// where the recorded sensor stood, plans from there and moves to where it stands next
+        /// (the scene still gives the world for the clearance, the start and the goal).
+        std::string sequence;
+        /// Record each frame's scan and pose here (empty: no recording).
+        std::string record;
+        /// Draw a top-view panel every this many frames (0: none), handed to the progress callback.
+        int panelEvery = 0;
+    };
+
+    struct OnlineFrame
+    {
+        int frame = 0;
+        double t = 0;
+        std::size_t scanPoints = 0;
+        double updateMs = 0;
+        double replanMs = -1;          ///< -1: no replan this frame
+        std::string status;            ///< the last plan's status, or "none" before the first
+        double pathLength = 0;         ///< of the remaining path
+        double clearance = 0;          ///< min of the two below
+        double worldClearance = 0;     ///< to the static world's points, less r
+        double obstacleClearance = 0;  ///< to the moving obstacles, less r (inf without any)
+        bool moved = false;
+        std::size_t mapPoints = 0, mapBytes = 0;
+    };
+
+    struct OnlineRun
+    {
+        std::vector<OnlineFrame> frames;
+        bool reachedGoal = false;
+        /// Whether the planner finds a path from start to goal on the whole static world (the
+        /// runs without one cannot reach the goal).
+        bool staticPath = false;
+        int collisions = 0, obstacleHits = 0;
+        double leafSize = 0;
+    };
+
+    /// Runs the loop; `progress(frame, panel)` is called after every frame, with the frame's
+    /// top-view panel every panelEvery frames (else null). Throws InvalidArgument for a bad
+    /// configuration and ParseError for a bad sequence.
+    OnlineRun runOnline(const OnlineConfig &config, const std::function<void(int, const Image *)> &progress);
+}  // namespace aoctomap::cli

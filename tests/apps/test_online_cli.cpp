@@ -1,0 +1,131 @@
+// aoctomap online: the loop's outputs and JSON, determinism, replay of its own recording, and bad
+// flags and folders.
+
+#include "cli_runner.h"
+
+#include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/io/scan_sequence.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+using ::testing::HasSubstr;
+using namespace aoctomap;
+
+namespace
+{
+    using test::jsonInteger;
+    using test::lastLine;
+    using test::runTool;
+
+    std::string freshFolder(const std::string &name)
+    {
+        const std::string dir = test::tmpPath(name);
+        std::filesystem::remove_all(dir);
+        return dir;
+    }
+
+    /// The CSV's rows without the time columns (update_ms, replan_ms).
+    std::vector<std::string> rowsWithoutTimes(const std::string &csv)
+    {
+        std::vector<std::string> rows;
+        std::istringstream in(csv);
+        std::string line;
+        while (std::getline(in, line))
+        {
+            std::vector<std::string> fields;
+            std::stringstream s(line);
+            std::string field;
+            while (std::getline(s, field, ','))
+                fields.push_back(field);
+            std::string kept;
+            for (std::size_t k = 0; k < fields.size(); ++k)
+                if (k != 3 && k != 4)
+                    kept += fields[k] + ",";
+            rows.push_back(kept);
+        }
+        return rows;
+    }
+}  // namespace
+
+TEST(OnlineCli, APerlinRunWritesEveryOutputAndIsDeterministic)
+{
+    const std::string a = freshFolder("online_a"), b = freshFolder("online_b");
+    const auto run = runTool("online --scene perlin:2 --frames 60 --out " + a);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::string json = lastLine(run.out);
+    for (const char *key : {"frames", "static_path", "reached_goal", "collisions", "obstacle_hits", "update_ms_median",
+                            "replan_ms_median", "leaf_size", "tree_bytes_first", "tree_bytes_last"})
+        EXPECT_THAT(json, HasSubstr(std::string("\"") + key + "\":")) << json;
+    EXPECT_EQ(jsonInteger(json, "frames"), 60);
+    EXPECT_EQ(jsonInteger(json, "collisions"), 0);
+    EXPECT_THAT(run.err, HasSubstr("frame 60/60"));
+    const std::string csv = test::slurp(a + "/frames.csv");
+    const auto rows = rowsWithoutTimes(csv);
+    ASSERT_EQ(rows.size(), 61u);
+    EXPECT_THAT(csv, HasSubstr("frame,t,scan_points,update_ms,replan_ms,status,path_length,clearance"));
+    EXPECT_TRUE(std::filesystem::exists(a + "/strip.png"));
+    EXPECT_TRUE(std::filesystem::exists(a + "/panels/000059.png"));
+    // The recording is a sequence a reader takes, with the frames' hits.
+    const ScanSequence sequence(a + "/sequence");
+    ASSERT_EQ(sequence.size(), 60u);
+    EXPECT_GT(sequence.hits(10).size(), 100u);
+    // The same seed gives the same run, time columns aside.
+    ASSERT_EQ(runTool("online --scene perlin:2 --frames 60 --out " + b).status, 0);
+    EXPECT_EQ(rowsWithoutTimes(test::slurp(b + "/frames.csv")), rows);
+}
+
+TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
+{
+    const std::string live = freshFolder("online_live"), replay = freshFolder("online_replay");
+    ASSERT_EQ(runTool("online --scene perlin:5 --frames 40 --out " + live).status, 0);
+    const auto run = runTool("online --scene perlin:5 --frames 40 --sequence " + live + "/sequence --out " + replay);
+    ASSERT_EQ(run.status, 0) << run.err;
+    // The robot stands where the recorded sensor stood: the same clearances frame by frame (the
+    // stored hits are float32, so the map's point counts may differ by a point or two). The last
+    // frame differs: the recording does not say where the robot went after it.
+    const auto clearances = [](const std::string &csv) {
+        std::vector<std::string> out;
+        std::istringstream in(csv);
+        std::string line;
+        while (std::getline(in, line))
+        {
+            std::vector<std::string> fields;
+            std::stringstream s(line);
+            std::string field;
+            while (std::getline(s, field, ','))
+                fields.push_back(field);
+            out.push_back(fields.at(8) + "," + fields.at(9));
+        }
+        return out;
+    };
+    auto replayed = clearances(test::slurp(replay + "/frames.csv")), recorded = clearances(test::slurp(live + "/frames.csv"));
+    ASSERT_EQ(replayed.size(), 41u);
+    ASSERT_EQ(recorded.size(), 41u);
+    replayed.pop_back();
+    recorded.pop_back();
+    EXPECT_EQ(replayed, recorded);
+}
+
+TEST(OnlineCli, BadFlagsAndFoldersAreRefused)
+{
+    for (const char *bad :
+         {"--scene perlin", "--scene moon:1", "--scene perlin:-3", "--scene shapes:x", "--scene perlin:1 --frames 0",
+          "--scene perlin:1 --speed 0", "--scene perlin:1 --noise -1", "--scene perlin:1 --obstacles -2"})
+    {
+        const auto run = runTool(std::string("online ") + bad);
+        EXPECT_EQ(run.status, 2) << bad << ": " << run.err;
+    }
+    const std::string full = freshFolder("online_full");
+    std::filesystem::create_directories(full);
+    std::ofstream(full + "/keep.txt") << "x";
+    const auto taken = runTool("online --scene perlin:1 --frames 2 --out " + full);
+    EXPECT_EQ(taken.status, 2);
+    EXPECT_THAT(taken.err, HasSubstr("not empty"));
+    const auto missing = runTool("online --scene perlin:1 --frames 2 --sequence " + test::tmpPath("online_no_such"));
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_THAT(missing.err, HasSubstr("poses.csv"));
+}
