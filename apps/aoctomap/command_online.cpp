@@ -89,6 +89,84 @@ namespace aoctomap::cli
                 std::cerr << "aoctomap online: no animation.gif (ffmpeg is missing or failed); the panels are in " << dir
                           << "/panels\n";
         }
+        /// The JSON summary of one run.
+        JsonObject summary(const OnlineConfig &config, const OnlineRun &run)
+        {
+            std::vector<double> update, replan;
+            for (const OnlineFrame &f : run.frames)
+            {
+                update.push_back(f.updateMs);
+                if (f.replanMs >= 0)
+                    replan.push_back(f.replanMs);
+            }
+            JsonObject json;
+            json.add("scene", config.scene + ":" + std::to_string(config.seed))
+                .add("frames", run.frames.size())
+                .add("static_path", run.staticPath)
+                .add("reached_goal", run.reachedGoal)
+                .add("collisions", run.collisions)
+                .add("obstacle_hits", run.obstacleHits)
+                .add("update_ms_median", update.empty() ? 0.0 : detail::median(update))
+                .add("replan_ms_median", replan.empty() ? 0.0 : detail::median(replan))
+                .add("replans", replan.size())
+                .add("leaf_size", run.leafSize)
+                .add("tree_bytes_first", run.frames.front().mapBytes)
+                .add("tree_bytes_last", run.frames.back().mapBytes);
+            return json;
+        }
+
+        /// --runs N: seeds SEED .. SEED + N - 1, a JSON line each, then the totals.
+        int runBatch(OnlineConfig config, int runs, const std::string &csvPath)
+        {
+            const std::uint64_t first = config.seed;
+            int withPath = 0, reached = 0, collisions = 0, collided = 0, obstacleHits = 0;
+            std::vector<double> update, replan;
+            std::ofstream csv;
+            if (!csvPath.empty())
+            {
+                csv.open(csvPath);
+                csv << "seed,frames,static_path,reached_goal,collisions,obstacle_hits,update_ms_median,replan_ms_median\n";
+            }
+            for (int k = 0; k < runs; ++k)
+            {
+                config.seed = first + static_cast<std::uint64_t>(k);
+                std::cerr << "\ronline: run " << k + 1 << "/" << runs << "   " << std::flush;
+                const OnlineRun run = runOnline(config, [](int, const Image *) {});
+                const JsonObject json = summary(config, run);
+                std::cout << json.str() << "\n";
+                withPath += run.staticPath ? 1 : 0;
+                reached += run.staticPath && run.reachedGoal ? 1 : 0;
+                collisions += run.collisions;
+                collided += run.collisions > 0 ? 1 : 0;
+                obstacleHits += run.obstacleHits;
+                std::vector<double> u, r;
+                for (const OnlineFrame &f : run.frames)
+                {
+                    u.push_back(f.updateMs);
+                    if (f.replanMs >= 0)
+                        r.push_back(f.replanMs);
+                }
+                update.push_back(detail::median(u));
+                replan.push_back(r.empty() ? 0.0 : detail::median(r));
+                if (csv.is_open())
+                    csv << config.seed << ',' << run.frames.size() << ',' << run.staticPath << ',' << run.reachedGoal << ','
+                        << run.collisions << ',' << run.obstacleHits << ',' << update.back() << ',' << replan.back() << '\n';
+            }
+            std::cerr << "\n";
+            std::cout << JsonObject()
+                             .add("scene", config.scene)
+                             .add("runs", runs)
+                             .add("with_static_path", withPath)
+                             .add("reached_goal", reached)
+                             .add("runs_with_collisions", collided)
+                             .add("collisions", collisions)
+                             .add("obstacle_hits", obstacleHits)
+                             .add("update_ms_median", detail::median(update))
+                             .add("replan_ms_median", detail::median(replan))
+                             .str()
+                      << "\n";
+            return 0;
+        }
     }  // namespace
 
     int commandOnline(const std::vector<std::string> &args)
@@ -100,11 +178,13 @@ namespace aoctomap::cli
             "obstacles", po::value<int>()->default_value(5),
             "moving obstacles")("noise", po::value<double>()->default_value(0.01),
                                 "range noise sigma, m")("out", po::value<std::string>(), "write the run into this new folder")(
-            "sequence", po::value<std::string>(), "replay a recorded folder instead of the simulator");
+            "sequence", po::value<std::string>(), "replay a recorded folder instead of the simulator")(
+            "runs", po::value<int>()->default_value(1), "seeds SEED .. SEED + N - 1, a JSON line each and the totals")(
+            "csv", po::value<std::string>(), "with --runs: one row per run");
         po::variables_map values;
         if (!parseOptions("online",
                           "--scene perlin:SEED|shapes:SEED [--frames N] [--speed V] [--obstacles K] [--noise SIGMA] "
-                          "[--out DIR] [--sequence DIR]",
+                          "[--out DIR] [--sequence DIR] [--runs N [--csv FILE]]",
                           args, options, values))
             return 0;
         OnlineConfig config;
@@ -119,6 +199,9 @@ namespace aoctomap::cli
             throw UsageError("--noise " + std::to_string(config.noise) + ": expected [0, 1] m");
         if (values.count("sequence"))
             config.sequence = values["sequence"].as<std::string>();
+        const int runs = atLeast(values, "runs", 1);
+        if (runs > 1 && (values.count("out") || values.count("sequence")))
+            throw UsageError("--runs " + std::to_string(runs) + ": runs many seeds, without --out or --sequence");
         std::string dir;
         if (values.count("out"))
         {
@@ -129,6 +212,8 @@ namespace aoctomap::cli
             config.record = dir + "/sequence";
             config.panelEvery = 1;
         }
+        if (runs > 1)
+            return runBatch(config, runs, values.count("csv") ? values["csv"].as<std::string>() : "");
         std::vector<Image> kept;  // every 10th panel, for the strip
         const OnlineRun run = runOnline(config, [&](int frame, const Image *panel) {
             std::cerr << "\ronline: frame " << frame + 1 << "/" << config.frames << std::flush;
@@ -141,34 +226,13 @@ namespace aoctomap::cli
                 kept.push_back(*panel);
         });
         std::cerr << "\n";
-        std::vector<double> update, replan;
-        for (const OnlineFrame &f : run.frames)
-        {
-            update.push_back(f.updateMs);
-            if (f.replanMs >= 0)
-                replan.push_back(f.replanMs);
-        }
         if (!dir.empty())
         {
             writeFramesCsv(dir + "/frames.csv", run);
             writeStrip(dir + "/strip.png", kept);
             writeAnimation(dir);
         }
-        std::cout << JsonObject()
-                         .add("scene", values["scene"].as<std::string>())
-                         .add("frames", run.frames.size())
-                         .add("static_path", run.staticPath)
-                         .add("reached_goal", run.reachedGoal)
-                         .add("collisions", run.collisions)
-                         .add("obstacle_hits", run.obstacleHits)
-                         .add("update_ms_median", update.empty() ? 0.0 : detail::median(update))
-                         .add("replan_ms_median", replan.empty() ? 0.0 : detail::median(replan))
-                         .add("replans", replan.size())
-                         .add("leaf_size", run.leafSize)
-                         .add("tree_bytes_first", run.frames.front().mapBytes)
-                         .add("tree_bytes_last", run.frames.back().mapBytes)
-                         .str()
-                  << "\n";
+        std::cout << summary(config, run).str() << "\n";
         return 0;
     }
 }  // namespace aoctomap::cli

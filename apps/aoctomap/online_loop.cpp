@@ -9,6 +9,7 @@
 #include "aoctomap/scenes/range_sensor.h"
 #include "aoctomap/scenes/shapes_scene.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -24,6 +25,7 @@ namespace aoctomap::cli
         constexpr double kLeaf = 0.1;             // map leaves: r / 2 for the 0.2 m robot
         constexpr double kPlanningMargin = 0.25;  // on top of r: an obstacle and the robot close up to 0.25 m per frame
         constexpr double kTightMargin = 0.02;     // the fallback's, where the margin finds no path
+        constexpr int kRecentFrames = 5;          // map points this young may be a moving obstacle
 
         struct Scene
         {
@@ -173,8 +175,9 @@ namespace aoctomap::cli
                     recorder_->write(pose, scan);
                 row.scanPoints = scan.size();
                 const auto began = Clock::now();
-                updateWithScan(map_, scan, pose.origin, update_);
+                inserted_ += updateWithScan(map_, scan, pose.origin, update_).inserted;
                 row.updateMs = msSince(began);
+                watermarks_.push_back(inserted_);
                 if (path_.empty() || !checkPath(map_, path_, config_.radius + kTightMargin, region_).valid)
                 {
                     const auto planBegan = Clock::now();
@@ -188,7 +191,7 @@ namespace aoctomap::cli
                     robot_ = *moveTo_;
                     row.moved = robot_ != before;
                 }
-                else
+                else if (!mustWait(f))
                     row.moved = advance(config_.speed * config_.dt);
                 row.pathLength = path_.empty() ? 0 : pathLength(path_);
                 row.worldClearance = world_.nearest(robot_).distance - config_.radius;
@@ -226,6 +229,45 @@ namespace aoctomap::cli
                     result = plan(map_, robot_, config_.radius + kTightMargin);
                 status_ = planStatusName(result.status);
                 path_ = result.found() ? result.path : WorldPath<D>{};
+            }
+
+            /// Whether the robot waits this frame: its next step passes within r + the margin of a
+            /// map point that went in during the last kRecentFrames frames (a moving obstacle,
+            /// most likely: an old wall beside the path does not stop it). It waits kRecentFrames
+            /// frames at most, then moves on.
+            bool mustWait(int f)
+            {
+                if (path_.size() < 2 || waited_ >= kRecentFrames)
+                {
+                    waited_ = 0;
+                    return false;
+                }
+                const std::size_t since = watermarks_[static_cast<std::size_t>(std::max(0, f - kRecentFrames))];
+                const Vector a = robot_, leg = path_[1] - robot_;
+                const Vector b = leg.norm() > config_.speed * config_.dt
+                                     ? Vector(a + leg.normalized() * config_.speed * config_.dt)
+                                     : Vector(path_[1]);
+                const double reach = config_.radius + kPlanningMargin;
+                Box box(a);
+                box.extend(b);
+                box = Box(Vector(box.min().array() - reach), Vector(box.max().array() + reach));
+                bool near = false;
+                for (const auto leaf : map_.leavesInBox(box))
+                {
+                    const auto points = map_.leafPoints(leaf);
+                    const auto inputs = map_.leafInputIndices(leaf);
+                    for (std::size_t k = 0; k < points.size() && !near; ++k)
+                    {
+                        if (inputs[k] < since)
+                            continue;
+                        const Vector ab = b - a;
+                        const double t =
+                            ab.squaredNorm() > 0 ? std::clamp((points[k] - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+                        near = (a + t * ab - points[k]).norm() <= reach;
+                    }
+                }
+                waited_ = near ? waited_ + 1 : 0;
+                return near;
             }
 
             /// Moves the robot `distance` along its path; returns whether it moved.
@@ -269,7 +311,10 @@ namespace aoctomap::cli
             ScanUpdateOptions update_;
             std::optional<ScanSequence> replay_;
             std::optional<ScanSequenceWriter> recorder_;
-            std::optional<Vector> moveTo_;  // replay: the next recorded sensor position
+            std::optional<Vector> moveTo_;         // replay: the next recorded sensor position
+            std::size_t inserted_ = 0;             // map points inserted so far (their input indices)
+            std::vector<std::size_t> watermarks_;  // inserted_ after each frame's update
+            int waited_ = 0;                       // frames waited in a row
             Vector robot_, goal_;
             double z_;
             WorldPath<D> path_;

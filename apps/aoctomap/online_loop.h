@@ -8,7 +8,9 @@
 // move the robot along its path by speed * dt. The planner is a GridPlanner over the current map
 // with radius r + 0.25 m (an obstacle and the robot close up to 0.25 m per frame), or r + 0.02 m
 // where that finds no path (the robot stands nearer a wall, or a passage is narrower); a path is
-// blocked when it comes within r + 0.02 m of a map point. A frame's clearance is
+// blocked when it comes within r + 0.02 m of a map point. The robot waits (up to 5 frames) while
+// its next step passes within r + 0.25 m of a map point inserted in the last 5 frames: most
+// likely a moving obstacle. A frame's clearance is
 // the robot's true distance to the world's points and the obstacles (at the end of the frame)
 // less r; below 0 is a collision, counted apart (obstacleHits) when the robot would have been hit
 // where it stood before the frame's move too: an obstacle drove into it.

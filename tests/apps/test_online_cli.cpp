@@ -110,6 +110,21 @@ TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
     EXPECT_EQ(replayed, recorded);
 }
 
+TEST(OnlineCli, RunsGiveALineEachAndTheTotals)
+{
+    const auto run = runTool("online --scene perlin:2 --frames 20 --runs 2");
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::istringstream lines(run.out);
+    std::vector<std::string> json;
+    for (std::string line; std::getline(lines, line);)
+        json.push_back(line);
+    ASSERT_EQ(json.size(), 3u) << run.out;
+    EXPECT_THAT(json[0], HasSubstr("\"scene\":\"perlin:2\""));
+    EXPECT_THAT(json[1], HasSubstr("\"scene\":\"perlin:3\""));
+    EXPECT_EQ(jsonInteger(json[2], "runs"), 2);
+    EXPECT_THAT(json[2], HasSubstr("\"with_static_path\":"));
+}
+
 TEST(OnlineCli, BadFlagsAndFoldersAreRefused)
 {
     for (const char *bad :
