@@ -91,6 +91,8 @@ namespace aoctomap
             throw InvalidArgument("range sensor: max range " + std::to_string(options.maxRange) + " must be finite and > 0");
         if (!(options.hitRadius > 0) || !std::isfinite(options.hitRadius))
             throw InvalidArgument("range sensor: hit radius " + std::to_string(options.hitRadius) + " must be finite and > 0");
+        if (!(options.minRange >= 0 && options.minRange < options.maxRange))
+            throw InvalidArgument("range sensor: min range " + std::to_string(options.minRange) + " must be in [0, max range)");
         if (!(options.noiseSigma >= 0) || !std::isfinite(options.noiseSigma))
             throw InvalidArgument("range sensor: noise sigma " + std::to_string(options.noiseSigma) + " must be finite and >= 0");
     }
@@ -159,6 +161,8 @@ namespace aoctomap
                 continue;
             if (options_.noiseSigma > 0)
                 range = std::clamp(range + options_.noiseSigma * gaussianAt(noiseKey, beam), 0.0, options_.maxRange);
+            if (range < options_.minRange)
+                continue;
             Point3 hit = origin;
             hit.head<D>() += range * direction;
             hits.points.push_back(hit);

@@ -118,6 +118,8 @@ TEST(MovingObstacles, TheSensorSeesThem)
     // Beams within the box's angle all hit: atan(1 / 5.5) either side of x, one degree apart.
     const int expected = 2 * static_cast<int>(std::floor(std::atan(1.0 / 5.5) * 180 / M_PI)) + 1;
     EXPECT_EQ(static_cast<int>(hits.size()), expected);
+    // From inside the box every beam starts in it: range 0, below the blind zone, no hit at all.
+    EXPECT_TRUE(sensor.scan(world, {box}, 0, Point3(8, 10, 0.5), Eigen::Quaterniond::Identity()).empty());
 }
 
 TEST(MovingObstacles, BadOptionsAreRefused)

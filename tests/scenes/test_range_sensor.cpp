@@ -239,6 +239,12 @@ namespace aoctomap
         RangeSensorOptions noisy;
         noisy.noiseSigma = -0.1;
         EXPECT_THROW(RangeSensor<2>(planarBeams(4, 90), noisy), InvalidArgument);
+        for (const double bad : {-0.1, 30.0, std::nan("")})
+        {
+            RangeSensorOptions blind;
+            blind.minRange = bad;
+            EXPECT_THROW(RangeSensor<2>(planarBeams(4, 90), blind), InvalidArgument) << bad;
+        }
         const AdaptiveTree<2> tree(PointCloud{{Point3(1, 1, 0)}}, TreeResolution::leafSize(1));
         const RangeSensor<2> sensor(planarBeams(4, 90));
         EXPECT_THROW(sensor.scan(tree, Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Quaterniond::Identity()), InvalidArgument);

@@ -53,6 +53,9 @@ namespace aoctomap
         /// Standard deviation of the range noise in metres, >= 0 (0: exact ranges).
         double noiseSigma = 0;
         std::uint64_t seed = 1;
+        /// Ranges below this return nothing (m, in [0, maxRange)): the blind zone of a real
+        /// scanner, and a beam that starts inside an obstacle gives no hit at the sensor itself.
+        double minRange = 0.1;
     };
 
     template <int D>
