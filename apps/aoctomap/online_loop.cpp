@@ -153,8 +153,11 @@ namespace aoctomap::cli
                 pose.t = row.t;
                 pose.origin = lift(robot_);
                 const Vector ahead = path_.size() > 1 ? Vector(path_[1] - robot_) : Vector(goal_ - robot_);
+                // A robot that cannot plan from where it stands turns a quarter per frame: what
+                // blocks it may lie in the sensor's blind sector behind it.
+                spin_ = status_ == "invalid_start" ? spin_ + kPi / 2 : 0.0;
                 pose.orientation =
-                    Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(ahead[1], ahead[0]), Eigen::Vector3d::UnitZ()));
+                    Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(ahead[1], ahead[0]) + spin_, Eigen::Vector3d::UnitZ()));
                 PointCloud scan;
                 if (replay_)
                 {
@@ -315,6 +318,7 @@ namespace aoctomap::cli
             std::size_t inserted_ = 0;             // map points inserted so far (their input indices)
             std::vector<std::size_t> watermarks_;  // inserted_ after each frame's update
             int waited_ = 0;                       // frames waited in a row
+            double spin_ = 0;                      // the turn of a robot that cannot plan
             Vector robot_, goal_;
             double z_;
             WorldPath<D> path_;

@@ -10,7 +10,8 @@
 // where that finds no path (the robot stands nearer a wall, or a passage is narrower); a path is
 // blocked when it comes within r + 0.02 m of a map point. The robot waits (up to 5 frames) while
 // its next step passes within r + 0.25 m of a map point inserted in the last 5 frames: most
-// likely a moving obstacle. A frame's clearance is
+// likely a moving obstacle. A robot that cannot plan from where it stands turns a quarter turn
+// per frame, so its sensor also sees what lies in its blind sector. A frame's clearance is
 // the robot's true distance to the world's points and the obstacles (at the end of the frame)
 // less r; below 0 is a collision, counted apart (obstacleHits) when the robot would have been hit
 // where it stood before the frame's move too: an obstacle drove into it.
