@@ -5,8 +5,10 @@
 // Scenes: room_scan1.pcd (full data set, AOCTOMAP_DATA_DIR) and the shapes scene of seed 1, each
 // scanned by a 32-ring sensor (HDL-32 elevations, 1024 azimuth steps, 30 m, noise 1 cm) moving
 // 0.25 m per frame along x through the middle of the scene; a 720-beam planar sensor (270
-// degrees) on Perlin map 1 in 2D. The map starts as the scene's tree (leaves of 0.1 m; 0.25 m in
-// 2D); OctoMap's starts empty and takes the same frames. Per scene: medians over the frames of
+// degrees) on Perlin map 1 in 2D, at the map's start, turning 0.2 rad per frame (a straight
+// track there would soon run into an obstacle). The 3D map starts as the scene's tree (leaves
+// of 0.1 m), the 2D one empty (0.25 m leaves; the Perlin cloud fills its obstacles, which no
+// sensor sees); OctoMap's starts empty and takes the same frames. Per scene: medians over the frames of
 // the scan's points, the update times and their ratio, and the map's points and bytes at the end.
 //
 // Usage: bench_online [--frames N] [--csv OUT.csv]
@@ -43,10 +45,12 @@ namespace
 
     template <int D>
     std::vector<Frame> runScene(const std::string &name, const PointCloud &cloud, double leaf, const RangeSensor<D> &sensor,
-                                const Point3 &firstOrigin, const Point3 &step, int frames, double rayAngle)
+                                const Point3 &firstOrigin, const Point3 &step, double yawStep, int frames, double rayAngle)
     {
         const AdaptiveTree<D> world(cloud, TreeResolution::leafSize(leaf));
-        AdaptiveTree<D> map(cloud, TreeResolution::leafSize(leaf), world.domain());
+        // A 3D scan is surfaces, so the map can start as the scan's tree; the Perlin cloud fills
+        // its obstacles, which no sensor sees, so a 2D map starts empty, as OctoMap's does.
+        AdaptiveTree<D> map(D == 3 ? cloud : PointCloud{}, TreeResolution::leafSize(leaf), world.domain());
         octomap::OcTree octree(leaf);
         ScanUpdateOptions options;
         options.rayAngle = rayAngle;
@@ -55,7 +59,8 @@ namespace
         {
             std::cerr << "\r" << name << ": frame " << f + 1 << "/" << frames << "   " << std::flush;
             const Point3 origin = firstOrigin + f * step;
-            const PointCloud scan = sensor.scan(world, origin, Eigen::Quaterniond::Identity(), static_cast<std::uint64_t>(f));
+            const Eigen::Quaterniond heading(Eigen::AngleAxisd(f * yawStep, Eigen::Vector3d::UnitZ()));
+            const PointCloud scan = sensor.scan(world, origin, heading, static_cast<std::uint64_t>(f));
             Frame row{name, f, scan.size(), 0, 0, {}, 0, 0};
             row.updateMs = bench::timeMs([&] { row.result = updateWithScan(map, scan, origin, options); });
             octomap::Pointcloud points;
@@ -93,7 +98,7 @@ namespace
             const Box3 b = cloud.bounds();
             const Point3 centre = (b.min + b.max) / 2;
             for (const Frame &f : runScene<3>("room_scan1 (3D)", cloud, 0.1, lidar, centre - Point3(4, 0, 0), Point3(0.25, 0, 0),
-                                              frames, ringSpacing / 2))
+                                              0.0, frames, ringSpacing / 2))
                 rows.push_back(f);
         }
         else
@@ -102,8 +107,8 @@ namespace
             ShapesSceneOptions options;
             options.seed = 1;
             const PointCloud cloud = generateShapesScene(options);
-            for (const Frame &f :
-                 runScene<3>("shapes 1 (3D)", cloud, 0.1, lidar, Point3(5, 20, 1.5), Point3(0.25, 0, 0), frames, ringSpacing / 2))
+            for (const Frame &f : runScene<3>("shapes 1 (3D)", cloud, 0.1, lidar, Point3(5, 20, 1.5), Point3(0.25, 0, 0), 0.0,
+                                              frames, ringSpacing / 2))
                 rows.push_back(f);
         }
         {
@@ -112,7 +117,7 @@ namespace
             const PerlinMap perlin(options);
             const RangeSensor<2> planar(planarBeams(720, 270), {30, 0.1, 0.01, 1});
             const Point3 start = perlin.start();
-            for (const Frame &f : runScene<2>("Perlin 1 (2D)", perlin.samplePoints(), 0.25, planar, start, Point3(0.25, 0.25, 0),
+            for (const Frame &f : runScene<2>("Perlin 1 (2D)", perlin.samplePoints(), 0.25, planar, start, Point3::Zero(), 0.2,
                                               frames, 0.5 * 270.0 / 719 * M_PI / 180))
                 rows.push_back(f);
         }
