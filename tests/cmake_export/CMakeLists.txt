@@ -8,6 +8,6 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 set(AOCTOMAP_WANTED_VERSION 0.1 CACHE STRING "The aoctomap version to ask for")
-find_package(aoctomap ${AOCTOMAP_WANTED_VERSION} REQUIRED COMPONENTS ompl cgal scenes)
+find_package(aoctomap ${AOCTOMAP_WANTED_VERSION} REQUIRED COMPONENTS ompl cgal scenes online)
 add_executable(outside_app outside_app.cpp)
-target_link_libraries(outside_app PRIVATE aoctomap::ompl aoctomap::cgal aoctomap::scenes)
+target_link_libraries(outside_app PRIVATE aoctomap::ompl aoctomap::cgal aoctomap::scenes aoctomap::online)

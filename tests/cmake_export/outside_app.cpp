@@ -1,11 +1,14 @@
 // An app outside the aoctomap tree: JpsPlanner handed to a SimpleSetup as a PlannerAllocator, the
-// tree as validity checker and motion validator, and the hull downsampling of the same map.
-// Exit status 0 when the path is exact and valid.
+// tree as validity checker and motion validator, the hull downsampling of the same map, and an
+// online map update from a simulated scan at the start. Exit status 0 when the path is exact and
+// valid and the other two give points.
 
 #include <aoctomap/downsampling/hull_downsampling.h>
 #include <aoctomap/ompl/jps_planner.h>
 #include <aoctomap/ompl/tree_checkers.h>
+#include <aoctomap/online/scan_update.h>
 #include <aoctomap/scenes/perlin_map.h>
+#include <aoctomap/scenes/range_sensor.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -50,7 +53,12 @@ int main()
     const bool valid = status == ob::PlannerStatus::EXACT_SOLUTION && ss.getSolutionPath().check();
     const aoctomap::AdaptiveTree<2> coarse(map.samplePoints(), aoctomap::TreeResolution::depth(5));
     const std::size_t kept = aoctomap::hullDownsample(coarse).kept.size();
+    aoctomap::AdaptiveTree<2> online(aoctomap::PointCloud{}, aoctomap::TreeResolution::leafSize(0.25), region);
+    const aoctomap::RangeSensor<2> sensor(aoctomap::planarBeams(720, 270));
+    const aoctomap::PointCloud scan = sensor.scan(*tree, map.start(), Eigen::Quaterniond::Identity());
+    const std::size_t inserted = aoctomap::updateWithScan(online, scan, map.start()).inserted;
     std::cout << "outside_app: " << status.asString() << ", " << ss.getSolutionPath().length() << " m, valid " << valid
-              << "; hull downsampling at depth 5 kept " << kept << " of " << coarse.pointCount() << " points\n";
-    return valid && kept > 0 ? 0 : 1;
+              << "; hull downsampling at depth 5 kept " << kept << " of " << coarse.pointCount() << " points; a scan of "
+              << scan.size() << " hits put " << inserted << " points in an online map\n";
+    return valid && kept > 0 && inserted > 0 ? 0 : 1;
 }

@@ -19,15 +19,15 @@ done
 libdir=$(dirname "$(find "$scratch/prefix" -name aoctomap-core.pc)")
 export PKG_CONFIG_PATH="$libdir${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
 # shellcheck disable=SC2046 # pkg-config's output is a list of flags
-g++ $(pkg-config --cflags aoctomap-ompl aoctomap-cgal aoctomap-scenes) -std=c++17 -O2 "$here/outside_app.cpp" \
-  -o "$scratch/outside_app_pkgconfig" $(pkg-config --libs aoctomap-ompl aoctomap-cgal aoctomap-scenes)
+g++ $(pkg-config --cflags aoctomap-ompl aoctomap-cgal aoctomap-scenes aoctomap-online) -std=c++17 -O2 "$here/outside_app.cpp" \
+  -o "$scratch/outside_app_pkgconfig" $(pkg-config --libs aoctomap-ompl aoctomap-cgal aoctomap-scenes aoctomap-online)
 echo "C++17, pkg-config:"
 "$scratch/outside_app_pkgconfig"
 # Every installed header, not just the ones the app includes, compiles as C++17 with no warning.
 include=$(find "$scratch/prefix" -type d -name include | head -1)
 find "$include/aoctomap" -name '*.h' | sort | sed 's|.*/include/\(.*\)|#include <\1>|' >"$scratch/all_headers.cpp"
 # The dependencies' folders as -isystem (their warnings are not ours); ours stays -I.
-system_flags=$(pkg-config --cflags-only-I aoctomap-ompl aoctomap-cgal aoctomap-scenes | tr ' ' '\n' | grep -v "^-I$scratch" |
+system_flags=$(pkg-config --cflags-only-I aoctomap-ompl aoctomap-cgal aoctomap-scenes aoctomap-online | tr ' ' '\n' | grep -v "^-I$scratch" |
   sed 's|^-I|-isystem |' | tr '\n' ' ')
 # shellcheck disable=SC2086 # word splitting wanted
 g++ -I"$include" $system_flags -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only "$scratch/all_headers.cpp"
