@@ -18,14 +18,6 @@ namespace aoctomap::test
         std::string out, err;
     };
 
-    inline std::string slurp(const std::string &path)
-    {
-        std::ifstream in(path);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
-
     /// `aoctomap <arguments>` (shell-quoted by the caller), stdin closed.
     inline ToolRun runTool(const std::string &arguments)
     {

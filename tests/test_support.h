@@ -11,6 +11,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,21 @@ namespace aoctomap::test
     inline std::string tmpPath(const std::string &name)
     {
         return std::string(AOCTOMAP_TEST_TMP) + "/" + name;
+    }
+
+    /// tmpPath(name), with anything an earlier run left there removed.
+    inline std::string freshTmpPath(const std::string &name)
+    {
+        const std::string path = tmpPath(name);
+        std::filesystem::remove_all(path);
+        return path;
+    }
+
+    /// A file's bytes ("" when it cannot be read).
+    inline std::string slurp(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     }
 }  // namespace aoctomap::test
 

@@ -21,39 +21,35 @@ namespace
     using test::lastLine;
     using test::runTool;
 
-    std::string freshFolder(const std::string &name)
-    {
-        const std::string dir = test::tmpPath(name);
-        std::filesystem::remove_all(dir);
-        return dir;
-    }
-
-    /// The CSV's rows without the time columns (update_ms, replan_ms).
-    std::vector<std::string> rowsWithoutTimes(const std::string &csv)
+    /// Each line of a CSV with only the columns `keep` says yes to, joined again by commas.
+    template <typename Keep>
+    std::vector<std::string> csvColumns(const std::string &csv, Keep keep)
     {
         std::vector<std::string> rows;
         std::istringstream in(csv);
-        std::string line;
-        while (std::getline(in, line))
+        for (std::string line; std::getline(in, line);)
         {
-            std::vector<std::string> fields;
-            std::stringstream s(line);
-            std::string field;
-            while (std::getline(s, field, ','))
-                fields.push_back(field);
+            std::stringstream fields(line);
             std::string kept;
-            for (std::size_t k = 0; k < fields.size(); ++k)
-                if (k != 3 && k != 4)
-                    kept += fields[k] + ",";
+            std::size_t k = 0;
+            for (std::string field; std::getline(fields, field, ','); ++k)
+                if (keep(k))
+                    kept += field + ",";
             rows.push_back(kept);
         }
         return rows;
+    }
+
+    /// The rows of frames.csv without its time columns (update_ms, replan_ms).
+    std::vector<std::string> rowsWithoutTimes(const std::string &csv)
+    {
+        return csvColumns(csv, [](std::size_t k) { return k != 3 && k != 4; });
     }
 }  // namespace
 
 TEST(OnlineCli, APerlinRunWritesEveryOutputAndIsDeterministic)
 {
-    const std::string a = freshFolder("online_a"), b = freshFolder("online_b");
+    const std::string a = test::freshTmpPath("online_a"), b = test::freshTmpPath("online_b");
     const auto run = runTool("online --scene perlin:2 --frames 60 --out " + a);
     ASSERT_EQ(run.status, 0) << run.err;
     const std::string json = lastLine(run.out);
@@ -80,7 +76,7 @@ TEST(OnlineCli, APerlinRunWritesEveryOutputAndIsDeterministic)
 
 TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
 {
-    const std::string live = freshFolder("online_live"), replay = freshFolder("online_replay");
+    const std::string live = test::freshTmpPath("online_live"), replay = test::freshTmpPath("online_replay");
     ASSERT_EQ(runTool("online --scene perlin:5 --frames 40 --out " + live).status, 0);
     const auto run = runTool("online --scene perlin:5 --frames 40 --sequence " + live + "/sequence --out " + replay);
     ASSERT_EQ(run.status, 0) << run.err;
@@ -88,19 +84,7 @@ TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
     // stored hits are float32, so the map's point counts may differ by a point or two). The last
     // frame differs: the recording does not say where the robot went after it.
     const auto clearances = [](const std::string &csv) {
-        std::vector<std::string> out;
-        std::istringstream in(csv);
-        std::string line;
-        while (std::getline(in, line))
-        {
-            std::vector<std::string> fields;
-            std::stringstream s(line);
-            std::string field;
-            while (std::getline(s, field, ','))
-                fields.push_back(field);
-            out.push_back(fields.at(8) + "," + fields.at(9));
-        }
-        return out;
+        return csvColumns(csv, [](std::size_t k) { return k == 8 || k == 9; });  // world_clearance, obstacle_clearance
     };
     auto replayed = clearances(test::slurp(replay + "/frames.csv")), recorded = clearances(test::slurp(live + "/frames.csv"));
     ASSERT_EQ(replayed.size(), 41u);
@@ -134,7 +118,7 @@ TEST(OnlineCli, BadFlagsAndFoldersAreRefused)
         const auto run = runTool(std::string("online ") + bad);
         EXPECT_EQ(run.status, 2) << bad << ": " << run.err;
     }
-    const std::string full = freshFolder("online_full");
+    const std::string full = test::freshTmpPath("online_full");
     std::filesystem::create_directories(full);
     std::ofstream(full + "/keep.txt") << "x";
     const auto taken = runTool("online --scene perlin:1 --frames 2 --out " + full);

@@ -62,16 +62,10 @@ namespace aoctomap
         EXPECT_THAT(failure_.what, HasSubstr(phrase));                                                                           \
     } while (0)
 
-        std::string readBytes(const std::string &path)
-        {
-            std::ifstream in(path, std::ios::binary);
-            return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-        }
-
         // The street maps end every line with CRLF and Berlin's last row has no line end at all.
         TEST(MovingAiData, StreetMapsWithCrlf)
         {
-            const std::string boston = readBytes(test::dataPath("movingai2d/street/Boston_0_256.map"));
+            const std::string boston = test::slurp(test::dataPath("movingai2d/street/Boston_0_256.map"));
             ASSERT_THAT(boston, StartsWith("type octile\r\nheight 256\r\n"));
             const GridMap2D map = parseMovingAiMap(boston, "Boston_0_256.map");
             EXPECT_EQ(map.width, 256);
@@ -81,7 +75,7 @@ namespace aoctomap
                 EXPECT_FALSE(map.isBlocked(x, 0)) << x;
             EXPECT_TRUE(map.isBlocked(21, 0));
 
-            const std::string berlin = readBytes(test::dataPath("movingai2d/street/Berlin_0_512.map"));
+            const std::string berlin = test::slurp(test::dataPath("movingai2d/street/Berlin_0_512.map"));
             ASSERT_NE(berlin.find("\r\n"), std::string::npos);
             ASSERT_NE(berlin.back(), '\n');
             EXPECT_EQ(parseMovingAiMap(berlin, "Berlin_0_512.map").passableCount(), 196667u);

@@ -17,23 +17,13 @@
 using namespace aoctomap;
 using ::testing::HasSubstr;
 
-namespace
-{
-    std::string freshFolder(const std::string &name)
-    {
-        const std::string dir = test::tmpPath(name);
-        std::filesystem::remove_all(dir);
-        return dir;
-    }
-}  // namespace
-
 TEST(ScanSequence, FramesOfTheRoomRoundTrip)
 {
     const PointCloud room = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
     const AdaptiveTree<3> world(room, TreeResolution::leafSize(0.1));
     const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 256), {30, 0.05, 0.01, 7});
     const Box3 b = room.bounds();
-    const std::string dir = freshFolder("sequence_roundtrip");
+    const std::string dir = test::freshTmpPath("sequence_roundtrip");
     ScanSequenceWriter writer(dir);
     std::vector<PointCloud> written;
     for (std::uint64_t f = 0; f < 4; ++f)
@@ -67,7 +57,7 @@ TEST(ScanSequence, FramesOfTheRoomRoundTrip)
 
 TEST(ScanSequence, TheWriterRefusesBadPosesAndWritesNothing)
 {
-    const std::string dir = freshFolder("sequence_refused");
+    const std::string dir = test::freshTmpPath("sequence_refused");
     ScanSequenceWriter writer(dir);
     PointCloud hits;
     hits.points.emplace_back(1, 2, 3);
@@ -75,8 +65,7 @@ TEST(ScanSequence, TheWriterRefusesBadPosesAndWritesNothing)
     pose.frame = 5;
     pose.t = 1;
     writer.write(pose, hits);
-    std::ifstream in(dir + "/poses.csv");
-    const std::string before((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string before = test::slurp(dir + "/poses.csv");
     ScanPose bad = pose;  // frame not increasing
     EXPECT_THROW(writer.write(bad, hits), InvalidArgument);
     bad = pose;
@@ -89,15 +78,14 @@ TEST(ScanSequence, TheWriterRefusesBadPosesAndWritesNothing)
     bad.orientation = Eigen::Quaterniond::Identity();
     bad.origin = Point3(0, std::nan(""), 0);
     EXPECT_THROW(writer.write(bad, hits), InvalidArgument);
-    std::ifstream again(dir + "/poses.csv");
-    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()), before);
+    EXPECT_EQ(test::slurp(dir + "/poses.csv"), before);
     EXPECT_FALSE(std::filesystem::exists(scanFramePath(dir, 6)));
     EXPECT_EQ(writer.poses().size(), 1u);
 }
 
 TEST(ScanSequence, MalformedTablesNameTheirLine)
 {
-    const std::string dir = freshFolder("sequence_malformed");
+    const std::string dir = test::freshTmpPath("sequence_malformed");
     ScanSequenceWriter writer(dir);
     PointCloud hits;
     hits.points.emplace_back(1, 2, 3);
