@@ -13,6 +13,26 @@ namespace aoctomap::online_detail
             return static_cast<int>(std::clamp(std::floor(x), double(lo), double(hi)));
         }
 
+        /// The directions within alpha of the interval [azLo, azHi] x [elLo, elHi] (elevation 0
+        /// in 2D). In 3D, directions within alpha of one at elevation el differ in azimuth by at
+        /// most asin(sin alpha / cos el), while no pole is within reach.
+        template <int D>
+        Directions padded(double azLo, double azHi, double elLo, double elHi, double alpha)
+        {
+            Directions d;
+            d.elLo = elLo - alpha;
+            d.elHi = elHi + alpha;
+            double spread = alpha;
+            if constexpr (D == 3)
+            {
+                const double steepest = std::max(std::abs(d.elLo), std::abs(d.elHi));
+                spread = steepest >= kPi / 2 ? kPi : std::asin(std::min(1.0, std::sin(alpha) / std::cos(steepest)));
+            }
+            d.azLo = azLo - spread;
+            d.azHi = azHi + spread;
+            return d;
+        }
+
         /// a - b wrapped into (-pi, pi].
         double angleDifference(double a, double b)
         {
@@ -106,48 +126,30 @@ namespace aoctomap::online_detail
     template <int D>
     Directions RayIndex<D>::around(double azimuth, double elevation, double alpha) const
     {
-        Directions d;
         if (alpha >= kPi)
-        {
-            d.all = true;
-            return d;
-        }
-        d.elLo = elevation - alpha;
-        d.elHi = elevation + alpha;
-        double spread = alpha;
-        if constexpr (D == 3)
-        {
-            // Directions within alpha of one at elevation el differ in azimuth by at most
-            // asin(sin alpha / cos el), while no pole is within reach.
-            const double steepest = std::max(std::abs(d.elLo), std::abs(d.elHi));
-            spread = steepest >= kPi / 2 ? kPi : std::asin(std::min(1.0, std::sin(alpha) / std::cos(steepest)));
-        }
-        d.azLo = azimuth - spread;
-        d.azHi = azimuth + spread;
-        return d;
+            return Directions{0, 0, 0, 0, true};
+        return padded<D>(azimuth, azimuth, elevation, elevation, alpha);
     }
 
     template <int D>
     Directions RayIndex<D>::around(const Eigen::AlignedBox<double, D> &box, double alpha) const
     {
-        Directions d;
         if (alpha >= kPi || box.contains(origin_))
-        {
-            d.all = true;
-            return d;
-        }
+            return Directions{0, 0, 0, 0, true};
         const Eigen::Vector2d lo = box.min().template head<2>() - origin_.template head<2>();
         const Eigen::Vector2d hi = box.max().template head<2>() - origin_.template head<2>();
         const Eigen::Vector2d nearest = Eigen::Vector2d::Zero().cwiseMax(lo).cwiseMin(hi);
         const double nearXY = nearest.norm();
         const double farXY = lo.cwiseAbs().cwiseMax(hi.cwiseAbs()).norm();
-        double centreAz = 0, azLo = -kPi, azHi = kPi;
+        // Every azimuth when the rectangle holds the vertical through the origin (a width of
+        // 4 pi stays over 2 pi once padded).
+        double azLo = -kPi, azHi = 3 * kPi;
         if (nearXY > 0)
         {
             // The rectangle misses the vertical through the origin: it subtends less than pi,
             // and its corners span its azimuths.
             const Eigen::Vector2d centre = (lo + hi) / 2;
-            centreAz = std::atan2(centre[1], centre[0]);
+            const double centreAz = std::atan2(centre[1], centre[0]);
             double minD = 0, maxD = 0;
             for (int corner = 0; corner < 4; ++corner)
             {
@@ -168,23 +170,7 @@ namespace aoctomap::online_detail
             elLo = std::atan2(zLo, zLo < 0 ? nearXY : farXY);
             elHi = std::atan2(zHi, zHi > 0 ? nearXY : farXY);
         }
-        d.elLo = elLo - alpha;
-        d.elHi = elHi + alpha;
-        if (nearXY == 0)
-        {
-            d.azLo = -kPi;
-            d.azHi = 3 * kPi;  // every azimuth
-            return d;
-        }
-        double spread = alpha;
-        if constexpr (D == 3)
-        {
-            const double steepest = std::max(std::abs(d.elLo), std::abs(d.elHi));
-            spread = steepest >= kPi / 2 ? kPi : std::asin(std::min(1.0, std::sin(alpha) / std::cos(steepest)));
-        }
-        d.azLo = azLo - spread;
-        d.azHi = azHi + spread;
-        return d;
+        return padded<D>(azLo, azHi, elLo, elHi, alpha);
     }
 
     template <int D>
