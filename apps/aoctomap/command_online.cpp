@@ -89,8 +89,15 @@ namespace aoctomap::cli
                 std::cerr << "aoctomap online: no animation.gif (ffmpeg is missing or failed); the panels are in " << dir
                           << "/panels\n";
         }
-        /// The JSON summary of one run.
-        JsonObject summary(const OnlineConfig &config, const OnlineRun &run)
+
+        /// A run's median update time, and median time and count of its replans (0 without any).
+        struct FrameTimes
+        {
+            double updateMedian, replanMedian;
+            std::size_t replans;
+        };
+
+        FrameTimes frameTimes(const OnlineRun &run)
         {
             std::vector<double> update, replan;
             for (const OnlineFrame &f : run.frames)
@@ -99,6 +106,13 @@ namespace aoctomap::cli
                 if (f.replanMs >= 0)
                     replan.push_back(f.replanMs);
             }
+            return {detail::median(update), replan.empty() ? 0.0 : detail::median(replan), replan.size()};
+        }
+
+        /// The JSON summary of one run.
+        JsonObject summary(const OnlineConfig &config, const OnlineRun &run)
+        {
+            const FrameTimes times = frameTimes(run);
             JsonObject json;
             json.add("scene", config.scene + ":" + std::to_string(config.seed))
                 .add("frames", run.frames.size())
@@ -106,9 +120,9 @@ namespace aoctomap::cli
                 .add("reached_goal", run.reachedGoal)
                 .add("collisions", run.collisions)
                 .add("obstacle_hits", run.obstacleHits)
-                .add("update_ms_median", update.empty() ? 0.0 : detail::median(update))
-                .add("replan_ms_median", replan.empty() ? 0.0 : detail::median(replan))
-                .add("replans", replan.size())
+                .add("update_ms_median", times.updateMedian)
+                .add("replan_ms_median", times.replanMedian)
+                .add("replans", times.replans)
                 .add("leaf_size", run.leafSize)
                 .add("tree_bytes_first", run.frames.front().mapBytes)
                 .add("tree_bytes_last", run.frames.back().mapBytes);
@@ -132,22 +146,15 @@ namespace aoctomap::cli
                 config.seed = first + static_cast<std::uint64_t>(k);
                 std::cerr << "\ronline: run " << k + 1 << "/" << runs << "   " << std::flush;
                 const OnlineRun run = runOnline(config, [](int, const Image *) {});
-                const JsonObject json = summary(config, run);
-                std::cout << json.str() << "\n";
+                std::cout << summary(config, run).str() << "\n";
                 withPath += run.staticPath ? 1 : 0;
                 reached += run.staticPath && run.reachedGoal ? 1 : 0;
                 collisions += run.collisions;
                 collided += run.collisions > 0 ? 1 : 0;
                 obstacleHits += run.obstacleHits;
-                std::vector<double> u, r;
-                for (const OnlineFrame &f : run.frames)
-                {
-                    u.push_back(f.updateMs);
-                    if (f.replanMs >= 0)
-                        r.push_back(f.replanMs);
-                }
-                update.push_back(detail::median(u));
-                replan.push_back(r.empty() ? 0.0 : detail::median(r));
+                const FrameTimes times = frameTimes(run);
+                update.push_back(times.updateMedian);
+                replan.push_back(times.replanMedian);
                 if (csv.is_open())
                     csv << config.seed << ',' << run.frames.size() << ',' << run.staticPath << ',' << run.reachedGoal << ','
                         << run.collisions << ',' << run.obstacleHits << ',' << update.back() << ',' << replan.back() << '\n';
