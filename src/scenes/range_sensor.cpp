@@ -149,11 +149,10 @@ namespace aoctomap
             const Eigen::Vector3d d = rotation * pattern_.directions[beam];
             const Eigen::Matrix<double, D, 1> direction = d.head<D>();
             double range = firstHit(world, from, direction);
+            // d is the beam in 3D; a planar beam has no z (turned about z only).
             for (const MovingObstacle &obstacle : obstacles)
             {
-                Point3 along = Point3::Zero();
-                along.head<D>() = direction;
-                const double hit = obstacle.rayHit(origin, along, t, D);
+                const double hit = obstacle.rayHit(origin, d, t, D);
                 if (hit >= 0 && hit <= options_.maxRange && (range < 0 || hit < range))
                     range = hit;
             }
