@@ -250,25 +250,9 @@ namespace aoctomap::cli
                 const Vector b = leg.norm() > config_.speed * config_.dt
                                      ? Vector(a + leg.normalized() * config_.speed * config_.dt)
                                      : Vector(path_[1]);
-                const double reach = config_.radius + kPlanningMargin;
-                Box box(a);
-                box.extend(b);
-                box = Box(Vector(box.min().array() - reach), Vector(box.max().array() + reach));
                 bool near = false;
-                for (const auto leaf : map_.leavesInBox(box))
-                {
-                    const auto points = map_.leafPoints(leaf);
-                    const auto inputs = map_.leafInputIndices(leaf);
-                    for (std::size_t k = 0; k < points.size() && !near; ++k)
-                    {
-                        if (inputs[k] < since)
-                            continue;
-                        const Vector ab = b - a;
-                        const double t =
-                            ab.squaredNorm() > 0 ? std::clamp((points[k] - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-                        near = (a + t * ab - points[k]).norm() <= reach;
-                    }
-                }
+                for (const std::size_t slot : map_.pointsNearSegment(a, b, config_.radius + kPlanningMargin))
+                    near = near || map_.inputIndex(slot) >= since;
                 waited_ = near ? waited_ + 1 : 0;
                 return near;
             }

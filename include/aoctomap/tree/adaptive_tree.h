@@ -148,6 +148,8 @@ namespace aoctomap
         Span<const Vector> leafPoints(NodeIndex leaf) const;
         Span<const std::uint32_t> leafInputIndices(NodeIndex leaf) const;
         const Vector &point(std::size_t slot) const { return points_[slot]; }
+        /// The input index (see leafInputIndices) of the point at a slot.
+        std::uint32_t inputIndex(std::size_t slot) const { return inputIndex_[slot]; }
         /// Approximate heap bytes held by the tree.
         std::size_t memoryBytes() const;
 
