@@ -1,5 +1,6 @@
 #include "aoctomap/online/scan_update.h"
 
+#include "../tree/prepared_segment.h"
 #include "aoctomap/downsampling/hull_downsampling.h"
 #include "aoctomap/error.h"
 #include "ray_index.h"
@@ -86,31 +87,6 @@ namespace aoctomap
             return s.tanAngle * s.grazing < 1 ? freeEnd(s, longest) : -1;
         }
 
-        /// Whether the segment o + t u, t in [0, end], meets the box (slab test).
-        template <int D>
-        bool segmentMeetsBox(const Eigen::Matrix<double, D, 1> &o, const Eigen::Matrix<double, D, 1> &u, double end,
-                             const Eigen::AlignedBox<double, D> &box)
-        {
-            double lo = 0, hi = end;
-            for (int a = 0; a < D; ++a)
-            {
-                if (u[a] == 0)
-                {
-                    if (o[a] < box.min()[a] || o[a] > box.max()[a])
-                        return false;
-                    continue;
-                }
-                double t0 = (box.min()[a] - o[a]) / u[a], t1 = (box.max()[a] - o[a]) / u[a];
-                if (t0 > t1)
-                    std::swap(t0, t1);
-                lo = std::max(lo, t0);
-                hi = std::min(hi, t1);
-                if (lo > hi)
-                    return false;
-            }
-            return true;
-        }
-
         /// The rays that may clear a point of the box: those among the directions around it whose
         /// free part meets the box grown by the ray's widest radius.
         template <int D>
@@ -122,10 +98,10 @@ namespace aoctomap
                 const double end = freeEnd(rays, s, ray);
                 if (end <= 0)
                     return false;
-                const double widest = s.rayRadius + end * s.tanAngle;
-                const Eigen::AlignedBox<double, D> grown(Eigen::Matrix<double, D, 1>(box.min().array() - widest),
-                                                         Eigen::Matrix<double, D, 1>(box.max().array() + widest));
-                if (segmentMeetsBox<D>(rays.origin(), rays.direction(ray), end, grown))
+                const tree_detail::PreparedSegment<Eigen::Matrix<double, D, 1>> free(rays.origin(),
+                                                                                     rays.origin() + end * rays.direction(ray));
+                const Eigen::Matrix<double, D, 1> grow = free.growthFor(s.rayRadius + end * s.tanAngle);
+                if (free.meetsBox(box.min() - grow, box.max() + grow))
                     candidates.push_back(ray);
                 return false;
             });

@@ -8,6 +8,7 @@
 #include "aoctomap/error.h"
 
 #include "morton.h"
+#include "prepared_segment.h"
 #include "walk_stack.h"
 
 #include <algorithm>
@@ -19,56 +20,8 @@ namespace aoctomap
 {
     namespace
     {
+        using tree_detail::PreparedSegment;
         using tree_detail::WalkStack;
-
-        /// A segment prepared for many box and point tests: the planners check every path step
-        /// this way, so the divisions of the slab test and of the projection are done once.
-        template <typename Vector>
-        struct PreparedSegment
-        {
-            PreparedSegment(const Vector &from, const Vector &to)
-              : a(from)
-              , d(to - from)
-            {
-                length2 = d.squaredNorm();
-                for (int axis = 0; axis < a.size(); ++axis)
-                    inverse[axis] = d[axis] != 0 ? 1.0 / d[axis] : 0.0;
-            }
-
-            /// Whether the segment meets the closed box [lo, hi] (slab test), with products by the
-            /// inverse direction for the quotients. A slab bound may differ from the quotient in
-            /// its last bit, so callers give boxes a margin (they grow them anyway).
-            bool meetsBox(const Vector &lo, const Vector &hi) const
-            {
-                double t0 = 0, t1 = 1;
-                for (int axis = 0; axis < a.size(); ++axis)
-                {
-                    if (d[axis] == 0)
-                    {
-                        if (a[axis] < lo[axis] || a[axis] > hi[axis])
-                            return false;
-                        continue;
-                    }
-                    const double ta = (lo[axis] - a[axis]) * inverse[axis], tb = (hi[axis] - a[axis]) * inverse[axis];
-                    t0 = std::max(t0, std::min(ta, tb));
-                    t1 = std::min(t1, std::max(ta, tb));
-                    if (t0 > t1)
-                        return false;
-                }
-                return true;
-            }
-
-            /// Squared distance from p to the segment.
-            double distanceSquared(const Vector &p) const
-            {
-                // A quotient, not a product by 1 / |d|^2: a point at distance exactly r must count.
-                const double t = length2 > 0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
-                return (a + t * d - p).squaredNorm();
-            }
-
-            Vector a, d, inverse;
-            double length2;
-        };
     }  // namespace
 
     template <int D>
@@ -206,10 +159,7 @@ namespace aoctomap
                 return false;
             const double r2 = r * r;
             const PreparedSegment<Vector> segment(a, b);
-            // Boxes grow by a hair more than r (relative to the coordinates too), so rounding in
-            // the slab test never prunes a point at distance exactly r.
-            const double scale = std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());
-            const Vector grow = Vector::Constant(r * (1 + 1e-12) + scale * 1e-15 + 1e-300);
+            const Vector grow = segment.growthFor(r);
             WalkStack<NodeIndex, D> stack(0);
             while (!stack.empty())
             {
