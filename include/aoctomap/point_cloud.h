@@ -35,4 +35,26 @@ namespace aoctomap
         bool empty() const { return points.empty(); }
         Box3 bounds() const;
     };
+
+    /// Points stored as rows of numbers somewhere else, read in place (a numpy array, a ROS
+    /// message's buffer): point i's coordinate c is data[i * rowStride + c * columnStride], for the
+    /// first `columns` (2 or 3) coordinates; a missing z reads as 0. Strides are in elements of T
+    /// and may be of any sign. The view owns nothing: the buffer must outlive its use.
+    template <typename T>
+    struct PointRows
+    {
+        const T *data = nullptr;
+        std::size_t count = 0;
+        int columns = 3;
+        std::ptrdiff_t rowStride = 3, columnStride = 1;
+
+        std::size_t size() const { return count; }
+        const T *row(std::size_t i) const { return data + static_cast<std::ptrdiff_t>(i) * rowStride; }
+        Point3 operator[](std::size_t i) const
+        {
+            const T *r = row(i);
+            return {static_cast<double>(r[0]), static_cast<double>(r[columnStride]),
+                    columns > 2 ? static_cast<double>(r[2 * columnStride]) : 0.0};
+        }
+    };
 }  // namespace aoctomap

@@ -53,8 +53,8 @@ namespace aoctomap
 
         /// The cloud's bounds in D dimensions; InvalidArgument naming the first point with a
         /// non-finite coordinate, whatever the thread count.
-        template <int D>
-        Eigen::AlignedBox<double, D> cloudBounds(const PointCloud &cloud, tree_detail::ChunkRunner &runner)
+        template <int D, typename Source>
+        Eigen::AlignedBox<double, D> cloudBounds(const Source &cloud, tree_detail::ChunkRunner &runner)
         {
             using Vector = Eigen::Matrix<double, D, 1>;
             using Box = Eigen::AlignedBox<double, D>;
@@ -71,7 +71,7 @@ namespace aoctomap
                 std::uint64_t nonFinite = 0;
                 for (std::size_t i = begin; i < end; ++i)
                 {
-                    const Vector p = project<D>(cloud.points[i]);
+                    const Vector p = project<D>(cloud[i]);
                     for (int axis = 0; axis < D; ++axis)
                         nonFinite |= (std::bit_cast<std::uint64_t>(p[axis]) & kExponentBits) + kExponentOne;
                     lo = lo.cwiseMin(p);
@@ -80,7 +80,7 @@ namespace aoctomap
                 chunkBounds[chunk] = Box(lo, hi);
                 if (nonFinite >> 63)
                     for (std::size_t i = begin; i < end && firstBad[chunk] == n; ++i)
-                        if (!project<D>(cloud.points[i]).allFinite())
+                        if (!project<D>(cloud[i]).allFinite())
                             firstBad[chunk] = i;
             });
             Box bounds;
@@ -92,6 +92,27 @@ namespace aoctomap
                 bounds.extend(chunkBounds[chunk]);
             }
             return bounds;
+        }
+
+        /// A cloud's points as a source the construction indexes like PointRows.
+        struct CloudPoints
+        {
+            const Point3 *points;
+            std::size_t count;
+            std::size_t size() const { return count; }
+            const Point3 &operator[](std::size_t i) const { return points[i]; }
+            const Point3 *row(std::size_t i) const { return points + i; }
+        };
+
+        template <int D, typename T>
+        void checkRows(const PointRows<T> &rows)
+        {
+            if (rows.columns != 2 && rows.columns != 3)
+                throw InvalidArgument("point rows have " + std::to_string(rows.columns) + " columns; expected 2 or 3");
+            if (D == 3 && rows.columns != 3)
+                throw InvalidArgument("a 3D tree needs 3 columns (x, y, z), got 2");
+            if (rows.count > 0 && rows.data == nullptr)
+                throw InvalidArgument("point rows of " + std::to_string(rows.count) + " points have no data");
         }
 
         void checkResolution(const TreeResolution &resolution)
@@ -118,6 +139,30 @@ namespace aoctomap
     template <int D>
     AdaptiveTree<D>::AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution, const std::optional<Box> &domain,
                                   int threads)
+    {
+        build(CloudPoints{cloud.points.data(), cloud.size()}, resolution, domain, threads);
+    }
+
+    template <int D>
+    AdaptiveTree<D>::AdaptiveTree(const PointRows<double> &rows, const TreeResolution &resolution,
+                                  const std::optional<Box> &domain, int threads)
+    {
+        checkRows<D>(rows);
+        build(rows, resolution, domain, threads);
+    }
+
+    template <int D>
+    AdaptiveTree<D>::AdaptiveTree(const PointRows<float> &rows, const TreeResolution &resolution,
+                                  const std::optional<Box> &domain, int threads)
+    {
+        checkRows<D>(rows);
+        build(rows, resolution, domain, threads);
+    }
+
+    template <int D>
+    template <typename Source>
+    void AdaptiveTree<D>::build(const Source &cloud, const TreeResolution &resolution, const std::optional<Box> &domain,
+                                int threads)
     {
         const std::size_t n = cloud.size();
         if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
@@ -279,19 +324,18 @@ namespace aoctomap
     }
 
     template <int D>
-    template <typename Prefix>
-    void AdaptiveTree<D>::sortIntoLeaves(const PointCloud &cloud, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves)
+    template <typename Prefix, typename Source>
+    void AdaptiveTree<D>::sortIntoLeaves(const Source &in, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves)
     {
         // Only the top D * depth_ bits of a key, its leaf prefix, decide the leaf, so only they are
         // sorted, stably (points keep their input order within a leaf). Every pass over the input
         // runs in chunks (see ChunkRunner); counting per chunk keeps the sort stable.
-        const std::size_t n = cloud.size();
+        const std::size_t n = in.size();
         const std::size_t chunks = runner.chunks();
         const int bits = D * depth_;
         // Locals, not members: the stores into points_ and inputIndex_ could alias the members,
         // which would reload them for every point.
         const tree_detail::CellQuantizer<D, Vector> quantizer(origin_, keyScale_, kMaxDepth, depth_);
-        const Point3 *in = cloud.points.data();
         const auto prefixOf = [&](std::size_t i) {
             return static_cast<Prefix>(quantizer.prefix(Vector(project<D>(in[i]))));
         };
@@ -408,7 +452,7 @@ namespace aoctomap
                     // The reads of the cloud are random here: ask for them a few points ahead.
 #if defined(__GNUC__)
                     if (i + kGatherLookahead < n)
-                        __builtin_prefetch(&in[records[i + kGatherLookahead].index]);
+                        __builtin_prefetch(in.row(records[i + kGatherLookahead].index));
 #endif
                     const Vector p = project<D>(in[records[i].index]);
                     points[i] = p;

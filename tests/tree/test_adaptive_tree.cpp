@@ -611,3 +611,63 @@ TEST(AdaptiveTree, DegenerateCloudsAndExtremeResolutions)
         EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("deeper than the 21 levels"));
     }
 }
+
+TEST(AdaptiveTree, BuildsFromRowsInPlace)
+{
+    // Rows as numpy lays them out: padded rows (4 columns, 3 read), column-major, reversed
+    // (negative stride), float32, and 2 columns for a 2D tree.
+    const PointCloud cloud = randomCloud(5000, 31);
+    const std::size_t n = cloud.size();
+    std::vector<double> padded(4 * n), columnMajor(3 * n), reversed(3 * n);
+    std::vector<float> singles(3 * n);
+    PointCloud rounded;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        for (int c = 0; c < 3; ++c)
+        {
+            const double v = cloud.points[i][c];
+            padded[4 * i + static_cast<std::size_t>(c)] = v;
+            columnMajor[static_cast<std::size_t>(c) * n + i] = v;
+            reversed[3 * (n - 1 - i) + static_cast<std::size_t>(c)] = v;
+            singles[3 * i + static_cast<std::size_t>(c)] = static_cast<float>(v);
+        }
+        rounded.points.emplace_back(static_cast<float>(cloud.points[i].x()), static_cast<float>(cloud.points[i].y()),
+                                    static_cast<float>(cloud.points[i].z()));
+    }
+    const TreeResolution resolution = TreeResolution::leafSize(0.3);
+    const Tree<3> reference(cloud, resolution);
+    expectSameTree(reference, Tree<3>(PointRows<double>{padded.data(), n, 3, 4, 1}, resolution));
+    expectSameTree(reference,
+                   Tree<3>(PointRows<double>{columnMajor.data(), n, 3, 1, static_cast<std::ptrdiff_t>(n)}, resolution));
+    expectSameTree(reference, Tree<3>(PointRows<double>{reversed.data() + 3 * (n - 1), n, 3, -3, 1}, resolution));
+    expectSameTree(Tree<3>(rounded, resolution), Tree<3>(PointRows<float>{singles.data(), n, 3, 3, 1}, resolution));
+    // 2D: two columns, or three with z ignored; every thread count.
+    std::vector<double> xy(2 * n);
+    for (std::size_t i = 0; i < n; ++i)
+        xy[2 * i] = cloud.points[i].x(), xy[2 * i + 1] = cloud.points[i].y();
+    const Tree<2> flat(cloud, resolution);
+    for (int threads : {1, 2, 0})
+    {
+        expectSameTree(flat, Tree<2>(PointRows<double>{xy.data(), n, 2, 2, 1}, resolution, {}, threads));
+        expectSameTree(flat, Tree<2>(PointRows<double>{padded.data(), n, 3, 4, 1}, resolution, {}, threads));
+    }
+}
+
+TEST(AdaptiveTree, BadRowsAreRefused)
+{
+    const std::vector<double> values = {0, 0, 0, 1, 1, 1, std::nan(""), 2, 2};
+    const TreeResolution resolution = TreeResolution::depth(3);
+    EXPECT_THROW(Tree<3>(PointRows<double>{values.data(), 3, 2, 3, 1}, resolution), InvalidArgument);
+    EXPECT_THROW(Tree<3>(PointRows<double>{values.data(), 2, 4, 4, 1}, resolution), InvalidArgument);
+    EXPECT_THROW(Tree<2>(PointRows<double>{nullptr, 3, 2, 2, 1}, resolution), InvalidArgument);
+    try
+    {
+        Tree<3>(PointRows<double>{values.data(), 3, 3, 3, 1}, resolution);
+        FAIL() << "a NaN coordinate was accepted";
+    }
+    catch (const InvalidArgument &e)
+    {
+        EXPECT_THAT(e.what(), testing::HasSubstr("point 2"));
+    }
+    EXPECT_TRUE(Tree<2>(PointRows<double>{nullptr, 0, 2, 2, 1}, resolution).empty());
+}

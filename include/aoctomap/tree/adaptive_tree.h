@@ -120,6 +120,13 @@ namespace aoctomap
         /// many; the tree is the same for any value. InvalidArgument for threads < 0.
         AdaptiveTree(const PointCloud &cloud, const TreeResolution &resolution, const std::optional<Box> &domain = {},
                      int threads = 0);
+        /// The same over points read in place from rows of numbers (no copy of the input: the
+        /// tree keeps only its own reordered points). InvalidArgument, in addition, for columns
+        /// other than 2 or 3, or 2 columns in a 3D tree, or a null buffer with points.
+        AdaptiveTree(const PointRows<double> &rows, const TreeResolution &resolution, const std::optional<Box> &domain = {},
+                     int threads = 0);
+        AdaptiveTree(const PointRows<float> &rows, const TreeResolution &resolution, const std::optional<Box> &domain = {},
+                     int threads = 0);
 
         // --- Shape -----------------------------------------------------------------------------
         const Vector &origin() const { return origin_; }
@@ -214,6 +221,9 @@ namespace aoctomap
         /// The construction's steps after the checks of the cloud: origin_, size_ and the depths
         /// from the resolution and the domain (or the points' bounds); then the nodes from the
         /// sorted leaves, level by level.
+        /// The constructors' body over any indexable source of Point3 (a cloud or rows).
+        template <typename Source>
+        void build(const Source &in, const TreeResolution &resolution, const std::optional<Box> &domain, int threads);
         void chooseRootCell(const TreeResolution &resolution, const std::optional<Box> &domain, const Box &bounds, std::size_t n);
         void buildNodes(LargeArray<LevelNode> leaves);
         Key keyOf(const Vector &p) const;
@@ -221,8 +231,8 @@ namespace aoctomap
         NodeIndex newNode(NodeIndex parent, int depth, Key key);
         /// Fills points_ and inputIndex_ in leaf order and lists the leaves (with their boxes);
         /// Prefix holds D * depth_ bits.
-        template <typename Prefix>
-        void sortIntoLeaves(const PointCloud &cloud, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
+        template <typename Prefix, typename Source>
+        void sortIntoLeaves(const Source &in, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
         void compact();
         /// Drops the nodes marked dead (an empty leaf and its emptied ancestors) and renumbers
         /// the rest in order.
