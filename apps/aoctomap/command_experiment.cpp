@@ -1,10 +1,9 @@
-// aoctomap experiment perlin: the paper's table "JPS feasible solution discovery in 1000 trials".
-// For every map and base cell s: the fixed grid at s, the adaptive mapping at s, adaptive + dynamic
-// partition (3 levels), and the fixed grid at s/2 and s/4; the fixed grid at s/8 decides whether
-// the map counts (docs/design.md section 7), and a fixed 0.25 m grid gives each map's reference length.
-// Every path counted is one the planner checked against the raw points.
+// aoctomap experiment perlin: the paper's table "JPS feasible solution discovery in 1000 trials",
+// over maps run in parallel by runPerlinMap (apps/experiment/perlin_experiment.h, which lists the
+// methods), with its CSV, plot and figure.
 
 #include "cli.h"
+#include "perlin_experiment.h"
 #include "pictures.h"
 #include "plan_scene.h"
 
@@ -23,114 +22,16 @@ namespace aoctomap::cli
 {
     namespace
     {
-        constexpr int kPartitionLevels = 3;
-        constexpr double kReferenceCell = 0.25;
-        constexpr double kPolishCorridor = 2;
-
-        struct Method
-        {
-            const char *name;
-            GridMapping mapping;
-            int finer;            ///< levels below s the grid starts at
-            int refine;           ///< partition levels
-            double corridor = 0;  ///< polish corridor half-width in base cells (0: the paper's method)
-        };
-        // The order of the table's columns; the last is the solvability reference (s/8).
-        const Method kMethods[] = {{"fixed", GridMapping::Fixed, 0, 0},
-                                   {"adaptive", GridMapping::Adaptive, 0, 0},
-                                   {"adaptive+partition", GridMapping::Adaptive, 0, kPartitionLevels},
-                                   {"adaptive+partition+polish", GridMapping::Adaptive, 0, kPartitionLevels, kPolishCorridor},
-                                   {"fixed s/2", GridMapping::Fixed, 1, 0},
-                                   {"fixed s/4", GridMapping::Fixed, 2, 0},
-                                   {"fixed s/8", GridMapping::Fixed, 3, 0}};
-        constexpr std::size_t kMethodCount = std::size(kMethods);
-        constexpr std::size_t kReference = kMethodCount - 1;
-
-        struct Outcome
-        {
-            bool found = false;
-            double length = 0, gridLength = 0, timeMs = 0, gridMs = 0;
-            std::size_t cells = 0, refinements = 0, expanded = 0;
-        };
-
-        struct MapResult
-        {
-            std::uint64_t seed = 0;
-            std::vector<std::array<Outcome, kMethodCount>> byCell;  ///< per base cell
-            Outcome reference;                                      ///< fixed 0.25 m
-        };
-
-        Outcome outcomeOf(const PlanResult<2> &result, double gridMs)
-        {
-            return {result.found(), result.length, result.gridLength,  result.timeMs,
-                    gridMs,         result.cells,  result.refinements, result.expanded};
-        }
-
-        struct Query
-        {
-            Eigen::AlignedBox2d region;
-            Eigen::Vector2d start, goal;
-            double radius;
-        };
-
-        Outcome runMethod(const CellSetup<2> &setup, const Method &method, const Query &query, PlanResult<2> *keep = nullptr)
-        {
-            GridPlannerOptions options;
-            // The paper's mapping (cells from the points alone); paths are checked with the radius.
-            options.radius = query.radius;
-            options.grid.inflation = 0.0;
-            options.grid.mapping = method.mapping;
-            options.grid.depth = setup.baseDepth + method.finer;
-            options.maxRefinements = method.refine;
-            options.corridorCells = method.corridor;
-            GridPlanner<2> planner(setup.tree, query.region, options);
-            PlanResult<2> result = planner.plan(query.start, query.goal);
-            const Outcome outcome = outcomeOf(result, planner.baseGridMs());
-            if (keep)
-                *keep = std::move(result);
-            return outcome;
-        }
-
-        MapResult runMap(std::uint64_t seed, const std::vector<double> &cells, double radius)
-        {
-            PerlinMapOptions options;
-            options.seed = seed;
-            const PerlinMap map(options);
-            const PointCloud cloud = map.samplePoints();
-            const Query query{toBox<2>(map.bounds()), toVector<2>(map.start()), toVector<2>(map.goal()), radius};
-            MapResult result;
-            result.seed = seed;
-            for (const double s : cells)
-            {
-                const CellSetup<2> setup = treeForCell<2>(cloud, map.bounds(), s, kPartitionLevels);
-                auto &row = result.byCell.emplace_back();
-                for (std::size_t m = 0; m < kMethodCount; ++m)
-                    row[m] = runMethod(setup, kMethods[m], query);
-            }
-            const CellSetup<2> fine = treeForCell<2>(cloud, map.bounds(), kReferenceCell, 0);
-            result.reference = runMethod(fine, {"fixed 0.25 m", GridMapping::Fixed, 0, 0}, query);
-            return result;
-        }
+        using namespace experiment;
 
         void writeCsv(const std::string &path, const std::vector<MapResult> &maps, const std::vector<double> &cells)
         {
             std::ofstream out(path);
             if (!out)
                 throw std::runtime_error("cannot write " + path);
-            out << "seed,cell,method,found,length,grid_length,time_ms,grid_ms,cells,refinements,expanded\n";
-            const auto row = [&](std::uint64_t seed, double cell, const char *method, const Outcome &o) {
-                out << seed << "," << shortestNumber(cell) << "," << method << "," << (o.found ? 1 : 0) << ","
-                    << (o.found ? shortestNumber(o.length) : "") << "," << (o.found ? shortestNumber(o.gridLength) : "") << ","
-                    << shortestNumber(o.timeMs) << "," << shortestNumber(o.gridMs) << "," << o.cells << "," << o.refinements
-                    << "," << o.expanded << "\n";
-            };
+            out << kCsvHeader << "\n";
             for (const MapResult &map : maps)
-            {
-                for (std::size_t c = 0; c < cells.size(); ++c)
-                    for (std::size_t m = 0; m < kMethodCount; ++m)
-                        row(map.seed, cells[c], kMethods[m].name, map.byCell[c][m]);
-                row(map.seed, kReferenceCell, "fixed 0.25 m", map.reference);
-            }
+                out << perlinCsvRows(map, cells);
             if (!out.flush())
                 throw std::runtime_error("cannot write " + path);
         }
@@ -157,7 +58,7 @@ namespace aoctomap::cli
             summary.cell = cell;
             std::array<std::vector<double>, kMethodCount> times;
             std::vector<double> gridRatios, ratios, referenceRatios, polishedRatios;
-            constexpr std::size_t partition = 2, polished = 3;
+            constexpr std::size_t partition = kPartition, polished = kPolished;
             for (const MapResult &map : maps)
             {
                 const auto &row = map.byCell[c];
@@ -344,7 +245,7 @@ namespace aoctomap::cli
             {
                 for (std::size_t i; (i = next++) < mapCount;)
                 {
-                    maps[i] = runMap(seed0 + i, cells, radius);
+                    maps[i] = runPerlinMap(seed0 + i, cells, radius);
                     const std::lock_guard lock(progress);
                     std::cerr << "\rmaps " << ++done << "/" << mapCount << std::flush;
                 }
