@@ -88,6 +88,19 @@ if(NOT AOCTOMAP_SANITIZE)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-tmp/cmake_export)
 endif()
 
+# The Python module's suite (pytest), one ctest per file, against the module in <build>/python.
+if(AOCTOMAP_WITH_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/tests/test_*.py)
+  foreach(test_file IN LISTS python_tests)
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME Python.${test_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/python/tests)
+    set_tests_properties(Python.${test_name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AOCTOMAP_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};AOCTOMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
+
 # The long suite: the staged-data checks again on the full data set, and the README's optimality
 # claims on every staged Moving AI map.
 aoctomap_add_test(test_long LABEL long long/test_movingai_long.cpp io/test_staged_movingai.cpp io/test_staged_clouds.cpp)

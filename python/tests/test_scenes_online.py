@@ -1,0 +1,28 @@
+"""The seeded scenes, and the online map update clearing what a ray shows free."""
+
+import numpy as np
+
+import aoctomap
+from conftest import run_cli
+
+
+def test_scenes_are_the_cli_scenes():
+    perlin = aoctomap.PerlinMap(2)
+    points = perlin.sample_points()
+    cli = run_cli("plan", "--scene", "perlin:2", "--cell", 3, "--refine", 0)
+    assert len(points) == cli["points"]
+    np.testing.assert_array_equal(points, aoctomap.PerlinMap(2).sample_points())
+    assert not perlin.is_obstacle(*perlin.start)
+    shapes, (low, high) = aoctomap.shapes_scene(1)
+    assert shapes.shape[1] == 3 and np.all(shapes >= low - 1e-9) and np.all(shapes <= high + 1e-9)
+
+
+def test_a_ray_clears_a_ghost():
+    # A wall at x = 10 seen before; a ghost point at x = 5 on the ray to it is cleared, the wall stays.
+    wall = np.array([[10.0, y, z] for y in np.linspace(-1, 1, 21) for z in np.linspace(-1, 1, 21)])
+    ghost = np.array([[5.0, 0.0, 0.0]])
+    tree = aoctomap.Tree(np.vstack([wall, ghost]), leaf_size=0.25, domain=((-16, -16, -16), (16, 16, 16)))
+    counts = aoctomap.update_with_scan(tree, np.array([[10.0, 0.0, 0.0]]), (0, 0, 0))
+    assert counts["cleared"] == 1
+    assert tree.nearest((5, 0, 0))[1] > 4
+    assert tree.nearest((10, 0, 0))[1] == 0
