@@ -21,7 +21,7 @@ set_target_properties(_aoctomap PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_di
 
 # The Python sources are copied beside the module at build time (a symlinked tree would let an
 # editable checkout and the module disagree after a rebuild of only one of them).
-set(package_files __init__.py __init__.pyi _aoctomap.pyi py.typed)
+set(package_files __init__.py __init__.pyi _aoctomap.pyi sweep.py py.typed)
 set(copied)
 foreach(file IN LISTS package_files)
   add_custom_command(OUTPUT ${package_dir}/${file}

@@ -1,0 +1,130 @@
+"""Experiment sweeps on Dask distributed.
+
+    python3 -m aoctomap.sweep experiment --maps N [--seed0 S] [--cells 2.6,2.8,...] [--radius R]
+        --scheduler ADDRESS|local [--workers W] [--shard K] --csv OUT
+
+Runs the paper's planning experiment (what `aoctomap experiment perlin` runs) as dask.distributed
+tasks: the seeds are cut into shards of K maps, each shard one task (one map after another on one
+thread, aoctomap.experiment_rows), and the rows are merged in seed order into the CSV that
+`aoctomap experiment perlin --csv` writes for the same maps (the same rows, time columns aside).
+`local` starts a LocalCluster of W single-threaded worker processes; an address (tcp://host:8786)
+joins a running scheduler, whose workers must be able to import aoctomap. A task whose worker dies
+is run again on another (the scheduler's allowed-failures, 3 by default); one that raises is retried
+twice. Progress goes to stderr.
+"""
+
+import argparse
+import math
+import sys
+import time
+import uuid
+
+
+def experiment_task(seeds, cells, radius):
+    """The experiment's CSV rows for these seeds, on the worker that runs the task."""
+    import aoctomap
+
+    return aoctomap.experiment_rows(list(seeds), list(cells), radius)
+
+
+def _progress(done, total, started):
+    width = 30
+    filled = int(width * done / total) if total else width
+    elapsed = time.monotonic() - started
+    sys.stderr.write(f"\rmaps {done}/{total} [{'#' * filled}{'.' * (width - filled)}] {elapsed:.1f} s")
+    sys.stderr.flush()
+
+
+def run_experiment(client, seeds, cells, radius, shard, progress=True):
+    """Submits the shards to the client and returns the CSV text (header and rows, seed order)."""
+    from distributed import as_completed
+
+    run = uuid.uuid4().hex[:8]
+    shards = [seeds[i:i + shard] for i in range(0, len(seeds), shard)]
+    futures = [client.submit(experiment_task, chunk, cells, radius, key=f"aoctomap-experiment-{run}-{chunk[0]}",
+                             retries=2, pure=False) for chunk in shards]
+    rows = {}
+    done = 0
+    started = time.monotonic()
+    for future in as_completed(futures):
+        rows[future.key] = future.result()
+        done += len(shards[futures.index(future)])
+        if progress:
+            _progress(done, len(seeds), started)
+    if progress:
+        sys.stderr.write("\n")
+    from aoctomap import EXPERIMENT_CSV_HEADER
+
+    return EXPERIMENT_CSV_HEADER + "\n" + "".join(rows[f.key] for f in futures)
+
+
+def _parse_cells(text):
+    try:
+        cells = [float(item) for item in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--cells expects comma-separated numbers, got '{text}'")
+    if not cells or any(not (c > 0) or not math.isfinite(c) for c in cells):
+        raise argparse.ArgumentTypeError(f"--cells must be positive numbers, got '{text}'")
+    return cells
+
+
+def _positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got '{text}'")
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {value}")
+    return value
+
+
+def _parser():
+    parser = argparse.ArgumentParser(prog="python3 -m aoctomap.sweep", description=__doc__.split("\n\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    experiment = commands.add_parser("experiment", help="the paper's planning experiment on Perlin maps")
+    experiment.add_argument("--maps", type=_positive_int, required=True, help="number of maps")
+    experiment.add_argument("--seed0", type=int, default=0, help="seed of the first map")
+    experiment.add_argument("--cells", type=_parse_cells, default=[2.6, 2.8, 3.0, 3.2, 3.4], help="base cell sizes (m)")
+    experiment.add_argument("--radius", type=float, default=0.2, help="robot radius the paths are checked with (m)")
+    experiment.add_argument("--scheduler", required=True, help="'local', or the address of a running scheduler")
+    experiment.add_argument("--workers", type=_positive_int, default=2, help="worker processes of a local cluster")
+    experiment.add_argument("--shard", type=_positive_int, help="maps per task (default: about 8 tasks per worker)")
+    experiment.add_argument("--csv", required=True, help="where to write the rows")
+    experiment.add_argument("--quiet", action="store_true", help="no progress bar")
+    return parser
+
+
+def main(argv=None):
+    args = _parser().parse_args(argv)
+    if args.seed0 < 0:
+        _parser().error("--seed0 must be >= 0")
+    if not (args.radius >= 0) or not math.isfinite(args.radius):
+        _parser().error("--radius must be finite and >= 0")
+    from distributed import Client, LocalCluster
+
+    cluster = None
+    if args.scheduler == "local":
+        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    else:
+        client = Client(args.scheduler)
+    try:
+        workers = max(1, len(client.scheduler_info()["workers"]))
+        shard = args.shard or max(1, min(25, math.ceil(args.maps / (8 * workers))))
+        seeds = list(range(args.seed0, args.seed0 + args.maps))
+        started = time.monotonic()
+        text = run_experiment(client, seeds, args.cells, args.radius, shard, progress=not args.quiet)
+        seconds = time.monotonic() - started
+        with open(args.csv, "w") as out:
+            out.write(text)
+        print(f'{{"maps": {args.maps}, "workers": {workers}, "shard": {shard}, "seconds": {seconds:.3f}, '
+              f'"maps_per_second": {args.maps / seconds:.3f}, "csv": "{args.csv}"}}')
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
