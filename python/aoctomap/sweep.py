@@ -4,7 +4,8 @@
         --scheduler ADDRESS|local [--workers W] [--shard K] --csv OUT
 
 Runs the paper's planning experiment (what `aoctomap experiment perlin` runs) as dask.distributed
-tasks: the seeds are cut into shards of K maps, each shard one task (one map after another on one
+tasks: the seeds are cut into shards of K maps (by default about 32 per worker: a short tail where one
+worker waits for the other), each shard one task (one map after another on one
 thread, aoctomap.experiment_rows), and the rows are merged in seed order into the CSV that
 `aoctomap experiment perlin --csv` writes for the same maps (the same rows, time columns aside).
 `local` starts a LocalCluster of W single-threaded worker processes; an address (tcp://host:8786)
@@ -20,11 +21,42 @@ import time
 import uuid
 
 
+_malloc_tuned = False
+
+
+def _undo_nanny_malloc_trim():
+    """Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536. Setting it also pins glibc's
+    mmap threshold at 128 KiB, so every large buffer a plan allocates is mmap'd and unmapped again,
+    page-faulting anew each time: the experiment ran 2.2x slower. Once per worker process, glibc's
+    thresholds are set back to its dynamic maximums (32 MiB mmap, 128 MiB trim)."""
+    global _malloc_tuned
+    if _malloc_tuned:
+        return
+    _malloc_tuned = True
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL("libc.so.6")
+        m_trim_threshold, m_mmap_threshold = -1, -3  # glibc's malloc.h
+        libc.mallopt(m_mmap_threshold, 32 << 20)
+        libc.mallopt(m_trim_threshold, 128 << 20)
+    except OSError:  # not glibc: nothing to undo
+        pass
+
+
+def _import_aoctomap():
+    import aoctomap  # noqa: F401
+
+    _undo_nanny_malloc_trim()
+
+
 def experiment_task(seeds, cells, radius):
     """The experiment's CSV rows for these seeds, on the worker that runs the task."""
     import aoctomap
 
-    return aoctomap.experiment_rows(list(seeds), list(cells), radius)
+    _undo_nanny_malloc_trim()
+    # One thread: the worker is single-threaded, the other cores are other workers'.
+    return aoctomap.experiment_rows(list(seeds), list(cells), radius, threads=1)
 
 
 def _progress(done, total, started):
@@ -88,7 +120,7 @@ def _parser():
     experiment.add_argument("--radius", type=float, default=0.2, help="robot radius the paths are checked with (m)")
     experiment.add_argument("--scheduler", required=True, help="'local', or the address of a running scheduler")
     experiment.add_argument("--workers", type=_positive_int, default=2, help="worker processes of a local cluster")
-    experiment.add_argument("--shard", type=_positive_int, help="maps per task (default: about 8 tasks per worker)")
+    experiment.add_argument("--shard", type=_positive_int, help="maps per task (default: about 32 tasks per worker, at most 25 maps)")
     experiment.add_argument("--csv", required=True, help="where to write the rows")
     experiment.add_argument("--quiet", action="store_true", help="no progress bar")
     return parser
@@ -104,13 +136,25 @@ def main(argv=None):
 
     cluster = None
     if args.scheduler == "local":
+        import dask
+
+        # No MALLOC_TRIM_THRESHOLD_ for our own workers (see _undo_nanny_malloc_trim).
+        environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+        environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+        dask.config.set({"distributed.nanny.pre-spawn-environ": environ})
+        # Fewer wake-ups of the idle parts (event-loop ticks, system and memory monitors): on a
+        # 2-core machine they take from the two workers' compute (0.08 of a core idle, 0.05 after).
+        dask.config.set({"distributed.admin.tick.interval": "500ms", "distributed.admin.system-monitor.interval": "2s",
+                         "distributed.worker.memory.monitor-interval": "1s"})
         cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
     else:
         client = Client(args.scheduler)
     try:
         workers = max(1, len(client.scheduler_info()["workers"]))
-        shard = args.shard or max(1, min(25, math.ceil(args.maps / (8 * workers))))
+        # Import the module on every worker before the clock starts (part of the cluster's start-up).
+        client.run(_import_aoctomap)
+        shard = args.shard or max(1, min(25, math.ceil(args.maps / (32 * workers))))
         seeds = list(range(args.seed0, args.seed0 + args.maps))
         started = time.monotonic()
         text = run_experiment(client, seeds, args.cells, args.radius, shard, progress=not args.quiet)
