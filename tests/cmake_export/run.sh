@@ -32,6 +32,20 @@ system_flags=$(pkg-config --cflags-only-I aoctomap-ompl aoctomap-cgal aoctomap-s
 # shellcheck disable=SC2086 # word splitting wanted
 g++ -I"$include" $system_flags -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only "$scratch/all_headers.cpp"
 echo "C++17: all $(wc -l <"$scratch/all_headers.cpp") installed headers compile"
+# The Python package as installed (when the build has it): imported from the prefix alone, and a plan on a scan.
+python=$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' "$build/CMakeCache.txt")
+site=$(find "$scratch/prefix" -type d -path '*-packages/aoctomap' | head -1)
+if [ -n "$site" ]; then
+  env -u PYTHONPATH PYTHONPATH="$(dirname "$site")" "$python" - "$here/../data/pointclouds/room_scan1.pcd" "$scratch/prefix" <<'PY'
+import sys
+import aoctomap
+assert aoctomap.__file__.startswith(sys.argv[2]), aoctomap.__file__
+tree = aoctomap.Tree(aoctomap.read_cloud(sys.argv[1]), leaf_size=0.1)
+result = aoctomap.plan(tree, start=(-1, 0, 0), goal=(9, 0, 0), radius=0.2)
+assert result.found, result
+print("Python, installed:", result.status, round(result.length, 3), "m from", aoctomap.__file__)
+PY
+fi
 # The version file refuses another minor version.
 if cmake -S "$here" -B "$scratch/build-wrong" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" \
      -DAOCTOMAP_WANTED_VERSION=0.2 >/dev/null 2>&1; then
