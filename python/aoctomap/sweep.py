@@ -4,10 +4,11 @@
         --scheduler ADDRESS|local [--workers W] [--shard K] --csv OUT
 
 Runs the paper's planning experiment (what `aoctomap experiment perlin` runs) as dask.distributed
-tasks: the seeds are cut into shards of K maps (by default about 32 per worker: a short tail where one
-worker waits for the other), each shard one task (one map after another on one
-thread, aoctomap.experiment_rows), and the rows are merged in seed order into the CSV that
-`aoctomap experiment perlin --csv` writes for the same maps (the same rows, time columns aside).
+tasks: the seeds are cut into shards (K maps each, or by default of decreasing size, 25 maps
+down to 1, so that no worker waits long for the other at the end), each shard one task (one map
+after another on one thread, aoctomap.experiment_rows), and the rows are merged in seed order
+into the CSV that `aoctomap experiment perlin --csv` writes for the same maps (the same rows,
+time columns aside).
 `local` starts a LocalCluster of W single-threaded worker processes; an address (tcp://host:8786)
 joins a running scheduler, whose workers must be able to import aoctomap. A task whose worker dies
 is run again on another (the scheduler's allowed-failures, 3 by default); one that raises is retried
@@ -15,6 +16,7 @@ twice. Progress goes to stderr.
 """
 
 import argparse
+import json
 import math
 import sys
 import time
@@ -67,20 +69,37 @@ def _progress(done, total, started):
     sys.stderr.flush()
 
 
-def run_experiment(client, seeds, cells, radius, shard, progress=True):
-    """Submits the shards to the client and returns the CSV text (header and rows, seed order)."""
+def guided_shards(seeds, workers, largest=25):
+    """Shards of decreasing size (guided scheduling): each a quarter of the remaining seeds' share
+    per worker, at most `largest`, so the last tasks are single maps and no worker waits long for
+    the other at the end. Dask runs tasks in about the order they were submitted."""
+    shards, i = [], 0
+    while i < len(seeds):
+        size = max(1, min(largest, math.ceil((len(seeds) - i) / (4 * workers))))
+        shards.append(seeds[i:i + size])
+        i += size
+    return shards
+
+
+def run_experiment(client, seeds, cells, radius, shard=None, progress=True):
+    """Submits the shards (of `shard` maps, or guided_shards) to the client and returns the CSV
+    text (header and rows, in seed order)."""
     from distributed import as_completed
 
     run = uuid.uuid4().hex[:8]
-    shards = [seeds[i:i + shard] for i in range(0, len(seeds), shard)]
+    if shard:
+        shards = [seeds[i:i + shard] for i in range(0, len(seeds), shard)]
+    else:
+        shards = guided_shards(seeds, max(1, len(client.scheduler_info()["workers"])))
     futures = [client.submit(experiment_task, chunk, cells, radius, key=f"aoctomap-experiment-{run}-{chunk[0]}",
                              retries=2, pure=False) for chunk in shards]
+    sizes = {future.key: len(chunk) for future, chunk in zip(futures, shards)}
     rows = {}
     done = 0
     started = time.monotonic()
     for future in as_completed(futures):
         rows[future.key] = future.result()
-        done += len(shards[futures.index(future)])
+        done += sizes[future.key]
         if progress:
             _progress(done, len(seeds), started)
     if progress:
@@ -120,7 +139,7 @@ def _parser():
     experiment.add_argument("--radius", type=float, default=0.2, help="robot radius the paths are checked with (m)")
     experiment.add_argument("--scheduler", required=True, help="'local', or the address of a running scheduler")
     experiment.add_argument("--workers", type=_positive_int, default=2, help="worker processes of a local cluster")
-    experiment.add_argument("--shard", type=_positive_int, help="maps per task (default: about 32 tasks per worker, at most 25 maps)")
+    experiment.add_argument("--shard", type=_positive_int, help="maps per task (default: guided, 25 maps down to 1)")
     experiment.add_argument("--csv", required=True, help="where to write the rows")
     experiment.add_argument("--quiet", action="store_true", help="no progress bar")
     return parser
@@ -142,10 +161,11 @@ def main(argv=None):
         environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
         environ.pop("MALLOC_TRIM_THRESHOLD_", None)
         dask.config.set({"distributed.nanny.pre-spawn-environ": environ})
-        # Fewer wake-ups of the idle parts (event-loop ticks, system and memory monitors): on a
-        # 2-core machine they take from the two workers' compute (0.08 of a core idle, 0.05 after).
+        # Fewer wake-ups of the parts that do not compute (event-loop ticks, the system and memory
+        # monitors, the workers' statistical profiler every 10 ms): on a 2-core machine they take
+        # from the two workers' compute (0.08 of a core on an idle cluster, 0.02 after).
         dask.config.set({"distributed.admin.tick.interval": "500ms", "distributed.admin.system-monitor.interval": "2s",
-                         "distributed.worker.memory.monitor-interval": "1s"})
+                         "distributed.worker.memory.monitor-interval": "1s", "distributed.worker.profile.enabled": False})
         cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
     else:
@@ -154,15 +174,15 @@ def main(argv=None):
         workers = max(1, len(client.scheduler_info()["workers"]))
         # Import the module on every worker before the clock starts (part of the cluster's start-up).
         client.run(_import_aoctomap)
-        shard = args.shard or max(1, min(25, math.ceil(args.maps / (32 * workers))))
         seeds = list(range(args.seed0, args.seed0 + args.maps))
         started = time.monotonic()
-        text = run_experiment(client, seeds, args.cells, args.radius, shard, progress=not args.quiet)
+        text = run_experiment(client, seeds, args.cells, args.radius, args.shard, progress=not args.quiet)
         seconds = time.monotonic() - started
         with open(args.csv, "w") as out:
             out.write(text)
-        print(f'{{"maps": {args.maps}, "workers": {workers}, "shard": {shard}, "seconds": {seconds:.3f}, '
-              f'"maps_per_second": {args.maps / seconds:.3f}, "csv": "{args.csv}"}}')
+        print(json.dumps({"maps": args.maps, "workers": workers, "shard": args.shard or "guided",
+                          "seconds": round(seconds, 3), "maps_per_second": round(args.maps / seconds, 3),
+                          "csv": args.csv}))
     finally:
         client.close()
         if cluster is not None:

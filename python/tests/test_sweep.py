@@ -83,6 +83,15 @@ def test_a_killed_worker_is_replaced_and_its_task_rerun(cluster, tmp_path):
     assert pid not in client.run(os.getpid).values()
 
 
+def test_guided_shards_cover_the_seeds_in_order():
+    for maps, workers in ((1, 1), (7, 2), (1000, 2), (333, 5)):
+        seeds = list(range(100, 100 + maps))
+        shards = sweep.guided_shards(seeds, workers)
+        assert [s for shard in shards for s in shard] == seeds
+        sizes = [len(shard) for shard in shards]
+        assert sizes == sorted(sizes, reverse=True) and sizes[-1] == 1 and max(sizes) <= 25
+
+
 def test_bad_arguments_exit_2(tmp_path):
     for args in (["--maps", "0"], ["--maps", "2", "--cells", "3,x"], ["--maps", "2", "--radius", "-1"]):
         result = subprocess.run([sys.executable, "-m", "aoctomap.sweep", "experiment", *args, "--scheduler", "local",
