@@ -16,6 +16,7 @@ pybind11_add_module(_aoctomap MODULE NO_EXTRAS
 )
 target_link_libraries(_aoctomap PRIVATE aoctomap::core aoctomap::scenes aoctomap::cgal aoctomap::online aoctomap::planners
                       aoctomap_experiment TBB::tbb aoctomap_warnings)
+target_compile_definitions(_aoctomap PRIVATE AOCTOMAP_VERSION="${PROJECT_VERSION}")
 set(package_dir ${CMAKE_BINARY_DIR}/python/aoctomap)
 set_target_properties(_aoctomap PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 

@@ -13,6 +13,7 @@ aoctomap.InvalidArgument and aoctomap.ParseError (ValueError), with the library'
 
 from ._aoctomap import (  # noqa: F401 (re-exported)
     EXPERIMENT_CSV_HEADER,
+    __version__,
     Error,
     Grid,
     InvalidArgument,

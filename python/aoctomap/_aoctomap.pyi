@@ -8,6 +8,7 @@ ArrayLike = npt.ArrayLike
 Box = Tuple[ArrayLike, ArrayLike]
 
 EXPERIMENT_CSV_HEADER: str
+__version__: str
 
 class Error(RuntimeError): ...
 class InvalidArgument(Error, ValueError): ...

@@ -9,6 +9,7 @@ namespace py = pybind11;
 PYBIND11_MODULE(_aoctomap, m)
 {
     m.doc() = "aoctomap: adaptive quadtree/octree maps of point clouds and Jump Point Search planning on them";
+    m.attr("__version__") = AOCTOMAP_VERSION;
     // Library errors keep their C++ message. aoctomap.Error is a RuntimeError; the bad-input ones
     // (InvalidArgument, ParseError) are Errors and ValueErrors both, so either except clause works.
     static PyObject *error = PyErr_NewException("aoctomap.Error", PyExc_RuntimeError, nullptr);

@@ -28,13 +28,22 @@ namespace aoctomap::python
             const std::shared_lock lock(mutex_);
             return std::visit(f, tree_);
         }
-        /// Calls f(AdaptiveTree<D> &) under an exclusive lock and counts a change.
+        /// Calls f(AdaptiveTree<D> &) under an exclusive lock and counts a change, unless f throws
+        /// (the library's changes change nothing when they throw).
         template <typename F>
         decltype(auto) change(F &&f)
         {
             const std::unique_lock lock(mutex_);
-            ++revision_;
-            return std::visit(f, tree_);
+            try
+            {
+                ++revision_;
+                return std::visit(f, tree_);
+            }
+            catch (...)
+            {
+                --revision_;
+                throw;
+            }
         }
         /// Bumped by every change: what was built from the tree at one revision is stale at another.
         std::uint64_t revision() const { return revision_; }

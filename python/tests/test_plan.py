@@ -58,6 +58,8 @@ def test_bad_queries_are_statuses_and_bad_settings_errors(room):
     result = aoctomap.plan(tree, inside_a_point, tree.bounds[1] - 0.5, radius=0.2)
     assert result.status == "invalid_start" and "radius" in result.message and not result.found
     assert result.path.shape == (0, 3)
+    nan = aoctomap.plan(tree, (np.nan, 0, 0), tree.bounds[1] - 0.5, radius=0.2)
+    assert nan.status == "invalid_start" and "not finite" in nan.message
     far = tree.bounds[1] + 100
     assert aoctomap.plan(tree, tree.bounds[0] + 0.5, far, radius=0.2).status == "invalid_goal"
     with pytest.raises(ValueError, match="mapping must be 'fixed' or 'adaptive'"):

@@ -1,5 +1,7 @@
 """aoctomap.Tree against brute force in numpy, and its bad inputs."""
 
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -68,6 +70,11 @@ def test_queries_match_brute_force():
         assert sorted(tree.leaves_in_box(low, high)) == sorted(expected)
 
 
+def test_version_is_the_project_version():
+    cmake = (pathlib.Path(__file__).resolve().parents[2] / "CMakeLists.txt").read_text()
+    assert f"VERSION {aoctomap.__version__} " in cmake
+
+
 def test_resolutions_and_shape():
     points = random_points(500, 3, dims=2, scale=200)
     assert aoctomap.Tree(points, leaf_size=3.0, dim=2).leaf_size == 3.0
@@ -122,3 +129,12 @@ def test_bad_inputs_raise_with_the_message():
         tree.leaf_points(0)
     with pytest.raises(ValueError, match="3 numbers"):
         tree.nearest((1, 2))
+    # A refused change changes nothing, and a planner made before it still plans.
+    planner = aoctomap.Planner(tree, radius=0.01, region=tree.domain)
+    with pytest.raises(aoctomap.InvalidArgument, match="point 1 has a non-finite coordinate"):
+        tree.insert(np.array([points[0], [np.inf, 0.0, 0.0]]))
+    with pytest.raises(aoctomap.InvalidArgument, match="outside the tree's domain"):
+        tree.insert(np.array([[1e6, 0.0, 0.0]]))
+    assert tree.point_count == 10
+    low, high = tree.domain
+    assert planner.plan(low + 0.01, high - 0.01).found
