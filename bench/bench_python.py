@@ -1,14 +1,14 @@
 """The Python surface against the C++ it calls, in the same run.
 
-    PYTHONPATH=build/python python3 bench/bench_python.py [--maps 40] [--csv OUT] [--data DIR]
+    PYTHONPATH=build/python python3 bench/bench_python.py [--maps 40] [--rounds 3] [--csv OUT] [--data DIR]
 
 1. plan() overhead: Planner.plan() timed from Python against the same query called from C++
    (Planner._cpp_median_ns), medians of many calls, on a straight 3D query (room_scan1), a blocked
    3D one, and a Perlin map.
 2. Tree from a 1.2M-point array (Perlin map): Python Tree() against the C++ constructor timed
    inside the same call.
-3. The sweep: `aoctomap experiment perlin --threads 2` (run before and after, the faster kept)
-   against `python3 -m aoctomap.sweep` on a local cluster of 2 single-threaded workers, same maps;
+3. The sweep: `aoctomap experiment perlin --threads 2` against `python3 -m aoctomap.sweep` on a
+   local cluster of 2 single-threaded workers, same maps, run alternately `--rounds` times (medians);
    throughput in maps per second (the sweep's with and without the cluster's start-up).
 Prints a table and writes CSV rows: bench,case,python,cpp,unit,ratio.
 """
@@ -65,32 +65,32 @@ def overhead_rows(data, repeats):
     return rows
 
 
-def sweep_rows(maps, workers):
+def sweep_rows(maps, workers, rounds):
+    """The C++ experiment and the sweep alternately, `rounds` times each: medians of their times
+    (on a shared machine a neighbour's load moves single runs by 10-20%)."""
+    import json
+
+    cpp, tasks, total = [], [], []
+    same = True
     with tempfile.TemporaryDirectory() as scratch:
         out = pathlib.Path(scratch)
-        def experiment():
-            sys.stderr.write(f"C++ experiment, {maps} maps, 2 threads\n")
+        for r in range(rounds):
+            sys.stderr.write(f"round {r + 1}/{rounds}: C++ experiment, {maps} maps, 2 threads\n")
             begin = time.monotonic()
             subprocess.run([str(ROOT / "build/bin/aoctomap"), "experiment", "perlin", "--maps", str(maps), "--threads",
                             "2", "--csv", str(out / "cli.csv")], check=True, stdout=subprocess.DEVNULL)
-            return time.monotonic() - begin
-
-        first = experiment()
-        sys.stderr.write(f"Dask sweep, {maps} maps, {workers} workers\n")
-        begin = time.monotonic()
-        result = subprocess.run([sys.executable, "-m", "aoctomap.sweep", "experiment", "--maps", str(maps), "--scheduler",
-                                 "local", "--workers", str(workers), "--csv", str(out / "sweep.csv")],
-                                check=True, capture_output=True, text=True)
-        total = time.monotonic() - begin
-        import json
-
-        summary = json.loads(result.stdout.strip().splitlines()[-1])
-        # The C++ run before and after the sweep, the faster counted (the machine is noisy).
-        cpp = min(first, experiment())
-        same = _without_times(out / "cli.csv") == _without_times(out / "sweep.csv")
-    return [("sweep", f"{maps} maps, tasks only", maps / summary["seconds"], maps / cpp, "maps/s",
-             cpp / summary["seconds"]),
-            ("sweep", f"{maps} maps, with cluster start-up", maps / total, maps / cpp, "maps/s", cpp / total),
+            cpp.append(time.monotonic() - begin)
+            sys.stderr.write(f"round {r + 1}/{rounds}: Dask sweep, {maps} maps, {workers} workers\n")
+            begin = time.monotonic()
+            result = subprocess.run([sys.executable, "-m", "aoctomap.sweep", "experiment", "--maps", str(maps),
+                                     "--scheduler", "local", "--workers", str(workers), "--csv", str(out / "sweep.csv")],
+                                    check=True, capture_output=True, text=True)
+            total.append(time.monotonic() - begin)
+            tasks.append(json.loads(result.stdout.strip().splitlines()[-1])["seconds"])
+            same = same and _without_times(out / "cli.csv") == _without_times(out / "sweep.csv")
+    c, t, w = statistics.median(cpp), statistics.median(tasks), statistics.median(total)
+    return [("sweep", f"{maps} maps, tasks only (median of {rounds})", maps / t, maps / c, "maps/s", c / t),
+            ("sweep", f"{maps} maps, with cluster start-up (median of {rounds})", maps / w, maps / c, "maps/s", c / w),
             ("sweep", "rows equal the C++ experiment's (time columns aside)", float(same), 1.0, "bool", float(same))]
 
 
@@ -103,11 +103,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--maps", type=int, default=40)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--rounds", type=int, default=3, help="alternating runs of the C++ experiment and the sweep")
     parser.add_argument("--repeats", type=int, default=2000)
     parser.add_argument("--data", default=os.environ.get("AOCTOMAP_DATA_DIR", str(ROOT.parent / "shared/data")))
     parser.add_argument("--csv")
     args = parser.parse_args()
-    rows = overhead_rows(pathlib.Path(args.data), args.repeats) + sweep_rows(args.maps, args.workers)
+    rows = overhead_rows(pathlib.Path(args.data), args.repeats) + sweep_rows(args.maps, args.workers, args.rounds)
     print(f"machine: {_cpu()}, {os.cpu_count()} cores; medians of {args.repeats} calls")
     print("| bench | case | Python | C++ | unit | Python - C++ (overhead) or C++ / Python time (sweep) |")
     print("|---|---|---|---|---|---|")

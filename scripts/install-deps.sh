@@ -10,7 +10,7 @@ packages=(
   libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev libcgal-dev libtbb-dev
   liblzf-dev libpng-dev libfreetype-dev fonts-dejavu-core libgtest-dev libgmock-dev libbenchmark-dev
   # The Python module (import aoctomap), its tests, the Open3D example and the Dask sweep.
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d python3-distributed
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d python3-distributed python3-matplotlib
 )
 if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang libclang-rt-14-dev)
