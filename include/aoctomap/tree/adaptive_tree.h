@@ -218,12 +218,12 @@ namespace aoctomap
             Box box;
         };
 
-        /// The construction's steps after the checks of the cloud: origin_, size_ and the depths
-        /// from the resolution and the domain (or the points' bounds); then the nodes from the
-        /// sorted leaves, level by level.
         /// The constructors' body over any indexable source of Point3 (a cloud or rows).
         template <typename Source>
         void build(const Source &in, const TreeResolution &resolution, const std::optional<Box> &domain, int threads);
+        /// The construction's steps after the checks of the cloud: origin_, size_ and the depths
+        /// from the resolution and the domain (or the points' bounds); then the nodes from the
+        /// sorted leaves, level by level.
         void chooseRootCell(const TreeResolution &resolution, const std::optional<Box> &domain, const Box &bounds, std::size_t n);
         void buildNodes(LargeArray<LevelNode> leaves);
         Key keyOf(const Vector &p) const;

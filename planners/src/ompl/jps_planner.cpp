@@ -45,11 +45,7 @@ namespace aoctomap::ompl_bridge
     {
         if (!tree_)
             throw ::ompl::Exception("JpsPlanner: the tree is null");
-        // In 3D the corridor polish searches a fine grid whose cells grow with the volume around
-        // the path: on a room scan (r = 0.2 m) it took a query from 0.05 to 0.67 ms for 0.5% of
-        // length. The shortcut and tightening against the points stay on.
-        if constexpr (D == 3)
-            options_.corridorCells = 0;
+        options_.corridorCells = defaultCorridorCells<D>();
         specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;  // a GoalState, or a sample of the region
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;

@@ -105,6 +105,17 @@ namespace aoctomap
         bool anyAngleRoute = false;
     };
 
+    /// The polish corridor (GridPlannerOptions::corridorCells) JpsPlanner and the Python planner use
+    /// when the caller chooses none: 2 base cells in 2D, off in 3D. In 3D the corridor polish
+    /// searches a fine grid whose cells grow with the volume around the path: on a room scan (r =
+    /// 0.2 m) it took a query from 0.05 to 0.67 ms for 0.5% of length; the shortcut and the
+    /// tightening against the points stay on.
+    template <int D>
+    constexpr double defaultCorridorCells()
+    {
+        return D == 2 ? 2.0 : 0.0;
+    }
+
     /// The base depth and refinement levels GridPlannerOptions gets when a caller chooses neither
     /// (JpsPlanner's defaults), from the robot radius r and the map (the region's grid counted
     /// as PartitionedGrid makes it with that mapping):
