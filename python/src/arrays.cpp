@@ -31,7 +31,7 @@ namespace aoctomap::python
         if (a.ndim() != 2 || (a.shape(1) != 2 && a.shape(1) != 3))
             throw py::value_error(std::string(name) + " must have shape (N, 2) or (N, 3), got " + shape);
         const py::dtype dtype = a.dtype();
-        if (dtype.is(py::dtype::of<double>()) || dtype.equal(py::dtype::of<double>()))
+        if (dtype.equal(py::dtype::of<double>()))
             result.doubles = rowsOf<double>(a);
         else if (dtype.equal(py::dtype::of<float>()))
         {

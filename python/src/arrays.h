@@ -8,10 +8,12 @@
 #include "aoctomap/point_cloud.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -28,7 +30,6 @@ namespace aoctomap::python
         PointRows<float> floats;
         bool isFloat = false;
         std::size_t size() const { return isFloat ? floats.count : doubles.count; }
-        int columns() const { return isFloat ? floats.columns : doubles.columns; }
     };
     PointArray pointArray(const py::handle &object, const char *name);
 
@@ -47,6 +48,33 @@ namespace aoctomap::python
         for (int axis = 0; axis < D; ++axis)
             v[axis] = values.at(axis);
         return v;
+    }
+
+    /// The dimension of a tree, grid or planner (anything with a fixed-size Vector type), for the
+    /// generic lambdas that visit the 2D or the 3D one.
+    template <typename T>
+    constexpr int dimOf = std::decay_t<T>::Vector::RowsAtCompileTime;
+
+    /// A box from Python's (low, high) pair of points; ValueError naming `what`'s corner.
+    template <int D>
+    Eigen::AlignedBox<double, D> boxOf(const std::pair<py::object, py::object> &corners, const std::string &what)
+    {
+        return {vectorOf<D>(corners.first, (what + " low corner").c_str()),
+                vectorOf<D>(corners.second, (what + " high corner").c_str())};
+    }
+
+    /// A 1D float64 array copied from a fixed-size vector (a point, a corner).
+    template <typename Vector>
+    py::array_t<double> vectorArray(const Vector &v)
+    {
+        return py::array_t<double>(v.size(), v.data());
+    }
+
+    /// (low, high) of a box as two arrays.
+    template <int D>
+    py::tuple boxTuple(const Eigen::AlignedBox<double, D> &box)
+    {
+        return py::make_tuple(vectorArray(box.min()), vectorArray(box.max()));
     }
 
     /// A 1D array that owns the vector's buffer (moved, not copied).

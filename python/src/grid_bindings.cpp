@@ -22,15 +22,6 @@ namespace aoctomap::python
             std::variant<OccupancyGrid<2>, OccupancyGrid<3>> grid;
         };
 
-        template <int D>
-        Eigen::AlignedBox<double, D> regionOf(const AdaptiveTree<D> &tree,
-                                              const std::optional<std::pair<py::object, py::object>> &region)
-        {
-            if (region)
-                return {vectorOf<D>(region->first, "region low corner"), vectorOf<D>(region->second, "region high corner")};
-            return tree.domain();
-        }
-
         /// Occupancy as a bool array indexed [x, y(, z)] (a copy: the grid keeps one bit a cell).
         template <int D>
         py::array_t<bool> occupiedArray(const OccupancyGrid<D> &grid)
@@ -74,10 +65,7 @@ Tree.adaptive_grid; it never changes.)doc")
                 "cell_size", [](const PyGrid &g) { return std::visit([](const auto &grid) { return grid.cellSize(); }, g.grid); })
             .def_property_readonly(
                 "origin",
-                [](const PyGrid &g) {
-                    return std::visit(
-                        [](const auto &grid) { return py::array_t<double>(grid.origin().size(), grid.origin().data()); }, g.grid);
-                },
+                [](const PyGrid &g) { return std::visit([](const auto &grid) { return vectorArray(grid.origin()); }, g.grid); },
                 "world position of the corner of cell (0, ...)")
             .def_property_readonly(
                 "occupied_count",
@@ -111,7 +99,7 @@ Tree.adaptive_grid; it never changes.)doc")
                 [](const PyGrid &g, const py::handle &p) {
                     return std::visit(
                         [&](const auto &grid) {
-                            constexpr int D = std::decay_t<decltype(grid)>::Vector::RowsAtCompileTime;
+                            constexpr int D = dimOf<decltype(grid)>;
                             const auto cell = grid.cellOf(vectorOf<D>(p, "p"));
                             return py::tuple(py::cast(std::vector<int>(cell.begin(), cell.end())));
                         },
@@ -126,8 +114,8 @@ Tree.adaptive_grid; it never changes.)doc")
                 "fixed_grid",
                 [](const PyTree &t, double cell, double inflation, std::optional<std::pair<py::object, py::object>> region) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
-                        auto grid = emptyGridOver<D>(regionOf<D>(tree, region), cell);
+                        constexpr int D = dimOf<decltype(tree)>;
+                        auto grid = emptyGridOver<D>(region ? boxOf<D>(*region, "region") : tree.domain(), cell);
                         {
                             const py::gil_scoped_release release;
                             mapFixed<D>(tree, inflation, grid);
@@ -142,7 +130,7 @@ Tree.adaptive_grid; it never changes.)doc")
                 "adaptive_grid",
                 [](const PyTree &t, int depth, double ratio, double inflation) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         const int at = depth < 0 ? tree.depth() : depth;
                         auto grid = adaptiveGridFor<D>(tree, at);
                         {

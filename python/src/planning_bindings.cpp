@@ -96,7 +96,7 @@ namespace aoctomap::python
                     throw py::value_error("max_cells must lie in 1 .. 1e12");
                 revision_ = tree_->revision();
                 tree_->read([&](const auto &tree) {
-                    constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                    constexpr int D = dimOf<decltype(tree)>;
                     using Box = Eigen::AlignedBox<double, D>;
                     GridPlannerOptions options;
                     options.grid.mapping = mapping == "fixed" ? GridMapping::Fixed : GridMapping::Adaptive;
@@ -105,13 +105,11 @@ namespace aoctomap::python
                     options.timeLimit = timeLimit;
                     options.shortcut = shortcut;
                     options.anyAngleRoute = anyAngle;
-                    // JpsPlanner's defaults: the polish in 2D only (jps_planner.h).
-                    options.corridorCells = corridor.value_or(D == 2 ? 2.0 : 0.0);
+                    options.corridorCells = corridor.value_or(defaultCorridorCells<D>());
                     if (inflation)
                         options.grid.inflation = *inflation;
                     // The map region: given, or the points' box (as `aoctomap plan --cloud`).
-                    const Box box = region         ? Box(vectorOf<D>(region->first, "region low corner"),
-                                                         vectorOf<D>(region->second, "region high corner"))
+                    const Box box = region         ? boxOf<D>(*region, "region")
                                     : tree.empty() ? tree.domain()
                                                    : Box(tree.node(tree.root()).nodeBoundary);
                     const std::optional<int> base = cell ? std::optional<int>(depthForCell(tree, *cell)) : std::nullopt;
@@ -131,7 +129,7 @@ namespace aoctomap::python
                     throw py::value_error("the tree changed after this Planner was made; make a new Planner");
                 return withPlanner([&](auto &planner) {
                     using Planner = std::decay_t<decltype(planner)>;
-                    constexpr int D = Planner::Vector::RowsAtCompileTime;
+                    constexpr int D = dimOf<Planner>;
                     const auto start = vectorOf<D>(startObject, "start"), goal = vectorOf<D>(goalObject, "goal");
                     PlanResult<D> result;
                     {
@@ -168,7 +166,7 @@ namespace aoctomap::python
             {
                 return withPlanner([&](auto &planner) {
                     using Planner = std::decay_t<decltype(planner)>;
-                    constexpr int D = Planner::Vector::RowsAtCompileTime;
+                    constexpr int D = dimOf<Planner>;
                     const auto start = vectorOf<D>(startObject, "start"), goal = vectorOf<D>(goalObject, "goal");
                     const py::gil_scoped_release release;
                     const std::shared_lock treeLock(tree_->mutex());

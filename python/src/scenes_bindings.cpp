@@ -8,14 +8,6 @@
 
 namespace aoctomap::python
 {
-    namespace
-    {
-        py::array_t<double> pointOf(const Point3 &p, int dim)
-        {
-            return py::array_t<double>(dim, p.data());
-        }
-    }  // namespace
-
     void bindScenes(py::module_ &m)
     {
         py::class_<PerlinMap>(m, "PerlinMap", R"doc(
@@ -44,12 +36,12 @@ start and goal in free space. Deterministic for a seed.)doc")
                     return rowsOwning(std::move(cloud.points));
                 },
                 "the obstacle points, (N, 3) with z = 0")
-            .def_property_readonly("start", [](const PerlinMap &map) { return pointOf(map.start(), 2); })
-            .def_property_readonly("goal", [](const PerlinMap &map) { return pointOf(map.goal(), 2); })
+            .def_property_readonly("start", [](const PerlinMap &map) { return vectorArray(map.start().head<2>()); })
+            .def_property_readonly("goal", [](const PerlinMap &map) { return vectorArray(map.goal().head<2>()); })
             .def_property_readonly("bounds",
                                    [](const PerlinMap &map) {
                                        const Box3 b = map.bounds();
-                                       return py::make_tuple(pointOf(b.min, 2), pointOf(b.max, 2));
+                                       return boxTuple<2>({b.min.head<2>(), b.max.head<2>()});
                                    })
             .def("is_obstacle", &PerlinMap::isObstacle, py::arg("x"), py::arg("y"));
         m.def(
@@ -63,9 +55,8 @@ start and goal in free space. Deterministic for a seed.)doc")
                     const py::gil_scoped_release release;
                     cloud = generateShapesScene(options);
                 }
-                return py::make_tuple(
-                    rowsOwning(std::move(cloud.points)),
-                    py::make_tuple(pointOf(Point3::Zero(), 3), pointOf(Point3(options.width, options.depth, options.height), 3)));
+                return py::make_tuple(rowsOwning(std::move(cloud.points)),
+                                      boxTuple<3>({Point3::Zero(), Point3(options.width, options.depth, options.height)}));
             },
             py::arg("seed") = 0, py::kw_only(), py::arg("floor") = false,
             "the 3D shapes scene (arches, helices, cylinders, cuboids in 40 x 40 x 10 m): (points (N, 3), (low, high))");

@@ -28,15 +28,6 @@ namespace aoctomap::python
         }
 
         template <int D>
-        std::optional<Eigen::AlignedBox<double, D>> domainOf(const std::optional<std::pair<py::object, py::object>> &domain)
-        {
-            if (!domain)
-                return std::nullopt;
-            return Eigen::AlignedBox<double, D>(vectorOf<D>(domain->first, "domain low corner"),
-                                                vectorOf<D>(domain->second, "domain high corner"));
-        }
-
-        template <int D>
         AdaptiveTree<D> buildTree(const PointArray &points, const TreeResolution &resolution,
                                   const std::optional<Eigen::AlignedBox<double, D>> &domain, int threads)
         {
@@ -57,19 +48,6 @@ namespace aoctomap::python
             if (leaf && !tree.node(node).isLeaf())
                 throw py::value_error("node " + std::to_string(index) + " is not a leaf");
             return node;
-        }
-
-        template <int D>
-        py::tuple boxTuple(const Eigen::AlignedBox<double, D> &box)
-        {
-            return py::make_tuple(rowsCopied(std::vector<Eigen::Matrix<double, D, 1>>{box.min()}, D).attr("reshape")(D),
-                                  rowsCopied(std::vector<Eigen::Matrix<double, D, 1>>{box.max()}, D).attr("reshape")(D));
-        }
-
-        template <typename T>
-        py::array_t<T> arrayOf(const std::vector<T> &values)
-        {
-            return arrayOwning(std::vector<T>(values));
         }
     }  // namespace
 
@@ -97,8 +75,10 @@ domain or a resolution out of range.)doc")
                      const TreeResolution resolution = resolutionOf(leafSize, depth, mcr, k);
                      const PointArray array = pointArray(points, "points");
                      if (dim == 2)
-                         return std::make_shared<PyTree>(buildTree<2>(array, resolution, domainOf<2>(domain), threads));
-                     return std::make_shared<PyTree>(buildTree<3>(array, resolution, domainOf<3>(domain), threads));
+                         return std::make_shared<PyTree>(buildTree<2>(
+                             array, resolution, domain ? std::optional(boxOf<2>(*domain, "domain")) : std::nullopt, threads));
+                     return std::make_shared<PyTree>(buildTree<3>(
+                         array, resolution, domain ? std::optional(boxOf<3>(*domain, "domain")) : std::nullopt, threads));
                  }),
                  py::arg("points"), py::kw_only(), py::arg("leaf_size") = py::none(), py::arg("depth") = py::none(),
                  py::arg("mcr") = py::none(), py::arg("k") = 2.0, py::arg("dim") = 3, py::arg("domain") = py::none(),
@@ -156,7 +136,7 @@ domain or a resolution out of range.)doc")
                 "leaf_at",
                 [](const PyTree &t, const py::handle &p) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         return tree.leafAt(vectorOf<D>(p, "p"));
                     });
                 },
@@ -165,7 +145,7 @@ domain or a resolution out of range.)doc")
                 "leaves_in_box",
                 [](const PyTree &t, const py::handle &low, const py::handle &high) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         return arrayOwning(tree.leavesInBox({vectorOf<D>(low, "low"), vectorOf<D>(high, "high")}));
                     });
                 },
@@ -174,7 +154,7 @@ domain or a resolution out of range.)doc")
                 "leaf_points",
                 [](const PyTree &t, long long leaf) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         return rowsCopied(tree.leafPoints(checkedNode(tree, leaf, true)), D);
                     });
                 },
@@ -205,7 +185,7 @@ domain or a resolution out of range.)doc")
                 "nearest",
                 [](const PyTree &t, const py::handle &p) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         const auto nearest = tree.nearest(vectorOf<D>(p, "p"));
                         return py::make_tuple(nearest.found() ? static_cast<long long>(tree.inputIndex(nearest.slot)) : -1LL,
                                               nearest.distance);
@@ -216,7 +196,7 @@ domain or a resolution out of range.)doc")
                 "any_point_near_segment",
                 [](const PyTree &t, const py::handle &a, const py::handle &b, double r) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         return tree.anyPointNearSegment(vectorOf<D>(a, "a"), vectorOf<D>(b, "b"), r);
                     });
                 },
@@ -225,7 +205,7 @@ domain or a resolution out of range.)doc")
                 "points_near_segment",
                 [](const PyTree &t, const py::handle &a, const py::handle &b, double r) {
                     return t.read([&](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         std::vector<std::uint32_t> rows;
                         for (const std::size_t slot : tree.pointsNearSegment(vectorOf<D>(a, "a"), vectorOf<D>(b, "b"), r))
                             rows.push_back(tree.inputIndex(slot));
@@ -237,7 +217,7 @@ domain or a resolution out of range.)doc")
                 "points",
                 [](const PyTree &t) {
                     return t.read([](const auto &tree) {
-                        constexpr int D = std::decay_t<decltype(tree)>::Vector::RowsAtCompileTime;
+                        constexpr int D = dimOf<decltype(tree)>;
                         std::vector<Eigen::Matrix<double, D, 1>> points;
                         std::vector<std::uint32_t> rows;
                         points.reserve(tree.pointCount());
