@@ -9,7 +9,8 @@ namespace aoctomap::planning_detail
 {
     template <int D>
     std::vector<typename OccupancyGrid<D>::Cell> visibleFreeCells(const AdaptiveTree<D> &tree, const OccupancyGrid<D> &grid,
-                                                                  const Eigen::Matrix<double, D, 1> &p, double r)
+                                                                  const Eigen::Matrix<double, D, 1> &p, double r,
+                                                                  std::size_t limit)
     {
         using Cell = typename OccupancyGrid<D>::Cell;
         const Cell home = grid.cellOf(p);
@@ -24,8 +25,12 @@ namespace aoctomap::planning_detail
         std::sort(candidates.begin(), candidates.end());
         std::vector<Cell> visible;
         for (const auto &[distance, cell] : candidates)
+        {
+            if (visible.size() == limit)
+                break;
             if (!tree.anyPointNearSegment(p, grid.cellCentre(cell), r))
                 visible.push_back(cell);
+        }
         return visible;
     }
 
@@ -84,9 +89,9 @@ namespace aoctomap::planning_detail
     }
 
     template std::vector<OccupancyGrid<2>::Cell> visibleFreeCells<2>(const AdaptiveTree<2> &, const OccupancyGrid<2> &,
-                                                                     const Eigen::Vector2d &, double);
+                                                                     const Eigen::Vector2d &, double, std::size_t);
     template std::vector<OccupancyGrid<3>::Cell> visibleFreeCells<3>(const AdaptiveTree<3> &, const OccupancyGrid<3> &,
-                                                                     const Eigen::Vector3d &, double);
+                                                                     const Eigen::Vector3d &, double, std::size_t);
     template OccupancyGrid<2> inflatedLeafGrid<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox2d &, double, double);
     template OccupancyGrid<3> inflatedLeafGrid<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox3d &, double, double);
     template void restrictToCorridor<2>(const OccupancyGrid<2> &, std::initializer_list<const WorldPath<2> *>, double,

@@ -12,10 +12,13 @@
 namespace aoctomap::planning_detail
 {
     /// The free cells of p's own cell and the 3^D - 1 around it whose centres p sees (a segment
-    /// clear of the points by r), nearest first.
+    /// clear of the points by r), nearest first; at most `limit` of them. Each is one exact segment
+    /// check, and a search needs only the nearest until it fails: up to 26 checks in 3D, which
+    /// were an eighth of a short query.
     template <int D>
     std::vector<typename OccupancyGrid<D>::Cell> visibleFreeCells(const AdaptiveTree<D> &tree, const OccupancyGrid<D> &grid,
-                                                                  const Eigen::Matrix<double, D, 1> &p, double r);
+                                                                  const Eigen::Matrix<double, D, 1> &p, double r,
+                                                                  std::size_t limit = std::size_t(-1));
 
     /// The grid of edge `cell` over the region, from its minimum corner (so cells of a tree
     /// leaf's size coincide with leaves): a cell is occupied iff its centre leaves the region or

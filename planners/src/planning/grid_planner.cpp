@@ -246,8 +246,8 @@ namespace aoctomap
         if (!wholeGrid_)
             planning_detail::restrictToCorridor<D>(*fine_, routes, options_.corridorCells * base_.grid().cellSize(), corridor_);
         const OccupancyGrid<D> &grid = wholeGrid_ ? *fine_ : corridor_;
-        const auto fromStart = planning_detail::visibleFreeCells<D>(tree, grid, start, r);
-        const auto fromGoal = planning_detail::visibleFreeCells<D>(tree, grid, goal, r);
+        const auto fromStart = planning_detail::visibleFreeCells<D>(tree, grid, start, r, 1);
+        const auto fromGoal = planning_detail::visibleFreeCells<D>(tree, grid, goal, r, 1);
         if (fromStart.empty() || fromGoal.empty())
             return false;
         const SearchResult<D> search = polishJps_->search(grid, fromStart.front(), fromGoal.front(), searchOptions);
@@ -396,8 +396,12 @@ namespace aoctomap
     SearchResult<D> GridPlanner<D>::searchConnections(Query &query)
     {
         const OccupancyGrid<D> &cells = query.grid->grid();
-        query.fromStart = planning_detail::visibleFreeCells<D>(*tree_, cells, query.start, options_.radius);
-        query.fromGoal = planning_detail::visibleFreeCells<D>(*tree_, cells, query.goal, options_.radius);
+        // The nearest connection of each endpoint first; all of them only when that search fails.
+        const auto connect = [&](std::size_t limit) {
+            query.fromStart = planning_detail::visibleFreeCells<D>(*tree_, cells, query.start, options_.radius, limit);
+            query.fromGoal = planning_detail::visibleFreeCells<D>(*tree_, cells, query.goal, options_.radius, limit);
+        };
+        connect(1);
         // The floods' grids, fresh for a round whose search fails.
         const auto clearFloods = [&] {
             query.reached = OccupancyGrid<D>(cells.dims(), cells.cellSize(), cells.origin());
@@ -405,6 +409,7 @@ namespace aoctomap
         };
         if (query.fromStart.empty() || query.fromGoal.empty())
         {
+            connect(std::size_t(-1));  // partition() floods from every connection there is
             clearFloods();
             return {};
         }
@@ -414,6 +419,7 @@ namespace aoctomap
             return search;
         // Another pair of connection cells may still be joined: flood from each start connection
         // and take the first goal connection it reaches.
+        connect(std::size_t(-1));
         clearFloods();
         for (const Cell &from : query.fromStart)
         {
