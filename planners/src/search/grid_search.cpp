@@ -28,30 +28,6 @@ namespace aoctomap
         return "unknown";
     }
 
-    double stepCost(int changed)
-    {
-        static const double costs[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
-        return costs[std::clamp(changed, 0, 3)];
-    }
-
-    template <int D>
-    double octileDistance(const std::array<int, D> &a, const std::array<int, D> &b)
-    {
-        std::array<int, D> delta;
-        for (int axis = 0; axis < D; ++axis)
-            delta[axis] = std::abs(a[axis] - b[axis]);
-        std::sort(delta.begin(), delta.end());
-        // With sorted |d|: the smallest count of steps changes all D axes, the next D - 1, ...
-        double cost = 0.0;
-        int previous = 0;
-        for (int i = 0; i < D; ++i)
-        {
-            cost += (delta[i] - previous) * stepCost(D - i);
-            previous = delta[i];
-        }
-        return cost;
-    }
-
     template <int D>
     bool stepAllowed(const OccupancyGrid<D> &grid, const std::array<int, D> &from, const std::array<int, D> &to)
     {
@@ -116,7 +92,6 @@ namespace aoctomap
     }
 
 #define AOCTOMAP_INSTANTIATE(D)                                                                                                  \
-    template double octileDistance<D>(const std::array<int, D> &, const std::array<int, D> &);                                   \
     template bool stepAllowed<D>(const OccupancyGrid<D> &, const std::array<int, D> &, const std::array<int, D> &);              \
     template bool pathValid<D>(const OccupancyGrid<D> &, const std::vector<std::array<int, D>> &, std::string *);                \
     template double pathCost<D>(const std::vector<std::array<int, D>> &);                                                        \

@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aoctomap
@@ -57,11 +58,41 @@ namespace aoctomap
     };
 
     /// Cost of a unit step that changes `changed` coordinates: 1, sqrt(2), sqrt(3).
-    double stepCost(int changed);
+    /// (Inline, like octileDistance: both run once per node a search relaxes.)
+    inline double stepCost(int changed)
+    {
+        constexpr double kCosts[4] = {0.0, 1.0, 1.4142135623730951, 1.7320508075688772};
+        return kCosts[changed < 0 ? 0 : (changed > 3 ? 3 : changed)];
+    }
 
     /// Octile distance (2D) and its 3D analogue: the cost of the cheapest path on an empty grid.
     template <int D>
-    double octileDistance(const std::array<int, D> &a, const std::array<int, D> &b);
+    inline double octileDistance(const std::array<int, D> &a, const std::array<int, D> &b)
+    {
+        std::array<int, D> delta;
+        for (int axis = 0; axis < D; ++axis)
+            delta[axis] = a[axis] > b[axis] ? a[axis] - b[axis] : b[axis] - a[axis];
+        // Sorted |d| (a sorting network): the smallest count of steps changes all D axes, the
+        // next D - 1, ...
+        const auto order = [&](int i, int j) {
+            if (delta[i] > delta[j])
+                std::swap(delta[i], delta[j]);
+        };
+        order(0, 1);
+        if constexpr (D == 3)
+        {
+            order(1, 2);
+            order(0, 1);
+        }
+        double cost = 0.0;
+        int previous = 0;
+        for (int i = 0; i < D; ++i)
+        {
+            cost += (delta[i] - previous) * stepCost(D - i);
+            previous = delta[i];
+        }
+        return cost;
+    }
 
     /// True when `from` -> `to` is a unit step (not zero) allowed by the box rule.
     template <int D>
