@@ -1,12 +1,15 @@
-// bench_plan_3d: JpsPlanner with its defaults against OMPL's planners on real 3D scans and the
-// shapes scenes, in a direct race: each planner's solve() under a plain timed termination
-// condition (no checking thread), timed with steady_clock, the planners' order rotated per query.
+// bench_plan_3d: JpsPlanner against OMPL's planners on real 3D scans, the shapes scenes and the 2D
+// Perlin maps, in a direct race: each planner's solve() under a plain timed termination condition
+// (no checking thread), timed with steady_clock, the planners' order rotated from query to query.
 //
-// Per scene: 20 seeded start-goal pairs in free space (clearance > r + 0.05 m, inside the scan's
-// box), kept only when a reference connects them: A* on a fixed grid of r/2 cells blocked within r
-// of a point, its path passing the exact check. The robot radius is 0.2 m, and 0.05 m on the scans
-// of a desk or an object (smallest horizontal extent under 5 m). Every planner gets the same
-// TreeValidityChecker and TreeMotionValidator with that radius; the tree has leaves of r/2.
+// Scans and shapes scenes: 20 seeded start-goal pairs each in free space (clearance > r + 0.05 m,
+// inside the scan's box), kept only when a reference connects them: A* on a fixed grid of r/2
+// cells blocked within r of a point, its path passing the exact check. The robot radius is 0.2 m,
+// and 0.05 m on the scans of a desk or an object (smallest horizontal extent under 5 m); the tree
+// has leaves of r/2, and JpsPlanner runs with its defaults.
+// Perlin maps (perlinS, 200 x 150 m, r = 0.2 m): the map's own start and goal, kept when the
+// reference connects them; JpsPlanner as ompl_benchmark_perlin sets it (loadPerlin).
+// Every planner gets the same TreeValidityChecker and TreeMotionValidator with that radius.
 //
 // JpsPlanner, RRTConnect and KPIECE1 (TreeCellProjection, cells of about 4 r) stop at their first
 // exact solution (2 s at most): each query's fastest of 3 passes. RRTConnect's path is also
@@ -28,6 +31,7 @@
 #include "aoctomap/planning/path_check.h"
 #include "aoctomap/render/image.h"
 #include "aoctomap/render/text.h"
+#include "aoctomap/scenes/perlin_map.h"
 #include "aoctomap/scenes/shapes_scene.h"
 #include "aoctomap/search/astar.h"
 
@@ -46,6 +50,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <random>
@@ -58,24 +63,33 @@ using namespace aoctomap;
 
 namespace
 {
-    using Vector = Eigen::Vector3d;
-    using Box = Eigen::AlignedBox3d;
-
+    template <int D>
     struct Scene
     {
+        using Vector = Eigen::Matrix<double, D, 1>;
         std::string name, family;
         PointCloud cloud;
         double radius = 0.2;
-        Box bounds;
+        double leafSize = 0.1;
+        Eigen::AlignedBox<double, D> bounds;
+        /// The one query of a Perlin map (its start and goal); unset: seeded pairs in free space.
+        std::optional<std::pair<Vector, Vector>> fixedQuery;
+        /// JpsPlanner settings of the scene's kind, before any --jps (unset on the scans: defaults).
+        std::function<void(ompl_bridge::JpsPlanner<D> &, const AdaptiveTree<D> &)> configureJps;
     };
 
     const std::vector<std::string> kScans = {
         "room_scan1.pcd", "office1.pcd",      "capture0001.pcd", "capture0002.pcd", "redwood_livingroom_fragment.pcd",
         "frag_115.ply",   "octomap_scan.dat", "geb079.bt"};
 
-    Scene loadScene(const std::string &name)
+    bool isPerlin(const std::string &name)
     {
-        Scene scene;
+        return name.rfind("perlin", 0) == 0;
+    }
+
+    Scene<3> loadScene(const std::string &name)
+    {
+        Scene<3> scene;
         scene.name = name;
         if (name.rfind("shapes", 0) == 0)
         {
@@ -83,29 +97,60 @@ namespace
             options.seed = std::stoull(name.substr(6));
             scene.cloud = generateShapesScene(options);
             scene.family = "shapes";
-            scene.bounds = Box(Vector::Zero(), Vector(options.width, options.depth, options.height));
+            scene.bounds =
+                Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(options.width, options.depth, options.height));
             return scene;
         }
         scene.cloud = readPointCloud(std::string(AOCTOMAP_DATA_DIR) + "/pointclouds/" + name);
         const Box3 b = scene.cloud.bounds();
-        scene.bounds = Box(b.min, b.max);
-        const Vector size = scene.bounds.sizes();
+        scene.bounds = Eigen::AlignedBox3d(b.min, b.max);
+        const Eigen::Vector3d size = scene.bounds.sizes();
         scene.radius = std::min(size.x(), size.y()) < 5 ? 0.05 : 0.2;
+        scene.leafSize = scene.radius / 2;
         scene.family = scene.radius == 0.2 ? "building scans" : "desk and object scans";
+        return scene;
+    }
+
+    /// A Perlin map (200 x 150 m, 0.2 m robot) with its own start and goal, and JpsPlanner set as
+    /// ompl_benchmark_perlin sets it (the lengths of docs/benchmarks.md): leaves of 3/8 m, base
+    /// cells of 1.5 m partitioned down to 3/16 m, the paper's mapping (inflation 0), polish on the
+    /// whole fine grid.
+    Scene<2> loadPerlin(const std::string &name)
+    {
+        PerlinMapOptions options;
+        options.seed = std::stoull(name.substr(6));
+        const PerlinMap map(options);
+        Scene<2> scene;
+        scene.name = name;
+        scene.family = "perlin 2D";
+        scene.cloud = map.samplePoints();
+        scene.leafSize = 3.0 / 8;
+        scene.bounds = Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 150));
+        scene.fixedQuery.emplace(map.start().head<2>(), map.goal().head<2>());
+        scene.configureJps = [](ompl_bridge::JpsPlanner<2> &jps, const AdaptiveTree<2> &tree) {
+            jps.setBaseDepth(tree.depth() - 2);
+            jps.setMaxRefinements(3);
+            jps.setInflation(0);
+            jps.setCorridor(std::numeric_limits<double>::infinity());
+        };
         return scene;
     }
 
     /// The reference: a fixed grid of r/2 cells blocked within r of a point, A* between free cells
     /// that start and goal see, and the exact check of the result.
+    template <int D>
     class Reference
     {
     public:
-        Reference(const AdaptiveTree<3> &tree, const Box &bounds, double r)
+        using Vector = Eigen::Matrix<double, D, 1>;
+        using Cell = typename OccupancyGrid<D>::Cell;
+
+        Reference(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &bounds, double r)
           : tree_(tree)
           , bounds_(bounds)
           , r_(r)
         {
-            grid_ = emptyGridOver<3>(bounds, r / 2);
+            grid_ = emptyGridOver<D>(bounds, r / 2);
             mapFixed(tree, r, grid_);
         }
 
@@ -119,10 +164,10 @@ namespace
             options.stop = [&] {
                 return std::chrono::steady_clock::now() > deadline;
             };
-            const SearchResult<3> result = astar_.search(grid_, *a, *b, options);
+            const SearchResult<D> result = astar_.search(grid_, *a, *b, options);
             if (!result.found())
                 return false;
-            WorldPath<3> path{start};
+            WorldPath<D> path{start};
             for (const auto &cell : result.path)
                 path.push_back(grid_.cellCentre(cell));
             path.push_back(goal);
@@ -130,25 +175,24 @@ namespace
         }
 
     private:
-        std::optional<OccupancyGrid<3>::Cell> join(const Vector &p) const
+        std::optional<Cell> join(const Vector &p) const
         {
-            const auto centre = grid_.cellOf(p);
-            for (int dz = -1; dz <= 1; ++dz)
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx)
-                    {
-                        const OccupancyGrid<3>::Cell c{centre[0] + dx, centre[1] + dy, centre[2] + dz};
-                        if (grid_.free(c) && !tree_.anyPointNearSegment(p, grid_.cellCentre(c), r_))
-                            return c;
-                    }
-            return std::nullopt;
+            Cell lo = grid_.cellOf(p), hi = lo;
+            for (int axis = 0; axis < D; ++axis)
+                --lo[axis], ++hi[axis];
+            std::optional<Cell> joined;
+            OccupancyGrid<D>::forEachCellIn(lo, hi, [&](const Cell &c) {
+                if (!joined && grid_.free(c) && !tree_.anyPointNearSegment(p, grid_.cellCentre(c), r_))
+                    joined = c;
+            });
+            return joined;
         }
 
-        const AdaptiveTree<3> &tree_;
-        Box bounds_;
+        const AdaptiveTree<D> &tree_;
+        Eigen::AlignedBox<double, D> bounds_;
         double r_;
-        OccupancyGrid<3> grid_;
-        AStar<3> astar_;
+        OccupancyGrid<D> grid_;
+        AStar<D> astar_;
     };
 
     struct Run
@@ -165,12 +209,15 @@ namespace
     /// JpsPlanner parameters set with --jps NAME=VALUE (none by default: its defaults are raced).
     std::vector<std::pair<std::string, std::string>> jpsParams;
 
+    template <int D>
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si, const ob::StateSpace *space,
-                               const std::shared_ptr<const AdaptiveTree<3>> &tree, double r)
+                               const Scene<D> &scene, const std::shared_ptr<const AdaptiveTree<D>> &tree)
     {
         if (name == "JPS")
         {
-            auto jps = std::make_shared<ompl_bridge::JpsPlanner<3>>(si, tree);  // defaults: the radius is the checker's
+            auto jps = std::make_shared<ompl_bridge::JpsPlanner<D>>(si, tree);  // the radius is the checker's
+            if (scene.configureJps)
+                scene.configureJps(*jps, *tree);
             for (const auto &[param, value] : jpsParams)
                 if (!jps->params().setParam(param, value))
                     throw std::runtime_error("--jps " + param + "=" + value + ": refused");
@@ -184,116 +231,152 @@ namespace
             return std::make_shared<og::BITstar>(si);
         auto kpiece = std::make_shared<og::KPIECE1>(si);
         int depth = tree->depth();
-        while (depth > 0 && tree->cellSize(depth) < 4 * r)
+        while (depth > 0 && tree->cellSize(depth) < 4 * scene.radius)
             --depth;
-        kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<3>>(space, tree, depth));
+        kpiece->setProjectionEvaluator(std::make_shared<ompl_bridge::TreeCellProjection<D>>(space, tree, depth));
         return kpiece;
     }
 
-    std::vector<Run> raceScene(const Scene &scene, int queries, std::uint64_t seed)
+    /// A planner of the race with its own problem definition, set up once per scene.
+    struct Entrant
     {
+        std::string name;
+        ob::PlannerPtr planner;
+        ob::ProblemDefinitionPtr pdef;
+        double setupMs = 0;
+    };
+
+    /// One query for one planner: 3 passes for those that stop at their first solution (the
+    /// fastest kept), one of 1 s for RRT* and BIT*.
+    template <int D>
+    Run raceQuery(const Scene<D> &scene, Entrant &entrant, const ob::SpaceInformationPtr &si, const ob::ScopedState<> &start,
+                  const ob::ScopedState<> &goal, int query)
+    {
+        const std::string &name = entrant.name;
+        Run run;
+        run.scene = scene.name;
+        run.family = scene.family;
+        run.planner = name;
+        run.query = query;
+        run.setupMs = entrant.setupMs;
+        run.timeMs = std::numeric_limits<double>::infinity();
+        const bool optimizing = name == "RRT*" || name == "BIT*";
+        for (int pass = 0; pass < (optimizing ? 1 : 3); ++pass)
+        {
+            entrant.planner->clear();
+            entrant.pdef->clearSolutionPaths();
+            entrant.pdef->setStartAndGoalStates(start, goal);
+            const auto ptc = ob::timedPlannerTerminationCondition(optimizing ? 1.0 : 2.0);
+            const auto began = std::chrono::steady_clock::now();
+            const ob::PlannerStatus status = entrant.planner->solve(ptc);
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+            if (status != ob::PlannerStatus::EXACT_SOLUTION || !entrant.pdef->hasExactSolution())
+                continue;
+            auto path = std::static_pointer_cast<og::PathGeometric>(entrant.pdef->getSolutionPath());
+            if (!path->check())
+                throw std::runtime_error(scene.name + ": " + name + " returned a path that fails check()");
+            run.solved = true;
+            if (ms >= run.timeMs)
+                continue;
+            run.timeMs = ms;
+            run.length = path->length();
+            if (name == "JPS")
+            {
+                ob::PlannerData data(si);
+                entrant.planner->getPlannerData(data);
+                run.expanded = data.properties["expanded INTEGER"];
+                run.refinements = data.properties["refinements INTEGER"];
+                run.cells = data.properties["cells INTEGER"];
+            }
+            if (name == "RRTConnect")
+            {
+                og::PathGeometric simplified(*path);
+                og::PathSimplifier simplifier(si);
+                run.simplifyMs = bench::timeMs([&] { simplifier.simplifyMax(simplified); });
+                run.simplifiedLength = simplified.length();
+            }
+        }
+        return run;
+    }
+
+    template <int D>
+    std::vector<Run> raceScene(const Scene<D> &scene, int queries, std::uint64_t seed)
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
         const double r = scene.radius;
-        const auto tree = std::make_shared<const AdaptiveTree<3>>(scene.cloud, TreeResolution::leafSize(r / 2), scene.bounds);
-        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-        ob::RealVectorBounds bounds(3);
-        for (unsigned a = 0; a < 3; ++a)
+        const auto tree =
+            std::make_shared<const AdaptiveTree<D>>(scene.cloud, TreeResolution::leafSize(scene.leafSize), scene.bounds);
+        auto space = std::make_shared<ob::RealVectorStateSpace>(D);
+        ob::RealVectorBounds bounds(D);
+        for (unsigned a = 0; a < D; ++a)
         {
             bounds.setLow(a, scene.bounds.min()[a]);
             bounds.setHigh(a, scene.bounds.max()[a]);
         }
         space->setBounds(bounds);
         auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker(std::make_shared<ompl_bridge::TreeValidityChecker<3>>(si, tree, r));
-        si->setMotionValidator(std::make_shared<ompl_bridge::TreeMotionValidator<3>>(si, tree, r));
+        si->setStateValidityChecker(std::make_shared<ompl_bridge::TreeValidityChecker<D>>(si, tree, r));
+        si->setMotionValidator(std::make_shared<ompl_bridge::TreeMotionValidator<D>>(si, tree, r));
         si->setup();
 
         // Queries: free pairs the reference connects.
-        Reference reference(*tree, scene.bounds, r);
-        std::mt19937_64 rng(seed);
-        std::uniform_real_distribution<double> u(0, 1);
-        const auto sample = [&] {
-            for (int tries = 0; tries < 100000; ++tries)
-            {
-                Vector p;
-                for (int a = 0; a < 3; ++a)
-                    p[a] = scene.bounds.min()[a] + u(rng) * scene.bounds.sizes()[a];
-                if (!tree->anyPointNear(p, r + 0.05))
-                    return p;
-            }
-            throw std::runtime_error(scene.name + ": no free point found");
-        };
+        Reference<D> reference(*tree, scene.bounds, r);
         std::vector<std::pair<Vector, Vector>> pairs;
-        for (int tries = 0; static_cast<int>(pairs.size()) < queries && tries < 20 * queries; ++tries)
+        if (scene.fixedQuery)
         {
-            const Vector a = sample(), b = sample();
-            if ((a - b).norm() > 0.25 * scene.bounds.sizes().head<2>().norm() && reference.connects(a, b))
-                pairs.emplace_back(a, b);
+            if (reference.connects(scene.fixedQuery->first, scene.fixedQuery->second))
+                pairs.push_back(*scene.fixedQuery);
+        }
+        else
+        {
+            std::mt19937_64 rng(seed);
+            std::uniform_real_distribution<double> u(0, 1);
+            const auto sample = [&] {
+                for (int tries = 0; tries < 100000; ++tries)
+                {
+                    Vector p;
+                    for (int a = 0; a < D; ++a)
+                        p[a] = scene.bounds.min()[a] + u(rng) * scene.bounds.sizes()[a];
+                    if (!tree->anyPointNear(p, r + 0.05))
+                        return p;
+                }
+                throw std::runtime_error(scene.name + ": no free point found");
+            };
+            for (int tries = 0; static_cast<int>(pairs.size()) < queries && tries < 20 * queries; ++tries)
+            {
+                const Vector a = sample(), b = sample();
+                if ((a - b).norm() > 0.25 * scene.bounds.sizes().template head<2>().norm() && reference.connects(a, b))
+                    pairs.emplace_back(a, b);
+            }
         }
 
-        std::vector<Run> runs;
-        for (std::size_t k = 0; k < kPlanners.size(); ++k)
+        std::vector<Entrant> entrants;
+        for (const std::string &name : kPlanners)
         {
-            const std::string &name = kPlanners[k];
-            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-            pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-            const ob::PlannerPtr planner = makePlanner(name, si, space.get(), tree, r);
-            planner->setProblemDefinition(pdef);
-            const double setupMs = bench::timeMs([&] { planner->setup(); });
-            const bool optimizing = name == "RRT*" || name == "BIT*";
-            for (std::size_t q = 0; q < pairs.size(); ++q)
+            Entrant entrant{name, makePlanner<D>(name, si, space.get(), scene, tree),
+                            std::make_shared<ob::ProblemDefinition>(si)};
+            entrant.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+            entrant.planner->setProblemDefinition(entrant.pdef);
+            entrant.setupMs = bench::timeMs([&] { entrant.planner->setup(); });
+            entrants.push_back(std::move(entrant));
+        }
+        // Query by query, the planners' order rotated from one query to the next; the rows are
+        // kept planner by planner.
+        std::vector<Run> runs(entrants.size() * pairs.size());
+        for (std::size_t q = 0; q < pairs.size(); ++q)
+        {
+            ob::ScopedState<> start(space), goal(space);
+            for (unsigned a = 0; a < D; ++a)
             {
-                std::cerr << "\r" << scene.name << ": " << name << " query " << q + 1 << "/" << pairs.size() << "        "
-                          << std::flush;
-                Run run;
-                run.scene = scene.name;
-                run.family = scene.family;
-                run.planner = name;
-                run.query = static_cast<int>(q);
-                run.setupMs = setupMs;
-                run.timeMs = std::numeric_limits<double>::infinity();
-                ob::ScopedState<> start(space), goal(space);
-                for (unsigned a = 0; a < 3; ++a)
-                {
-                    start[a] = pairs[q].first[a];
-                    goal[a] = pairs[q].second[a];
-                }
-                for (int pass = 0; pass < (optimizing ? 1 : 3); ++pass)
-                {
-                    planner->clear();
-                    pdef->clearSolutionPaths();
-                    pdef->setStartAndGoalStates(start, goal);
-                    const auto ptc = ob::timedPlannerTerminationCondition(optimizing ? 1.0 : 2.0);
-                    const auto began = std::chrono::steady_clock::now();
-                    const ob::PlannerStatus status = planner->solve(ptc);
-                    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
-                    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
-                        continue;
-                    auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
-                    if (!path->check())
-                        throw std::runtime_error(scene.name + ": " + name + " returned a path that fails check()");
-                    run.solved = true;
-                    if (ms < run.timeMs)
-                    {
-                        run.timeMs = ms;
-                        run.length = path->length();
-                        if (name == "JPS")
-                        {
-                            ob::PlannerData data(si);
-                            planner->getPlannerData(data);
-                            run.expanded = data.properties["expanded INTEGER"];
-                            run.refinements = data.properties["refinements INTEGER"];
-                            run.cells = data.properties["cells INTEGER"];
-                        }
-                        if (name == "RRTConnect")
-                        {
-                            og::PathGeometric simplified(*path);
-                            og::PathSimplifier simplifier(si);
-                            run.simplifyMs = bench::timeMs([&] { simplifier.simplifyMax(simplified); });
-                            run.simplifiedLength = simplified.length();
-                        }
-                    }
-                }
-                runs.push_back(run);
+                start[a] = pairs[q].first[a];
+                goal[a] = pairs[q].second[a];
+            }
+            for (std::size_t i = 0; i < entrants.size(); ++i)
+            {
+                const std::size_t k = (q + i) % entrants.size();
+                std::cerr << "\r" << scene.name << ": query " << q + 1 << "/" << pairs.size() << ", " << entrants[k].name
+                          << "        " << std::flush;
+                runs[k * pairs.size() + q] = raceQuery<D>(scene, entrants[k], si, start, goal, static_cast<int>(q));
             }
         }
         std::cerr << "\r" << scene.name << ": " << pairs.size() << " queries, " << scene.cloud.size() << " points, r = " << r
@@ -405,9 +488,10 @@ namespace
     {
         po::options_description options("options");
         options.add_options()("scenes", po::value<std::string>(),
-                              "comma-separated: files in DATA/pointclouds, shapesS for the shapes scene of seed S "
-                              "(default: the 8 scans and shapes1..shapes5)")(
-            "planners", po::value<std::string>(), "comma-separated, of JPS, RRTConnect, KPIECE1, RRT*, BIT* (default: all)")(
+                              "comma-separated: files in DATA/pointclouds, shapesS for the shapes scene of seed S, "
+                              "perlinS for the Perlin map of seed S (default: the 8 scans, shapes1..shapes5 and "
+                              "perlin0..perlin19)")("planners", po::value<std::string>(),
+                                                    "comma-separated, of JPS, RRTConnect, KPIECE1, RRT*, BIT* (default: all)")(
             "jps", po::value<std::vector<std::string>>(), "set a JpsPlanner parameter, NAME=VALUE (repeatable)")(
             "queries", po::value<int>()->default_value(20),
             "start-goal pairs per scene, 1 or more")("csv", po::value<std::string>(), "write every run as CSV")(
@@ -430,11 +514,16 @@ namespace
             settings.scenes = kScans;
             for (int s = 1; s <= 5; ++s)
                 settings.scenes.push_back("shapes" + std::to_string(s));
+            for (int s = 0; s < 20; ++s)
+                settings.scenes.push_back("perlin" + std::to_string(s));
         }
         for (const std::string &name : settings.scenes)
-            if (name.rfind("shapes", 0) == 0 &&
-                (name.size() == 6 || !std::all_of(name.begin() + 6, name.end(), [](unsigned char c) { return std::isdigit(c); })))
-                throw cli::UsageError("--scenes " + name + ": expected shapes followed by a seed, such as shapes1");
+            for (const std::string kind : {"shapes", "perlin"})
+                if (name.rfind(kind, 0) == 0 &&
+                    (name.size() == 6 ||
+                     !std::all_of(name.begin() + 6, name.end(), [](unsigned char c) { return std::isdigit(c); })))
+                    throw cli::UsageError("--scenes " + name + ": expected " + kind + " followed by a seed, such as " + kind +
+                                          "1");
         if (values.count("planners"))
         {
             const std::vector<std::string> known = kPlanners;
@@ -508,11 +597,16 @@ namespace
         }
         for (std::size_t s = 0; s < scenes.size(); ++s)
         {
-            const Scene scene = loadScene(scenes[s]);
-            if (std::find(families.begin(), families.end(), scene.family) == families.end())
-                families.push_back(scene.family);
-            const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s);
-            runs.insert(runs.end(), sceneRuns.begin(), sceneRuns.end());
+            const auto race = [&](const auto &scene) {
+                if (std::find(families.begin(), families.end(), scene.family) == families.end())
+                    families.push_back(scene.family);
+                const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s);
+                runs.insert(runs.end(), sceneRuns.begin(), sceneRuns.end());
+            };
+            if (isPerlin(scenes[s]))
+                race(loadPerlin(scenes[s]));
+            else
+                race(loadScene(scenes[s]));
         }
 
         const auto best = bestLengths(runs);
