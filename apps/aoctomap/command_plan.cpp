@@ -185,7 +185,8 @@ namespace aoctomap::cli
             "robot radius in metres: paths keep more than this from every point "
             "(default 0.2 on perlin, whose samples lie 0.1 m apart, else 0)")(
             "inflation", po::value<double>(),
-            "how far the grid grows obstacles (default: the radius; perlin: 0, the paper's mapping)")(
+            "how far the grid grows obstacles (default: the radius less half a base cell, which keeps every free cell's "
+            "centre clear; perlin: 0, the paper's mapping)")(
             "time-limit", po::value<double>()->default_value(10.0),
             "seconds for the tree, the grids and the query (partition and polish included)")(
             "max-cells", po::value<double>()->default_value(16777216.0),

@@ -209,8 +209,8 @@ With only a radius, the base cell and refinement levels follow JpsPlanner's rule
 (defaultGridDepths in grid_planner.h): base cells of at most radius / 2, refined down to radius / 4.
 region: (low, high) the path must stay in; default the points' box. cell: the base cell edge (one of
 the tree's cell edges). refine: partition levels. corridor: polish corridor in base cells (default 2
-in 2D, 0 in 3D). inflation: how far the grid grows obstacles (default the radius; 0 is the paper's
-mapping). max_cells: the cell budget of every grid. time_limit: seconds per query.
+in 2D, 0 in 3D). inflation: how far the grid grows obstacles (default the radius less half a base cell;
+0 is the paper's mapping). max_cells: the cell budget of every grid. time_limit: seconds per query.
 The tree must not change while the planner is used (plan() raises if it did).)doc";
     }  // namespace
 

@@ -78,7 +78,56 @@ namespace
         }
         EXPECT_GT(found, queries / 3) << "the scenes are meant to be mostly solvable";
     }
+
+    /// defaultInflation on base cells of r / 2 and r: with the fixed rule every free cell's centre
+    /// lies more than r from every point (brute force over the points), and the full radius would
+    /// have closed some of those cells, so the smaller inflation opens space.
+    template <int D>
+    void defaultInflationKeepsFreeCentresClear()
+    {
+        const double r = 0.2;
+        for (unsigned seed = 0; seed < 4; ++seed)
+        {
+            const double extent = D == 2 ? 12 : 4;
+            const PointCloud cloud = test::obstacleCloud<D>(seed, extent, 5, 0.13);
+            const Eigen::AlignedBox<double, D> region(Vector<D>::Zero(), Vector<D>::Constant(extent));
+            const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(r / 2), region);
+            for (const int depth : {tree.depth(), tree.depth() - 1})
+            {
+                const double s = tree.cellSize(depth), inflation = defaultInflation(r, s);
+                ASSERT_NEAR(inflation, r - s / 2, 1e-12);
+                const PartitionedGrid<D> grid(tree, region, {GridMapping::Fixed, depth, 0.5, inflation});
+                const PartitionedGrid<D> full(tree, region, {GridMapping::Fixed, depth, 0.5, r});
+                std::size_t tooClose = 0, opened = 0;
+                for (std::size_t i = 0; i < grid.grid().cellCount(); ++i)
+                {
+                    const auto cell = grid.grid().cellAt(i);
+                    if (grid.grid().occupied(cell))
+                        continue;
+                    const Vector<D> centre = grid.grid().cellCentre(cell);
+                    double nearest = std::numeric_limits<double>::infinity();
+                    for (const Point3 &p : cloud.points)
+                        nearest = std::min(nearest, (Vector<D>(p.head<D>()) - centre).norm());
+                    tooClose += nearest <= r ? 1 : 0;
+                    opened += full.grid().occupied(cell) ? 1 : 0;
+                }
+                EXPECT_EQ(tooClose, 0u) << "seed " << seed << ", cells of " << s << " m: free centres within r of a point";
+                EXPECT_GT(opened, 0u) << "seed " << seed << ", cells of " << s << " m";
+            }
+        }
+        EXPECT_DOUBLE_EQ(defaultInflation(0.2, 1.0), 0.0) << "cells wider than 2 r get no inflation";
+        EXPECT_DOUBLE_EQ(defaultInflation(0.0, 0.1), 0.0);
+    }
 }  // namespace
+
+TEST(GridPlanner, DefaultInflationKeepsFreeCentresClear2d)
+{
+    defaultInflationKeepsFreeCentresClear<2>();
+}
+TEST(GridPlanner, DefaultInflationKeepsFreeCentresClear3d)
+{
+    defaultInflationKeepsFreeCentresClear<3>();
+}
 
 TEST(GridPlanner, FixedPathsPassBruteForce2d)
 {

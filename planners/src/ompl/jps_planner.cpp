@@ -114,7 +114,7 @@ namespace aoctomap::ompl_bridge
     void JpsPlanner<D>::setInflation(double inflation)
     {
         assignChecked(inflation_, inflation, inflation == -1 || (inflation >= 0 && std::isfinite(inflation)), "inflation",
-                      "-1 (the robot radius) or finite and >= 0");
+                      "-1 (the default: robot radius less half a base cell) or finite and >= 0");
     }
 
     template <int D>

@@ -61,6 +61,11 @@ namespace aoctomap
     template std::string endpointProblem<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox<double, 3> &,
                                             const Eigen::Vector3d &, double);
 
+    double defaultInflation(double radius, double cellSize)
+    {
+        return std::max(0.0, radius - cellSize / 2);
+    }
+
     template <int D>
     GridDepths defaultGridDepths(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, GridMapping mapping,
                                  double radius, std::size_t maxCells, std::optional<int> base)
@@ -113,10 +118,16 @@ namespace aoctomap
             return options;
         }
 
-        PartitionedGridOptions gridOptions(const GridPlannerOptions &options)
+        /// The base grid's options with the inflation resolved (defaultInflation when unset).
+        template <int D>
+        PartitionedGridOptions gridOptions(const AdaptiveTree<D> &tree, const GridPlannerOptions &options)
         {
             PartitionedGridOptions grid = options.grid;
-            grid.inflation = grid.inflation.value_or(options.radius);
+            if (!grid.inflation)
+            {
+                const int depth = grid.depth < 0 ? tree.depth() : std::min(grid.depth, AdaptiveTree<D>::kMaxDepth);
+                grid.inflation = defaultInflation(options.radius, tree.cellSize(depth));
+            }
             return grid;
         }
 
@@ -175,7 +186,7 @@ namespace aoctomap
       , options_(checked(options))
       , base_([&] {
           const auto start = Clock::now();
-          PartitionedGrid<D> grid(tree, region, gridOptions(options));
+          PartitionedGrid<D> grid(tree, region, gridOptions(tree, options));
           baseGridMs_ = msSince(start);
           return grid;
       }())
@@ -480,7 +491,7 @@ namespace aoctomap
         if (query.aligned || options_.grid.mapping != GridMapping::Adaptive || query.maxDepth <= base_.depth())
             return false;
         query.aligned = true;
-        PartitionedGridOptions fixedOptions = gridOptions(options_);
+        PartitionedGridOptions fixedOptions = gridOptions(*tree_, options_);
         fixedOptions.mapping = GridMapping::Fixed;
         fixedOptions.depth = query.maxDepth;
         last_ = std::make_unique<PartitionedGrid<D>>(tree, region(), fixedOptions);

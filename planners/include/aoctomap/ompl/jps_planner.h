@@ -21,7 +21,7 @@
 // - Parameters (declareParam): mapping ("fixed" | "adaptive"), base_depth and max_refinements (-1,
 //   the defaults: chosen from the robot radius and the map by defaultGridDepths(), grid_planner.h:
 //   base cells of at most r / 2, refined down to r / 4), robot_radius (-1: the
-//   TreeValidityChecker's), inflation (-1: the robot radius), shortcut, corridor (the polish
+//   TreeValidityChecker's), inflation (-1: the radius less half a base cell), shortcut, corridor (the polish
 //   corridor in base cells; 0: off, the paper's method; default 2 in 2D, 0 in 3D, where the fine
 //   grid's cost grows with the volume around the path and the shortcut and tightening against
 //   the points already shorten it), any_angle, max_cells (the cell budget).
@@ -70,7 +70,8 @@ namespace aoctomap::ompl_bridge
         /// -1 (the TreeValidityChecker's) or a finite radius >= 0; throws ompl::Exception otherwise.
         void setRobotRadius(double radius);
         double getRobotRadius() const { return robotRadius_; }
-        /// How far the grid grows obstacles; -1: the robot radius. 0 is the paper's mapping (cells
+        /// How far the grid grows obstacles; -1: GridPlanner's default, the robot radius less half a
+        /// base cell (defaultInflation in grid_planner.h). 0 is the paper's mapping (cells
         /// from the points alone; the exact check catches steps that come too close). -1 or a
         /// finite value >= 0; throws ompl::Exception otherwise.
         void setInflation(double inflation);

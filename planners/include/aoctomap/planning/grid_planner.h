@@ -71,10 +71,9 @@ namespace aoctomap
         /// tree built deeper than the grid, leaves at the MCR, keeps the segment checks cheap and
         /// gives the partition its levels), ratio, inflation and the cell budget of every grid the
         /// planner makes (refinement and the polish grid stop at the deepest level within it).
-        /// Unset, the inflation is the robot radius. Less is allowed: the paper maps cells by the
-        /// points alone (0), and a fixed-grid path through cell centres keeps half a cell from
-        /// every point anyway; steps that come too close are caught by the check and handled like
-        /// other failed steps.
+        /// Unset, the inflation is defaultInflation(radius, base cell edge): r - s / 2. Any value
+        /// >= 0 is allowed: the paper maps cells by the points alone (0); steps that come too
+        /// close are caught by the check and handled like other failed steps.
         PartitionedGridOptions grid;
         /// Robot radius r: paths keep more than r from every point.
         double radius = 0;
@@ -115,6 +114,16 @@ namespace aoctomap
     {
         return D == 2 ? 2.0 : 0.0;
     }
+
+    /// The inflation a base grid of cells of edge s gets when none is chosen: r - s / 2 (0 when
+    /// that is negative). A fixed-rule cell within the inflation of a point is occupied, and a
+    /// free cell holds a ball of radius s / 2 around its centre, so every free centre lies more
+    /// than r from every point: as much growth as the centres need and no more. Inflating by the
+    /// full r closed the gaps of up to s / 2 more, which sent paths around: on a desk scan (r =
+    /// 0.05 m, s = r / 2) one query took 3.92 m against 3.18 m, and the search expanded 3.6x the
+    /// cells. Steps between centres may still pass closer (diagonals past a corner, the adaptive
+    /// rule's staggered marks); the exact check catches them (GridPlanner's repair).
+    double defaultInflation(double radius, double cellSize);
 
     /// The base depth and refinement levels GridPlannerOptions gets when a caller chooses neither
     /// (JpsPlanner's defaults), from the robot radius r and the map (the region's grid counted
