@@ -17,8 +17,11 @@
 // everything the planner builds) is timed apart from the queries.
 //
 // Usage: bench_plan_3d [--scenes a,b,...] [--planners JPS,RRTConnect,...] [--jps PARAM=VALUE]...
-//                      [--queries N] [--csv OUT.csv] [--png OUT.png] [--replot IN.csv]
-// --replot prints the table and draws the picture from a CSV of an earlier run.
+//                      [--queries N] [--csv OUT.csv] [--png OUT.png] [--replot IN.csv] [--logs DIR]
+// --replot prints the table and draws the picture from a CSV of an earlier run. --logs DIR also runs
+// harness (a): every query again in ompl::tools::Benchmark (1 s, one run, simplification on), a
+// .log per query for ompl_benchmark_statistics and DIR/harness.csv; its table comes second. Its
+// times include the harness's floor (a thread per run; bench_ompl_floor measures it).
 // Progress on stderr; a table on stdout.
 
 #include "bench_common.h"
@@ -44,12 +47,14 @@
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -299,8 +304,67 @@ namespace
         return run;
     }
 
+    /// Harness (a): per query, an ompl::tools::Benchmark of the same planners (order rotated) under
+    /// the same checkers, 1 s, one run, OMPL's simplification on; its log goes to logsDir for
+    /// ompl_benchmark_statistics, and its runs (time and simplified length as Benchmark recorded
+    /// them) to `out`.
     template <int D>
-    std::vector<Run> raceScene(const Scene<D> &scene, int queries, std::uint64_t seed)
+    void benchmarkHarness(const Scene<D> &scene, const ob::SpaceInformationPtr &si, const ob::StateSpace *space,
+                          const std::shared_ptr<const AdaptiveTree<D>> &tree,
+                          const std::vector<std::pair<Eigen::Matrix<double, D, 1>, Eigen::Matrix<double, D, 1>>> &pairs,
+                          const std::string &logsDir, std::vector<Run> &out)
+    {
+        // No progress sampling (an update period longer than the run), as in ompl_benchmark_perlin.
+        const ompl::tools::Benchmark::Request request(1.0, 4096.0, 1, 70.0, false, false, true);
+        for (std::size_t q = 0; q < pairs.size(); ++q)
+        {
+            std::cerr << "\r" << scene.name << ": Benchmark, query " << q + 1 << "/" << pairs.size() << "        " << std::flush;
+            og::SimpleSetup ss(si);
+            ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
+            for (unsigned a = 0; a < D; ++a)
+            {
+                start[a] = pairs[q].first[a];
+                goal[a] = pairs[q].second[a];
+            }
+            ss.setStartAndGoalStates(start, goal);
+            ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+            const std::string name = scene.name + "_q" + std::to_string(q);
+            ompl::tools::Benchmark benchmark(ss, name);
+            std::vector<std::string> order = kPlanners;
+            std::rotate(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(q % order.size()), order.end());
+            for (const std::string &planner : order)
+                benchmark.addPlanner(makePlanner<D>(planner, si, space, scene, tree));
+            benchmark.benchmark(request);
+            benchmark.saveResultsToFile((std::filesystem::path(logsDir) / (name + ".log")).c_str());
+            const auto &experiment = benchmark.getRecordedExperimentData();
+            for (std::size_t k = 0; k < order.size() && k < experiment.planners.size(); ++k)
+                for (const auto &recorded : experiment.planners[k].runs)
+                {
+                    const auto get = [&](const char *key) {
+                        const auto it = recorded.find(key);
+                        return it == recorded.end() ? std::string() : it->second;
+                    };
+                    Run run;
+                    run.scene = scene.name;
+                    run.family = scene.family;
+                    run.planner = order[k];
+                    run.query = static_cast<int>(q);
+                    run.solved = get("solved BOOLEAN") == "1" && get("approximate solution BOOLEAN") != "1";
+                    if (run.solved)
+                    {
+                        run.timeMs = 1000 * std::stod(get("time REAL"));
+                        const std::string simplified = get("simplified solution length REAL");
+                        run.length = run.simplifiedLength =
+                            std::stod(simplified.empty() ? get("solution length REAL") : simplified);
+                    }
+                    out.push_back(run);
+                }
+        }
+    }
+
+    template <int D>
+    std::vector<Run> raceScene(const Scene<D> &scene, int queries, std::uint64_t seed, const std::string &logsDir,
+                               std::vector<Run> &harnessRuns)
     {
         using Vector = Eigen::Matrix<double, D, 1>;
         const double r = scene.radius;
@@ -379,6 +443,8 @@ namespace
                 runs[k * pairs.size() + q] = raceQuery<D>(scene, entrants[k], si, start, goal, static_cast<int>(q));
             }
         }
+        if (!logsDir.empty())
+            benchmarkHarness<D>(scene, si, space.get(), tree, pairs, logsDir, harnessRuns);
         std::cerr << "\r" << scene.name << ": " << pairs.size() << " queries, " << scene.cloud.size() << " points, r = " << r
                   << "                    \n";
         return runs;
@@ -465,6 +531,53 @@ namespace
         image.writePng(path);
     }
 
+    /// The medians per family and planner of `runs`, as a markdown table on stdout.
+    void printTable(const std::string &title, const std::vector<Run> &runs, const std::vector<std::string> &families)
+    {
+        const auto best = bestLengths(runs);
+        std::printf("bench_plan_3d on %s: %s, medians per family\n\n", bench::machineName().c_str(), title.c_str());
+        std::printf("| family | planner | solved | set-up ms | query ms | + simplify ms | length / best | worst |\n");
+        std::printf("|---|---|---|---|---|---|---|---|\n");
+        for (const std::string &family : families)
+            for (const std::string &planner : kPlanners)
+            {
+                std::vector<double> times, ratios, setups, simplify;
+                std::size_t solved = 0, total = 0;
+                std::map<std::string, double> setupPerScene;
+                for (const Run &run : runs)
+                {
+                    if (run.family != family || run.planner != planner)
+                        continue;
+                    ++total;
+                    setupPerScene[run.scene] = run.setupMs;
+                    if (!run.solved)
+                        continue;
+                    ++solved;
+                    times.push_back(run.timeMs);
+                    const double length = planner == "RRTConnect" ? run.simplifiedLength : run.length;
+                    ratios.push_back(length / best.at({run.scene, run.query}));
+                    simplify.push_back(run.simplifyMs);
+                }
+                for (const auto &[name, ms] : setupPerScene)
+                    setups.push_back(ms);
+                std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved,
+                            total, bench::median(setups), bench::median(times),
+                            planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-",
+                            bench::median(ratios), ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
+            }
+    }
+
+    void writeCsv(const std::string &path, const std::vector<Run> &runs)
+    {
+        std::ofstream csv(path);
+        csv.precision(12);
+        csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
+        for (const Run &run : runs)
+            csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << ","
+                << run.setupMs << "," << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << ","
+                << run.simplifiedLength << "," << run.expanded << "," << run.refinements << "," << run.cells << "\n";
+    }
+
     /// The flags (--planners and --jps set kPlanners and jpsParams); with `help` set, --help was
     /// printed and nothing is to run.
     struct Settings
@@ -472,7 +585,7 @@ namespace
         bool help = false;
         std::vector<std::string> scenes;
         int queries = 20;
-        std::string csvPath, pngPath, replotPath;
+        std::string csvPath, pngPath, replotPath, logsDir;
     };
 
     std::vector<std::string> commaList(const std::string &text)
@@ -496,12 +609,15 @@ namespace
             "queries", po::value<int>()->default_value(20),
             "start-goal pairs per scene, 1 or more")("csv", po::value<std::string>(), "write every run as CSV")(
             "png", po::value<std::string>(), "draw time and length per planner, a panel pair per family")(
-            "replot", po::value<std::string>(), "no race: the table and picture from the CSV of an earlier run");
+            "replot", po::value<std::string>(), "no race: the table and picture from the CSV of an earlier run")(
+            "logs", po::value<std::string>(),
+            "also race every query in ompl::tools::Benchmark: a .log per query (for ompl_benchmark_statistics) and "
+            "harness.csv into this folder, and a second table");
         po::variables_map values;
         Settings settings;
         if (!cli::parseOptions("bench_plan_3d",
                                "[--scenes a,b,...] [--planners JPS,RRTConnect,...] [--jps PARAM=VALUE]... [--queries N] "
-                               "[--csv OUT.csv] [--png OUT.png] [--replot IN.csv]",
+                               "[--csv OUT.csv] [--png OUT.png] [--replot IN.csv] [--logs DIR]",
                                args, options, values))
         {
             settings.help = true;
@@ -547,6 +663,11 @@ namespace
             settings.pngPath = values["png"].as<std::string>();
         if (values.count("replot"))
             settings.replotPath = values["replot"].as<std::string>();
+        if (values.count("logs"))
+        {
+            settings.logsDir = values["logs"].as<std::string>();
+            std::filesystem::create_directories(settings.logsDir);
+        }
         return settings;
     }
 
@@ -561,7 +682,7 @@ namespace
         const int queries = settings.queries;
         const std::string &csvPath = settings.csvPath, &pngPath = settings.pngPath, &replotPath = settings.replotPath;
 
-        std::vector<Run> runs;
+        std::vector<Run> runs, harnessRuns;
         std::vector<std::string> families;
         if (!replotPath.empty())
         {
@@ -600,7 +721,7 @@ namespace
             const auto race = [&](const auto &scene) {
                 if (std::find(families.begin(), families.end(), scene.family) == families.end())
                     families.push_back(scene.family);
-                const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s);
+                const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s, settings.logsDir, harnessRuns);
                 runs.insert(runs.end(), sceneRuns.begin(), sceneRuns.end());
             };
             if (isPerlin(scenes[s]))
@@ -609,46 +730,14 @@ namespace
                 race(loadScene(scenes[s]));
         }
 
-        const auto best = bestLengths(runs);
-        std::printf("bench_plan_3d on %s: direct race, medians per family\n\n", bench::machineName().c_str());
-        std::printf("| family | planner | solved | set-up ms | query ms | + simplify ms | length / best | worst |\n");
-        std::printf("|---|---|---|---|---|---|---|---|\n");
-        for (const std::string &family : families)
-            for (const std::string &planner : kPlanners)
-            {
-                std::vector<double> times, ratios, setups, simplify;
-                std::size_t solved = 0, total = 0;
-                std::map<std::string, double> setupPerScene;
-                for (const Run &run : runs)
-                {
-                    if (run.family != family || run.planner != planner)
-                        continue;
-                    ++total;
-                    setupPerScene[run.scene] = run.setupMs;
-                    if (!run.solved)
-                        continue;
-                    ++solved;
-                    times.push_back(run.timeMs);
-                    const double length = planner == "RRTConnect" ? run.simplifiedLength : run.length;
-                    ratios.push_back(length / best.at({run.scene, run.query}));
-                    simplify.push_back(run.simplifyMs);
-                }
-                for (const auto &[name, ms] : setupPerScene)
-                    setups.push_back(ms);
-                std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved,
-                            total, bench::median(setups), bench::median(times),
-                            planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-",
-                            bench::median(ratios), ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
-            }
+        printTable("direct race", runs, families);
         if (!csvPath.empty())
+            writeCsv(csvPath, runs);
+        if (!settings.logsDir.empty())
         {
-            std::ofstream csv(csvPath);
-            csv.precision(12);
-            csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
-            for (const Run &run : runs)
-                csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << ","
-                    << run.setupMs << "," << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << ","
-                    << run.simplifiedLength << "," << run.expanded << "," << run.refinements << "," << run.cells << "\n";
+            std::printf("\n");
+            printTable("ompl::tools::Benchmark (harness floor included; lengths simplified)", harnessRuns, families);
+            writeCsv((std::filesystem::path(settings.logsDir) / "harness.csv").string(), harnessRuns);
         }
         if (!pngPath.empty())
             writePng(pngPath, runs, families);

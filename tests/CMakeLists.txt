@@ -81,6 +81,13 @@ if(TARGET ompl_benchmark_perlin AND EXISTS /usr/bin/ompl_benchmark_statistics)
             ${CMAKE_BINARY_DIR}/test-tmp/ompl_benchmark)
 endif()
 
+# bench_plan_3d's direct race and its Benchmark harness, whose logs OMPL's statistics script reads.
+if(TARGET bench_plan_3d AND EXISTS /usr/bin/ompl_benchmark_statistics)
+  add_test(NAME BenchPlan3d.RaceAndBenchmarkLogs
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ompl/bench_plan_3d_logs.sh $<TARGET_FILE:bench_plan_3d>
+            ${CMAKE_BINARY_DIR}/test-tmp/bench_plan_3d)
+endif()
+
 # The installed package as an outside project sees it (not under the sanitizers: the installed
 # libraries would carry them and the outside project does not).
 if(NOT AOCTOMAP_SANITIZE)
