@@ -447,6 +447,38 @@ TEST(OmplBridge, APathThroughStatesTheCheckerForbidsIsNeverReturned)
     }
 }
 
+TEST(OmplBridge, ATreeMotionValidatorWithALargerRadiusIsStillAsked)
+{
+    // JpsPlanner skips the motion validator only when it is the tree's own with no larger radius
+    // (its final check proved that much). Here the planner keeps 0.1 m and the validator asks 0.4 m:
+    // the straight answer passes 0.25 m from the one point, so the validator refuses it (ABORT).
+    PointCloud cloud;
+    cloud.points.emplace_back(12, 12.25, 0);
+    const Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kExtent));
+    const Scene<2> s{cloud, std::make_shared<const AdaptiveTree<2>>(cloud, TreeResolution::leafSize(0.25), box)};
+    for (const double validatorRadius : {0.1, 0.4})
+    {
+        og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.1);
+        const auto si = ss.getSpaceInformation();
+        si->setMotionValidator(std::make_shared<TreeMotionValidator<2>>(si, s.tree, validatorRadius));
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        start[0] = 6;
+        start[1] = 12;
+        goal[0] = 18;
+        goal[1] = 12;
+        ss.setStartAndGoalStates(start, goal);
+        const ob::PlannerStatus status = ss.solve(2.0);
+        if (validatorRadius == 0.1)
+        {
+            EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        }
+        else
+        {
+            EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+        }
+    }
+}
+
 TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
 {
     const Scene<2> s = scene<2>(0);

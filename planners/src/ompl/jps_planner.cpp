@@ -221,6 +221,21 @@ namespace aoctomap::ompl_bridge
                 why = "waypoint " + std::to_string(i) + " fails the SpaceInformation's validity checker";
                 return false;
             }
+        // The tree's own motion validator on this tree, with no larger radius, asks what
+        // GridPlanner's final check of the path already proved (every segment clear of the points
+        // by the radius), and that each segment's end lies in the bounds. Asking it again cost a
+        // segment query per step: 10% of a 2D Perlin query (median over 17 maps).
+        const auto *motions = dynamic_cast<const TreeMotionValidator<D> *>(si_->getMotionValidator().get());
+        if (motions && motions->getTree() == tree_ && motions->getRobotRadius() <= planner_->options().radius)
+        {
+            for (std::size_t i = 1; i < path.getStateCount(); ++i)
+                if (!si_->satisfiesBounds(path.getState(i)))
+                {
+                    why = "segment " + std::to_string(i - 1) + " ends outside the state space's bounds";
+                    return false;
+                }
+            return true;
+        }
         for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
             if (!si_->checkMotion(path.getState(i), path.getState(i + 1)))
             {

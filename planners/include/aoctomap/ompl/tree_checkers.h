@@ -57,6 +57,9 @@ namespace aoctomap::ompl_bridge
         bool checkMotion(const ::ompl::base::State *s1, const ::ompl::base::State *s2,
                          std::pair<::ompl::base::State *, double> &lastValid) const override;
 
+        const TreePtr<D> &getTree() const { return tree_; }
+        double getRobotRadius() const { return robotRadius_; }
+
     private:
         bool clear(const ::ompl::base::State *s1, const ::ompl::base::State *s2) const;
 
