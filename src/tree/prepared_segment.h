@@ -3,6 +3,7 @@
 // segment queries and the scan update's ray culling.
 
 #include <algorithm>
+#include <cmath>
 
 namespace aoctomap::tree_detail
 {
@@ -16,6 +17,7 @@ namespace aoctomap::tree_detail
           , d(to - from)
         {
             length2 = d.squaredNorm();
+            inverseLength2 = length2 > 0 ? 1.0 / length2 : 0.0;
             for (int axis = 0; axis < a.size(); ++axis)
                 inverse[axis] = d[axis] != 0 ? 1.0 / d[axis] : 0.0;
         }
@@ -59,7 +61,26 @@ namespace aoctomap::tree_detail
             return (a + t * d - p).squaredNorm();
         }
 
+        /// Whether p lies within r (r2 = r * r) of the segment, exactly as distanceSquared(p) <= r2
+        /// decides. The product by 1 / |d|^2 answers all but the points within a relative 1e-9
+        /// of the radius, which take the quotient: the division was most of a point's test.
+        bool within(const Vector &p, double r2) const
+        {
+            const double fast = approximateDistanceSquared(p);
+            if (r2 > 0 && std::abs(fast - r2) > 1e-9 * r2)
+                return fast < r2;
+            return distanceSquared(p) <= r2;
+        }
+
+        /// The squared distance from p to the segment by the product: within a relative 1e-9 of
+        /// distanceSquared, for bounds that keep a margin.
+        double approximateDistanceSquared(const Vector &p) const
+        {
+            const double t = std::clamp((p - a).dot(d) * inverseLength2, 0.0, 1.0);
+            return (a + t * d - p).squaredNorm();
+        }
+
         Vector a, d, inverse;
-        double length2;
+        double length2, inverseLength2;
     };
 }  // namespace aoctomap::tree_detail

@@ -168,8 +168,18 @@ namespace aoctomap
                     continue;
                 if (n.isLeaf())
                 {
+                    // The leaf's points lie in the ball around its NodeBoundary's centre that holds
+                    // the box. A segment farther than r from the whole ball skips the points (the
+                    // grown box above lets corners through); one within r of all of it has every
+                    // point near, untested. Both bounds keep a margin over the product's error.
+                    const double ball = 0.5 * n.nodeBoundary.diagonal().norm();
+                    const double centre = segment.approximateDistanceSquared(n.nodeBoundary.center());
+                    const double far = r + ball, near = r - ball;
+                    if (centre > far * far * (1 + 1e-6))
+                        continue;
+                    const bool allNear = near > 0 && centre < near * near * (1 - 1e-6);
                     for (std::uint32_t s = n.begin; s < n.end; ++s)
-                        if (segment.distanceSquared(tree.point(s)) <= r2 && !visit(std::size_t{s}))
+                        if ((allNear || segment.within(tree.point(s), r2)) && !visit(std::size_t{s}))
                             return true;
                     continue;
                 }

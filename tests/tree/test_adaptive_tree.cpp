@@ -204,6 +204,77 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    /// Segment queries where whole leaves lie within r of the segment or just beyond it: dense
+    /// blobs, leaves much smaller than r, segments through and past the blobs. Every slot
+    /// pointsNearSegment returns, and no other, lies within r by an independent formula; points
+    /// placed at exactly r from a segment count.
+    template <int D>
+    void segmentQueriesOnDenseLeaves(unsigned seed)
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0, 1);
+        std::normal_distribution<double> blob(0, 0.15);
+        PointCloud cloud;
+        for (int b = 0; b < 12; ++b)
+        {
+            const Point3 centre(1 + 8 * u(rng), 1 + 8 * u(rng), D == 3 ? 1 + 8 * u(rng) : 0.0);
+            for (int i = 0; i < 400; ++i)
+                cloud.points.push_back(centre + Point3(blob(rng), blob(rng), D == 3 ? blob(rng) : 0.0));
+        }
+        const Tree<D> tree(cloud, TreeResolution::leafSize(0.02));
+        const auto brute = [&](const Vector &a, const Vector &b, double r) {
+            std::vector<std::size_t> slots;
+            for (std::size_t s = 0; s < tree.pointCount(); ++s)
+            {
+                const Vector c = tree.point(s), ab = b - a;
+                const double t = std::clamp((c - a).dot(ab) / ab.dot(ab), 0.0, 1.0);
+                if ((a + t * ab - c).norm() <= r)
+                    slots.push_back(s);
+            }
+            return slots;
+        };
+        for (int q = 0; q < 80; ++q)
+        {
+            // From one blob point towards another, with a radius from a tenth of a blob to two.
+            const Vector a = Vector(cloud.points[rng() % cloud.size()].template head<D>()) + Vector::Constant(0.3 * u(rng));
+            const Vector b = Vector(cloud.points[rng() % cloud.size()].template head<D>()) - Vector::Constant(0.3 * u(rng));
+            const double r = 0.015 + 0.3 * u(rng);
+            std::vector<std::size_t> found = tree.pointsNearSegment(a, b, r);
+            std::sort(found.begin(), found.end());
+            const std::vector<std::size_t> expected = brute(a, b, r);
+            EXPECT_EQ(found, expected) << "seed " << seed << " query " << q << " r " << r;
+            EXPECT_EQ(tree.anyPointNearSegment(a, b, r), !expected.empty());
+        }
+        // A point at exactly r from a segment, with the other points of its leaf closer or farther.
+        for (int q = 0; q < 20; ++q)
+        {
+            const Vector c = tree.point(rng() % tree.pointCount());
+            Vector a = c, b = c;
+            a[0] += 0.25;
+            b[0] += 0.25;
+            a[1] -= 1.0;
+            b[1] += 1.0;
+            const std::vector<std::size_t> found = tree.pointsNearSegment(a, b, 0.25);
+            EXPECT_EQ(found.size(), brute(a, b, 0.25).size());
+            EXPECT_TRUE(tree.anyPointNearSegment(a, b, 0.25));
+        }
+    }
+}  // namespace
+
+TEST(AdaptiveTree, SegmentQueriesOnDenseLeaves2D)
+{
+    for (unsigned seed = 0; seed < 3; ++seed)
+        segmentQueriesOnDenseLeaves<2>(seed);
+}
+TEST(AdaptiveTree, SegmentQueriesOnDenseLeaves3D)
+{
+    for (unsigned seed = 0; seed < 3; ++seed)
+        segmentQueriesOnDenseLeaves<3>(seed);
+}
+
 TEST(Morton, InterleaveMatchesBitByBit)
 {
     std::mt19937_64 rng(1);
