@@ -103,16 +103,21 @@ namespace aoctomap::cli
             }
             if (values.count("image"))
             {
-                const WorldView view(scene.region, kPictureSide);
-                Image image =
-                    scene.perlin ? drawPerlinMap(*scene.perlin, scene.cloud, view) : renderCloudTopView(scene.cloud, view);
-                if constexpr (D == 2)
+                if constexpr (D == 3)
+                    planPicture3d(scene.cloud, scene.region, result.gridPath, result.path, *scene.start, *scene.goal)
+                        .writePng(outputs.stage(values, "image", {".png"}));
+                else
+                {
+                    const WorldView view(scene.region, kPictureSide);
+                    Image image =
+                        scene.perlin ? drawPerlinMap(*scene.perlin, scene.cloud, view) : renderCloudTopView(scene.cloud, view);
                     if (planner)
                         shadeGrid(image, view, planner->lastGrid().grid(), {230, 120, 60}, 0.25);
-                drawPath<D>(image, view, result.gridPath, {240, 150, 30}, 2.0);
-                drawPath<D>(image, view, result.path, {30, 90, 220}, 3.0);
-                drawEndpoints(image, view, scene.start->x(), scene.start->y(), scene.goal->x(), scene.goal->y());
-                image.writePng(outputs.stage(values, "image", {".png"}));
+                    drawPath<D>(image, view, result.gridPath, {240, 150, 30}, 2.0);
+                    drawPath<D>(image, view, result.path, {30, 90, 220}, 3.0);
+                    drawEndpoints(image, view, scene.start->x(), scene.start->y(), scene.goal->x(), scene.goal->y());
+                    image.writePng(outputs.stage(values, "image", {".png"}));
+                }
             }
             outputs.commit();
             JsonObject json;
@@ -196,7 +201,8 @@ namespace aoctomap::cli
             "polish: JPS again on the finest level within this many base cells of the path (0: off, inf: the whole grid)")(
             "any-angle", "polish also along the route of an any-angle search (Lazy Theta*) on the grid")(
             "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
-            "image", po::value<std::string>(), "write a PNG top view with the grid and the paths");
+            "image", po::value<std::string>(),
+            "write a PNG with the paths: a top view (2D: with the grid), in 3D over a side view");
         po::variables_map values;
         if (!parseOptions(
                 "plan",

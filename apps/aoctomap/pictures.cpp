@@ -44,4 +44,48 @@ namespace aoctomap::cli
         image.fillCircle(view.px(startX), view.py(startY), 7, {30, 160, 60});
         image.fillCircle(view.px(goalX), view.py(goalY), 7, {210, 40, 40});
     }
+
+    Image planPicture3d(const PointCloud &cloud, const Box3 &region, const std::vector<Eigen::Vector3d> &gridPath,
+                        const std::vector<Eigen::Vector3d> &path, const Point3 &start, const Point3 &goal)
+    {
+        // Each view drawn as a top view of the scene with its axes swapped: (x, y, z), then (x, z, y).
+        const auto view = [&](bool side) {
+            const auto swap = [side](const Point3 &p) {
+                return side ? Point3(p.x(), p.z(), p.y()) : p;
+            };
+            PointCloud turned;
+            turned.points.reserve(cloud.size());
+            for (const Point3 &p : cloud.points)
+                turned.points.push_back(swap(p));
+            Box3 box;
+            box.extend(swap(region.min));
+            box.extend(swap(region.max));
+            const WorldView world(box, kPictureSide);
+            Image image = renderCloudTopView(turned, world);
+            for (const auto *polyline : {&gridPath, &path})
+            {
+                std::vector<Eigen::Vector3d> drawn;
+                for (const Eigen::Vector3d &v : *polyline)
+                    drawn.push_back(swap(v));
+                drawPath<3>(image, world, drawn, polyline == &path ? Rgb{30, 90, 220} : Rgb{240, 150, 30},
+                            polyline == &path ? 3.0 : 2.0);
+            }
+            const Point3 a = swap(start), b = swap(goal);
+            drawEndpoints(image, world, a.x(), a.y(), b.x(), b.y());
+            return image;
+        };
+        const Image top = view(false), side = view(true);
+        Image both(std::max(top.width(), side.width()), top.height() + side.height());
+        for (int y = 0; y < both.height(); ++y)
+            for (int x = 0; x < both.width(); ++x)
+            {
+                const bool upper = y < top.height();
+                const Image &from = upper ? top : side;
+                const int fy = upper ? y : y - top.height();
+                if (x < from.width())
+                    both.set(x, y, from.at(x, fy));
+            }
+        both.drawLine(0, top.height(), both.width(), top.height(), {160, 160, 160});
+        return both;
+    }
 }  // namespace aoctomap::cli

@@ -28,4 +28,10 @@ namespace aoctomap::cli
     }
 
     void drawEndpoints(Image &image, const WorldView &view, double startX, double startY, double goalX, double goalY);
+
+    /// A 3D plan: the top view of the cloud (coloured by height) above a side view (x across, z
+    /// up, seen along +y, coloured by depth), each with the grid path, the final path and the
+    /// endpoints. A top view alone hides where a path climbs over or ducks under an obstacle.
+    Image planPicture3d(const PointCloud &cloud, const Box3 &region, const std::vector<Eigen::Vector3d> &gridPath,
+                        const std::vector<Eigen::Vector3d> &path, const Point3 &start, const Point3 &goal);
 }  // namespace aoctomap::cli
