@@ -47,11 +47,11 @@ namespace aoctomap::detail
 {
     namespace
     {
+#if AOCTOMAP_HUGE_PAGE_MAPPINGS
         constexpr std::size_t kHugePage = std::size_t{2} << 20;
         /// Blocks from this size on are mappings of their own, and cached when freed.
         constexpr std::size_t kLargeBlock = std::size_t{256} << 10;
 
-#if AOCTOMAP_HUGE_PAGE_MAPPINGS
         /// Large blocks: 2 MiB-aligned anonymous mappings of a multiple of 2 MiB, and the cache of
         /// freed ones. Thread-safe.
         class HugeBlocks
