@@ -388,6 +388,17 @@ namespace
         };
     }
 
+    /// Start (6, 12) and goal (18, 12): a straight query across the middle of the 2D scenes.
+    void setAcrossTheMiddle(og::SimpleSetup &ss)
+    {
+        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+        start[0] = 6;
+        start[1] = 12;
+        goal[0] = 18;
+        goal[1] = 12;
+        ss.setStartAndGoalStates(start, goal);
+    }
+
     double solutionLength(og::SimpleSetup &ss)
     {
         return ss.getSolutionPath().length();
@@ -432,12 +443,7 @@ TEST(OmplBridge, APathThroughStatesTheCheckerForbidsIsNeverReturned)
         else
             ss.setStateValidityChecker(zoneFunction<2>(ss, s, 0.2, zone));
         ss.getSpaceInformation()->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(ss.getSpaceInformation()));
-        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-        start[0] = 6;
-        start[1] = 12;
-        goal[0] = 18;
-        goal[1] = 12;
-        ss.setStartAndGoalStates(start, goal);
+        setAcrossTheMiddle(ss);
         const ob::PlannerStatus status = ss.solve(2.0);
         EXPECT_EQ(status, ob::PlannerStatus::ABORT) << (subclass ? "subclass" : "function");
         if (status == ob::PlannerStatus::EXACT_SOLUTION)
@@ -461,12 +467,7 @@ TEST(OmplBridge, ATreeMotionValidatorWithALargerRadiusIsStillAsked)
         og::SimpleSetup ss = setup<2>(s, boxSpace<2>(), 0.1);
         const auto si = ss.getSpaceInformation();
         si->setMotionValidator(std::make_shared<TreeMotionValidator<2>>(si, s.tree, validatorRadius));
-        ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
-        start[0] = 6;
-        start[1] = 12;
-        goal[0] = 18;
-        goal[1] = 12;
-        ss.setStartAndGoalStates(start, goal);
+        setAcrossTheMiddle(ss);
         const ob::PlannerStatus status = ss.solve(2.0);
         if (validatorRadius == 0.1)
         {

@@ -4,6 +4,7 @@
 #include "aoctomap/tree/adaptive_tree.h"
 
 #include "aoctomap/error.h"
+#include "planning/planning_support.h"
 #include "tree/morton.h"
 
 #include <gmock/gmock.h>
@@ -153,12 +154,7 @@ namespace
             const double r = u(rng) * domain.sizes().maxCoeff() * 0.05;
             bool expected = false;
             for (const Point3 &x : input.points)
-            {
-                const Vector c = x.template head<D>();
-                const Vector ab = b - p;
-                const double t = std::clamp((c - p).dot(ab) / ab.dot(ab), 0.0, 1.0);
-                expected = expected || (p + t * ab - c).norm() <= r;
-            }
+                expected = expected || test::bruteSegmentDistance(Vector(x.template head<D>()), p, b) <= r;
             EXPECT_EQ(tree.anyPointNearSegment(p, b, r), expected);
             // Leaves in a box: every leaf whose cell meets it.
             Box box(p);
@@ -228,12 +224,8 @@ namespace
         const auto brute = [&](const Vector &a, const Vector &b, double r) {
             std::vector<std::size_t> slots;
             for (std::size_t s = 0; s < tree.pointCount(); ++s)
-            {
-                const Vector c = tree.point(s), ab = b - a;
-                const double t = std::clamp((c - a).dot(ab) / ab.dot(ab), 0.0, 1.0);
-                if ((a + t * ab - c).norm() <= r)
+                if (test::bruteSegmentDistance(tree.point(s), a, b) <= r)
                     slots.push_back(s);
-            }
             return slots;
         };
         for (int q = 0; q < 80; ++q)
