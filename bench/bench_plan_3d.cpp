@@ -304,6 +304,20 @@ namespace
         return run;
     }
 
+    /// A query's start and goal as states of the race's space.
+    template <int D>
+    std::pair<ob::ScopedState<>, ob::ScopedState<>>
+    scopedQuery(const ob::StateSpacePtr &space, const std::pair<Eigen::Matrix<double, D, 1>, Eigen::Matrix<double, D, 1>> &query)
+    {
+        ob::ScopedState<> start(space), goal(space);
+        for (unsigned a = 0; a < D; ++a)
+        {
+            start[a] = query.first[a];
+            goal[a] = query.second[a];
+        }
+        return {start, goal};
+    }
+
     /// Harness (a): per query, an ompl::tools::Benchmark of the same planners (order rotated) under
     /// the same checkers, 1 s, one run, OMPL's simplification on; its log goes to logsDir for
     /// ompl_benchmark_statistics, and its runs (time and simplified length as Benchmark recorded
@@ -320,12 +334,7 @@ namespace
         {
             std::cerr << "\r" << scene.name << ": Benchmark, query " << q + 1 << "/" << pairs.size() << "        " << std::flush;
             og::SimpleSetup ss(si);
-            ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
-            for (unsigned a = 0; a < D; ++a)
-            {
-                start[a] = pairs[q].first[a];
-                goal[a] = pairs[q].second[a];
-            }
+            const auto [start, goal] = scopedQuery<D>(si->getStateSpace(), pairs[q]);
             ss.setStartAndGoalStates(start, goal);
             ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
             const std::string name = scene.name + "_q" + std::to_string(q);
@@ -429,12 +438,7 @@ namespace
         std::vector<Run> runs(entrants.size() * pairs.size());
         for (std::size_t q = 0; q < pairs.size(); ++q)
         {
-            ob::ScopedState<> start(space), goal(space);
-            for (unsigned a = 0; a < D; ++a)
-            {
-                start[a] = pairs[q].first[a];
-                goal[a] = pairs[q].second[a];
-            }
+            const auto [start, goal] = scopedQuery<D>(space, pairs[q]);
             for (std::size_t i = 0; i < entrants.size(); ++i)
             {
                 const std::size_t k = (q + i) % entrants.size();
