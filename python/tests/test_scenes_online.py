@@ -1,6 +1,7 @@
 """The seeded scenes, and the online map update clearing what a ray shows free."""
 
 import numpy as np
+import pytest
 
 import aoctomap
 from conftest import run_cli
@@ -26,3 +27,11 @@ def test_a_ray_clears_a_ghost():
     assert counts["cleared"] == 1
     assert tree.nearest((5, 0, 0))[1] > 4
     assert tree.nearest((10, 0, 0))[1] == 0
+
+
+def test_a_bad_thread_count_is_refused_and_changes_nothing():
+    tree = aoctomap.Tree(np.array([[1.0, 0.0, 0.0]]), leaf_size=0.25, domain=((-4, -4, -4), (4, 4, 4)))
+    with pytest.raises(ValueError, match="threads -1"):
+        aoctomap.update_with_scan(tree, np.array([[2.0, 0.0, 0.0]]), (0, 0, 0), threads=-1)
+    assert tree.point_count == 1
+    assert aoctomap.update_with_scan(tree, np.array([[2.0, 0.0, 0.0]]), (0, 0, 0), threads=1)["cleared"] == 1

@@ -1,6 +1,6 @@
 #include "aoctomap/online/scan_update.h"
 
-#include "../tree/prepared_segment.h"
+#include "../tree/chunk_runner.h"
 #include "aoctomap/downsampling/hull_downsampling.h"
 #include "aoctomap/error.h"
 #include "ray_index.h"
@@ -17,12 +17,16 @@ namespace aoctomap
         using online_detail::Directions;
         using online_detail::RayIndex;
         constexpr double kPi = 3.14159265358979323846;
+        /// Below this many rays (or hits) a pass runs on the calling thread: starting workers
+        /// would cost more than the pass.
+        constexpr std::size_t kParallelRays = 4096;
 
         /// The options with the tree's defaults filled in, after the range checks.
         struct Settings
         {
             double rayRadius, tanAngle, margin, grazing, spacing;  // grazing = 1 / tan(grazingAngle)
             std::size_t leafBudget;
+            int threads;
         };
 
         template <int D>
@@ -40,10 +44,15 @@ namespace aoctomap
             finiteOrDefault(o.minSpacing, "minSpacing", "-1 (a quarter of the leaf size) or finite and >= 0");
             if (!(o.rayAngle >= 0 && o.rayAngle < kPi / 4))
                 throw InvalidArgument("scan update: rayAngle " + std::to_string(o.rayAngle) + " must be in [0, pi/4) radians");
+            tree_detail::ChunkRunner(o.threads, 0, kParallelRays, "scan update");  // checks the count
             const double leaf = tree.leafSize();
-            return {o.rayRadius < 0 ? leaf / 2 : o.rayRadius,   std::tan(o.rayAngle),
-                    o.margin < 0 ? leaf / 2 : o.margin,         o.grazingAngle >= kPi / 2 ? 0.0 : 1 / std::tan(o.grazingAngle),
-                    o.minSpacing < 0 ? leaf / 4 : o.minSpacing, o.leafBudget};
+            return {o.rayRadius < 0 ? leaf / 2 : o.rayRadius,
+                    std::tan(o.rayAngle),
+                    o.margin < 0 ? leaf / 2 : o.margin,
+                    o.grazingAngle >= kPi / 2 ? 0.0 : 1 / std::tan(o.grazingAngle),
+                    o.minSpacing < 0 ? leaf / 4 : o.minSpacing,
+                    o.leafBudget,
+                    o.threads};
         }
 
         template <int D>
@@ -88,20 +97,24 @@ namespace aoctomap
         }
 
         /// The rays that may clear a point of the box: those among the directions around it whose
-        /// free part meets the box grown by the ray's widest radius.
+        /// free part passes within the ray's widest radius of the box's circumscribed ball (a
+        /// point of the box within w(t) <= w(end) of the free part puts the centre within w(end)
+        /// + the ball's radius of it).
         template <int D>
         void raysNearBox(const RayIndex<D> &rays, const Settings &s, const Eigen::AlignedBox<double, D> &box,
                          const Directions &around, std::vector<std::uint32_t> &candidates)
         {
             candidates.clear();
+            const Eigen::Matrix<double, D, 1> c = box.center() - rays.origin();
+            const double ball = box.diagonal().norm() / 2, c2 = c.squaredNorm();
             rays.anyRayIn(around, [&](std::uint32_t ray) {
                 const double end = freeEnd(rays, s, ray);
                 if (end <= 0)
                     return false;
-                const tree_detail::PreparedSegment<Eigen::Matrix<double, D, 1>> free(rays.origin(),
-                                                                                     rays.origin() + end * rays.direction(ray));
-                const Eigen::Matrix<double, D, 1> grow = free.growthFor(s.rayRadius + end * s.tanAngle);
-                if (free.meetsBox(box.min() - grow, box.max() + grow))
+                const double along = c.dot(rays.direction(ray)), t = std::clamp(along, 0.0, end);
+                const double reach = s.rayRadius + end * s.tanAngle + ball;
+                // |c - t u|^2, with a little slack so that rounding never drops a ray.
+                if (c2 - 2 * t * along + t * t <= reach * reach * (1 + 1e-9) + 1e-12)
                     candidates.push_back(ray);
                 return false;
             });
@@ -126,37 +139,53 @@ namespace aoctomap
             return false;
         }
 
-        /// The slots of the map points the rays show to be free, their leaves and the leaves' box. The
-        /// walk skips a node when no ray in the directions of its box has its free part reach it.
+        /// What the rays clear: the slots of the map points shown free, their leaves and the
+        /// leaves' box.
         template <int D>
-        std::vector<std::size_t> freeSlots(const AdaptiveTree<D> &tree, const RayIndex<D> &rays, const Settings &s,
-                                           std::vector<typename AdaptiveTree<D>::NodeIndex> &leaves,
-                                           Eigen::AlignedBox<double, D> &box)
+        struct Cleared
+        {
+            std::vector<std::size_t> slots;
+            std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
+            Eigen::AlignedBox<double, D> box;
+
+            Cleared() { box.setEmpty(); }
+        };
+
+        /// Whether a ray's free part may reach a point of the node's box; `around` gets the
+        /// directions the rays must have to do so.
+        template <int D>
+        bool raysMayReach(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex index, const RayIndex<D> &rays,
+                          const Settings &s, Directions &around)
+        {
+            const auto &bounds = tree.node(index).nodeBoundary;
+            const Eigen::Matrix<double, D, 1> &o = rays.origin();
+            const double near = bounds.exteriorDistance(o);
+            const double far = (bounds.min() - o).cwiseAbs().cwiseMax((bounds.max() - o).cwiseAbs()).norm();
+            const double widest = s.rayRadius + far * s.tanAngle;
+            const double alpha = near > widest ? std::asin(widest / near) : kPi;
+            // A point of the box on a ray's free part has t >= sqrt(near^2 - widest^2).
+            around = rays.around(bounds, alpha);
+            const double reach = farthestFreeEnd(s, rays.longestIn(around));
+            return reach > 0 && !(near > widest && near * near - widest * widest > reach * reach);
+        }
+
+        /// The walk below one node: it skips a node when no ray in the directions of its box has
+        /// its free part reach it, and tests a leaf's points against the rays near its box.
+        template <int D>
+        void clearBelow(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex top, const RayIndex<D> &rays,
+                        const Settings &s, Cleared<D> &out)
         {
             using Tree = AdaptiveTree<D>;
-            std::vector<std::size_t> slots;
-            leaves.clear();
-            box.setEmpty();
-            if (tree.empty() || rays.rayCount() == 0)
-                return slots;
-            std::vector<typename Tree::NodeIndex> stack{tree.root()};
+            std::vector<typename Tree::NodeIndex> stack{top};
             std::vector<std::uint32_t> candidates;
+            Directions around;
             while (!stack.empty())
             {
                 const auto index = stack.back();
                 stack.pop_back();
-                const auto &node = tree.node(index);
-                const auto &bounds = node.nodeBoundary;
-                const typename Tree::Vector o = rays.origin();
-                const double near = bounds.exteriorDistance(o);
-                const double far = (bounds.min() - o).cwiseAbs().cwiseMax((bounds.max() - o).cwiseAbs()).norm();
-                const double widest = s.rayRadius + far * s.tanAngle;
-                const double alpha = near > widest ? std::asin(widest / near) : kPi;
-                // A point of the box on a ray's free part has t >= sqrt(near^2 - widest^2).
-                const Directions around = rays.around(bounds, alpha);
-                const double reach = farthestFreeEnd(s, rays.longestIn(around));
-                if (reach <= 0 || (near > widest && near * near - widest * widest > reach * reach))
+                if (!raysMayReach(tree, index, rays, s, around))
                     continue;
+                const auto &node = tree.node(index);
                 if (!node.isLeaf())
                 {
                     for (const auto child : node.children)
@@ -164,24 +193,72 @@ namespace aoctomap
                             stack.push_back(child);
                     continue;
                 }
-                raysNearBox(rays, s, bounds, around, candidates);
+                raysNearBox(rays, s, node.nodeBoundary, around, candidates);
                 if (candidates.empty())
                     continue;
-                bool any = false;
+                const std::size_t before = out.slots.size();
                 for (std::uint32_t slot = node.begin; slot < node.end; ++slot)
                     if (shownFree(rays, s, candidates, tree.point(slot)))
-                    {
-                        slots.push_back(slot);
-                        any = true;
-                    }
-                if (any)
+                        out.slots.push_back(slot);
+                if (out.slots.size() > before)
                 {
-                    leaves.push_back(index);
-                    box.extend(tree.splitBoundary(index));
+                    out.leaves.push_back(index);
+                    out.box.extend(tree.splitBoundary(index));
                 }
             }
-            std::sort(slots.begin(), slots.end());
-            return slots;
+        }
+
+        /// The walk from the root, the subtrees a few levels down shared among the threads. The
+        /// subtrees come in a fixed order, and so do the results, for any thread count.
+        template <int D>
+        Cleared<D> freeSlots(const AdaptiveTree<D> &tree, const RayIndex<D> &rays, const Settings &s)
+        {
+            using Tree = AdaptiveTree<D>;
+            constexpr std::size_t kSubtrees = 256;
+            Cleared<D> all;
+            if (tree.empty() || rays.rayCount() == 0)
+                return all;
+            // Breadth first from the root to about kSubtrees reachable nodes.
+            std::vector<typename Tree::NodeIndex> level{tree.root()}, next;
+            Directions around;
+            while (level.size() < kSubtrees)
+            {
+                next.clear();
+                bool deeper = false;
+                for (const auto index : level)
+                {
+                    const auto &node = tree.node(index);
+                    if (node.isLeaf())
+                    {
+                        next.push_back(index);  // for clearBelow
+                        continue;
+                    }
+                    if (!raysMayReach(tree, index, rays, s, around))
+                        continue;
+                    deeper = true;
+                    for (const auto child : node.children)
+                        if (child != Tree::kNone)
+                            next.push_back(child);
+                }
+                level.swap(next);
+                if (!deeper)
+                    break;
+            }
+            tree_detail::ChunkRunner runner(s.threads, rays.rayCount(), kParallelRays, "scan update");
+            std::vector<Cleared<D>> parts(runner.chunks());
+            runner.forEachChunk(level.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+                for (std::size_t k = begin; k < end; ++k)
+                    clearBelow(tree, level[k], rays, s, parts[chunk]);
+            });
+            for (Cleared<D> &part : parts)
+            {
+                all.slots.insert(all.slots.end(), part.slots.begin(), part.slots.end());
+                all.leaves.insert(all.leaves.end(), part.leaves.begin(), part.leaves.end());
+                if (!part.box.isEmpty())
+                    all.box.extend(part.box);
+            }
+            std::sort(all.slots.begin(), all.slots.end());
+            return all;
         }
 
         /// Hashes the cell of edge 2 spacing at integer coordinates `cell`, for the scan's own
@@ -195,39 +272,75 @@ namespace aoctomap
             return h;
         }
 
+        /// Whether p lies within `spacing` of a point of its own leaf. A scan's hits come in beam
+        /// order, so most lie in the leaf of the hit before them: `leaf` keeps it, and the descent
+        /// from the root is skipped while p stays strictly inside that leaf's box.
+        template <int D>
+        bool nearLeafPoint(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p, double spacing2,
+                           typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox)
+        {
+            using Tree = AdaptiveTree<D>;
+            if (!((p.array() > leafBox.min().array()).all() && (p.array() < leafBox.max().array()).all()))
+            {
+                leaf = tree.leafAt(p);
+                if (leaf == Tree::kNone)
+                {
+                    leafBox.setEmpty();
+                    return false;
+                }
+                leafBox = tree.splitBoundary(leaf);
+            }
+            for (const auto &q : tree.leafPoints(leaf))
+                if ((q - p).squaredNorm() <= spacing2)
+                    return true;
+            return false;
+        }
+
         /// The hits to insert: inside the domain, and (with a spacing) not within it of a map point
-        /// of their leaf or of a hit kept before them.
+        /// of their leaf or of a hit kept before them. The test against the map reads the tree
+        /// only, so it runs on the threads; the one against earlier hits follows, in scan order.
         template <int D>
         PointCloud hitsToInsert(const AdaptiveTree<D> &tree, const std::vector<Eigen::Matrix<double, D, 1>> &hits, double spacing,
-                                ScanUpdateResult &result)
+                                int threads, ScanUpdateResult &result)
         {
             using Vector = Eigen::Matrix<double, D, 1>;
             const auto domain = tree.domain();
+            const double spacing2 = spacing * spacing;
+            enum : std::uint8_t
+            {
+                kKeep,
+                kOutside,
+                kNearMap
+            };
+            std::vector<std::uint8_t> verdict(hits.size(), kKeep);
+            tree_detail::ChunkRunner runner(threads, hits.size(), kParallelRays, "scan update");
+            runner.forEachChunk(hits.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
+                auto leaf = AdaptiveTree<D>::kNone;
+                Eigen::AlignedBox<double, D> leafBox;
+                leafBox.setEmpty();
+                for (std::size_t i = begin; i < end; ++i)
+                    if (!domain.contains(hits[i]))
+                        verdict[i] = kOutside;
+                    else if (spacing > 0 && nearLeafPoint(tree, hits[i], spacing2, leaf, leafBox))
+                        verdict[i] = kNearMap;
+            });
             PointCloud batch;
             batch.points.reserve(hits.size());
             std::vector<Vector> kept;
             std::vector<std::uint32_t> next;  // kept hits by cell: a chain from cells' head
             std::unordered_map<std::uint64_t, std::uint32_t> cells;
             constexpr std::uint32_t kEnd = ~0u;
-            const double spacing2 = spacing * spacing;
-            for (const Vector &h : hits)
+            for (std::size_t i = 0; i < hits.size(); ++i)
             {
-                if (!domain.contains(h))
+                const Vector &h = hits[i];
+                if (verdict[i] == kOutside)
                 {
                     ++result.outsideDomain;
                     continue;
                 }
+                bool near = verdict[i] == kNearMap;
                 if (spacing > 0)
                 {
-                    const auto leaf = tree.leafAt(h);
-                    bool near = false;
-                    if (leaf != AdaptiveTree<D>::kNone)
-                        for (const Vector &q : tree.leafPoints(leaf))
-                            if ((q - h).squaredNorm() <= spacing2)
-                            {
-                                near = true;
-                                break;
-                            }
                     // Earlier hits in the cells that [h - spacing, h + spacing] meets.
                     Eigen::Matrix<long long, D, 1> lo, hi, own;
                     for (int a = 0; a < D; ++a)
@@ -328,17 +441,15 @@ namespace aoctomap
         }
         ScanUpdateResult result;
         const RayIndex<D> rays(origin.template head<D>(), hits);
-        std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
-        typename AdaptiveTree<D>::Box cleared;
-        const std::vector<std::size_t> free = freeSlots(tree, rays, settings, leaves, cleared);
-        if (!free.empty())
+        const Cleared<D> free = freeSlots(tree, rays, settings);
+        if (!free.slots.empty())
         {
             result.cleared = tree.removePointsIf(
-                Span<const typename AdaptiveTree<D>::NodeIndex>(leaves),
-                [&](const Vector &, std::size_t slot) { return std::binary_search(free.begin(), free.end(), slot); });
-            merge(result.changed, toBox3<D>(cleared));
+                Span<const typename AdaptiveTree<D>::NodeIndex>(free.leaves),
+                [&](const Vector &, std::size_t slot) { return std::binary_search(free.slots.begin(), free.slots.end(), slot); });
+            merge(result.changed, toBox3<D>(free.box));
         }
-        const PointCloud batch = hitsToInsert(tree, hits, settings.spacing, result);
+        const PointCloud batch = hitsToInsert(tree, hits, settings.spacing, settings.threads, result);
         tree.insert(batch);
         result.inserted = batch.size();
         for (const Point3 &p : batch.points)

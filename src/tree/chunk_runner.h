@@ -1,8 +1,8 @@
 #pragma once
-// Internal: the tree build's parallel passes. A pass over n items is cut into a fixed number of
-// contiguous chunks (a few per thread); each chunk writes only its own outputs, so the result is the
-// same for any thread count. Small inputs run as one chunk on the calling thread, where starting
-// worker threads would cost more than the pass.
+// Internal: the parallel passes of the tree build and of the online update. A pass over n items is
+// cut into a fixed number of contiguous chunks (a few per thread); each chunk writes only its own
+// outputs, so the result is the same for any thread count. Small inputs run as one chunk on the
+// calling thread, where starting worker threads would cost more than the pass.
 
 #include "aoctomap/error.h"
 
@@ -24,12 +24,14 @@ namespace aoctomap::tree_detail
         static constexpr std::size_t kParallelPoints = std::size_t{1} << 17;
         static constexpr std::size_t kChunksPerThread = 4;
 
-        /// threads: 0 for every core, else at most that many. InvalidArgument for threads < 0.
-        ChunkRunner(int threads, std::size_t n)
+        /// threads: 0 for every core, else at most that many; a pass over fewer than parallelFrom
+        /// items runs on the calling thread. InvalidArgument, naming `what`, for threads < 0.
+        ChunkRunner(int threads, std::size_t n, std::size_t parallelFrom = kParallelPoints, const char *what = "tree build")
         {
             if (threads < 0)
-                throw InvalidArgument("tree build: threads " + std::to_string(threads) + " must be >= 0 (0: every core)");
-            if (n < kParallelPoints || threads == 1)
+                throw InvalidArgument(std::string(what) + ": threads " + std::to_string(threads) +
+                                      " must be >= 0 (0: every core)");
+            if (n < parallelFrom || threads == 1)
                 return;
             // automatic is declared but not defined: read its value, do not bind a reference to it.
             arena_.emplace(threads == 0 ? int{tbb::task_arena::automatic} : threads);

@@ -182,6 +182,35 @@ TEST(ScanUpdate, TheRealRoomClearsAsTheRuleSays)
     EXPECT_GE(result.cleared, ghostsCleared);
 }
 
+TEST(ScanUpdate, AnyThreadCountGivesTheSameMap)
+{
+    // Six frames of a moving 32-ring sensor in room_scan1 (scans of over 4096 hits, so the
+    // clearing and the hits' test run on the threads), on one thread and on four: the same points
+    // cleared, inserted and compacted, frame after frame.
+    const PointCloud room = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
+    const Box3 bounds = room.bounds();
+    const Point3 centre = (bounds.min + bounds.max) / 2;
+    const AdaptiveTree<3> world(room, TreeResolution::leafSize(0.1));
+    AdaptiveTree<3> one(room, TreeResolution::leafSize(0.1), world.domain()), four = one;
+    const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 512), {30, 0.05, 0.01, 1});
+    ScanUpdateOptions serial, parallel;
+    serial.threads = 1;
+    parallel.threads = 4;
+    for (int f = 0; f < 6; ++f)
+    {
+        const Point3 origin = centre + Point3(-2 + 0.4 * f, 0.1 * f, 0);
+        const PointCloud scan = sensor.scan(world, origin, Eigen::Quaterniond::Identity(), static_cast<std::uint64_t>(f));
+        ASSERT_GT(scan.size(), 4096u);
+        const ScanUpdateResult a = updateWithScan(one, scan, origin, serial);
+        const ScanUpdateResult b = updateWithScan(four, scan, origin, parallel);
+        EXPECT_EQ(a.cleared, b.cleared) << "frame " << f;
+        EXPECT_EQ(a.inserted, b.inserted) << "frame " << f;
+        EXPECT_EQ(a.nearMap, b.nearMap) << "frame " << f;
+        EXPECT_EQ(a.compactedPoints, b.compactedPoints) << "frame " << f;
+        ASSERT_EQ(heldInputs(one), heldInputs(four)) << "frame " << f;
+    }
+}
+
 TEST(ScanUpdate, HitsKeepTheirSpacing)
 {
     // Each hit kept lies more than minSpacing from the map points of its leaf and from the hits
@@ -288,6 +317,9 @@ TEST(ScanUpdate, BadSettingsChangeNothing)
     refused(o, origin, scan);
     o = {};
     o.minSpacing = INFINITY;
+    refused(o, origin, scan);
+    o = {};
+    o.threads = -1;
     refused(o, origin, scan);
     refused({}, Point3(0, std::nan(""), 0), scan);
     PointCloud bad = scan;
