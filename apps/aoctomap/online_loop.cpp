@@ -178,6 +178,7 @@ namespace aoctomap::cli
                     recorder_->write(pose, scan);
                 row.scanPoints = scan.size();
                 const auto began = Clock::now();
+                clearFootprint();
                 inserted_ += updateWithScan(map_, scan, pose.origin, update_).inserted;
                 row.updateMs = msSince(began);
                 watermarks_.push_back(inserted_);
@@ -232,6 +233,20 @@ namespace aoctomap::cli
                     result = plan(map_, robot_, config_.radius + kTightMargin);
                 status_ = planStatusName(result.status);
                 path_ = result.found() ? result.path : WorldPath<D>{};
+            }
+
+            /// Drops the map points within r + kTightMargin of the robot, before the scan goes in.
+            /// The robot's body holds nothing, and its paths keep that band clear, so a point there
+            /// came from a moving obstacle that drove into the robot, or is the ghost one left where
+            /// no ray can clear it (a ray clears nothing in its last few centimetres, and one from
+            /// a robot beside a wall is that short). The scan puts back what is still there.
+            void clearFootprint()
+            {
+                const double reach = config_.radius + kTightMargin;
+                const std::vector<typename AdaptiveTree<D>::NodeIndex> leaves =
+                    map_.leavesInBox(Box(Vector(robot_.array() - reach), Vector(robot_.array() + reach)));
+                map_.removePointsIf(Span<const typename AdaptiveTree<D>::NodeIndex>(leaves),
+                                    [&](const Vector &p, std::size_t) { return (p - robot_).norm() <= reach; });
             }
 
             /// Whether the robot waits this frame: its next step passes within r + the margin of a

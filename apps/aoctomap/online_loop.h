@@ -2,8 +2,11 @@
 // The closed loop of `aoctomap online`: a robot with a range sensor in a simulated scene among
 // moving obstacles, or a recorded scan sequence, mapping online and replanning.
 //
-// Per frame (every dt seconds): scan (the simulator at time t, or the recorded frame), update the
-// map (updateWithScan: free space cleared, hits added), replan from the robot's position when the
+// Per frame (every dt seconds): scan (the simulator at time t, or the recorded frame), drop the
+// map points within r + 0.02 m of the robot (its body and the band its paths keep clear: a point
+// there is a moving obstacle that drove into it, or the ghost one left where the short rays of a
+// robot beside a wall cannot clear it), update the map (updateWithScan: free space cleared, hits
+// added, so what is still there comes back), replan from the robot's position when the
 // robot has no path or its remaining path comes within the planning radius of a map point, then
 // move the robot along its path by speed * dt. The planner is a GridPlanner over the current map
 // with radius r + 0.25 m (an obstacle and the robot close up to 0.25 m per frame), or r + 0.02 m

@@ -94,6 +94,19 @@ TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
     EXPECT_EQ(replayed, recorded);
 }
 
+TEST(OnlineCli, AnObstacleThatDroveIntoTheRobotLeavesNoGhostToHoldIt)
+{
+    // On Perlin seed 6 an obstacle drives into the robot as it passes a wall. The points it left
+    // on the robot lie where the short rays toward that wall clear nothing; kept, they made every
+    // start invalid and the robot turned on the spot until the frame limit.
+    const auto run = runTool("online --scene perlin:6 --frames 1500");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::string json = lastLine(run.out);
+    EXPECT_GE(jsonInteger(json, "obstacle_hits"), 1) << json;
+    EXPECT_EQ(jsonInteger(json, "collisions"), 0) << json;
+    EXPECT_THAT(json, HasSubstr("\"reached_goal\":true"));
+}
+
 TEST(OnlineCli, RunsGiveALineEachAndTheTotals)
 {
     const auto run = runTool("online --scene perlin:2 --frames 20 --runs 2");
