@@ -9,6 +9,8 @@ packages=(
   libboost-filesystem-dev libboost-system-dev
   libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev libcgal-dev libtbb-dev
   liblzf-dev libpng-dev libfreetype-dev fonts-dejavu-core libgtest-dev libgmock-dev libbenchmark-dev
+  # The online loop's animation (aoctomap online --out writes animation.gif through ffmpeg).
+  ffmpeg
   # The Python module (import aoctomap), its tests, the Open3D example and the Dask sweep.
   pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d python3-distributed python3-matplotlib
 )

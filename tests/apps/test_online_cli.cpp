@@ -65,6 +65,8 @@ TEST(OnlineCli, APerlinRunWritesEveryOutputAndIsDeterministic)
     EXPECT_THAT(csv, HasSubstr("frame,t,scan_points,update_ms,replan_ms,status,path_length,clearance"));
     EXPECT_TRUE(std::filesystem::exists(a + "/strip.png"));
     EXPECT_TRUE(std::filesystem::exists(a + "/panels/000059.png"));
+    // scripts/install-deps.sh installs ffmpeg, which makes the animation.
+    EXPECT_GT(std::filesystem::file_size(a + "/animation.gif"), 1000u) << run.err;
     // The recording is a sequence a reader takes, with the frames' hits.
     const ScanSequence sequence(a + "/sequence");
     ASSERT_EQ(sequence.size(), 60u);
