@@ -83,10 +83,18 @@ namespace aoctomap::online_detail
         }
         for (std::size_t b = 0; b < bins; ++b)
             binStart_[b + 1] += binStart_[b];
-        rayOrder_.resize(n);
+        // The rays themselves in bin order: a query reads the rays of a few bins, now contiguous.
+        std::vector<Vector> direction(n);
+        std::vector<double> length(n);
         std::vector<std::uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
         for (std::size_t i = 0; i < n; ++i)
-            rayOrder_[fill[binOfRay[i]]++] = static_cast<std::uint32_t>(i);
+        {
+            const std::uint32_t slot = fill[binOfRay[i]]++;
+            direction[slot] = direction_[i];
+            length[slot] = length_[i];
+        }
+        direction_.swap(direction);
+        length_.swap(length);
         // The pyramid: each level halves both axes (elevation down to one bin).
         longest_.push_back(std::move(longest));
         for (int level = 1; (azBins_ >> (level - 1)) > 1; ++level)

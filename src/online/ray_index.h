@@ -26,7 +26,8 @@ namespace aoctomap::online_detail
     public:
         using Vector = Eigen::Matrix<double, D, 1>;
 
-        /// The rays from origin to each hit; hits at the origin make no ray.
+        /// The rays from origin to each hit, numbered in bin order (not the hits' order); hits at
+        /// the origin make no ray.
         RayIndex(const Vector &origin, const std::vector<Vector> &hits);
 
         const Vector &origin() const { return origin_; }
@@ -57,7 +58,7 @@ namespace aoctomap::online_detail
                     const std::size_t bin = static_cast<std::size_t>(e) * static_cast<std::size_t>(azBins_) +
                                             static_cast<std::size_t>((r.a0 + k) & (azBins_ - 1));
                     for (std::uint32_t i = binStart_[bin]; i < binStart_[bin + 1]; ++i)
-                        if (visit(rayOrder_[i]))
+                        if (visit(i))
                             return true;
                 }
             return false;
@@ -76,8 +77,8 @@ namespace aoctomap::online_detail
         int azBins_ = 1, elBins_ = 1;  // powers of two; elBins_ = 1 in 2D
         std::vector<Vector> direction_;
         std::vector<double> length_;
-        std::vector<std::uint32_t> binStart_, rayOrder_;  // rays by bin (CSR)
-        std::vector<std::vector<float>> longest_;         // per level: longest ray per block of bins
+        std::vector<std::uint32_t> binStart_;      // the rays of bin b: binStart_[b] .. binStart_[b + 1] - 1
+        std::vector<std::vector<float>> longest_;  // per level: longest ray per block of bins
     };
 
     extern template class RayIndex<2>;
