@@ -49,19 +49,36 @@ namespace aoctomap
         if (cellsAt(baseDepth_) > static_cast<double>(options.maxCells))
             throw InvalidArgument(budgetMessage(baseDepth_));
         // Units: nodes at the base depth, and leaves above it, in node order (unitSlot searches).
+        // A unit whose cell lies farther from the region than its marks and their inflation
+        // reach (a mark covers at most its own cell and half a cell around it, at the base depth
+        // or deeper) draws nothing in the grid: it is never mapped.
+        const double reach = inflation + 2 * tree.cellSize(baseDepth_);
+        const Box near(Vector(region.min().array() - reach), Vector(region.max().array() + reach));
         for (std::size_t i = 0; i < tree.nodes().size(); ++i)
         {
             const auto &node = tree.nodes()[i];
             if (node.depth == baseDepth_ || (node.depth < baseDepth_ && node.isLeaf()))
-                units_.push_back({static_cast<NodeIndex>(i), 0, 0, 0});
+            {
+                const bool away = !near.intersects(tree.splitBoundary(static_cast<NodeIndex>(i)));
+                units_.push_back({static_cast<NodeIndex>(i), 0, 0, 0, away});
+            }
         }
+        // One pass: each unit's marks and grown boxes are drawn as they are made (rebuild() makes
+        // the boxes again, after a refinement).
+        allocateGrid();
+        std::vector<Box> boxes;
         for (UnitMarks &unit : units_)
-            mapUnit(unit, baseDepth_);
-        rebuild();
+        {
+            boxes.clear();
+            mapUnit(unit, baseDepth_, *options_.inflation > 0 ? &boxes : nullptr);
+            drawMarks(unit);
+            for (const Box &box : boxes)
+                grid_.markCellsNearBox(box.min(), box.max(), *options_.inflation);
+        }
     }
 
     template <int D>
-    void PartitionedGrid<D>::mapUnit(UnitMarks &unit, int depth)
+    void PartitionedGrid<D>::mapUnit(UnitMarks &unit, int depth, std::vector<Box> *grown)
     {
         liveMarks_ -= unit.end - unit.begin;
         if (unit.depth > baseDepth_)
@@ -70,7 +87,8 @@ namespace aoctomap
             ++refinedUnits_;
         unit.depth = depth;
         unit.begin = static_cast<std::uint32_t>(marks_.size());
-        applyRule(unit, marks_, nullptr);
+        if (!unit.away)
+            applyRule(unit, marks_, grown);
         unit.end = static_cast<std::uint32_t>(marks_.size());
         liveMarks_ += unit.end - unit.begin;
     }
@@ -151,7 +169,7 @@ namespace aoctomap
     }
 
     template <int D>
-    void PartitionedGrid<D>::rebuild()
+    void PartitionedGrid<D>::allocateGrid()
     {
         Cell dims;
         Vector origin;
@@ -162,13 +180,25 @@ namespace aoctomap
         if (cells > static_cast<double>(options_.maxCells))
             throw InvalidArgument(budgetMessage(depth_));
         grid_ = OccupancyGrid<D>(dims, s, origin);
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::drawMarks(const UnitMarks &unit)
+    {
         Cell lo, hi;
+        for (std::uint32_t i = unit.begin; i < unit.end; ++i)
+        {
+            coveredCells(marks_[i], unit.depth, lo, hi);
+            grid_.fillBox(lo, hi);
+        }
+    }
+
+    template <int D>
+    void PartitionedGrid<D>::rebuild()
+    {
+        allocateGrid();
         for (const UnitMarks &unit : units_)
-            for (std::uint32_t i = unit.begin; i < unit.end; ++i)
-            {
-                coveredCells(marks_[i], unit.depth, lo, hi);
-                grid_.fillBox(lo, hi);
-            }
+            drawMarks(unit);
         if (*options_.inflation > 0)
         {
             // The grown boxes are made again per unit rather than kept: a few per marked cell,
@@ -177,6 +207,8 @@ namespace aoctomap
             std::vector<Box> boxes;
             for (const UnitMarks &unit : units_)
             {
+                if (unit.away)
+                    continue;
                 scratchMarks.clear();
                 boxes.clear();
                 applyRule(unit, scratchMarks, &boxes);
@@ -273,7 +305,7 @@ namespace aoctomap
             UnitMarks &unit = units_[static_cast<std::size_t>(slot)];
             if (unit.depth >= maxDepth)
                 continue;
-            mapUnit(unit, unit.depth + 1);
+            mapUnit(unit, unit.depth + 1, nullptr);
             depth_ = std::max(depth_, unit.depth);
             ++refined;
         }

@@ -268,3 +268,70 @@ TEST(PartitionedGrid, InflationFarBeyondTheMapStaysBounded)
     small.markCellsWithin(Eigen::Vector2d(0.04, 0.04), 1e6);
     EXPECT_EQ(small.occupiedCount(), small.cellCount());
 }
+
+namespace
+{
+    /// A grid over a part of the map is the matching window of the grid over all of it: the
+    /// units too far from the part to draw in it are left out, and no cell of it changes. Regions
+    /// inside the points' box, across its edge and beyond it; base grids and fully refined ones.
+    template <int D>
+    void subRegionsAreWindowsOfTheWholeGrid()
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
+        const PointCloud cloud = test::obstacleCloud<D>(11, D == 2 ? 20.0 : 8.0, D == 2 ? 12 : 40, D == 2 ? 0.1 : 0.2);
+        const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.1));
+        const Box<D> whole(Vector(tree.domain().min() - tree.domain().sizes()),
+                           Vector(tree.domain().max() + tree.domain().sizes()));
+        const Vector lo = cloud.bounds().min.head<D>(), span = cloud.bounds().max.head<D>() - lo;
+        const std::vector<Box<D>> parts{Box<D>(Vector(lo + 0.3 * span), Vector(lo + 0.5 * span)),
+                                        Box<D>(Vector(lo + 0.6 * span), Vector(lo + 1.1 * span)),
+                                        Box<D>(Vector(lo - 0.2 * span), Vector(lo + 0.15 * span))};
+        for (const GridMapping mapping : {GridMapping::Fixed, GridMapping::Adaptive})
+            for (const double inflation : {0.0, 0.3, 1.2})
+            {
+                PartitionedGridOptions options;
+                options.mapping = mapping;
+                options.depth = tree.depth() - 2;
+                options.inflation = inflation;
+                PartitionedGrid<D> full(tree, whole, options);
+                std::vector<PartitionedGrid<D>> windows;
+                for (const Box<D> &part : parts)
+                    windows.emplace_back(tree, part, options);
+                for (int round = 0; round < 2; ++round)
+                {
+                    for (std::size_t k = 0; k < windows.size(); ++k)
+                    {
+                        const OccupancyGrid<D> &w = windows[k].grid(), &f = full.grid();
+                        ASSERT_EQ(w.cellSize(), f.cellSize());
+                        std::size_t occupied = 0;
+                        for (std::size_t i = 0; i < w.cellCount(); ++i)
+                        {
+                            const auto cell = w.cellAt(i);
+                            const bool expected = f.occupied(f.cellOf(w.cellCentre(cell)));
+                            ASSERT_EQ(w.occupied(cell), expected) << gridMappingName(mapping) << " inflation " << inflation
+                                                                  << " part " << k << " round " << round << " cell " << i;
+                            occupied += expected ? 1 : 0;
+                        }
+                        if (k < 2)
+                            EXPECT_GT(occupied, 0u) << "part " << k << " holds obstacles";
+                    }
+                    // Every unit one level deeper, in all of them.
+                    std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
+                    tree.forEachLeaf([&](auto leaf) { leaves.push_back(leaf); });
+                    full.refine(leaves, tree.depth());
+                    for (PartitionedGrid<D> &w : windows)
+                        w.refine(leaves, tree.depth());
+                }
+            }
+    }
+}  // namespace
+
+TEST(PartitionedGrid, SubRegionsAreWindowsOfTheWholeGrid2d)
+{
+    subRegionsAreWindowsOfTheWholeGrid<2>();
+}
+
+TEST(PartitionedGrid, SubRegionsAreWindowsOfTheWholeGrid3d)
+{
+    subRegionsAreWindowsOfTheWholeGrid<3>();
+}

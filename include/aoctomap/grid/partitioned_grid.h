@@ -126,13 +126,20 @@ namespace aoctomap
             NodeIndex node;
             int depth;
             std::uint32_t begin, end;  ///< range of marks_
+            bool away;                 ///< too far from the region to draw a cell: never mapped
         };
 
-        void mapUnit(UnitMarks &unit, int depth);
+        /// Maps the unit at a depth (its marks appended to marks_), and with `grown` appends its
+        /// grown boxes.
+        void mapUnit(UnitMarks &unit, int depth, std::vector<Box> *grown);
         /// The unit's rule at its depth: appends its marks, and with `grown` its grown boxes.
         void applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const;
         /// Index into units_ of the unit a node belongs to, or -1.
         std::int64_t unitSlot(NodeIndex node) const;
+        /// grid_ empty at depth_, after the budget check.
+        void allocateGrid();
+        void drawMarks(const UnitMarks &unit);
+        /// grid_ drawn again from every unit's marks, grown boxes and blocks.
         void rebuild();
         /// The window of the depth's grid over the region: its dims, origin and first full-domain
         /// index; returns its cells (0 when the region holds no cell centre).
