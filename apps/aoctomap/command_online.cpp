@@ -73,10 +73,7 @@ namespace aoctomap::cli
             for (std::size_t k = 0; k < count; ++k)
             {
                 const Image &panel = kept[count == 1 ? 0 : k * (kept.size() - 1) / (count - 1)];
-                const int left = static_cast<int>(k) * (w + gap);
-                for (int y = 0; y < h; ++y)
-                    for (int x = 0; x < w; ++x)
-                        strip.set(left + x, y, panel.at(x, y));
+                strip.paste(panel, static_cast<int>(k) * (w + gap), 0);
             }
             strip.writePng(path);
         }

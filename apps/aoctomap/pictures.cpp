@@ -76,15 +76,8 @@ namespace aoctomap::cli
         };
         const Image top = view(false), side = view(true);
         Image both(std::max(top.width(), side.width()), top.height() + side.height());
-        for (int y = 0; y < both.height(); ++y)
-            for (int x = 0; x < both.width(); ++x)
-            {
-                const bool upper = y < top.height();
-                const Image &from = upper ? top : side;
-                const int fy = upper ? y : y - top.height();
-                if (x < from.width())
-                    both.set(x, y, from.at(x, fy));
-            }
+        both.paste(top, 0, 0);
+        both.paste(side, 0, top.height());
         both.drawLine(0, top.height(), both.width(), top.height(), {160, 160, 160});
         return both;
     }

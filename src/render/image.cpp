@@ -34,6 +34,18 @@ namespace aoctomap
         return {pixels_[i], pixels_[i + 1], pixels_[i + 2]};
     }
 
+    void Image::paste(const Image &from, int left, int top)
+    {
+        const int x0 = std::max(0, left), x1 = std::min(width_, left + from.width_);
+        if (x0 >= x1)
+            return;
+        for (int y = std::max(0, top); y < std::min(height_, top + from.height_); ++y)
+        {
+            const auto source = from.pixels_.begin() + (static_cast<std::ptrdiff_t>(y - top) * from.width_ + (x0 - left)) * 3;
+            std::copy(source, source + (x1 - x0) * 3, pixels_.begin() + (static_cast<std::ptrdiff_t>(y) * width_ + x0) * 3);
+        }
+    }
+
     void Image::set(int x, int y, Rgb colour)
     {
         if (x < 0 || y < 0 || x >= width_ || y >= height_)

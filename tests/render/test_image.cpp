@@ -25,6 +25,25 @@ TEST(Image, DrawsAndClips)
     EXPECT_THROW(Image(0, 5), InvalidArgument);
 }
 
+TEST(Image, PasteCopiesAndClips)
+{
+    // A 4 x 3 image of distinct pixels pasted across the corner of a 5 x 5 one: each pixel lands
+    // where a per-pixel copy puts it, and what falls outside is dropped.
+    Image from(4, 3);
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 4; ++x)
+            from.set(x, y, {static_cast<std::uint8_t>(10 * x), static_cast<std::uint8_t>(10 * y), 7});
+    for (const auto &[left, top] : std::vector<std::pair<int, int>>{{0, 0}, {3, 3}, {-2, -1}, {9, 0}})
+    {
+        Image into(5, 5, {255, 255, 255}), expected = into;
+        into.paste(from, left, top);
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 4; ++x)
+                expected.set(left + x, top + y, from.at(x, y));
+        EXPECT_EQ(into.pixels(), expected.pixels()) << left << ", " << top;
+    }
+}
+
 TEST(Image, PngReadsBackWithLibpng)
 {
     Image image(7, 3, {1, 2, 3});

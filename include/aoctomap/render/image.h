@@ -35,6 +35,8 @@ namespace aoctomap
         void strokeRect(int x0, int y0, int x1, int y1, Rgb colour);
         void drawLine(double x0, double y0, double x1, double y1, Rgb colour, double thickness = 1.0);
         void fillCircle(double cx, double cy, double radius, Rgb colour);
+        /// Copies `from` with its top-left corner at (left, top), clipped to this image.
+        void paste(const Image &from, int left, int top);
         /// Writes an 8-bit RGB PNG; throws Error naming the file on failure.
         void writePng(const std::string &path) const;
         const std::vector<std::uint8_t> &pixels() const { return pixels_; }
