@@ -26,7 +26,6 @@ namespace aoctomap
         {
             double rayRadius, tanAngle, margin, grazing, spacing;  // grazing = 1 / tan(grazingAngle)
             std::size_t leafBudget;
-            int threads;
         };
 
         template <int D>
@@ -44,15 +43,10 @@ namespace aoctomap
             finiteOrDefault(o.minSpacing, "minSpacing", "-1 (a quarter of the leaf size) or finite and >= 0");
             if (!(o.rayAngle >= 0 && o.rayAngle < kPi / 4))
                 throw InvalidArgument("scan update: rayAngle " + std::to_string(o.rayAngle) + " must be in [0, pi/4) radians");
-            tree_detail::ChunkRunner(o.threads, 0, kParallelRays, "scan update");  // checks the count
             const double leaf = tree.leafSize();
-            return {o.rayRadius < 0 ? leaf / 2 : o.rayRadius,
-                    std::tan(o.rayAngle),
-                    o.margin < 0 ? leaf / 2 : o.margin,
-                    o.grazingAngle >= kPi / 2 ? 0.0 : 1 / std::tan(o.grazingAngle),
-                    o.minSpacing < 0 ? leaf / 4 : o.minSpacing,
-                    o.leafBudget,
-                    o.threads};
+            return {o.rayRadius < 0 ? leaf / 2 : o.rayRadius,   std::tan(o.rayAngle),
+                    o.margin < 0 ? leaf / 2 : o.margin,         o.grazingAngle >= kPi / 2 ? 0.0 : 1 / std::tan(o.grazingAngle),
+                    o.minSpacing < 0 ? leaf / 4 : o.minSpacing, o.leafBudget};
         }
 
         template <int D>
@@ -211,7 +205,8 @@ namespace aoctomap
         /// The walk from the root, the subtrees a few levels down shared among the threads. The
         /// subtrees come in a fixed order, and so do the results, for any thread count.
         template <int D>
-        Cleared<D> freeSlots(const AdaptiveTree<D> &tree, const RayIndex<D> &rays, const Settings &s)
+        Cleared<D> freeSlots(const AdaptiveTree<D> &tree, const RayIndex<D> &rays, const Settings &s,
+                             tree_detail::ChunkRunner &runner)
         {
             using Tree = AdaptiveTree<D>;
             constexpr std::size_t kSubtrees = 256;
@@ -244,7 +239,6 @@ namespace aoctomap
                 if (!deeper)
                     break;
             }
-            tree_detail::ChunkRunner runner(s.threads, rays.rayCount(), kParallelRays, "scan update");
             std::vector<Cleared<D>> parts(runner.chunks());
             runner.forEachChunk(level.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
                 for (std::size_t k = begin; k < end; ++k)
@@ -301,7 +295,7 @@ namespace aoctomap
         /// only, so it runs on the threads; the one against earlier hits follows, in scan order.
         template <int D>
         PointCloud hitsToInsert(const AdaptiveTree<D> &tree, const std::vector<Eigen::Matrix<double, D, 1>> &hits, double spacing,
-                                int threads, ScanUpdateResult &result)
+                                tree_detail::ChunkRunner &runner, ScanUpdateResult &result)
         {
             using Vector = Eigen::Matrix<double, D, 1>;
             const auto domain = tree.domain();
@@ -313,7 +307,6 @@ namespace aoctomap
                 kNearMap
             };
             std::vector<std::uint8_t> verdict(hits.size(), kKeep);
-            tree_detail::ChunkRunner runner(threads, hits.size(), kParallelRays, "scan update");
             runner.forEachChunk(hits.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
                 auto leaf = AdaptiveTree<D>::kNone;
                 Eigen::AlignedBox<double, D> leafBox;
@@ -429,6 +422,8 @@ namespace aoctomap
     {
         using Vector = Eigen::Matrix<double, D, 1>;
         const Settings settings = settle(tree, options);
+        // One runner for the update's two parallel passes; it also checks the thread count.
+        tree_detail::ChunkRunner runner(options.threads, scan.size(), kParallelRays, "scan update");
         if (!origin.allFinite())
             throw InvalidArgument("scan update: the sensor origin is not finite");
         std::vector<Vector> hits;
@@ -441,7 +436,7 @@ namespace aoctomap
         }
         ScanUpdateResult result;
         const RayIndex<D> rays(origin.template head<D>(), hits);
-        const Cleared<D> free = freeSlots(tree, rays, settings);
+        const Cleared<D> free = freeSlots(tree, rays, settings, runner);
         if (!free.slots.empty())
         {
             result.cleared = tree.removePointsIf(
@@ -449,7 +444,7 @@ namespace aoctomap
                 [&](const Vector &, std::size_t slot) { return std::binary_search(free.slots.begin(), free.slots.end(), slot); });
             merge(result.changed, toBox3<D>(free.box));
         }
-        const PointCloud batch = hitsToInsert(tree, hits, settings.spacing, settings.threads, result);
+        const PointCloud batch = hitsToInsert(tree, hits, settings.spacing, runner, result);
         tree.insert(batch);
         result.inserted = batch.size();
         for (const Point3 &p : batch.points)
