@@ -87,8 +87,7 @@ namespace aoctomap
             ++refinedUnits_;
         unit.depth = depth;
         unit.begin = static_cast<std::uint32_t>(marks_.size());
-        if (!unit.away)
-            applyRule(unit, marks_, grown);
+        applyRule(unit, marks_, grown);
         unit.end = static_cast<std::uint32_t>(marks_.size());
         liveMarks_ += unit.end - unit.begin;
     }
@@ -96,6 +95,8 @@ namespace aoctomap
     template <int D>
     void PartitionedGrid<D>::applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const
     {
+        if (unit.away)
+            return;
         if (options_.mapping == GridMapping::Adaptive)
             grid_detail::adaptiveRuleMarks<D>(*tree_, unit.node, unit.depth, options_.ratio, *options_.inflation, marks, grown);
         else
@@ -207,8 +208,6 @@ namespace aoctomap
             std::vector<Box> boxes;
             for (const UnitMarks &unit : units_)
             {
-                if (unit.away)
-                    continue;
                 scratchMarks.clear();
                 boxes.clear();
                 applyRule(unit, scratchMarks, &boxes);

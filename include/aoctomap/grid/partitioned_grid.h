@@ -132,7 +132,8 @@ namespace aoctomap
         /// Maps the unit at a depth (its marks appended to marks_), and with `grown` appends its
         /// grown boxes.
         void mapUnit(UnitMarks &unit, int depth, std::vector<Box> *grown);
-        /// The unit's rule at its depth: appends its marks, and with `grown` its grown boxes.
+        /// The unit's rule at its depth: appends its marks, and with `grown` its grown boxes
+        /// (nothing for a unit away from the region).
         void applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const;
         /// Index into units_ of the unit a node belongs to, or -1.
         std::int64_t unitSlot(NodeIndex node) const;
