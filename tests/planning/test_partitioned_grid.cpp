@@ -313,7 +313,9 @@ namespace
                             occupied += expected ? 1 : 0;
                         }
                         if (k < 2)
+                        {
                             EXPECT_GT(occupied, 0u) << "part " << k << " holds obstacles";
+                        }
                     }
                     // Every unit one level deeper, in all of them.
                     std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
