@@ -1,6 +1,6 @@
 #pragma once
-// PreparedSegment: a segment set up once for many box and point tests, shared by the tree's
-// segment queries and the scan update's ray culling.
+// PreparedSegment: a segment set up once for many box and point tests, for the tree's segment
+// queries.
 
 #include <algorithm>
 #include <cmath>
