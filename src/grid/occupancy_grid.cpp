@@ -216,50 +216,12 @@ namespace aoctomap
     template <int D>
     void OccupancyGrid<D>::markCellsNearBox(const Vector &lo, const Vector &hi, double r)
     {
-        Cell first, last;
-        for (int axis = 0; axis < D; ++axis)
-        {
-            first[axis] = std::max(0, floorCell(lo[axis] - r, origin_[axis], cellSize_));
-            last[axis] = std::min(dims_[axis] - 1, floorCell(hi[axis] + r, origin_[axis], cellSize_));
-            if (first[axis] > last[axis])
-                return;
-        }
-        if (r == 0)
-        {
-            fillBox(first, last);
-            return;
-        }
         ++stamp_.revision;
-        // The gap between a cell's extent on an axis and the box's.
-        const auto gap = [&](int axis, int index) {
-            const double low = origin_[axis] + index * cellSize_;
-            return std::max({low - hi[axis], lo[axis] - (low + cellSize_), 0.0});
-        };
-        // Rows of the box itself span its whole x extent grown by r; only the rows beside it
-        // need the distance left (a row is one interval of words, written directly: this runs
-        // once per row of every grown leaf box of a planning grid).
-        const auto fillRow = [&](const Cell &row, int a, int b) {
+        // A row is one interval of words, written directly: this runs once per row of every grown
+        // leaf box of a planning grid.
+        forEachRowNearBox(lo, hi, r, [&](const Cell &row, int a, int b) {
             std::uint64_t *words = words_.data() + rowOffset(row);
             forEachWordOfColumns(a, b, [&](std::size_t word, std::uint64_t mask) { words[word] |= mask; });
-        };
-        Cell rowFirst = first, rowLast = last;
-        rowLast[0] = rowFirst[0];
-        forEachCellIn(rowFirst, rowLast, [&](const Cell &row) {
-            double squared = 0;
-            for (int axis = 1; axis < D; ++axis)
-            {
-                const double g = gap(axis, row[axis]);
-                squared += g * g;
-            }
-            if (squared == 0)
-                return fillRow(row, first[0], last[0]);
-            if (squared > r * r)
-                return;
-            const double w = std::sqrt(r * r - squared);
-            const int a = std::max(first[0], floorCell(lo[0] - w, origin_[0], cellSize_));
-            const int b = std::min(last[0], floorCell(hi[0] + w, origin_[0], cellSize_));
-            if (a <= b)
-                fillRow(row, a, b);
         });
     }
 

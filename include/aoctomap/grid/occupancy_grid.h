@@ -150,6 +150,47 @@ namespace aoctomap
         /// within reach gets the one interval of cells within the distance left, so the cost is
         /// the rows the grown box spans, not its cells.
         void markCellsNearBox(const Vector &lo, const Vector &hi, double r);
+        /// Calls visit(row, a, b) for the cells markCellsNearBox(lo, hi, r) marks, one interval
+        /// [a, b] of x per row (row: any cell of it), clipped to the grid: for writers that keep
+        /// more than a bit per cell (PartitionedGrid's counts under updates).
+        template <typename Visit>
+        void forEachRowNearBox(const Vector &lo, const Vector &hi, double r, Visit &&visit) const
+        {
+            Cell first, last;
+            for (int axis = 0; axis < D; ++axis)
+            {
+                first[axis] = std::max(0, floorCell(lo[axis] - r, origin_[axis], cellSize_));
+                last[axis] = std::min(dims_[axis] - 1, floorCell(hi[axis] + r, origin_[axis], cellSize_));
+                if (first[axis] > last[axis])
+                    return;
+            }
+            // The gap between a cell's extent on an axis and the box's.
+            const auto gap = [&](int axis, int index) {
+                const double low = origin_[axis] + index * cellSize_;
+                return std::max({low - hi[axis], lo[axis] - (low + cellSize_), 0.0});
+            };
+            // Rows of the box itself span its whole x extent grown by r; only the rows beside it
+            // need the distance left.
+            Cell rowFirst = first, rowLast = last;
+            rowLast[0] = rowFirst[0];
+            forEachCellIn(rowFirst, rowLast, [&](const Cell &row) {
+                double squared = 0;
+                for (int axis = 1; axis < D; ++axis)
+                {
+                    const double g = gap(axis, row[axis]);
+                    squared += g * g;
+                }
+                if (squared == 0)
+                    return visit(row, first[0], last[0]);
+                if (squared > r * r)
+                    return;
+                const double w = std::sqrt(r * r - squared);
+                const int a = std::max(first[0], floorCell(lo[0] - w, origin_[0], cellSize_));
+                const int b = std::min(last[0], floorCell(hi[0] + w, origin_[0], cellSize_));
+                if (a <= b)
+                    visit(row, a, b);
+            });
+        }
 
         /// Calls visit(cell) for every cell of the unbounded grid (corner of cell 0 at origin, edge
         /// s) whose box lies within distance r of p and whose coordinates lie in [clipLo, clipHi]
