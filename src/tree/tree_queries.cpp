@@ -41,6 +41,18 @@ namespace aoctomap
     }
 
     template <int D>
+    typename AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::nodeAt(const Vector &p, int depth) const
+    {
+        if (nodes_.empty() || !p.allFinite() || !domain().contains(p))
+            return kNone;
+        const Key key = keyOf(p);
+        NodeIndex current = 0;
+        while (current != kNone && node(current).depth < depth)
+            current = node(current).children[childDigit(key, node(current).depth)];
+        return current != kNone && node(current).depth == depth ? current : kNone;
+    }
+
+    template <int D>
     void AdaptiveTree<D>::visitNodes(const Box &box, const std::function<bool(NodeIndex)> &visit) const
     {
         if (nodes_.empty() || !splitBoundary(0).intersects(box))
@@ -211,6 +223,7 @@ namespace aoctomap
     // The class itself is instantiated in adaptive_tree.cpp; here only the members defined above.
 #define AOCTOMAP_INSTANTIATE_TREE_QUERIES(D)                                                                                     \
     template AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::leafAt(const AdaptiveTree<D>::Vector &) const;                          \
+    template AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::nodeAt(const AdaptiveTree<D>::Vector &, int) const;                     \
     template void AdaptiveTree<D>::visitNodes(const AdaptiveTree<D>::Box &,                                                      \
                                               const std::function<bool(AdaptiveTree<D>::NodeIndex)> &) const;                    \
     template std::vector<AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::leavesInBox(const AdaptiveTree<D>::Box &) const;           \

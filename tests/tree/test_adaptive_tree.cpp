@@ -734,3 +734,46 @@ TEST(AdaptiveTree, BadRowsAreRefused)
     }
     EXPECT_TRUE(Tree<2>(PointRows<double>{nullptr, 0, 2, 2, 1}, resolution).empty());
 }
+
+namespace
+{
+    /// nodeAt against a scan of every node: the node of that depth whose SplitBoundary holds p.
+    template <int D>
+    void nodeAtFindsTheNodeHoldingThePoint(unsigned seed)
+    {
+        const AdaptiveTree<D> tree(randomCloud(2000, seed, 0, 10, D), TreeResolution::depth(6));
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(-1, 11);
+        std::size_t found = 0;
+        for (int k = 0; k < 500; ++k)
+        {
+            typename AdaptiveTree<D>::Vector p;
+            for (int axis = 0; axis < D; ++axis)
+                p[axis] = u(rng);
+            for (int depth = 0; depth <= tree.depth() + 1; ++depth)
+            {
+                typename AdaptiveTree<D>::NodeIndex expected = AdaptiveTree<D>::kNone;
+                for (std::size_t i = 0; i < tree.nodes().size(); ++i)
+                {
+                    const auto index = static_cast<typename AdaptiveTree<D>::NodeIndex>(i);
+                    const auto cell = tree.splitBoundary(index);
+                    // Half-open cells, as keys cut them.
+                    bool holds = tree.node(index).depth == depth;
+                    for (int axis = 0; holds && axis < D; ++axis)
+                        holds = p[axis] >= cell.min()[axis] && p[axis] < cell.max()[axis];
+                    if (holds)
+                        expected = index;
+                }
+                ASSERT_EQ(tree.nodeAt(p, depth), expected) << "point " << p.transpose() << " depth " << depth;
+                found += expected != AdaptiveTree<D>::kNone ? 1 : 0;
+            }
+        }
+        EXPECT_GT(found, 500u);
+    }
+}  // namespace
+
+TEST(AdaptiveTree, NodeAtFindsTheNodeHoldingThePoint)
+{
+    nodeAtFindsTheNodeHoldingThePoint<2>(3);
+    nodeAtFindsTheNodeHoldingThePoint<3>(4);
+}

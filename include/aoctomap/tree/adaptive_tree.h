@@ -163,6 +163,9 @@ namespace aoctomap
         // --- Queries (const, exact) --------------------------------------------------------------
         /// The leaf whose cell holds p, or kNone (outside the domain, or no points there).
         NodeIndex leafAt(const Vector &p) const;
+        /// The node at `depth` whose cell holds p, or kNone (outside the domain, no points there, or
+        /// a leaf above that depth holds p).
+        NodeIndex nodeAt(const Vector &p, int depth) const;
         /// Leaves whose SplitBoundary intersects the closed box.
         std::vector<NodeIndex> leavesInBox(const Box &box) const;
         /// Calls visit(leafIndex) for every leaf, in Morton order of the build.
