@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 namespace aoctomap
@@ -69,6 +70,17 @@ namespace aoctomap
                 return;
             into.extend(box.min);
             into.extend(box.max);
+        }
+
+        /// Sorts boxes by corner and drops repeats.
+        void sortUniqueBoxes(std::vector<Box3> &boxes)
+        {
+            const auto key = [](const Box3 &b) {
+                return std::make_tuple(b.min.x(), b.min.y(), b.min.z(), b.max.x(), b.max.y(), b.max.z());
+            };
+            std::sort(boxes.begin(), boxes.end(), [&](const Box3 &a, const Box3 &b) { return key(a) < key(b); });
+            boxes.erase(std::unique(boxes.begin(), boxes.end(), [&](const Box3 &a, const Box3 &b) { return key(a) == key(b); }),
+                        boxes.end());
         }
 
         /// Where ray i's free part ends (t beyond it never clears), by the header's rule.
@@ -439,6 +451,9 @@ namespace aoctomap
         const Cleared<D> free = freeSlots(tree, rays, settings, runner);
         if (!free.slots.empty())
         {
+            // The cells of the cleared leaves, before the removal renumbers the nodes.
+            for (const auto leaf : free.leaves)
+                result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
             result.cleared = tree.removePointsIf(
                 Span<const typename AdaptiveTree<D>::NodeIndex>(free.leaves),
                 [&](const Vector &, std::size_t slot) { return std::binary_search(free.slots.begin(), free.slots.end(), slot); });
@@ -447,10 +462,21 @@ namespace aoctomap
         const PointCloud batch = hitsToInsert(tree, hits, settings.spacing, runner, result);
         tree.insert(batch);
         result.inserted = batch.size();
+        std::vector<typename AdaptiveTree<D>::NodeIndex> gained;
+        gained.reserve(batch.size());
         for (const Point3 &p : batch.points)
+        {
             result.changed.extend(p);
+            gained.push_back(tree.leafAt(p.head<D>()));
+        }
+        std::sort(gained.begin(), gained.end());
+        gained.erase(std::unique(gained.begin(), gained.end()), gained.end());
+        for (const auto leaf : gained)
+            result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
+        // Compaction only touches leaves that took hits: their cells are listed already.
         if (settings.leafBudget > 0)
             compactLeaves(tree, batch, settings.leafBudget, result);
+        sortUniqueBoxes(result.changedCells);
         return result;
     }
 

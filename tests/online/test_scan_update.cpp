@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
 
@@ -331,4 +333,56 @@ TEST(ScanUpdate, BadSettingsChangeNothing)
     const ScanUpdateResult result = updateWithScan(tree, far, origin);
     EXPECT_EQ(result.outsideDomain, 1u);
     EXPECT_EQ(result.inserted, 0u);
+}
+
+TEST(ScanUpdate, ChangedCellsAreTheLeavesWhosePointsChanged)
+{
+    // room_scan1 and a ghost cluster, two frames of a 32-ring sensor: the cells reported are
+    // exactly the leaf cells whose points (by input index) differ before and after, by a scan of
+    // every leaf.
+    const PointCloud room = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
+    const Box3 bounds = room.bounds();
+    const Point3 centre = (bounds.min + bounds.max) / 2;
+    PointCloud map = room;
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-0.4, 0.4);
+    for (int i = 0; i < 1000; ++i)
+        map.points.push_back(centre + Point3(1.5, 0.4, -0.3) + Point3(u(rng), u(rng), u(rng)));
+    const AdaptiveTree<3> world(room, TreeResolution::leafSize(0.1));
+    AdaptiveTree<3> tree(map, TreeResolution::leafSize(0.1), world.domain());
+    const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 512), {30, 0.05, 0.01, 1});
+    using Corner = std::array<double, 6>;
+    const auto cellsOf = [](const AdaptiveTree<3> &t) {
+        std::map<Corner, std::set<std::uint32_t>> cells;
+        t.forEachLeaf([&](auto leaf) {
+            const auto box = t.splitBoundary(leaf);
+            const auto inputs = t.leafInputIndices(leaf);
+            cells[{box.min().x(), box.min().y(), box.min().z(), box.max().x(), box.max().y(), box.max().z()}] =
+                std::set<std::uint32_t>(inputs.begin(), inputs.end());
+        });
+        return cells;
+    };
+    for (int f = 0; f < 2; ++f)
+    {
+        const Point3 origin = centre + Point3(-1 + 0.5 * f, 0, 0);
+        const auto before = cellsOf(tree);
+        const ScanUpdateResult result = updateWithScan(
+            tree, sensor.scan(world, origin, Eigen::Quaterniond::Identity(), static_cast<std::uint64_t>(f)), origin);
+        const auto after = cellsOf(tree);
+        std::set<Corner> expected;
+        for (const auto *side : {&before, &after})
+            for (const auto &[corner, inputs] : *side)
+            {
+                const auto &other = side == &before ? after : before;
+                const auto it = other.find(corner);
+                if (it == other.end() || it->second != inputs)
+                    expected.insert(corner);
+            }
+        std::set<Corner> reported;
+        for (const Box3 &b : result.changedCells)
+            reported.insert({b.min.x(), b.min.y(), b.min.z(), b.max.x(), b.max.y(), b.max.z()});
+        EXPECT_EQ(reported.size(), result.changedCells.size()) << "each cell once";
+        EXPECT_GT(expected.size(), 100u) << "frame " << f;
+        EXPECT_EQ(reported, expected) << "frame " << f;
+    }
 }

@@ -34,6 +34,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <vector>
 
 namespace aoctomap
 {
@@ -70,6 +71,10 @@ namespace aoctomap
         /// The world box of every change (empty when nothing changed): grids over the map need
         /// redrawing only there.
         Box3 changed;
+        /// The cell (SplitBoundary) of every leaf that lost or gained points, each once, sorted by
+        /// corner: the finer account of `changed`, for grids kept current (GridPlanner::updateMap).
+        /// The boxes stay valid after the tree renumbers its nodes.
+        std::vector<Box3> changedCells;
     };
 
     /// Clears, inserts and compacts as the rules above say. The scan's points and the origin are
