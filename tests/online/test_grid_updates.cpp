@@ -53,8 +53,8 @@ namespace
         for (int f = 0; f < 5; ++f)
             origins.push_back(centre + Point3(-2 + 0.5 * f, 0.1 * f, 0));
         const Eigen::AlignedBox3d region(b.min, b.max);
-        return {std::move(world), std::move(map), RangeSensor<3>(ringBeams(hdl32Elevations(), 512), {30, 0.05, 0.01, 1}),
-                origins, region};
+        return {std::move(world), std::move(map), RangeSensor<3>(ringBeams(hdl32Elevations(), 512), {30, 0.05, 0.01, 1}), origins,
+                region};
     }
 
     Scene<2> perlinScene()
@@ -70,8 +70,7 @@ namespace
         for (int f = 0; f < 8; ++f)
             origins.push_back(perlin.freeSpotNear(start.x() + 0.5 * f, start.y(), 0.3));
         const Eigen::AlignedBox2d region(b.min.head<2>(), b.max.head<2>());
-        return {std::move(world), std::move(map), RangeSensor<2>(planarBeams(720, 270), {30, 0.05, 0.01, 1}), origins,
-                region};
+        return {std::move(world), std::move(map), RangeSensor<2>(planarBeams(720, 270), {30, 0.05, 0.01, 1}), origins, region};
     }
 
     /// Frame by frame: the scan goes into the map, each kept grid is told the changed cells, and
@@ -108,8 +107,8 @@ namespace
                 k.grid.update(scene.map, Span<const Box3>(result.changedCells));
                 const PartitionedGrid<D> fresh(scene.map, scene.region, k.options);
                 const std::string what = std::string(gridMappingName(k.options.mapping)) + " inflation " +
-                                         std::to_string(*k.options.inflation) + " depth " +
-                                         std::to_string(k.options.depth) + " frame " + std::to_string(f);
+                                         std::to_string(*k.options.inflation) + " depth " + std::to_string(k.options.depth) +
+                                         " frame " + std::to_string(f);
                 ASSERT_EQ(k.grid.grid().occupiedCount(), fresh.grid().occupiedCount()) << what;
                 ASSERT_TRUE(k.grid.grid() == fresh.grid()) << what;
                 if (f + 1 == scene.origins.size())
@@ -118,7 +117,8 @@ namespace
                     std::vector<typename AdaptiveTree<D>::NodeIndex> leaves;
                     scene.map.forEachLeaf([&](auto leaf) { leaves.push_back(leaf); });
                     PartitionedGrid<D> refinedKept = k.grid, refinedFresh = fresh;
-                    EXPECT_EQ(refinedKept.refine(leaves, scene.map.depth() + 1), refinedFresh.refine(leaves, scene.map.depth() + 1))
+                    EXPECT_EQ(refinedKept.refine(leaves, scene.map.depth() + 1),
+                              refinedFresh.refine(leaves, scene.map.depth() + 1))
                         << what;
                     EXPECT_TRUE(refinedKept.grid() == refinedFresh.grid()) << what;
                     EXPECT_THROW(refinedKept.update(scene.map, {}), InvalidArgument) << what;

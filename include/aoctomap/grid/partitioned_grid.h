@@ -18,15 +18,20 @@
 // want (leaves at the MCR keep segment checks cheap) while the grid starts coarse. Marks are kept
 // per unit: a refinement recomputes only the refined units, then redraws the grid from the marks.
 //
+// A tree that changes (online updates) keeps its grid current through update(), which maps again
+// only the units in the changed cells.
+//
 // The grid covers `region`, which may reach past the tree's domain (space no scan has seen is
 // free): it holds exactly the cells whose centres lie in the region, so a path through cell
 // centres stays inside it.
 
 #include "aoctomap/grid/occupancy_grid.h"
+#include "aoctomap/point_cloud.h"
 #include "aoctomap/span.h"
 #include "aoctomap/tree/adaptive_tree.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,7 +86,7 @@ namespace aoctomap
 
         /// Maps every unit at the base depth. Throws InvalidArgument for options out of range, a
         /// base depth beyond what the grid can hold, or a region that holds no cell centre. The
-        /// tree must outlive the grid and stay unchanged.
+        /// tree must outlive the grid and change only as update() is told.
         PartitionedGrid(const Tree &tree, const Box &region, const PartitionedGridOptions &options = {});
 
         const Tree &tree() const { return *tree_; }
@@ -120,7 +125,36 @@ namespace aoctomap
         /// came too close to.
         void block(const Vector &p, double r);
 
+        /// Keeps grid() current after the tree (the same object, or one it was moved into) changed
+        /// in `changedCells`: the SplitBoundary of every leaf that lost or gained points since the
+        /// last update, or since the grid was made (ScanUpdateResult::changedCells). Only the units
+        /// in those cells are mapped again: each cell of the grid counts the marks and grown boxes
+        /// that cover it, so a unit's old marks come off without redrawing its neighbours. The
+        /// grid is then the one a new PartitionedGrid over the tree would draw. The first update
+        /// counts every unit (the cost of a new grid, and 2 bytes a cell); each one after costs
+        /// what the changed units draw. Copies do not carry the counts: a copy's first update
+        /// counts again. InvalidArgument (changing nothing) for a grid with refined units or
+        /// blocks: update the base grid and refine a copy, as GridPlanner does.
+        void update(const Tree &tree, Span<const Box3> changedCells);
+
     private:
+        // update()'s state, defined where it is used.
+        struct UnitKey;     // a unit by its cell
+        struct Cover;       // the cells one unit covers
+        struct Scratch;     // one thread's marks and boxes
+        struct LiveCounts;  // the per-cell counts and per-unit covers
+        /// Owns the counts; a copy starts without them.
+        struct LiveHolder
+        {
+            std::unique_ptr<LiveCounts> counts;
+            LiveHolder();
+            LiveHolder(const LiveHolder &);
+            LiveHolder(LiveHolder &&) noexcept;
+            LiveHolder &operator=(const LiveHolder &);
+            LiveHolder &operator=(LiveHolder &&) noexcept;
+            ~LiveHolder();
+        };
+
         struct UnitMarks
         {
             NodeIndex node;
@@ -137,6 +171,24 @@ namespace aoctomap
         void applyRule(const UnitMarks &unit, std::vector<Cell> &marks, std::vector<Box> *grown) const;
         /// Index into units_ of the unit a node belongs to, or -1.
         std::int64_t unitSlot(NodeIndex node) const;
+        /// units_ listed from the tree (unmapped), each marked away or not.
+        void listUnits() const;
+        /// After an update(): units_ and their marks made again from the tree, on first need.
+        void ensureUnits() const;
+        /// Whether a unit's cell lies too far from the region to draw a cell.
+        bool isAway(NodeIndex node) const;
+        /// update()'s first call: every unit counted from the tree, the grid drawn from the counts.
+        void countAll();
+        /// The units of these cells mapped again from the tree (on the threads) and their covers'
+        /// changes applied to the counts and the grid, one unit after another.
+        void redrawUnits(const std::vector<UnitKey> &keys);
+        /// Maps a unit into the scratch marks and boxes; returns their hash.
+        std::uint64_t sourceOf(NodeIndex node, Scratch &scratch) const;
+        /// The cells a unit covers, over its window, from the marks and boxes sourceOf() made.
+        void coverOf(NodeIndex node, const Scratch &scratch, Cover &cover) const;
+        /// The counts (and the bits of cells whose count leaves or reaches 0) moved from one cover
+        /// of a window to another (null: nothing).
+        void applyCoverChange(const Cover &cover, const std::uint64_t *before, const std::uint64_t *after);
         /// grid_ empty at depth_, after the budget check.
         void allocateGrid();
         void drawMarks(const UnitMarks &unit);
@@ -154,9 +206,13 @@ namespace aoctomap
         Box region_;
         PartitionedGridOptions options_;
         int baseDepth_ = 0, depth_ = 0;
-        std::vector<UnitMarks> units_;  ///< in node order
-        std::vector<Cell> marks_;
-        std::size_t liveMarks_ = 0;
+        // The units and their marks; after an update() they are listed again on first need
+        // (refinement, unitOf, ...), so they are mutable.
+        mutable std::vector<UnitMarks> units_;  ///< in node order
+        mutable std::vector<Cell> marks_;
+        mutable std::size_t liveMarks_ = 0;
+        mutable bool unitsStale_ = false;
+        LiveHolder live_;
         std::size_t refinedUnits_ = 0;  ///< units mapped deeper than baseDepth_: planners read it after every query
         std::vector<std::pair<Vector, double>> blocked_;
         OccupancyGrid<D> grid_;

@@ -194,26 +194,42 @@ namespace aoctomap
     {
         jps_->prepare(base_.grid());
         if (options_.shortcut && options_.corridorCells > 0)
+            buildPolishGrid();
+    }
+
+    template <int D>
+    void GridPlanner<D>::buildPolishGrid()
+    {
+        const auto start = Clock::now();
+        // At the finest level, even below the leaves: the leaves' boxes need not line up with
+        // the cells, and finer cells lose less free space around them (Perlin map 19 has a neck
+        // that 3/16 m cells open and the 3/8 m leaf size closes).
+        fine_ = planning_detail::inflatedLeafGrid<D>(*tree_, base_.region(), tree_->cellSize(finestDepth()), options_.radius);
+        polishJps_ = std::make_unique<JumpPointSearch<D>>();
+        wholeGrid_ = options_.corridorCells * base_.grid().cellSize() >= base_.region().diagonal().norm();
+        if (!wholeGrid_)
         {
-            const auto start = Clock::now();
-            // At the finest level, even below the leaves: the leaves' boxes need not line up with
-            // the cells, and finer cells lose less free space around them (Perlin map 19 has a neck
-            // that 3/16 m cells open and the 3/8 m leaf size closes).
-            fine_ = planning_detail::inflatedLeafGrid<D>(tree, base_.region(), tree.cellSize(finestDepth()), options_.radius);
-            polishJps_ = std::make_unique<JumpPointSearch<D>>();
-            wholeGrid_ = options_.corridorCells * base_.grid().cellSize() >= base_.region().diagonal().norm();
-            if (!wholeGrid_)
-            {
-                corridor_ =
-                    OccupancyGrid<D>(fine_->dims(), fine_->cellSize(), fine_->origin());  // redrawn, not reallocated, per query
-                // The corridor grid is redrawn before every polish search and mostly blocked.
-                polishJps_->setOptions({D == 2, JumpScan::Cells});
-            }
-            else if constexpr (D == 2)
-                polishJps_->setOptions({true, JumpScan::Tables});  // the whole fine grid: static, so its jumps are tabled once
-            polishJps_->prepare(*fine_);
-            baseGridMs_ += msSince(start);
+            corridor_ =
+                OccupancyGrid<D>(fine_->dims(), fine_->cellSize(), fine_->origin());  // redrawn, not reallocated, per query
+            // The corridor grid is redrawn before every polish search and mostly blocked.
+            polishJps_->setOptions({D == 2, JumpScan::Cells});
         }
+        else if constexpr (D == 2)
+            polishJps_->setOptions({true, JumpScan::Tables});  // the whole fine grid: static, so its jumps are tabled once
+        polishJps_->prepare(*fine_);
+        polishStale_ = false;
+        baseGridMs_ += msSince(start);
+    }
+
+    template <int D>
+    void GridPlanner<D>::updateMap(Span<const Box3> changedCells)
+    {
+        base_.update(*tree_, changedCells);
+        last_.reset();
+        // The search's copies of the grid and the polish grid wait for the next query: a map
+        // changes every frame, a query comes on a few.
+        searchStale_ = true;
+        polishStale_ = fine_.has_value();
     }
 
     template <int D>
@@ -318,6 +334,9 @@ namespace aoctomap
         query.goal = goal;
         query.began = Clock::now();
         query.grid = &base_;
+        if (searchStale_)
+            jps_->prepare(base_.grid());
+        searchStale_ = false;
         last_.reset();
         std::optional<Ending> ending = answerBeforeSearch(query, stop);
         if (!ending)
@@ -559,6 +578,8 @@ namespace aoctomap
             return {PlanStatus::NoPath, "the path failed its final check: " + check.reason};
         }
         result.length = pathLength(result.path);
+        if (polishStale_)
+            buildPolishGrid();
         if (fine_)
             polish(query.start, query.goal, query.fromStart.front(), query.fromGoal.front(), query.searchOptions, result);
         return {PlanStatus::Exact, ""};

@@ -191,11 +191,17 @@ namespace aoctomap
         /// Builds the base grid over `region` (past the tree's domain too: unseen space is free). Throws
         /// InvalidArgument for options out of range (negative radius or refinements, ...) and for
         /// a base grid over the cell budget (options.grid.maxCells). The tree
-        /// must outlive the planner and stay unchanged.
+        /// must outlive the planner and change only as updateMap() is told.
         GridPlanner(const Tree &tree, const Box &region, const GridPlannerOptions &options = {});
         ~GridPlanner();
         GridPlanner(GridPlanner &&) noexcept;
         GridPlanner &operator=(GridPlanner &&) noexcept;
+
+        /// The tree changed in these cells (ScanUpdateResult::changedCells): the base grid is
+        /// redrawn there (PartitionedGrid::update; the first call counts the whole grid once), so
+        /// the next query plans on the map as it is now without building a grid. The polish grid,
+        /// if any, is built again at the next query that finds a path.
+        void updateMap(Span<const Box3> changedCells);
 
         /// One query. `stop` is polled during the search and between rounds (an OMPL termination
         /// condition plugs in here); it ends the query as Timeout, like the time limit.
@@ -237,6 +243,8 @@ namespace aoctomap
         /// The copy of the base grid that this query refines (made when first needed).
         PartitionedGrid<D> &workingGrid(Query &query);
 
+        /// The polish grid (fine_) and its search, built with the base grid and after updateMap().
+        void buildPolishGrid();
         /// The deepest level refinement may reach: maxRefinements below the base, cells >= the MCR.
         int finestDepth() const;
         /// The corridor polish of a found path (GridPlannerOptions::corridorCells and anyAngleRoute);
@@ -257,7 +265,9 @@ namespace aoctomap
         // Polishing: the fine grid over the region (built once), the corridor grid of the last
         // query, and a JPS workspace of their size.
         std::optional<OccupancyGrid<D>> fine_;
-        bool wholeGrid_ = false;  // the corridor covers the region: polish on fine_ itself
+        bool wholeGrid_ = false;    // the corridor covers the region: polish on fine_ itself
+        bool polishStale_ = false;  // the map changed since fine_ was built
+        bool searchStale_ = false;  // the map changed since jps_ was prepared
         OccupancyGrid<D> corridor_;
         std::unique_ptr<JumpPointSearch<D>> polishJps_;
         std::unique_ptr<AnyAngleSearch<D>> anyAngle_;
