@@ -18,7 +18,8 @@ namespace aoctomap::python
                 const Point3 o = t.dim() == 2 ? Point3(vectorOf<2>(origin, "origin").x(), vectorOf<2>(origin, "origin").y(), 0)
                                               : Point3(vectorOf<3>(origin, "origin"));
                 const ScanUpdateOptions options{rayRadius, rayAngle, margin, grazingAngle, minSpacing, leafBudget, threads};
-                const ScanUpdateResult r = t.change([&](auto &tree) { return updateWithScan(tree, cloud, o, options); });
+                const ScanUpdateResult r =
+                    t.changeReportingCells([&](auto &tree) { return updateWithScan(tree, cloud, o, options); });
                 py::dict out;
                 out["cleared"] = r.cleared;
                 out["inserted"] = r.inserted;
@@ -33,6 +34,7 @@ namespace aoctomap::python
             py::arg("min_spacing") = -1.0, py::arg("leaf_budget") = 64, py::arg("threads") = 0,
             "one scan (hits in the world frame, from the sensor at origin): clears the map points the rays show free, "
             "inserts the hits, compacts leaves over the budget (scan_update.h states the rule; -1: the defaults in leaf "
-            "sizes; threads: 0 for every core). Returns the counts.");
+            "sizes; threads: 0 for every core). Returns the counts. Planners made on the tree before catch up at "
+            "their next plan(): their grids are redrawn where the scan changed the map.");
     }
 }  // namespace aoctomap::python

@@ -125,19 +125,33 @@ namespace aoctomap::python
 
             PyPlanResult plan(const py::handle &startObject, const py::handle &goalObject)
             {
-                if (tree_->revision() != revision_)
-                    throw py::value_error("the tree changed after this Planner was made; make a new Planner");
                 return withPlanner([&](auto &planner) {
                     using Planner = std::decay_t<decltype(planner)>;
                     constexpr int D = dimOf<Planner>;
                     const auto start = vectorOf<D>(startObject, "start"), goal = vectorOf<D>(goalObject, "goal");
                     PlanResult<D> result;
+                    bool stale = false;
                     {
                         const py::gil_scoped_release release;
                         const std::shared_lock treeLock(tree_->mutex());
                         const std::lock_guard lock(mutex_);
-                        result = planner.plan(start, goal);
+                        // Scan updates since the last query: the grid is redrawn where they changed the map.
+                        if (tree_->revision() != revision_)
+                        {
+                            const std::optional<std::vector<Box3>> cells = tree_->changedCellsSince(revision_);
+                            stale = !cells;
+                            if (cells)
+                            {
+                                planner.updateMap(Span<const Box3>(*cells));
+                                revision_ = tree_->revision();
+                            }
+                        }
+                        if (!stale)
+                            result = planner.plan(start, goal);
                     }
+                    if (stale)
+                        throw py::value_error("the tree changed after this Planner was made, and not only by update_with_scan "
+                                              "(the changes a Planner catches up with); make a new Planner");
                     PyPlanResult out;
                     out.status = planStatusName(result.status);
                     out.message = std::move(result.message);
@@ -211,7 +225,8 @@ region: (low, high) the path must stay in; default the points' box. cell: the ba
 the tree's cell edges). refine: partition levels. corridor: polish corridor in base cells (default 2
 in 2D, 0 in 3D). inflation: how far the grid grows obstacles (default the radius less half a base cell;
 0 is the paper's mapping). max_cells: the cell budget of every grid. time_limit: seconds per query.
-The tree must not change while the planner is used (plan() raises if it did).)doc";
+The tree may change between queries through update_with_scan: plan() first redraws the grid where
+the scans changed the map. Any other change (insert, remove_points, ...) makes plan() raise.)doc";
     }  // namespace
 
     void bindPlanning(py::module_ &m)

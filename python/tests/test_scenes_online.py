@@ -35,3 +35,26 @@ def test_a_bad_thread_count_is_refused_and_changes_nothing():
         aoctomap.update_with_scan(tree, np.array([[2.0, 0.0, 0.0]]), (0, 0, 0), threads=-1)
     assert tree.point_count == 1
     assert aoctomap.update_with_scan(tree, np.array([[2.0, 0.0, 0.0]]), (0, 0, 0), threads=1)["cleared"] == 1
+
+
+def test_a_planner_catches_up_with_scan_updates():
+    # A ghost bar at x = 5 sends the path around it; a scan from the start toward a wall at x = 10
+    # clears the bar's middle. The planner made before the scan then finds the path a new planner
+    # finds, straight through.
+    wall = np.array([[10.0, y] for y in np.linspace(-5, 5, 201)])
+    bar = np.array([[5.0, y] for y in np.linspace(-5.5, 5.5, 221)])
+    tree = aoctomap.Tree(np.vstack([wall, bar]), leaf_size=0.25, dim=2, domain=((-8, -8), (24, 24)))
+    region = ((-1, -6), (11, 6))
+    planner = aoctomap.Planner(tree, radius=0.1, region=region)
+    around = planner.plan((0, 0), (8, 0))
+    assert around.found and around.length > 12
+    hits = np.array([[10.0, y, 0.0] for y in np.linspace(-5, 5, 401)])
+    counts = aoctomap.update_with_scan(tree, hits, (0, 0))
+    assert counts["cleared"] > 50
+    through = planner.plan((0, 0), (8, 0))
+    fresh = aoctomap.Planner(tree, radius=0.1, region=region).plan((0, 0), (8, 0))
+    assert through.found and through.length < 8.5
+    np.testing.assert_array_equal(through.path, fresh.path)
+    tree.insert(np.array([[4.0, 0.0]]))
+    with pytest.raises(ValueError, match="not only by update_with_scan"):
+        planner.plan((0, 0), (8, 0))
