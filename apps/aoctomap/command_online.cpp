@@ -48,15 +48,15 @@ namespace aoctomap::cli
         void writeFramesCsv(const std::string &path, const OnlineRun &run)
         {
             std::ofstream csv(path);
-            csv << "frame,t,scan_points,update_ms,replan_ms,status,path_length,clearance,world_clearance,obstacle_clearance,moved,"
+            csv << "frame,t,scan_points,update_ms,replan_ms,grid_ms,status,path_length,clearance,world_clearance,obstacle_clearance,moved,"
                    "map_points,map_bytes\n";
             for (const OnlineFrame &f : run.frames)
             {
                 csv << f.frame << ',' << f.t << ',' << f.scanPoints << ',' << f.updateMs << ',';
                 if (f.replanMs >= 0)
                     csv << f.replanMs;
-                csv << ',' << f.status << ',' << f.pathLength << ',' << f.clearance << ',' << f.worldClearance << ','
-                    << f.obstacleClearance << ',' << (f.moved ? 1 : 0) << ',' << f.mapPoints << ',' << f.mapBytes << '\n';
+                csv << ',' << f.gridMs << ',' << f.status << ',' << f.pathLength << ',' << f.clearance << ',' << f.worldClearance
+                    << ',' << f.obstacleClearance << ',' << (f.moved ? 1 : 0) << ',' << f.mapPoints << ',' << f.mapBytes << '\n';
             }
             if (!csv)
                 throw Error("cannot write " + path);
@@ -87,23 +87,25 @@ namespace aoctomap::cli
                           << "/panels\n";
         }
 
-        /// A run's median update time, and median time and count of its replans (0 without any).
+        /// A run's median update and grid times, and median time and count of its replans (0
+        /// without any).
         struct FrameTimes
         {
-            double updateMedian, replanMedian;
+            double updateMedian, gridMedian, replanMedian;
             std::size_t replans;
         };
 
         FrameTimes frameTimes(const OnlineRun &run)
         {
-            std::vector<double> update, replan;
+            std::vector<double> update, grid, replan;
             for (const OnlineFrame &f : run.frames)
             {
                 update.push_back(f.updateMs);
+                grid.push_back(f.gridMs);
                 if (f.replanMs >= 0)
                     replan.push_back(f.replanMs);
             }
-            return {detail::median(update), replan.empty() ? 0.0 : detail::median(replan), replan.size()};
+            return {detail::median(update), detail::median(grid), replan.empty() ? 0.0 : detail::median(replan), replan.size()};
         }
 
         /// The JSON summary of one run.
@@ -118,6 +120,7 @@ namespace aoctomap::cli
                 .add("collisions", run.collisions)
                 .add("obstacle_hits", run.obstacleHits)
                 .add("update_ms_median", times.updateMedian)
+                .add("grid_ms_median", times.gridMedian)
                 .add("replan_ms_median", times.replanMedian)
                 .add("replans", times.replans)
                 .add("leaf_size", run.leafSize)
@@ -131,12 +134,12 @@ namespace aoctomap::cli
         {
             const std::uint64_t first = config.seed;
             int withPath = 0, reached = 0, collisions = 0, collided = 0, obstacleHits = 0;
-            std::vector<double> update, replan;
+            std::vector<double> update, grid, replan;
             std::ofstream csv;
             if (!csvPath.empty())
             {
                 csv.open(csvPath);
-                csv << "seed,frames,static_path,reached_goal,collisions,obstacle_hits,update_ms_median,replan_ms_median\n";
+                csv << "seed,frames,static_path,reached_goal,collisions,obstacle_hits,update_ms_median,grid_ms_median,replan_ms_median\n";
             }
             for (int k = 0; k < runs; ++k)
             {
@@ -151,10 +154,12 @@ namespace aoctomap::cli
                 obstacleHits += run.obstacleHits;
                 const FrameTimes times = frameTimes(run);
                 update.push_back(times.updateMedian);
+                grid.push_back(times.gridMedian);
                 replan.push_back(times.replanMedian);
                 if (csv.is_open())
                     csv << config.seed << ',' << run.frames.size() << ',' << run.staticPath << ',' << run.reachedGoal << ','
-                        << run.collisions << ',' << run.obstacleHits << ',' << update.back() << ',' << replan.back() << '\n';
+                        << run.collisions << ',' << run.obstacleHits << ',' << update.back() << ',' << grid.back() << ','
+                        << replan.back() << '\n';
             }
             std::cerr << "\n";
             std::cout << JsonObject()
@@ -166,6 +171,7 @@ namespace aoctomap::cli
                              .add("collisions", collisions)
                              .add("obstacle_hits", obstacleHits)
                              .add("update_ms_median", detail::median(update))
+                             .add("grid_ms_median", detail::median(grid))
                              .add("replan_ms_median", detail::median(replan))
                              .str()
                       << "\n";

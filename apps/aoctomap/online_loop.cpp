@@ -26,6 +26,9 @@ namespace aoctomap::cli
         constexpr double kPlanningMargin = 0.25;  // on top of r: an obstacle and the robot close up to 0.25 m per frame
         constexpr double kTightMargin = 0.02;     // the fallback's, where the margin finds no path
         constexpr int kRecentFrames = 5;          // map points this young may be a moving obstacle
+        // Changed cells the fallback planner may fall behind by before a new one is cheaper (its
+        // grid counts about this many units on the shapes scenes).
+        constexpr std::size_t kTightPendingCells = 100'000;
 
         struct Scene
         {
@@ -178,10 +181,27 @@ namespace aoctomap::cli
                     recorder_->write(pose, scan);
                 row.scanPoints = scan.size();
                 const auto began = Clock::now();
-                clearFootprint();
-                inserted_ += updateWithScan(map_, scan, pose.origin, update_).inserted;
+                std::vector<Box3> changed = clearFootprint();
+                const ScanUpdateResult update = updateWithScan(map_, scan, pose.origin, update_);
+                inserted_ += update.inserted;
                 row.updateMs = msSince(began);
                 watermarks_.push_back(inserted_);
+                changed.insert(changed.end(), update.changedCells.begin(), update.changedCells.end());
+                if (kept_)
+                {
+                    const auto gridBegan = Clock::now();
+                    kept_->updateMap(Span<const Box3>(changed));
+                    row.gridMs = msSince(gridBegan);
+                }
+                if (tight_)
+                {
+                    tightPending_.insert(tightPending_.end(), changed.begin(), changed.end());
+                    if (tightPending_.size() > kTightPendingCells)
+                    {
+                        tight_.reset();  // catching up would cost more than a new planner
+                        tightPending_.clear();
+                    }
+                }
                 if (path_.empty() || !checkPath(map_, path_, config_.radius + kTightMargin, region_).valid)
                 {
                     const auto planBegan = Clock::now();
@@ -210,27 +230,50 @@ namespace aoctomap::cli
                 return row;
             }
 
-            /// A path from `from` to the goal over `tree`, keeping `radius` from its points.
-            PlanResult<D> plan(const AdaptiveTree<D> &tree, const Vector &from, double radius) const
+            /// The planner's options over `tree`, keeping `radius` from its points.
+            GridPlannerOptions planOptions(const AdaptiveTree<D> &tree, double radius) const
             {
                 GridPlannerOptions options;
                 options.radius = radius;
                 options.timeLimit = 1.0;
+                // JpsPlanner's polish: on in 2D, off in 3D (its fine grid would be built again
+                // after every map change).
+                options.corridorCells = defaultCorridorCells<D>();
                 const GridDepths depths =
                     defaultGridDepths<D>(tree, region_, options.grid.mapping, options.radius, options.grid.maxCells);
                 options.grid.depth = depths.base;
                 options.maxRefinements = depths.refinements;
-                GridPlanner<D> planner(tree, region_, options);
+                return options;
+            }
+
+            /// A path from `from` to the goal over `tree`, keeping `radius` from its points, by a
+            /// planner made for the query.
+            PlanResult<D> plan(const AdaptiveTree<D> &tree, const Vector &from, double radius) const
+            {
+                GridPlanner<D> planner(tree, region_, planOptions(tree, radius));
                 return planner.plan(from, goal_);
             }
 
-            /// With the margin for moving obstacles first; where that finds nothing (the robot stands
-            /// closer than it to a wall, or a passage is narrower), with the robot's own radius.
+            /// With the margin for moving obstacles first, by the planner kept over the map (made
+            /// at the first replan, its grid kept current every frame after); where that finds
+            /// nothing (the robot stands closer than it to a wall, or a passage is narrower), with
+            /// the robot's own radius, by a second planner made at the first such replan and
+            /// brought up to date with the cells changed since its last query (a robot beside a
+            /// wall needs it frame after frame).
             void replan()
             {
-                PlanResult<D> result = plan(map_, robot_, config_.radius + kPlanningMargin);
+                if (!kept_)
+                    kept_.emplace(map_, region_, planOptions(map_, config_.radius + kPlanningMargin));
+                PlanResult<D> result = kept_->plan(robot_, goal_);
                 if (!result.found())
-                    result = plan(map_, robot_, config_.radius + kTightMargin);
+                {
+                    if (!tight_)
+                        tight_.emplace(map_, region_, planOptions(map_, config_.radius + kTightMargin));
+                    else if (!tightPending_.empty())
+                        tight_->updateMap(Span<const Box3>(tightPending_));
+                    tightPending_.clear();
+                    result = tight_->plan(robot_, goal_);
+                }
                 status_ = planStatusName(result.status);
                 path_ = result.found() ? result.path : WorldPath<D>{};
             }
@@ -240,13 +283,21 @@ namespace aoctomap::cli
             /// came from a moving obstacle that drove into the robot, or is the ghost one left where
             /// no ray can clear it (a ray clears nothing in its last few centimetres, and one from
             /// a robot beside a wall is that short). The scan puts back what is still there.
-            void clearFootprint()
+            /// Returns the cells of the leaves it looked at (a superset of those it changed).
+            std::vector<Box3> clearFootprint()
             {
                 const double reach = config_.radius + kTightMargin;
                 const std::vector<typename AdaptiveTree<D>::NodeIndex> leaves =
                     map_.leavesInBox(Box(Vector(robot_.array() - reach), Vector(robot_.array() + reach)));
+                std::vector<Box3> cells;
+                for (const auto leaf : leaves)
+                {
+                    const Box cell = map_.splitBoundary(leaf);
+                    cells.push_back(Box3{lift(cell.min()), lift(cell.max())});
+                }
                 map_.removePointsIf(Span<const typename AdaptiveTree<D>::NodeIndex>(leaves),
                                     [&](const Vector &p, std::size_t) { return (p - robot_).norm() <= reach; });
+                return cells;
             }
 
             /// Whether the robot waits this frame: its next step passes within r + the margin of a
@@ -322,6 +373,9 @@ namespace aoctomap::cli
             double z_;
             WorldPath<D> path_;
             std::string status_ = "none";
+            std::optional<GridPlanner<D>> kept_;   // at r + kPlanningMargin over map_, kept current
+            std::optional<GridPlanner<D>> tight_;  // at r + kTightMargin, brought up to date when used
+            std::vector<Box3> tightPending_;       // the cells changed since tight_'s last query
         };
 
         /// Top view: the map's points dark grey, the obstacles red, the path blue, the robot green,

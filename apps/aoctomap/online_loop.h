@@ -8,9 +8,13 @@
 // robot beside a wall cannot clear it), update the map (updateWithScan: free space cleared, hits
 // added, so what is still there comes back), replan from the robot's position when the
 // robot has no path or its remaining path comes within the planning radius of a map point, then
-// move the robot along its path by speed * dt. The planner is a GridPlanner over the current map
-// with radius r + 0.25 m (an obstacle and the robot close up to 0.25 m per frame), or r + 0.02 m
-// where that finds no path (the robot stands nearer a wall, or a passage is narrower); a path is
+// move the robot along its path by speed * dt. The planner is a GridPlanner over the map with
+// radius r + 0.25 m (an obstacle and the robot close up to 0.25 m per frame), made at the first
+// replan and kept: after each update its grid is redrawn where the map changed (updateMap, timed
+// apart as the frame's grid time). Where it finds no path (the robot stands nearer a wall, or a
+// passage is narrower), a second planner tries r + 0.02 m, made at the first such replan and
+// brought up to date with the cells changed since its last query. Both polish as JpsPlanner
+// does by default: in 2D, not in 3D. A path is
 // blocked when it comes within r + 0.02 m of a map point. The robot waits (up to 5 frames) while
 // its next step passes within r + 0.25 m of a map point inserted in the last 5 frames: most
 // likely a moving obstacle. A robot that cannot plan from where it stands turns a quarter turn
@@ -57,6 +61,7 @@ namespace aoctomap::cli
         std::size_t scanPoints = 0;
         double updateMs = 0;
         double replanMs = -1;          ///< -1: no replan this frame
+        double gridMs = 0;             ///< keeping the planner's grid current (GridPlanner::updateMap)
         std::string status;            ///< the last plan's status, or "none" before the first
         double pathLength = 0;         ///< of the remaining path
         double clearance = 0;          ///< min of the two below

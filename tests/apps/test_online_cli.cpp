@@ -40,10 +40,10 @@ namespace
         return rows;
     }
 
-    /// The rows of frames.csv without its time columns (update_ms, replan_ms).
+    /// The rows of frames.csv without its time columns (update_ms, replan_ms, grid_ms).
     std::vector<std::string> rowsWithoutTimes(const std::string &csv)
     {
-        return csvColumns(csv, [](std::size_t k) { return k != 3 && k != 4; });
+        return csvColumns(csv, [](std::size_t k) { return k < 3 || k > 5; });
     }
 }  // namespace
 
@@ -54,7 +54,7 @@ TEST(OnlineCli, APerlinRunWritesEveryOutputAndIsDeterministic)
     ASSERT_EQ(run.status, 0) << run.err;
     const std::string json = lastLine(run.out);
     for (const char *key : {"frames", "static_path", "reached_goal", "collisions", "obstacle_hits", "update_ms_median",
-                            "replan_ms_median", "leaf_size", "tree_bytes_first", "tree_bytes_last"})
+                            "grid_ms_median", "replan_ms_median", "leaf_size", "tree_bytes_first", "tree_bytes_last"})
         EXPECT_THAT(json, HasSubstr(std::string("\"") + key + "\":")) << json;
     EXPECT_EQ(jsonInteger(json, "frames"), 60);
     EXPECT_EQ(jsonInteger(json, "collisions"), 0);
@@ -62,7 +62,7 @@ TEST(OnlineCli, APerlinRunWritesEveryOutputAndIsDeterministic)
     const std::string csv = test::slurp(a + "/frames.csv");
     const auto rows = rowsWithoutTimes(csv);
     ASSERT_EQ(rows.size(), 61u);
-    EXPECT_THAT(csv, HasSubstr("frame,t,scan_points,update_ms,replan_ms,status,path_length,clearance"));
+    EXPECT_THAT(csv, HasSubstr("frame,t,scan_points,update_ms,replan_ms,grid_ms,status,path_length,clearance"));
     EXPECT_TRUE(std::filesystem::exists(a + "/strip.png"));
     EXPECT_TRUE(std::filesystem::exists(a + "/panels/000059.png"));
     // scripts/install-deps.sh installs ffmpeg, which makes the animation.
@@ -86,7 +86,7 @@ TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
     // stored hits are float32, so the map's point counts may differ by a point or two). The last
     // frame differs: the recording does not say where the robot went after it.
     const auto clearances = [](const std::string &csv) {
-        return csvColumns(csv, [](std::size_t k) { return k == 8 || k == 9; });  // world_clearance, obstacle_clearance
+        return csvColumns(csv, [](std::size_t k) { return k == 9 || k == 10; });  // world_clearance, obstacle_clearance
     };
     auto replayed = clearances(test::slurp(replay + "/frames.csv")), recorded = clearances(test::slurp(live + "/frames.csv"));
     ASSERT_EQ(replayed.size(), 41u);
