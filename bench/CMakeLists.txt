@@ -28,5 +28,5 @@ target_link_libraries(bench_plan_3d PRIVATE aoctomap_cli aoctomap::scenes aoctom
 target_compile_definitions(bench_plan_3d PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}")
 
 add_executable(bench_online bench_online.cpp)
-target_link_libraries(bench_online PRIVATE aoctomap_cli aoctomap::online aoctomap::scenes aoctomap::core aoctomap_octomap aoctomap_warnings)
+target_link_libraries(bench_online PRIVATE aoctomap_cli aoctomap::online aoctomap::planners aoctomap::scenes aoctomap::core aoctomap_octomap aoctomap_warnings)
 target_compile_definitions(bench_online PRIVATE AOCTOMAP_DATA_DIR="${AOCTOMAP_DATA_DIR}")

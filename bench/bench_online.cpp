@@ -1,6 +1,9 @@
 // bench_online: one map update per simulated scan, updateWithScan (free space cleared along the
 // rays, hits added, full leaves compacted) against OctoMap's insertPointCloud (ray casting at the
-// same leaf size) on the same frames and origins, in the same run.
+// same leaf size) on the same frames and origins, in the same run. Then the planning grid over the
+// map kept current (PartitionedGrid::update with the scan's changed cells) against a grid made
+// afresh over the updated map, the two compared cell for cell: the base grid of the online loop's
+// planner (GridPlanner defaults for a radius of 0.45 m, the 0.2 m robot and its 0.25 m margin).
 //
 // Scenes: room_scan1.pcd (full data set, AOCTOMAP_DATA_DIR) and the shapes scene of seed 1, each
 // scanned by a 32-ring sensor (HDL-32 elevations, 1024 azimuth steps, 30 m, noise 1 cm) moving
@@ -9,7 +12,8 @@
 // track there would soon run into an obstacle). The 3D map starts as the scene's tree (leaves
 // of 0.1 m), the 2D one empty (0.25 m leaves; the Perlin cloud fills its obstacles, which no
 // sensor sees); OctoMap's starts empty and takes the same frames. Per scene: medians over the frames of
-// the scan's points, the update times and their ratio, and the map's points and bytes at the end.
+// the scan's points, the update times and their ratio, the grid times and their ratio, and the
+// map's points and bytes at the end.
 //
 // Usage: bench_online [--frames N] [--csv OUT.csv]
 
@@ -17,6 +21,7 @@
 
 #include "aoctomap/io/point_cloud_io.h"
 #include "aoctomap/online/scan_update.h"
+#include "aoctomap/planning/grid_planner.h"
 #include "aoctomap/scenes/perlin_map.h"
 #include "aoctomap/scenes/range_sensor.h"
 #include "aoctomap/scenes/shapes_scene.h"
@@ -27,6 +32,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace po = boost::program_options;
 using namespace aoctomap;
@@ -39,14 +45,18 @@ namespace
         int frame;
         std::size_t hits;
         double updateMs, octomapMs;
+        double gridUpdateMs, gridBuildMs;
+        bool gridEqual;
         ScanUpdateResult result;
         std::size_t mapPoints, mapBytes;
     };
 
     template <int D>
-    std::vector<Frame> runScene(const std::string &name, const PointCloud &cloud, double leaf, const RangeSensor<D> &sensor,
-                                const Point3 &firstOrigin, const Point3 &step, double yawStep, int frames, double rayAngle)
+    std::vector<Frame> runScene(const std::string &name, const PointCloud &cloud, const Box3 &bounds, double leaf,
+                                const RangeSensor<D> &sensor, const Point3 &firstOrigin, const Point3 &step, double yawStep,
+                                int frames, double rayAngle)
     {
+        using Box = Eigen::AlignedBox<double, D>;
         const AdaptiveTree<D> world(cloud, TreeResolution::leafSize(leaf));
         // A 3D scan is surfaces, so the map can start as the scan's tree; the Perlin cloud fills
         // its obstacles, which no sensor sees, so a 2D map starts empty, as OctoMap's does.
@@ -54,6 +64,14 @@ namespace
         octomap::OcTree octree(leaf);
         ScanUpdateOptions options;
         options.rayAngle = rayAngle;
+        // The online loop planner's base grid, counted once before the first frame.
+        constexpr double kRadius = 0.45;
+        const Box region(bounds.min.head<D>(), bounds.max.head<D>());
+        PartitionedGridOptions gridOptions;
+        gridOptions.depth = defaultGridDepths<D>(map, region, gridOptions.mapping, kRadius, gridOptions.maxCells).base;
+        gridOptions.inflation = defaultInflation(kRadius, map.cellSize(gridOptions.depth));
+        PartitionedGrid<D> kept(map, region, gridOptions);
+        kept.update(map, {});
         std::vector<Frame> out;
         for (int f = 0; f < frames; ++f)
         {
@@ -61,8 +79,12 @@ namespace
             const Point3 origin = firstOrigin + f * step;
             const Eigen::Quaterniond heading(Eigen::AngleAxisd(f * yawStep, Eigen::Vector3d::UnitZ()));
             const PointCloud scan = sensor.scan(world, origin, heading, static_cast<std::uint64_t>(f));
-            Frame row{name, f, scan.size(), 0, 0, {}, 0, 0};
+            Frame row{name, f, scan.size(), 0, 0, 0, 0, false, {}, 0, 0};
             row.updateMs = bench::timeMs([&] { row.result = updateWithScan(map, scan, origin, options); });
+            row.gridUpdateMs = bench::timeMs([&] { kept.update(map, Span<const Box3>(row.result.changedCells)); });
+            std::optional<PartitionedGrid<D>> fresh;
+            row.gridBuildMs = bench::timeMs([&] { fresh.emplace(map, region, gridOptions); });
+            row.gridEqual = kept.grid() == fresh->grid();
             octomap::Pointcloud points;
             for (const Point3 &p : scan.points)
                 points.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
@@ -97,8 +119,8 @@ namespace
             const PointCloud cloud = readPointCloud(room);
             const Box3 b = cloud.bounds();
             const Point3 centre = (b.min + b.max) / 2;
-            for (const Frame &f : runScene<3>("room_scan1 (3D)", cloud, 0.1, lidar, centre - Point3(4, 0, 0), Point3(0.25, 0, 0),
-                                              0.0, frames, ringSpacing / 2))
+            for (const Frame &f : runScene<3>("room_scan1 (3D)", cloud, b, 0.1, lidar, centre - Point3(4, 0, 0),
+                                              Point3(0.25, 0, 0), 0.0, frames, ringSpacing / 2))
                 rows.push_back(f);
         }
         else
@@ -107,8 +129,9 @@ namespace
             ShapesSceneOptions options;
             options.seed = 1;
             const PointCloud cloud = generateShapesScene(options);
-            for (const Frame &f : runScene<3>("shapes 1 (3D)", cloud, 0.1, lidar, Point3(5, 20, 1.5), Point3(0.25, 0, 0), 0.0,
-                                              frames, ringSpacing / 2))
+            const Box3 box{Point3::Zero(), Point3(options.width, options.depth, options.height)};
+            for (const Frame &f : runScene<3>("shapes 1 (3D)", cloud, box, 0.1, lidar, Point3(5, 20, 1.5), Point3(0.25, 0, 0),
+                                              0.0, frames, ringSpacing / 2))
                 rows.push_back(f);
         }
         {
@@ -117,19 +140,21 @@ namespace
             const PerlinMap perlin(options);
             const RangeSensor<2> planar(planarBeams(720, 270), {30, 0.1, 0.01, 1});
             const Point3 start = perlin.start();
-            for (const Frame &f : runScene<2>("Perlin 1 (2D)", perlin.samplePoints(), 0.25, planar, start, Point3::Zero(), 0.2,
-                                              frames, 0.5 * 270.0 / 719 * M_PI / 180))
+            for (const Frame &f : runScene<2>("Perlin 1 (2D)", perlin.samplePoints(), perlin.bounds(), 0.25, planar, start,
+                                              Point3::Zero(), 0.2, frames, 0.5 * 270.0 / 719 * M_PI / 180))
                 rows.push_back(f);
         }
 
         std::printf("bench_online on %s: one update per scan, medians over %d frames\n\n", bench::machineName().c_str(), frames);
         std::printf(
-            "| scene | scan points | update ms | OctoMap insertPointCloud ms | OctoMap / update | cleared | inserted | map "
-            "points (last) | map MB (last) |\n|---|---|---|---|---|---|---|---|---|\n");
+            "| scene | scan points | update ms | OctoMap insertPointCloud ms | OctoMap / update | grid update ms | new grid ms "
+            "| new / update | grids equal | cleared | inserted | map points (last) | map MB (last) |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for (std::size_t first = 0; first < rows.size();)
         {
             std::size_t end = first;
-            std::vector<double> hits, update, octo, ratio, cleared, inserted;
+            std::vector<double> hits, update, octo, ratio, gridUpdate, gridBuild, gridRatio, cleared, inserted;
+            std::size_t equal = 0;
             while (end < rows.size() && rows[end].scene == rows[first].scene)
             {
                 const Frame &f = rows[end++];
@@ -137,26 +162,32 @@ namespace
                 update.push_back(f.updateMs);
                 octo.push_back(f.octomapMs);
                 ratio.push_back(f.octomapMs / f.updateMs);
+                gridUpdate.push_back(f.gridUpdateMs);
+                gridBuild.push_back(f.gridBuildMs);
+                gridRatio.push_back(f.gridBuildMs / f.gridUpdateMs);
+                equal += f.gridEqual ? 1 : 0;
                 cleared.push_back(static_cast<double>(f.result.cleared));
                 inserted.push_back(static_cast<double>(f.result.inserted));
             }
             const Frame &last = rows[end - 1];
-            std::printf("| %s | %.0f | %.2f | %.2f | %.1fx | %.0f | %.0f | %zu | %.1f |\n", rows[first].scene.c_str(),
-                        bench::median(hits), bench::median(update), bench::median(octo), bench::median(ratio),
-                        bench::median(cleared), bench::median(inserted), last.mapPoints,
+            std::printf("| %s | %.0f | %.2f | %.2f | %.1fx | %.2f | %.2f | %.1fx | %zu/%zu | %.0f | %.0f | %zu | %.1f |\n",
+                        rows[first].scene.c_str(), bench::median(hits), bench::median(update), bench::median(octo),
+                        bench::median(ratio), bench::median(gridUpdate), bench::median(gridBuild), bench::median(gridRatio),
+                        equal, end - first, bench::median(cleared), bench::median(inserted), last.mapPoints,
                         static_cast<double>(last.mapBytes) / 1e6);
             first = end;
         }
         if (!csvPath.empty())
         {
             std::ofstream csv(csvPath);
-            csv << "scene,frame,scan_points,update_ms,octomap_ms,cleared,inserted,near_map,outside,compacted_leaves,compacted_points,"
+            csv << "scene,frame,scan_points,update_ms,octomap_ms,grid_update_ms,grid_build_ms,grids_equal,cleared,inserted,near_map,outside,compacted_leaves,compacted_points,"
                    "map_points,map_bytes\n";
             for (const Frame &f : rows)
                 csv << f.scene << ',' << f.frame << ',' << f.hits << ',' << f.updateMs << ',' << f.octomapMs << ','
-                    << f.result.cleared << ',' << f.result.inserted << ',' << f.result.nearMap << ',' << f.result.outsideDomain
-                    << ',' << f.result.compactedLeaves << ',' << f.result.compactedPoints << ',' << f.mapPoints << ','
-                    << f.mapBytes << '\n';
+                    << f.gridUpdateMs << ',' << f.gridBuildMs << ',' << (f.gridEqual ? 1 : 0) << ',' << f.result.cleared << ','
+                    << f.result.inserted << ',' << f.result.nearMap << ',' << f.result.outsideDomain << ','
+                    << f.result.compactedLeaves << ',' << f.result.compactedPoints << ',' << f.mapPoints << ',' << f.mapBytes
+                    << '\n';
         }
         return 0;
     }
