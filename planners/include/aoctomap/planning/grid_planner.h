@@ -214,7 +214,8 @@ namespace aoctomap
         const PartitionedGrid<D> &baseGrid() const { return base_; }
         /// The grid the last query ended on (its refinements included).
         const PartitionedGrid<D> &lastGrid() const;
-        /// Milliseconds the base grid (and, with polishing, the fine grid) took to build.
+        /// Milliseconds the base grid (and, with polishing, the fine grid) took to build; the
+        /// fine grid's builds after updateMap() add to it.
         double baseGridMs() const { return baseGridMs_; }
 
     private:
