@@ -134,7 +134,9 @@ namespace aoctomap
         /// counts every unit (the cost of a new grid, and 2 bytes a cell); each one after costs
         /// what the changed units draw. Copies do not carry the counts: a copy's first update
         /// counts again. InvalidArgument (changing nothing) for a grid with refined units or
-        /// blocks: update the base grid and refine a copy, as GridPlanner does.
+        /// blocks: update the base grid and refine a copy, as GridPlanner does. After an update the
+        /// first unitOf(), mappedDepth() or unitsMarking() lists the units again: until then the
+        /// grid's const use is not for several threads at once.
         void update(const Tree &tree, Span<const Box3> changedCells);
 
     private:
