@@ -388,20 +388,17 @@ namespace aoctomap
             return batch;
         }
 
-        /// Hull downsampling of every leaf holding an inserted point and more than the budget.
+        /// Hull downsampling of every leaf of `gained` (the leaves holding an inserted point, sorted,
+        /// each once) holding more than the budget.
         template <int D>
-        void compactLeaves(AdaptiveTree<D> &tree, const PointCloud &inserted, std::size_t budget, ScanUpdateResult &result)
+        void compactLeaves(AdaptiveTree<D> &tree, const std::vector<typename AdaptiveTree<D>::NodeIndex> &gained,
+                           std::size_t budget, ScanUpdateResult &result)
         {
             using Tree = AdaptiveTree<D>;
             std::vector<typename Tree::NodeIndex> full;
-            for (const Point3 &p : inserted.points)
-            {
-                const auto leaf = tree.leafAt(p.head<D>());
+            for (const auto leaf : gained)
                 if (leaf != Tree::kNone && tree.node(leaf).end - tree.node(leaf).begin > budget)
                     full.push_back(leaf);
-            }
-            std::sort(full.begin(), full.end());
-            full.erase(std::unique(full.begin(), full.end()), full.end());
             std::vector<std::size_t> drop;
             typename Tree::Box box;
             box.setEmpty();
@@ -475,7 +472,7 @@ namespace aoctomap
             result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
         // Compaction only touches leaves that took hits: their cells are listed already.
         if (settings.leafBudget > 0)
-            compactLeaves(tree, batch, settings.leafBudget, result);
+            compactLeaves(tree, gained, settings.leafBudget, result);
         sortUniqueBoxes(result.changedCells);
         return result;
     }
