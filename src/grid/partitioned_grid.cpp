@@ -555,7 +555,7 @@ namespace aoctomap
         LiveCounts &live = *live_.counts;
         const Tree &tree = *tree_;
         // Each unit's new cover on the threads (the map of old covers is only read), then the
-        // changes applied in key order: the same counts and grid for any thread count.
+        // changes applied in the keys' order: the same counts and grid for any thread count.
         struct Redrawn
         {
             bool present = false, same = false;

@@ -128,11 +128,11 @@ namespace aoctomap
         /// Keeps grid() current after the tree (the same object, or one it was moved into) changed
         /// in `changedCells`: the SplitBoundary of every leaf that lost or gained points since the
         /// last update, or since the grid was made (ScanUpdateResult::changedCells). Only the units
-        /// in those cells are mapped again: each cell of the grid counts the marks and grown boxes
-        /// that cover it, so a unit's old marks come off without redrawing its neighbours. The
-        /// grid is then the one a new PartitionedGrid over the tree would draw. The first update
-        /// counts every unit (the cost of a new grid, and 2 bytes a cell); each one after costs
-        /// what the changed units draw. Copies do not carry the counts: a copy's first update
+        /// in those cells are mapped again: each cell of the grid counts the units whose marks or
+        /// grown boxes cover it, so a unit's old marks come off without redrawing its neighbours.
+        /// The grid is then the one a new PartitionedGrid over the tree would draw. The first
+        /// update counts every unit (more than a new grid costs, and 4 bytes a cell); each one
+        /// after costs what the changed units draw. Copies do not carry the counts: a copy's first update
         /// counts again. InvalidArgument (changing nothing) for a grid with refined units or
         /// blocks: update the base grid and refine a copy, as GridPlanner does. After an update the
         /// first unitOf(), mappedDepth() or unitsMarking() lists the units again: until then the
