@@ -321,6 +321,9 @@ namespace aoctomap
             }
         }
         leafCount_ = levels.back().size();
+        nodesAtDepth_.fill(0);
+        for (std::size_t level = 0; level < levels.size(); ++level)
+            nodesAtDepth_[level] = static_cast<std::uint32_t>(levels[level].size());
     }
 
     template <int D>
@@ -521,6 +524,7 @@ namespace aoctomap
         if (parent != kNone)
             nodes_[static_cast<std::size_t>(parent)].children[childDigit(key, depth - 1)] = index;
         maxDepth_ = std::max(maxDepth_, depth);
+        ++nodesAtDepth_[static_cast<std::size_t>(depth)];
         return index;
     }
 

@@ -5,6 +5,7 @@
 #include "aoctomap/error.h"
 
 #include <algorithm>
+#include <functional>
 #include <string>
 
 namespace aoctomap
@@ -28,7 +29,7 @@ namespace aoctomap
             if (leaf < 0 || static_cast<std::size_t>(leaf) >= nodes_.size() || !node(leaf).isLeaf())
                 throw InvalidArgument("removePointsIf: node " + std::to_string(leaf) + " is not a leaf of the tree");
         std::size_t removed = 0;
-        std::vector<bool> dead;
+        std::vector<NodeIndex> dead;
         std::vector<NodeIndex> touched;  // ancestors whose boxes change
         for (const NodeIndex leaf : leaves)
         {
@@ -54,11 +55,11 @@ namespace aoctomap
             for (NodeIndex up = leaf; up != kNone; up = node(up).parent)
                 nodes_[static_cast<std::size_t>(up)].count -= gone;
             // An emptied leaf goes, and with it each ancestor left without children.
+            leafCount_ -= n.end == n.begin ? 1 : 0;
             NodeIndex child = leaf;
             while (child != kNone && node(child).count == 0)
             {
-                dead.resize(nodes_.size(), false);
-                dead[static_cast<std::size_t>(child)] = true;
+                dead.push_back(child);
                 const NodeIndex parent = node(child).parent;
                 if (parent != kNone)
                     std::replace(nodes_[static_cast<std::size_t>(parent)].children.begin(),
@@ -88,40 +89,39 @@ namespace aoctomap
         }
         livePoints_ -= removed;
         if (!dead.empty())
-            dropNodes(dead);
+            dropNodes(std::move(dead));
         if (points_.size() > 2 * livePoints_ + 1024)
             compact();
         return removed;
     }
 
     template <int D>
-    void AdaptiveTree<D>::dropNodes(const std::vector<bool> &dead)
+    void AdaptiveTree<D>::dropNodes(std::vector<NodeIndex> dead)
     {
-        std::vector<NodeIndex> renumbered(nodes_.size(), kNone);
-        NodeIndex next = 0;
-        for (std::size_t i = 0; i < nodes_.size(); ++i)
-            if (i >= dead.size() || !dead[i])
-                renumbered[i] = next++;
-        const auto map = [&](NodeIndex index) {
-            return index == kNone ? kNone : renumbered[static_cast<std::size_t>(index)];
-        };
-        LargeArray<Node> kept;
-        kept.reserve(static_cast<std::size_t>(next));
-        leafCount_ = 0;
-        maxDepth_ = 0;
-        for (std::size_t i = 0; i < nodes_.size(); ++i)
+        // The last node moves into each freed place, so a drop costs the dead nodes, not the tree
+        // (an order-keeping renumbering copied all 108k nodes of a 3D scene's map per scan update).
+        // From the highest index down, the last node is never a dead one still to go.
+        std::sort(dead.begin(), dead.end(), std::greater<>());
+        dead.erase(std::unique(dead.begin(), dead.end()), dead.end());
+        for (const NodeIndex gone : dead)
         {
-            if (renumbered[i] == kNone)
-                continue;
-            Node n = nodes_[i];
-            n.parent = map(n.parent);
-            for (NodeIndex &c : n.children)
-                c = map(c);
-            leafCount_ += n.isLeaf() ? 1 : 0;
-            maxDepth_ = std::max<int>(maxDepth_, n.depth);
-            kept.push_back(n);
+            --nodesAtDepth_[node(gone).depth];
+            const auto last = static_cast<NodeIndex>(nodes_.size() - 1);
+            if (gone != last)
+            {
+                Node &moved = nodes_[static_cast<std::size_t>(gone)];
+                moved = nodes_.back();
+                if (moved.parent != kNone)
+                    std::replace(nodes_[static_cast<std::size_t>(moved.parent)].children.begin(),
+                                 nodes_[static_cast<std::size_t>(moved.parent)].children.end(), last, gone);
+                for (const NodeIndex c : moved.children)
+                    if (c != kNone)
+                        nodes_[static_cast<std::size_t>(c)].parent = gone;
+            }
+            nodes_.pop_back();
         }
-        nodes_.swap(kept);
+        while (maxDepth_ > 0 && nodesAtDepth_[static_cast<std::size_t>(maxDepth_)] == 0)
+            --maxDepth_;
     }
 
     template std::size_t AdaptiveTree<2>::removePointsIf(const Box &, const std::function<bool(const Vector &, std::size_t)> &);
@@ -130,6 +130,6 @@ namespace aoctomap
                                                          const std::function<bool(const Vector &, std::size_t)> &);
     template std::size_t AdaptiveTree<3>::removePointsIf(Span<const NodeIndex>,
                                                          const std::function<bool(const Vector &, std::size_t)> &);
-    template void AdaptiveTree<2>::dropNodes(const std::vector<bool> &);
-    template void AdaptiveTree<3>::dropNodes(const std::vector<bool> &);
+    template void AdaptiveTree<2>::dropNodes(std::vector<NodeIndex>);
+    template void AdaptiveTree<3>::dropNodes(std::vector<NodeIndex>);
 }  // namespace aoctomap

@@ -112,6 +112,13 @@ namespace
             }
         }
         EXPECT_EQ(leaves, tree.leafCount());
+        int deepest = 0;
+        for (const auto &n : tree.nodes())
+            deepest = std::max<int>(deepest, n.depth);
+        if (!tree.empty())
+        {
+            EXPECT_EQ(deepest, tree.maxDepth()) << "maxDepth() must be the deepest node present";
+        }
         for (std::size_t i = 0; i < seen.size(); ++i)
             ASSERT_EQ(seen[i], !alive || (*alive)[i] ? 1 : 0) << "input point " << i << " held " << seen[i] << " times";
     }

@@ -193,9 +193,9 @@ namespace aoctomap
         void insert(const PointCloud &cloud);
         /// Removes every point of the leaves whose SplitBoundary intersects `box` for which
         /// remove(point, slot) is true (slot: the point's index into point() before the call).
-        /// Leaves and ancestors left without points go, and the nodes that remain are renumbered
-        /// in their order: a NodeIndex held from before is stale after a call that removed a node
-        /// (nodeCount() tells). The counts and NodeBoundary boxes of the leaves concerned and their
+        /// Leaves and ancestors left without points go, and the last nodes move into their places
+        /// (the root stays at 0): a NodeIndex held from before is stale after a call that removed
+        /// a node (nodeCount() tells). The counts and NodeBoundary boxes of the leaves concerned and their
         /// ancestors are recomputed. Returns the number of points removed.
         std::size_t removePointsIf(const Box &box, const std::function<bool(const Vector &, std::size_t)> &remove);
         /// The same over the given leaves. Throws InvalidArgument (changing nothing) if an index
@@ -237,15 +237,17 @@ namespace aoctomap
         template <typename Prefix, typename Source>
         void sortIntoLeaves(const Source &in, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
         void compact();
-        /// Drops the nodes marked dead (an empty leaf and its emptied ancestors) and renumbers
-        /// the rest in order.
-        void dropNodes(const std::vector<bool> &dead);
+        /// Drops the dead nodes (emptied leaves and their emptied ancestors, already unlinked from
+        /// their parents), moving the last nodes into their places.
+        void dropNodes(std::vector<NodeIndex> dead);
 
         Vector origin_ = Vector::Zero();
         double size_ = 1;
         double keyScale_ = 0;  ///< 2^kMaxDepth / size_
         int depth_ = 0;
         int maxDepth_ = 0;
+        /// Nodes at each depth: keeps maxDepth_ exact when a removal drops the deepest nodes.
+        std::array<std::uint32_t, kMaxDepth + 1> nodesAtDepth_{};
         LargeArray<Node> nodes_;  // huge-page backed: a deep tree's nodes take tens of MiB
         std::size_t leafCount_ = 0;
         // Slots: points and their input indices, grouped by leaf (a point's key is recomputed
