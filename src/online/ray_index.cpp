@@ -42,7 +42,7 @@ namespace aoctomap::online_detail
     }  // namespace
 
     template <int D>
-    RayIndex<D>::RayIndex(const Vector &origin, const std::vector<Vector> &hits)
+    RayIndex<D>::RayIndex(const Vector &origin, const ScanArray<Vector> &hits)
       : origin_(origin)
     {
         direction_.reserve(hits.size());
@@ -68,9 +68,9 @@ namespace aoctomap::online_detail
             azBins_ = 2 * elBins_;
         }
         const std::size_t bins = static_cast<std::size_t>(azBins_) * static_cast<std::size_t>(elBins_);
-        std::vector<std::uint32_t> binOfRay(n);
+        ScanArray<std::uint32_t> binOfRay(n);
         binStart_.assign(bins + 1, 0);
-        std::vector<float> longest(bins, 0.0f);
+        ScanArray<float> longest(bins, 0.0f);
         for (std::size_t i = 0; i < n; ++i)
         {
             double azimuth, elevation;
@@ -84,9 +84,9 @@ namespace aoctomap::online_detail
         for (std::size_t b = 0; b < bins; ++b)
             binStart_[b + 1] += binStart_[b];
         // The rays themselves in bin order: a query reads the rays of a few bins, now contiguous.
-        std::vector<Vector> direction(n);
-        std::vector<double> length(n);
-        std::vector<std::uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
+        ScanArray<Vector> direction(n);
+        ScanArray<double> length(n);
+        ScanArray<std::uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
         for (std::size_t i = 0; i < n; ++i)
         {
             const std::uint32_t slot = fill[binOfRay[i]]++;
@@ -101,8 +101,8 @@ namespace aoctomap::online_detail
         {
             const int az = azBins_ >> level, el = std::max(1, elBins_ >> level);
             const int belowAz = azBins_ >> (level - 1), belowEl = std::max(1, elBins_ >> (level - 1));
-            const std::vector<float> &below = longest_.back();
-            std::vector<float> next(static_cast<std::size_t>(az) * static_cast<std::size_t>(el), 0.0f);
+            const ScanArray<float> &below = longest_.back();
+            ScanArray<float> next(static_cast<std::size_t>(az) * static_cast<std::size_t>(el), 0.0f);
             for (int e = 0; e < belowEl; ++e)
                 for (int a = 0; a < belowAz; ++a)
                 {
@@ -221,7 +221,7 @@ namespace aoctomap::online_detail
         while (level + 1 < static_cast<int>(longest_.size()) && (r.aCount > 3 || r.e1 - r.e0 > 2))
             r = binsOf(d, ++level);
         const int az = std::max(1, azBins_ >> level);
-        const std::vector<float> &cells = longest_[static_cast<std::size_t>(level)];
+        const ScanArray<float> &cells = longest_[static_cast<std::size_t>(level)];
         float best = 0;
         for (int e = r.e0; e <= r.e1; ++e)
             for (int k = 0; k < r.aCount; ++k)

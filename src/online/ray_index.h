@@ -3,6 +3,8 @@
 // 3D), with a pyramid of the longest ray per block of bins, so that "which rays could pass within
 // a given angle of these directions, and how far do they reach" costs a few bins, not the scan.
 
+#include "aoctomap/detail/huge_page_allocator.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -12,6 +14,13 @@
 
 namespace aoctomap::online_detail
 {
+    /// The per-scan arrays: from the cached blocks of huge_page_allocator.h, so a scan's arrays
+    /// reuse the last scan's memory. Through malloc, blocks of this size (a 28k-hit scan's rays
+    /// are 0.7 MB) were mapped and unmapped as its thresholds moved, and in some runs their page
+    /// faults tripled an update's time.
+    template <typename T>
+    using ScanArray = std::vector<T, detail::HugePageAllocator<T>>;
+
     /// An interval of directions: azimuth [azLo, azHi] (unwrapped, may pass +-pi) and, in 3D,
     /// elevation [elLo, elHi]; `all` stands for every direction.
     struct Directions
@@ -28,7 +37,7 @@ namespace aoctomap::online_detail
 
         /// The rays from origin to each hit, numbered in bin order (not the hits' order); hits at
         /// the origin make no ray.
-        RayIndex(const Vector &origin, const std::vector<Vector> &hits);
+        RayIndex(const Vector &origin, const ScanArray<Vector> &hits);
 
         const Vector &origin() const { return origin_; }
         std::size_t rayCount() const { return length_.size(); }
@@ -75,10 +84,10 @@ namespace aoctomap::online_detail
 
         Vector origin_;
         int azBins_ = 1, elBins_ = 1;  // powers of two; elBins_ = 1 in 2D
-        std::vector<Vector> direction_;
-        std::vector<double> length_;
-        std::vector<std::uint32_t> binStart_;      // the rays of bin b: binStart_[b] .. binStart_[b + 1] - 1
-        std::vector<std::vector<float>> longest_;  // per level: longest ray per block of bins
+        ScanArray<Vector> direction_;
+        ScanArray<double> length_;
+        ScanArray<std::uint32_t> binStart_;      // the rays of bin b: binStart_[b] .. binStart_[b + 1] - 1
+        std::vector<ScanArray<float>> longest_;  // per level: longest ray per block of bins
     };
 
     extern template class RayIndex<2>;

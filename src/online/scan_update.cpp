@@ -17,6 +17,7 @@ namespace aoctomap
     {
         using online_detail::Directions;
         using online_detail::RayIndex;
+        using online_detail::ScanArray;
         constexpr double kPi = 3.14159265358979323846;
         /// Below this many rays (or hits) a pass runs on the calling thread: starting workers
         /// would cost more than the pass.
@@ -306,7 +307,7 @@ namespace aoctomap
         /// of their leaf or of a hit kept before them. The test against the map reads the tree
         /// only, so it runs on the threads; the one against earlier hits follows, in scan order.
         template <int D>
-        PointCloud hitsToInsert(const AdaptiveTree<D> &tree, const std::vector<Eigen::Matrix<double, D, 1>> &hits, double spacing,
+        PointCloud hitsToInsert(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
                                 tree_detail::ChunkRunner &runner, ScanUpdateResult &result)
         {
             using Vector = Eigen::Matrix<double, D, 1>;
@@ -318,7 +319,7 @@ namespace aoctomap
                 kOutside,
                 kNearMap
             };
-            std::vector<std::uint8_t> verdict(hits.size(), kKeep);
+            ScanArray<std::uint8_t> verdict(hits.size(), kKeep);
             runner.forEachChunk(hits.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
                 auto leaf = AdaptiveTree<D>::kNone;
                 Eigen::AlignedBox<double, D> leafBox;
@@ -331,8 +332,8 @@ namespace aoctomap
             });
             PointCloud batch;
             batch.points.reserve(hits.size());
-            std::vector<Vector> kept;
-            std::vector<std::uint32_t> next;  // kept hits by cell: a chain from cells' head
+            ScanArray<Vector> kept;
+            ScanArray<std::uint32_t> next;  // kept hits by cell: a chain from cells' head
             std::unordered_map<std::uint64_t, std::uint32_t> cells;
             constexpr std::uint32_t kEnd = ~0u;
             for (std::size_t i = 0; i < hits.size(); ++i)
@@ -435,7 +436,7 @@ namespace aoctomap
         tree_detail::ChunkRunner runner(options.threads, scan.size(), kParallelRays, "scan update");
         if (!origin.allFinite())
             throw InvalidArgument("scan update: the sensor origin is not finite");
-        std::vector<Vector> hits;
+        ScanArray<Vector> hits;
         hits.reserve(scan.size());
         for (std::size_t i = 0; i < scan.size(); ++i)
         {
