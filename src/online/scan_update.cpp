@@ -9,7 +9,6 @@
 #include <cmath>
 #include <string>
 #include <tuple>
-#include <unordered_map>
 
 namespace aoctomap
 {
@@ -279,6 +278,54 @@ namespace aoctomap
             return h;
         }
 
+        /// The first kept hit of each cell, by cell hash: an open-addressing table (linear probing,
+        /// at most half full) sized for the scan. std::unordered_map, a node allocation and a
+        /// cache miss per cell, made the scan's own spacing test 1.4-1.7x slower. Cells whose hashes
+        /// collide share a chain, which costs distance tests but never changes a verdict.
+        class CellHeads
+        {
+        public:
+            static constexpr std::uint32_t kEnd = ~0u;
+
+            explicit CellHeads(std::size_t cells)
+            {
+                int bits = 4;
+                while ((std::size_t{1} << bits) < 2 * cells)
+                    ++bits;
+                shift_ = 64 - bits;
+                keys_.resize(std::size_t{1} << bits);
+                heads_.assign(std::size_t{1} << bits, kEnd);
+            }
+
+            /// The head of the cell's chain, kEnd if none.
+            std::uint32_t find(std::uint64_t key) const
+            {
+                for (std::size_t at = home(key);; at = (at + 1) & (heads_.size() - 1))
+                    if (heads_[at] == kEnd || keys_[at] == key)
+                        return heads_[at];
+            }
+
+            /// The head of the cell's chain, to be set (kEnd for a new cell).
+            std::uint32_t &head(std::uint64_t key)
+            {
+                std::size_t at = home(key);
+                while (heads_[at] != kEnd && keys_[at] != key)
+                    at = (at + 1) & (heads_.size() - 1);
+                keys_[at] = key;
+                return heads_[at];
+            }
+
+        private:
+            std::size_t home(std::uint64_t key) const
+            {
+                return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
+            }
+
+            ScanArray<std::uint64_t> keys_;
+            ScanArray<std::uint32_t> heads_;
+            int shift_ = 60;
+        };
+
         /// Whether p lies within `spacing` of a point of its own leaf. A scan's hits come in beam
         /// order, so most lie in the leaf of the hit before them: `leaf` keeps it, and the descent
         /// from the root is skipped while p stays strictly inside that leaf's box.
@@ -334,8 +381,11 @@ namespace aoctomap
             batch.points.reserve(hits.size());
             ScanArray<Vector> kept;
             ScanArray<std::uint32_t> next;  // kept hits by cell: a chain from cells' head
-            std::unordered_map<std::uint64_t, std::uint32_t> cells;
-            constexpr std::uint32_t kEnd = ~0u;
+            std::size_t candidates = 0;
+            for (const std::uint8_t v : verdict)
+                candidates += v == kKeep ? 1 : 0;
+            CellHeads cells(spacing > 0 ? candidates : 0);
+            constexpr std::uint32_t kEnd = CellHeads::kEnd;
             for (std::size_t i = 0; i < hits.size(); ++i)
             {
                 const Vector &h = hits[i];
@@ -366,10 +416,7 @@ namespace aoctomap
                         }
                         if (repeat)
                             continue;
-                        const auto found = cells.find(hashCell<D>(cell));
-                        if (found == cells.end())
-                            continue;
-                        for (std::uint32_t k = found->second; !near && k != kEnd; k = next[k])
+                        for (std::uint32_t k = cells.find(hashCell<D>(cell)); !near && k != kEnd; k = next[k])
                             near = (kept[k] - h).squaredNorm() <= spacing2;
                     }
                     if (near)
@@ -377,9 +424,9 @@ namespace aoctomap
                         ++result.nearMap;
                         continue;
                     }
-                    const auto [head, added] = cells.try_emplace(hashCell<D>(own), kEnd);
-                    next.push_back(head->second);
-                    head->second = static_cast<std::uint32_t>(kept.size());
+                    std::uint32_t &head = cells.head(hashCell<D>(own));
+                    next.push_back(head);
+                    head = static_cast<std::uint32_t>(kept.size());
                     kept.push_back(h);
                 }
                 Point3 p = Point3::Zero();
