@@ -505,17 +505,10 @@ namespace aoctomap
             merge(result.changed, toBox3<D>(free.box));
         }
         const PointCloud batch = hitsToInsert(tree, hits, settings.spacing, runner, result);
-        tree.insert(batch);
+        const std::vector<typename AdaptiveTree<D>::NodeIndex> gained = tree.insert(batch);
         result.inserted = batch.size();
-        std::vector<typename AdaptiveTree<D>::NodeIndex> gained;
-        gained.reserve(batch.size());
         for (const Point3 &p : batch.points)
-        {
             result.changed.extend(p);
-            gained.push_back(tree.leafAt(p.head<D>()));
-        }
-        std::sort(gained.begin(), gained.end());
-        gained.erase(std::unique(gained.begin(), gained.end()), gained.end());
         for (const auto leaf : gained)
             result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
         // Compaction only touches leaves that took hits: their cells are listed already.

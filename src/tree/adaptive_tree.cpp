@@ -594,7 +594,7 @@ namespace aoctomap
     }
 
     template <int D>
-    void AdaptiveTree<D>::insert(const PointCloud &cloud)
+    std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::insert(const PointCloud &cloud)
     {
         const Box box = domain();
         for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -608,14 +608,24 @@ namespace aoctomap
         if (livePoints_ + cloud.size() >= std::numeric_limits<std::uint32_t>::max() / 2)
             throw InvalidArgument("insert: the tree would exceed 2^31 points");
         if (cloud.empty())
-            return;
+            return {};
 
-        // Target leaf of each point, creating the missing branch down to depth_.
+        // Target leaf of each point, creating the missing branch down to depth_. Points come in
+        // runs that share a leaf (a scan's beams sweep a surface): while a point's key has the
+        // last target's prefix at that leaf's depth it goes there too, without the descent.
         std::vector<std::pair<NodeIndex, std::uint32_t>> targets;  // (leaf, point index in cloud)
         targets.reserve(cloud.size());
+        NodeIndex lastLeaf = kNone;
+        Key lastPrefix = 0;
+        int lastShift = 0;
         for (std::size_t i = 0; i < cloud.size(); ++i)
         {
             const Key key = keyOf(project<D>(cloud.points[i]));
+            if (lastLeaf != kNone && (key >> lastShift) == lastPrefix)
+            {
+                targets.emplace_back(lastLeaf, static_cast<std::uint32_t>(i));
+                continue;
+            }
             NodeIndex current = 0;
             if (nodes_.empty())
             {
@@ -641,13 +651,18 @@ namespace aoctomap
                 current = newNode(current, depth + 1, key);
             }
             targets.emplace_back(current, static_cast<std::uint32_t>(i));
+            lastLeaf = current;
+            lastShift = D * (kMaxDepth - node(current).depth);
+            lastPrefix = key >> lastShift;
         }
         std::stable_sort(targets.begin(), targets.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
 
         // Each receiving leaf moves to the end of the slot arrays with its new points.
+        std::vector<NodeIndex> receiving;
         for (std::size_t t = 0; t < targets.size();)
         {
             const NodeIndex leaf = targets[t].first;
+            receiving.push_back(leaf);
             std::size_t u = t;
             while (u < targets.size() && targets[u].first == leaf)
                 ++u;
@@ -658,23 +673,29 @@ namespace aoctomap
                 points_.push_back(points_[s]);
                 inputIndex_.push_back(inputIndex_[s]);
             }
+            Box added;
+            added.setEmpty();
             for (std::size_t v = t; v < u; ++v)
             {
                 const std::uint32_t i = targets[v].second;
                 const Vector p = project<D>(cloud.points[i]);
                 points_.push_back(p);
                 inputIndex_.push_back(nextInputIndex_ + i);
+                added.extend(p);
             }
             Node &moved = nodes_[static_cast<std::size_t>(leaf)];
             moved.begin = begin;
             moved.end = static_cast<std::uint32_t>(points_.size());
-            const auto added = static_cast<std::uint32_t>(u - t);
+            // Boxes nest: above the first ancestor whose box holds the new points, all do.
+            const auto count = static_cast<std::uint32_t>(u - t);
+            bool grow = true;
             for (NodeIndex up = leaf; up != kNone; up = node(up).parent)
             {
                 Node &a = nodes_[static_cast<std::size_t>(up)];
-                a.count += added;
-                for (std::size_t v = t; v < u; ++v)
-                    a.nodeBoundary.extend(project<D>(cloud.points[targets[v].second]));
+                a.count += count;
+                grow = grow && !a.nodeBoundary.contains(added);
+                if (grow)
+                    a.nodeBoundary.extend(added);
             }
             t = u;
         }
@@ -682,6 +703,7 @@ namespace aoctomap
         nextInputIndex_ += static_cast<std::uint32_t>(cloud.size());
         if (points_.size() > 2 * livePoints_)
             compact();
+        return receiving;
     }
 
     template <int D>

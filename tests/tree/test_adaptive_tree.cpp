@@ -10,8 +10,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
+#include <tuple>
 
 using namespace aoctomap;
 
@@ -421,9 +423,20 @@ TEST(AdaptiveTree, InsertKeepsInvariants)
         {
             // Some batches land in empty regions (new branches), some in existing leaves.
             PointCloud batch = randomCloud(300 + 200 * round, seed * 10 + round, 0, round % 2 ? 10 : 3, 2);
-            tree.insert(batch);
+            // Sorted batches come in runs that share a leaf, as a scan's hits do (insert skips
+            // the descent along such runs).
+            if (round >= 2)
+                std::sort(batch.points.begin(), batch.points.end(),
+                          [](const Point3 &a, const Point3 &b) { return std::tie(a.x(), a.y()) < std::tie(b.x(), b.y()); });
+            const std::vector<Tree<2>::NodeIndex> receiving = tree.insert(batch);
             all.points.insert(all.points.end(), batch.points.begin(), batch.points.end());
             checkInvariants(tree, all);
+            std::vector<Tree<2>::NodeIndex> expected;
+            for (const Point3 &p : batch.points)
+                expected.push_back(tree.leafAt(p.head<2>()));
+            std::sort(expected.begin(), expected.end());
+            expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+            EXPECT_EQ(receiving, expected) << "insert returns the leaves that took points, by index, each once";
         }
         checkQueries(tree, all, seed);
     }

@@ -188,9 +188,10 @@ namespace aoctomap
         /// leaf is already at kMaxDepth.
         std::vector<NodeIndex> subdivide(Span<const NodeIndex> leaves);
         /// Adds points to the tree: each goes into the leaf whose cell holds it, new nodes are made
-        /// down to depth() where there were none. Throws InvalidArgument (and changes nothing) for
-        /// a non-finite point or one outside the domain.
-        void insert(const PointCloud &cloud);
+        /// down to depth() where there were none. Returns the leaves that took points, by index,
+        /// each once. Throws InvalidArgument (and changes nothing) for a non-finite point or one
+        /// outside the domain.
+        std::vector<NodeIndex> insert(const PointCloud &cloud);
         /// Removes every point of the leaves whose SplitBoundary intersects `box` for which
         /// remove(point, slot) is true (slot: the point's index into point() before the call).
         /// Leaves and ancestors left without points go, and the last nodes move into their places
