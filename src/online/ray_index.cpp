@@ -42,21 +42,10 @@ namespace aoctomap::online_detail
     }  // namespace
 
     template <int D>
-    RayIndex<D>::RayIndex(const Vector &origin, const ScanArray<Vector> &hits)
+    RayIndex<D>::RayIndex(const Vector &origin, const ScanArray<Vector> &hits, tree_detail::ChunkRunner &runner)
       : origin_(origin)
     {
-        direction_.reserve(hits.size());
-        length_.reserve(hits.size());
-        for (const Vector &h : hits)
-        {
-            const Vector v = h - origin;
-            const double length = v.norm();
-            if (!(length > 0))
-                continue;
-            direction_.push_back(v / length);
-            length_.push_back(length);
-        }
-        const std::size_t n = length_.size();
+        const std::size_t n = hits.size();
         // About one ray per bin where the rays are (a 2D scan), or a few (a 3D sensor covers a
         // band of elevations only).
         if constexpr (D == 2)
@@ -68,33 +57,51 @@ namespace aoctomap::online_detail
             azBins_ = 2 * elBins_;
         }
         const std::size_t bins = static_cast<std::size_t>(azBins_) * static_cast<std::size_t>(elBins_);
-        ScanArray<std::uint32_t> binOfRay(n);
+        // Each hit's direction, length and bin on the threads (two arc tangents a ray: most of
+        // the index's time); a hit at the origin makes no ray and gets no bin.
+        constexpr auto kNoRay = ~std::uint32_t{0};
+        ScanArray<Vector> unit(n);
+        ScanArray<double> length(n);
+        ScanArray<std::uint32_t> binOfHit(n);
+        runner.forEachChunk(n, [&](std::size_t, std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+            {
+                const Vector v = hits[i] - origin;
+                length[i] = v.norm();
+                binOfHit[i] = kNoRay;
+                if (!(length[i] > 0))
+                    continue;
+                unit[i] = v / length[i];
+                double azimuth, elevation;
+                angles(unit[i], azimuth, elevation);
+                binOfHit[i] = static_cast<std::uint32_t>(binOf(azimuth, elevation));
+            }
+        });
         binStart_.assign(bins + 1, 0);
         ScanArray<float> longest(bins, 0.0f);
         for (std::size_t i = 0; i < n; ++i)
         {
-            double azimuth, elevation;
-            angles(direction_[i], azimuth, elevation);
-            const auto bin = static_cast<std::uint32_t>(binOf(azimuth, elevation));
-            binOfRay[i] = bin;
+            const std::uint32_t bin = binOfHit[i];
+            if (bin == kNoRay)
+                continue;
             ++binStart_[bin + 1];
             // Rounded up, so that the pyramid never says a ray is shorter than it is.
-            longest[bin] = std::max(longest[bin], std::nextafter(static_cast<float>(length_[i]), 1e30f));
+            longest[bin] = std::max(longest[bin], std::nextafter(static_cast<float>(length[i]), 1e30f));
         }
         for (std::size_t b = 0; b < bins; ++b)
             binStart_[b + 1] += binStart_[b];
         // The rays themselves in bin order: a query reads the rays of a few bins, now contiguous.
-        ScanArray<Vector> direction(n);
-        ScanArray<double> length(n);
+        direction_.resize(binStart_.back());
+        length_.resize(binStart_.back());
         ScanArray<std::uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
         for (std::size_t i = 0; i < n; ++i)
         {
-            const std::uint32_t slot = fill[binOfRay[i]]++;
-            direction[slot] = direction_[i];
-            length[slot] = length_[i];
+            if (binOfHit[i] == kNoRay)
+                continue;
+            const std::uint32_t slot = fill[binOfHit[i]]++;
+            direction_[slot] = unit[i];
+            length_[slot] = length[i];
         }
-        direction_.swap(direction);
-        length_.swap(length);
         // The pyramid: each level halves both axes (elevation down to one bin).
         longest_.push_back(std::move(longest));
         for (int level = 1; (azBins_ >> (level - 1)) > 1; ++level)

@@ -3,6 +3,7 @@
 // 3D), with a pyramid of the longest ray per block of bins, so that "which rays could pass within
 // a given angle of these directions, and how far do they reach" costs a few bins, not the scan.
 
+#include "../tree/chunk_runner.h"
 #include "aoctomap/detail/huge_page_allocator.h"
 
 #include <Eigen/Geometry>
@@ -36,8 +37,9 @@ namespace aoctomap::online_detail
         using Vector = Eigen::Matrix<double, D, 1>;
 
         /// The rays from origin to each hit, numbered in bin order (not the hits' order); hits at
-        /// the origin make no ray.
-        RayIndex(const Vector &origin, const ScanArray<Vector> &hits);
+        /// the origin make no ray. The rays are binned on the runner's threads; the index is the
+        /// same for any thread count.
+        RayIndex(const Vector &origin, const ScanArray<Vector> &hits, tree_detail::ChunkRunner &runner);
 
         const Vector &origin() const { return origin_; }
         std::size_t rayCount() const { return length_.size(); }

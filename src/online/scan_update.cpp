@@ -492,7 +492,7 @@ namespace aoctomap
             hits.push_back(scan.points[i].template head<D>());
         }
         ScanUpdateResult result;
-        const RayIndex<D> rays(origin.template head<D>(), hits);
+        const RayIndex<D> rays(origin.template head<D>(), hits, runner);
         const Cleared<D> free = freeSlots(tree, rays, settings, runner);
         if (!free.slots.empty())
         {
