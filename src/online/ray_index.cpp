@@ -33,11 +33,14 @@ namespace aoctomap::online_detail
             return d;
         }
 
-        /// a - b wrapped into (-pi, pi].
-        double angleDifference(double a, double b)
+        /// A strictly increasing function of atan2(s, c) on (-pi, pi], in (-2, 2], without an arc
+        /// tangent: for ordering angles. (s, c) must not be (0, 0).
+        double pseudoAngle(double s, double c)
         {
-            double d = std::remainder(a - b, 2 * kPi);
-            return d <= -kPi ? d + 2 * kPi : d;
+            const double r = s / (std::abs(s) + std::abs(c));
+            if (c >= 0)
+                return r;
+            return s >= 0 ? 2 - r : -2 - r;
         }
     }  // namespace
 
@@ -162,19 +165,31 @@ namespace aoctomap::online_detail
         if (nearXY > 0)
         {
             // The rectangle misses the vertical through the origin: it subtends less than pi,
-            // and its corners span its azimuths.
+            // and its corners span its azimuths. Their angles from the centre's direction are
+            // ordered by a pseudo-angle, and only the two extremes get an arc tangent (a node's
+            // five arc tangents were most of the clearing walk's time).
             const Eigen::Vector2d centre = (lo + hi) / 2;
             const double centreAz = std::atan2(centre[1], centre[0]);
-            double minD = 0, maxD = 0;
+            Eigen::Vector2d least(0, 1), most(0, 1);  // (sine, cosine) parts of the extremes
+            double leastKey = 0, mostKey = 0;
             for (int corner = 0; corner < 4; ++corner)
             {
-                const double x = corner & 1 ? hi[0] : lo[0], y = corner & 2 ? hi[1] : lo[1];
-                const double diff = angleDifference(std::atan2(y, x), centreAz);
-                minD = std::min(minD, diff);
-                maxD = std::max(maxD, diff);
+                const Eigen::Vector2d c(corner & 1 ? hi[0] : lo[0], corner & 2 ? hi[1] : lo[1]);
+                const Eigen::Vector2d sc(centre[0] * c[1] - centre[1] * c[0], centre.dot(c));
+                const double key = pseudoAngle(sc[0], sc[1]);
+                if (key < leastKey)
+                {
+                    leastKey = key;
+                    least = sc;
+                }
+                if (key > mostKey)
+                {
+                    mostKey = key;
+                    most = sc;
+                }
             }
-            azLo = centreAz + minD;
-            azHi = centreAz + maxD;
+            azLo = centreAz + std::atan2(least[0], least[1]);
+            azHi = centreAz + std::atan2(most[0], most[1]);
         }
         double elLo = 0, elHi = 0;
         if constexpr (D == 3)
