@@ -169,7 +169,7 @@ namespace aoctomap::online_detail
             // ordered by a pseudo-angle, and only the two extremes get an arc tangent (a node's
             // five arc tangents were most of the clearing walk's time).
             const Eigen::Vector2d centre = (lo + hi) / 2;
-            const double centreAz = std::atan2(centre[1], centre[0]);
+            const double centreAz = approxAtan2(centre[1], centre[0]);
             Eigen::Vector2d least(0, 1), most(0, 1);  // (sine, cosine) parts of the extremes
             double leastKey = 0, mostKey = 0;
             for (int corner = 0; corner < 4; ++corner)
@@ -188,8 +188,8 @@ namespace aoctomap::online_detail
                     most = sc;
                 }
             }
-            azLo = centreAz + std::atan2(least[0], least[1]);
-            azHi = centreAz + std::atan2(most[0], most[1]);
+            azLo = centreAz + approxAtan2(least[0], least[1]) - 2 * kApproxAtan2Error;
+            azHi = centreAz + approxAtan2(most[0], most[1]) + 2 * kApproxAtan2Error;
         }
         double elLo = 0, elHi = 0;
         if constexpr (D == 3)
@@ -197,8 +197,8 @@ namespace aoctomap::online_detail
             // atan2(z, rho) is least at the lowest z with the nearest rho if z < 0 (else the
             // farthest), greatest at the highest z with the nearest rho if z > 0.
             const double zLo = box.min()[2] - origin_[2], zHi = box.max()[2] - origin_[2];
-            elLo = std::atan2(zLo, zLo < 0 ? nearXY : farXY);
-            elHi = std::atan2(zHi, zHi > 0 ? nearXY : farXY);
+            elLo = approxAtan2(zLo, zLo < 0 ? nearXY : farXY) - kApproxAtan2Error;
+            elHi = approxAtan2(zHi, zHi > 0 ? nearXY : farXY) + kApproxAtan2Error;
         }
         return padded<D>(azLo, azHi, elLo, elHi, alpha);
     }

@@ -30,6 +30,29 @@ namespace aoctomap::online_detail
         bool all = false;
     };
 
+    /// atan2(y, x) to within kApproxAtan2Error radians (at +-pi either sign may come), about 4x
+    /// faster than std::atan2: x P(x^2) on [0, 1], P of degree 6 fitted here for the least
+    /// largest error (2.5e-7), and the octant's symmetries. For direction bounds, widened by
+    /// the error so they stay conservative.
+    inline double approxAtan2(double y, double x)
+    {
+        constexpr double kHalfPi = 1.57079632679489661923, kPi = 3.14159265358979323846;
+        const double ax = std::abs(x), ay = std::abs(y);
+        const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+        const double r = hi > 0 ? lo / hi : 0, r2 = r * r;
+        double a = r * (0.9999961125447201 +
+                        r2 * (-0.33317368832422856 +
+                              r2 * (0.19807813842126037 +
+                                    r2 * (-0.13233319412781902 +
+                                          r2 * (0.0796231018651419 + r2 * (-0.03360365076903936 + r2 * 0.006811591067641311))))));
+        if (ay > ax)
+            a = kHalfPi - a;
+        if (std::signbit(x))  // as std::atan2 takes -0: atan2(0, -0) is pi
+            a = kPi - a;
+        return std::copysign(a, y);
+    }
+    constexpr double kApproxAtan2Error = 1e-6;
+
     template <int D>
     class RayIndex
     {
