@@ -25,8 +25,8 @@
 //
 // The cost grows with the map points near the rays' free parts, not with the map: the clearing
 // walks the tree from the root and skips every node whose box no ray's free part can reach (its
-// rays are found by direction in a binned range image of the scan). The walk's subtrees, and the
-// hits' test against the map, are shared among threads (ScanUpdateOptions::threads).
+// rays are found by direction in a binned range image of the scan). The rays' binning, the walk's
+// subtrees and the hits' test against the map are shared among threads (ScanUpdateOptions::threads).
 
 #include "aoctomap/point_cloud.h"
 #include "aoctomap/tree/adaptive_tree.h"
@@ -54,7 +54,7 @@ namespace aoctomap
         double minSpacing = -1;
         /// A leaf over this many points is compacted by hull downsampling; 0: never.
         std::size_t leafBudget = 64;
-        /// Threads for the clearing and the hits' test against the map: 0 for every core, else at
+        /// Threads for the rays' binning, the clearing and the hits' test: 0 for every core, else at
         /// most that many (scans of fewer than 4096 hits use one). The result is the same for any
         /// value. InvalidArgument for threads < 0.
         int threads = 0;
