@@ -445,7 +445,7 @@ namespace aoctomap
             using Tree = AdaptiveTree<D>;
             std::vector<typename Tree::NodeIndex> full;
             for (const auto leaf : gained)
-                if (leaf != Tree::kNone && tree.node(leaf).end - tree.node(leaf).begin > budget)
+                if (tree.node(leaf).end - tree.node(leaf).begin > budget)
                     full.push_back(leaf);
             std::vector<std::size_t> drop;
             typename Tree::Box box;
