@@ -196,8 +196,8 @@ namespace aoctomap
         /// remove(point, slot) is true (slot: the point's index into point() before the call).
         /// Leaves and ancestors left without points go, and the last nodes move into their places
         /// (the root stays at 0): a NodeIndex held from before is stale after a call that removed
-        /// a node (nodeCount() tells). The counts and NodeBoundary boxes of the leaves concerned and their
-        /// ancestors are recomputed. Returns the number of points removed.
+        /// a node (nodeCount() tells). The counts and NodeBoundary boxes of the leaves concerned
+        /// and their ancestors are recomputed. Returns the number of points removed.
         std::size_t removePointsIf(const Box &box, const std::function<bool(const Vector &, std::size_t)> &remove);
         /// The same over the given leaves. Throws InvalidArgument (changing nothing) if an index
         /// is not a leaf.
