@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cstdlib>
 #include <random>
 
 using namespace aoctomap;
@@ -83,6 +84,122 @@ TEST(JpsRules, TwoDimensionalRuleIsTheClassicNoCornerCuttingRule)
     }
     // 4 straight directions with 2^(12 - 2) windows each and 4 diagonal ones with 2^(16 - 4).
     EXPECT_EQ(checked, 4 * 1024 + 4 * 4096);
+}
+
+namespace
+{
+    /// The rule of jps_rules.h read literally, cell by cell: step b from n is kept when it is
+    /// allowed and either natural or not beaten by a path from p that skips n (one allowed step,
+    /// or two allowed steps that are cheaper, or as cheap with the first changing more axes).
+    template <int D>
+    std::uint32_t ruleCellByCell(std::uint64_t window, int code)
+    {
+        using Dirs = Directions<D>;
+        const Dirs &dirs = Dirs::get();
+        using Cell = std::array<int, D>;
+        const auto blocked = [&](const Cell &c) {
+            int index = 0, scale = 1;
+            for (int axis = 0; axis < D; ++axis)
+            {
+                index += c[axis] * scale;
+                scale *= 4;
+            }
+            return ((window >> index) & 1u) != 0;
+        };
+        const auto allowed = [&](const Cell &from, int step) {
+            for (int cell = 0; cell < Dirs::kCount; ++cell)
+                if ((dirs.box[step] >> cell) & 1u)
+                {
+                    Cell c = from;
+                    for (int axis = 0; axis < D; ++axis)
+                        c[axis] += dirs.offset[cell][axis];
+                    if (blocked(c))
+                        return false;
+                }
+            return true;
+        };
+        const Cell &a = dirs.offset[code];
+        Cell n, p;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            n[axis] = 1 + (a[axis] > 0);
+            p[axis] = n[axis] - a[axis];
+        }
+        std::uint32_t kept = 0;
+        for (int b = 0; b < Dirs::kCount; ++b)
+        {
+            if (b == Dirs::kCentre || !allowed(n, b))
+                continue;
+            if ((dirs.natural[code] >> b) & 1u)
+            {
+                kept |= 1u << b;
+                continue;
+            }
+            Cell sum;
+            bool oneStep = true, zero = true;
+            for (int axis = 0; axis < D; ++axis)
+            {
+                sum[axis] = a[axis] + dirs.offset[b][axis];
+                oneStep &= std::abs(sum[axis]) <= 1;
+                zero &= sum[axis] == 0;
+            }
+            if (zero || (oneStep && allowed(p, Dirs::codeOf(sum))))
+                continue;
+            bool beaten = false;
+            for (int first = 0; first < Dirs::kCount && !beaten; ++first)
+            {
+                if (first == Dirs::kCentre || first == code)
+                    continue;
+                Cell second, via = p;
+                bool step = true, none = true;
+                for (int axis = 0; axis < D; ++axis)
+                {
+                    second[axis] = sum[axis] - dirs.offset[first][axis];
+                    step &= std::abs(second[axis]) <= 1;
+                    none &= second[axis] == 0;
+                    via[axis] += dirs.offset[first][axis];
+                }
+                if (!step || none)
+                    continue;
+                const int secondCode = Dirs::codeOf(second);
+                const double cost = dirs.cost[first] + dirs.cost[secondCode], direct = dirs.cost[code] + dirs.cost[b];
+                const bool better = cost < direct - 1e-9 || (cost <= direct + 1e-9 && dirs.support[first] > dirs.support[code]);
+                beaten = better && allowed(p, first) && allowed(via, secondCode);
+            }
+            if (!beaten)
+                kept |= 1u << b;
+        }
+        return kept;
+    }
+}  // namespace
+
+TEST(JpsRules, MasksAgreeWithTheRuleReadCellByCell)
+{
+    // 2D: every window of every direction. 3D: random windows at three densities, every direction.
+    for (int code = 0; code < 9; ++code)
+    {
+        if (code == Directions<2>::kCentre)
+            continue;
+        for (std::uint64_t window = 0; window < (1u << 16); ++window)
+            ASSERT_EQ(jpsSuccessors<2>(window, code), ruleCellByCell<2>(window, code)) << code << " " << window;
+    }
+    std::mt19937_64 rng(11);
+    for (const double density : {0.1, 0.3, 0.6})
+    {
+        std::bernoulli_distribution occupied(density);
+        for (int trial = 0; trial < 4000; ++trial)
+        {
+            std::uint64_t window = 0;
+            for (int bit = 0; bit < 64; ++bit)
+                window |= std::uint64_t{occupied(rng)} << bit;
+            for (int code = 0; code < 27; ++code)
+            {
+                if (code == Directions<3>::kCentre)
+                    continue;
+                ASSERT_EQ(jpsSuccessors<3>(window, code), ruleCellByCell<3>(window, code)) << code << " " << window;
+            }
+        }
+    }
 }
 
 TEST(JpsRules, OpenSpaceKeepsOnlyNaturalSuccessors3D)

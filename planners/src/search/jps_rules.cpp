@@ -3,41 +3,127 @@
 #include "directions.h"
 #include "grid_access.h"
 
+#include <bit>
+#include <vector>
+
 namespace aoctomap::search_detail
 {
     namespace
     {
+        /// The rule of jps_rules.h compiled, per direction a and successor b, into masks over the
+        /// window's bits: each test of the rule ("these cells are free") is one AND. The rule's
+        /// loops and cost comparisons do not depend on the window, so they run once, here; a
+        /// window then costs a few dozen masks instead of the loops (which, as the successor
+        /// cache's misses, were a new 3D query's hot spot: its first pass took 1.4-2.3x the next).
         template <int D>
-        struct Window
+        class CompiledRule
         {
-            std::uint64_t bits;
+        public:
+            using Dirs = Directions<D>;
 
-            bool blocked(const std::array<int, D> &pos) const
+            struct Successor
             {
-                int index = 0;
-                int scale = 1;
-                for (int axis = 0; axis < D; ++axis)
-                {
-                    index += pos[axis] * scale;
-                    scale *= 4;
-                }
-                return (bits >> index) & 1u;
+                bool considered = false;  ///< b is a step (not the centre) that can lead anywhere but p
+                bool natural = false;
+                std::uint64_t step = 0;    ///< free for the step n -> m
+                std::uint64_t direct = 0;  ///< free for the single step p -> m; 0 when m is not one step from p
+                std::uint32_t detoursBegin = 0, detoursEnd = 0;  ///< into detours: free for a cheaper two-step path p -> m
+            };
+
+            static const CompiledRule &get()
+            {
+                static const CompiledRule rule;
+                return rule;
             }
 
-            bool allowed(const std::array<int, D> &from, int code) const
+            const Successor &at(int code, int b) const { return successors_[code * Dirs::kCount + b]; }
+            const std::uint64_t *detours() const { return detours_.data(); }
+
+        private:
+            CompiledRule()
             {
-                const Directions<D> &dirs = Directions<D>::get();
+                const Dirs &dirs = Dirs::get();
+                constexpr double eps = 1e-9;
+                for (int code = 0; code < Dirs::kCount; ++code)
+                {
+                    if (code == Dirs::kCentre)
+                        continue;
+                    const std::array<int, D> &a = dirs.offset[code];
+                    std::array<int, D> n, p;
+                    for (int axis = 0; axis < D; ++axis)
+                    {
+                        n[axis] = 1 + (a[axis] > 0 ? 1 : 0);
+                        p[axis] = n[axis] - a[axis];
+                    }
+                    for (int b = 0; b < Dirs::kCount; ++b)
+                    {
+                        Successor &s = successors_[code * Dirs::kCount + b];
+                        s.detoursBegin = s.detoursEnd = static_cast<std::uint32_t>(detours_.size());
+                        if (b == Dirs::kCentre)
+                            continue;
+                        s.step = stepMask(n, b);
+                        s.natural = (dirs.natural[code] >> b) & 1u;
+                        std::array<int, D> sum;
+                        bool isStep = true, isZero = true;
+                        for (int axis = 0; axis < D; ++axis)
+                        {
+                            sum[axis] = a[axis] + dirs.offset[b][axis];
+                            isStep &= sum[axis] >= -1 && sum[axis] <= 1;
+                            isZero &= sum[axis] == 0;
+                        }
+                        s.considered = s.natural || !isZero;
+                        if (s.natural || isZero)
+                            continue;
+                        if (isStep)
+                            s.direct = stepMask(p, Dirs::codeOf(sum));
+                        const double original = dirs.cost[code] + dirs.cost[b];
+                        for (int first = 0; first < Dirs::kCount; ++first)
+                        {
+                            if (first == Dirs::kCentre || first == code)
+                                continue;
+                            std::array<int, D> second, via = p;
+                            bool secondIsStep = true, secondIsZero = true;
+                            for (int axis = 0; axis < D; ++axis)
+                            {
+                                second[axis] = sum[axis] - dirs.offset[first][axis];
+                                secondIsStep &= second[axis] >= -1 && second[axis] <= 1;
+                                secondIsZero &= second[axis] == 0;
+                                via[axis] += dirs.offset[first][axis];
+                            }
+                            if (!secondIsStep || secondIsZero)
+                                continue;
+                            const int secondCode = Dirs::codeOf(second);
+                            const double cost = dirs.cost[first] + dirs.cost[secondCode];
+                            if (cost < original - eps || (cost <= original + eps && dirs.support[first] > dirs.support[code]))
+                                detours_.push_back(stepMask(p, first) | stepMask(via, secondCode));
+                        }
+                        s.detoursEnd = static_cast<std::uint32_t>(detours_.size());
+                    }
+                }
+            }
+
+            /// The window bits of the cells a step from `from` needs free (its box; window
+            /// coordinates, bit w_0 + 4 w_1 + 16 w_2).
+            static std::uint64_t stepMask(const std::array<int, D> &from, int code)
+            {
+                const Dirs &dirs = Dirs::get();
+                std::uint64_t mask = 0;
                 for (std::uint32_t cells = dirs.box[code]; cells != 0; cells &= cells - 1)
                 {
                     const int cell = std::countr_zero(cells);
-                    std::array<int, D> pos = from;
+                    int index = 0, scale = 1;
                     for (int axis = 0; axis < D; ++axis)
-                        pos[axis] += dirs.offset[cell][axis];
-                    if (blocked(pos))
-                        return false;
+                    {
+                        index += (from[axis] + dirs.offset[cell][axis]) * scale;
+                        scale *= 4;
+                    }
+                    mask |= std::uint64_t{1} << index;
                 }
-                return true;
+                return mask;
             }
+
+            std::array<Successor, Dirs::kCount * Dirs::kCount> successors_{};
+            std::vector<std::uint64_t> detours_;
         };
     }  // namespace
 
@@ -88,69 +174,26 @@ namespace aoctomap::search_detail
     }
 
     template <int D>
-    std::uint32_t jpsSuccessors(std::uint64_t windowBits, int code)
+    std::uint32_t jpsSuccessors(std::uint64_t window, int code)
     {
-        const Directions<D> &dirs = Directions<D>::get();
-        const Window<D> window{windowBits};
-        const std::array<int, D> &a = dirs.offset[code];
-        std::array<int, D> n;
-        std::array<int, D> p;
-        for (int axis = 0; axis < D; ++axis)
-        {
-            n[axis] = 1 + (a[axis] > 0 ? 1 : 0);
-            p[axis] = n[axis] - a[axis];
-        }
-        constexpr double eps = 1e-9;
+        const CompiledRule<D> &rule = CompiledRule<D>::get();
+        const std::uint64_t *detours = rule.detours();
         std::uint32_t kept = 0;
         for (int b = 0; b < Directions<D>::kCount; ++b)
         {
-            if (b == Directions<D>::kCentre || !window.allowed(n, b))
+            const auto &s = rule.at(code, b);
+            if (!s.considered || (window & s.step) != 0)
                 continue;
-            if (dirs.natural[code] & (1u << b))
+            if (s.natural)
             {
                 kept |= 1u << b;
                 continue;
             }
-            std::array<int, D> sum;
-            bool isStep = true;
-            bool isZero = true;
-            for (int axis = 0; axis < D; ++axis)
-            {
-                sum[axis] = a[axis] + dirs.offset[b][axis];
-                isStep &= sum[axis] >= -1 && sum[axis] <= 1;
-                isZero &= sum[axis] == 0;
-            }
-            if (isZero)
-                continue;
-            if (isStep && window.allowed(p, Directions<D>::codeOf(sum)))
-                continue;
-            const double original = dirs.cost[code] + dirs.cost[b];
+            if (s.direct != 0 && (window & s.direct) == 0)
+                continue;  // the single step p -> m
             bool pruned = false;
-            for (int first = 0; first < Directions<D>::kCount && !pruned; ++first)
-            {
-                if (first == Directions<D>::kCentre || first == code)
-                    continue;
-                std::array<int, D> second;
-                bool secondIsStep = true;
-                bool secondIsZero = true;
-                for (int axis = 0; axis < D; ++axis)
-                {
-                    second[axis] = sum[axis] - dirs.offset[first][axis];
-                    secondIsStep &= second[axis] >= -1 && second[axis] <= 1;
-                    secondIsZero &= second[axis] == 0;
-                }
-                if (!secondIsStep || secondIsZero)
-                    continue;
-                const int secondCode = Directions<D>::codeOf(second);
-                const double cost = dirs.cost[first] + dirs.cost[secondCode];
-                const bool better = cost < original - eps || (cost <= original + eps && dirs.support[first] > dirs.support[code]);
-                if (!better || !window.allowed(p, first))
-                    continue;
-                std::array<int, D> via = p;
-                for (int axis = 0; axis < D; ++axis)
-                    via[axis] += dirs.offset[first][axis];
-                pruned = window.allowed(via, secondCode);
-            }
+            for (std::uint32_t k = s.detoursBegin; k < s.detoursEnd && !pruned; ++k)
+                pruned = (window & detours[k]) == 0;
             if (!pruned)
                 kept |= 1u << b;
         }
