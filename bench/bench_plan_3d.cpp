@@ -601,6 +601,26 @@ namespace
         return names;
     }
 
+    /// The scenes raced when --scenes is not given, in order.
+    std::vector<std::string> defaultScenes()
+    {
+        std::vector<std::string> scenes = kScans;
+        for (int s = 1; s <= 5; ++s)
+            scenes.push_back("shapes" + std::to_string(s));
+        for (int s = 0; s < 20; ++s)
+            scenes.push_back("perlin" + std::to_string(s));
+        return scenes;
+    }
+
+    /// The seed of a scene's queries: from its place in the default list, so a run of a few
+    /// scenes races the queries the full run races (1000 + place, or + 100 + s off that list).
+    std::uint64_t querySeed(const std::string &name, std::size_t s)
+    {
+        const std::vector<std::string> all = defaultScenes();
+        const auto place = std::find(all.begin(), all.end(), name);
+        return 1000 + (place != all.end() ? static_cast<std::uint64_t>(place - all.begin()) : 100 + s);
+    }
+
     Settings parseSettings(const std::vector<std::string> &args)
     {
         po::options_description options("options");
@@ -630,13 +650,7 @@ namespace
         if (values.count("scenes"))
             settings.scenes = commaList(values["scenes"].as<std::string>());
         else
-        {
-            settings.scenes = kScans;
-            for (int s = 1; s <= 5; ++s)
-                settings.scenes.push_back("shapes" + std::to_string(s));
-            for (int s = 0; s < 20; ++s)
-                settings.scenes.push_back("perlin" + std::to_string(s));
-        }
+            settings.scenes = defaultScenes();
         for (const std::string &name : settings.scenes)
             for (const std::string kind : {"shapes", "perlin"})
                 if (name.rfind(kind, 0) == 0 &&
@@ -725,7 +739,8 @@ namespace
             const auto race = [&](const auto &scene) {
                 if (std::find(families.begin(), families.end(), scene.family) == families.end())
                     families.push_back(scene.family);
-                const std::vector<Run> sceneRuns = raceScene(scene, queries, 1000 + s, settings.logsDir, harnessRuns);
+                const std::vector<Run> sceneRuns =
+                    raceScene(scene, queries, querySeed(scenes[s], s), settings.logsDir, harnessRuns);
                 runs.insert(runs.end(), sceneRuns.begin(), sceneRuns.end());
             };
             if (isPerlin(scenes[s]))
