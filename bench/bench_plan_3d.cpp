@@ -12,7 +12,8 @@
 // Every planner gets the same TreeValidityChecker and TreeMotionValidator with that radius.
 //
 // JpsPlanner, RRTConnect and KPIECE1 (TreeCellProjection, cells of about 4 r) stop at their first
-// exact solution (2 s at most): each query's fastest of 3 passes. RRTConnect's path is also
+// exact solution (2 s at most): each query's fastest of 3 passes, and apart its first pass (a
+// query asked once, which no cache of an earlier pass helps). RRTConnect's path is also
 // simplified (simplifyMax), timed apart. RRT* and BIT* run for 1 s, once. Set-up (tree ->
 // everything the planner builds) is timed apart from the queries.
 //
@@ -208,6 +209,8 @@ namespace
         double setupMs = 0, timeMs = 0, length = 0, simplifyMs = 0, simplifiedLength = 0;
         /// JpsPlanner's own counts (its Benchmark columns) for the fastest pass.
         std::string expanded, refinements, cells;
+        /// The first pass alone (a query asked once): no cache of an earlier pass helps it.
+        double firstMs = 0;
     };
 
     std::vector<std::string> kPlanners = {"JPS", "RRTConnect", "KPIECE1", "RRT*", "BIT*"};
@@ -275,6 +278,8 @@ namespace
             const auto began = std::chrono::steady_clock::now();
             const ob::PlannerStatus status = entrant.planner->solve(ptc);
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+            if (pass == 0)
+                run.firstMs = ms;  // solved or not: what a query asked once costs
             if (status != ob::PlannerStatus::EXACT_SOLUTION || !entrant.pdef->hasExactSolution())
                 continue;
             auto path = std::static_pointer_cast<og::PathGeometric>(entrant.pdef->getSolutionPath());
@@ -540,12 +545,13 @@ namespace
     {
         const auto best = bestLengths(runs);
         std::printf("bench_plan_3d on %s: %s, medians per family\n\n", bench::machineName().c_str(), title.c_str());
-        std::printf("| family | planner | solved | set-up ms | query ms | + simplify ms | length / best | worst |\n");
-        std::printf("|---|---|---|---|---|---|---|---|\n");
+        std::printf("| family | planner | solved | set-up ms | query ms | first pass ms | + simplify ms | length / best | worst "
+                    "|\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|\n");
         for (const std::string &family : families)
             for (const std::string &planner : kPlanners)
             {
-                std::vector<double> times, ratios, setups, simplify;
+                std::vector<double> times, firsts, ratios, setups, simplify;
                 std::size_t solved = 0, total = 0;
                 std::map<std::string, double> setupPerScene;
                 for (const Run &run : runs)
@@ -558,14 +564,15 @@ namespace
                         continue;
                     ++solved;
                     times.push_back(run.timeMs);
+                    firsts.push_back(run.firstMs);
                     const double length = planner == "RRTConnect" ? run.simplifiedLength : run.length;
                     ratios.push_back(length / best.at({run.scene, run.query}));
                     simplify.push_back(run.simplifyMs);
                 }
                 for (const auto &[name, ms] : setupPerScene)
                     setups.push_back(ms);
-                std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(), solved,
-                            total, bench::median(setups), bench::median(times),
+                std::printf("| %s | %s | %zu/%zu | %.2f | %.3f | %.3f | %s | %.4f | %.4f |\n", family.c_str(), planner.c_str(),
+                            solved, total, bench::median(setups), bench::median(times), bench::median(firsts),
                             planner == "RRTConnect" ? std::to_string(bench::median(simplify)).c_str() : "-",
                             bench::median(ratios), ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
             }
@@ -575,11 +582,12 @@ namespace
     {
         std::ofstream csv(path);
         csv.precision(12);
-        csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells\n";
+        csv << "scene,family,query,planner,solved,setup_ms,time_ms,length,simplify_ms,simplified_length,expanded,refinements,cells,first_ms\n";
         for (const Run &run : runs)
             csv << run.scene << "," << run.family << "," << run.query << "," << run.planner << "," << run.solved << ","
                 << run.setupMs << "," << (run.solved ? run.timeMs : 0.0) << "," << run.length << "," << run.simplifyMs << ","
-                << run.simplifiedLength << "," << run.expanded << "," << run.refinements << "," << run.cells << "\n";
+                << run.simplifiedLength << "," << run.expanded << "," << run.refinements << "," << run.cells << ","
+                << (run.solved ? run.firstMs : 0.0) << "\n";
     }
 
     /// The flags (--planners and --jps set kPlanners and jpsParams); with `help` set, --help was
@@ -714,7 +722,7 @@ namespace
                 std::stringstream fields(line);
                 for (std::string field; std::getline(fields, field, ',');)
                     f.push_back(field);
-                f.resize(13);
+                f.resize(14);
                 Run run{f[0],
                         f[1],
                         f[3],
@@ -728,6 +736,7 @@ namespace
                         f[10],
                         f[11],
                         f[12]};
+                run.firstMs = f[13].empty() ? run.timeMs : std::stod(f[13]);  // CSVs before the column: the fastest pass
                 if (std::find(families.begin(), families.end(), run.family) == families.end())
                     families.push_back(run.family);
                 runs.push_back(run);
