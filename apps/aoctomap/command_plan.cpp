@@ -50,6 +50,7 @@ namespace aoctomap::cli
             options.shortcut = !values.count("no-shortcut");
             options.corridorCells = values["corridor"].as<double>();
             options.anyAngleRoute = values.count("any-angle") > 0;
+            options.heuristicWeight = values["heuristic-weight"].as<double>();
             options.timeLimit = values["time-limit"].as<double>();
             options.grid.maxCells = static_cast<std::size_t>(values["max-cells"].as<double>());
             if (!values.count("radius") && !scene.perlin)
@@ -163,6 +164,8 @@ namespace aoctomap::cli
                 throw UsageError("--cell must be finite and > 0");
             if (!(values["max-cells"].as<double>() >= 1 && values["max-cells"].as<double>() <= 1e12))
                 throw UsageError("--max-cells must lie in 1 .. 1e12");
+            if (const double w = values["heuristic-weight"].as<double>(); !(w >= 1) || !std::isfinite(w))
+                throw UsageError("--heuristic-weight must be finite and >= 1");
             if (!(values["time-limit"].as<double>() > 0))
                 throw UsageError("--time-limit must be > 0 seconds");
             if (!(values["corridor"].as<double>() >= 0))
@@ -200,6 +203,8 @@ namespace aoctomap::cli
             "corridor", po::value<double>()->default_value(2.0),
             "polish: JPS again on the finest level within this many base cells of the path (0: off, inf: the whole grid)")(
             "any-angle", "polish also along the route of an any-angle search (Lazy Theta*) on the grid")(
+            "heuristic-weight", po::value<double>()->default_value(1.0),
+            "order the searches by g + w h: 1 is optimal, w > 1 finds a grid path within w of it, sooner")(
             "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
             "image", po::value<std::string>(),
             "write a PNG with the paths: a top view (2D: with the grid), in 3D over a side view");
@@ -208,7 +213,8 @@ namespace aoctomap::cli
                 "plan",
                 "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
                 "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
-                "[--time-limit SEC] [--max-cells N] [--no-shortcut] [--corridor C] [--any-angle] [--path OUT.csv] [--image OUT.png]",
+                "[--time-limit SEC] [--max-cells N] [--no-shortcut] [--corridor C] [--any-angle] [--heuristic-weight W] "
+                "[--path OUT.csv] [--image OUT.png]",
                 args, options, values))
             return 0;
         requireOneOf(values, {"cloud", "scene"});

@@ -45,7 +45,8 @@ def plan(tree, start, goal, *, radius, **options):
 
     With only a radius the planner picks its base cell and refinement levels by JpsPlanner's rule
     (base cells of at most radius / 2, refined down to radius / 4). The options are Planner's:
-    region, cell, mapping, refine, corridor, inflation, max_cells, time_limit, shortcut, any_angle.
+    region, cell, mapping, refine, corridor, inflation, max_cells, time_limit, shortcut, any_angle,
+    heuristic_weight.
     For several queries on one tree, make a Planner once: its grids are built once.
     """
     return Planner(tree, radius=radius, **options).plan(start, goal)

@@ -87,13 +87,15 @@ namespace aoctomap::python
             PyPlanner(std::shared_ptr<PyTree> pyTree, double radius, std::optional<std::pair<py::object, py::object>> region,
                       std::optional<double> cell, const std::string &mapping, std::optional<int> refine,
                       std::optional<double> corridor, std::optional<double> inflation, double maxCells, double timeLimit,
-                      bool shortcut, bool anyAngle)
+                      bool shortcut, bool anyAngle, double heuristicWeight)
               : tree_(std::move(pyTree))
             {
                 if (mapping != "fixed" && mapping != "adaptive")
                     throw py::value_error("mapping must be 'fixed' or 'adaptive', not '" + mapping + "'");
                 if (!(maxCells >= 1 && maxCells <= 1e12))
                     throw py::value_error("max_cells must lie in 1 .. 1e12");
+                if (!(heuristicWeight >= 1) || !std::isfinite(heuristicWeight))
+                    throw py::value_error("heuristic_weight must be finite and >= 1, not " + std::to_string(heuristicWeight));
                 revision_ = tree_->revision();
                 tree_->read([&](const auto &tree) {
                     constexpr int D = dimOf<decltype(tree)>;
@@ -105,6 +107,7 @@ namespace aoctomap::python
                     options.timeLimit = timeLimit;
                     options.shortcut = shortcut;
                     options.anyAngleRoute = anyAngle;
+                    options.heuristicWeight = heuristicWeight;
                     options.corridorCells = corridor.value_or(defaultCorridorCells<D>());
                     if (inflation)
                         options.grid.inflation = *inflation;
@@ -217,7 +220,8 @@ the points with the robot radius. A path reported as found keeps more than `radi
 point.
 
 Planner(tree, *, radius, region=None, cell=None, mapping="adaptive", refine=None, corridor=None,
-        inflation=None, max_cells=16777216, time_limit=10.0, shortcut=True, any_angle=False)
+        inflation=None, max_cells=16777216, time_limit=10.0, shortcut=True, any_angle=False,
+        heuristic_weight=1.0)
 
 With only a radius, the base cell and refinement levels follow JpsPlanner's rule
 (defaultGridDepths in grid_planner.h): base cells of at most radius / 2, refined down to radius / 4.
@@ -225,6 +229,8 @@ region: (low, high) the path must stay in; default the points' box. cell: the ba
 the tree's cell edges). refine: partition levels. corridor: polish corridor in base cells (default 2
 in 2D, 0 in 3D). inflation: how far the grid grows obstacles (default the radius less half a base cell;
 0 is the paper's mapping). max_cells: the cell budget of every grid. time_limit: seconds per query.
+heuristic_weight: w >= 1 orders the searches by g + w h; 1 keeps them optimal, w > 1 finds a grid path
+of at most w times the optimal cost, faster where the straight way is blocked.
 The tree may change between queries through update_with_scan: plan() first redraws the grid where
 the scans changed the map. Any other change (insert, remove_points, ...) makes plan() raise.)doc";
     }  // namespace
@@ -259,11 +265,11 @@ the scans changed the map. Any other change (insert, remove_points, ...) makes p
         py::class_<PyPlanner>(m, "Planner", kPlannerDoc)
             .def(py::init<std::shared_ptr<PyTree>, double, std::optional<std::pair<py::object, py::object>>,
                           std::optional<double>, const std::string &, std::optional<int>, std::optional<double>,
-                          std::optional<double>, double, double, bool, bool>(),
+                          std::optional<double>, double, double, bool, bool, double>(),
                  py::arg("tree"), py::kw_only(), py::arg("radius"), py::arg("region") = py::none(), py::arg("cell") = py::none(),
                  py::arg("mapping") = "adaptive", py::arg("refine") = py::none(), py::arg("corridor") = py::none(),
                  py::arg("inflation") = py::none(), py::arg("max_cells") = 16777216.0, py::arg("time_limit") = 10.0,
-                 py::arg("shortcut") = true, py::arg("any_angle") = false)
+                 py::arg("shortcut") = true, py::arg("any_angle") = false, py::arg("heuristic_weight") = 1.0)
             .def("plan", &PyPlanner::plan, py::arg("start"), py::arg("goal"), "one query from start to goal: a PlanResult")
             .def_property_readonly("grid_ms", &PyPlanner::gridMs, "milliseconds the base (and polish) grids took to build")
             .def("_cpp_median_ns", &PyPlanner::cppMedianNs, py::arg("start"), py::arg("goal"), py::arg("repeats"));

@@ -70,10 +70,24 @@ def test_bad_queries_are_statuses_and_bad_settings_errors(room):
         aoctomap.Planner(tree, radius=-1)
     with pytest.raises(aoctomap.InvalidArgument, match="budget|too large|cells"):
         aoctomap.Planner(tree, radius=0.2, cell=tree.leaf_size, refine=0, max_cells=1000)
+    for weight in (0.5, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="heuristic_weight must be finite and >= 1"):
+            aoctomap.Planner(tree, radius=0.2, heuristic_weight=weight)
     with pytest.raises(TypeError):
         aoctomap.Planner(tree)  # the radius is required
     with pytest.raises(ValueError, match="3 numbers"):
         aoctomap.plan(tree, (0, 0), (1, 1), radius=0.2)
+
+
+def test_a_heuristic_weight_trades_at_most_its_factor_for_fewer_expansions(room):
+    tree = aoctomap.Tree(room, leaf_size=0.1)
+    optimal = aoctomap.plan(tree, (-1, 0, 0), (9, 0, 0), radius=0.2)
+    weighted = aoctomap.plan(tree, (-1, 0, 0), (9, 0, 0), radius=0.2, heuristic_weight=1.5)
+    assert optimal.found and weighted.found
+    assert weighted.expanded < optimal.expanded
+    assert weighted.grid_length <= 1.5 * optimal.grid_length
+    path = weighted.path
+    assert not any(tree.any_point_near_segment(path[i], path[i + 1], 0.2) for i in range(len(path) - 1))
 
 
 def test_a_changed_tree_is_refused():

@@ -485,8 +485,9 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     const Scene<2> s = scene<2>(0);
     auto planner = std::make_shared<JpsPlanner<2>>(std::make_shared<ob::SpaceInformation>(boxSpace<2>()), s.tree);
     const std::vector<std::pair<std::string, std::string>> bad{
-        {"base_depth", "99"}, {"base_depth", "-5"}, {"max_refinements", "-5"}, {"max_refinements", "40"}, {"robot_radius", "-5"},
-        {"inflation", "-2"},  {"corridor", "-1"},   {"max_cells", "0"},        {"max_cells", "-3"}};
+        {"base_depth", "99"},   {"base_depth", "-5"},        {"max_refinements", "-5"}, {"max_refinements", "40"},
+        {"robot_radius", "-5"}, {"inflation", "-2"},         {"corridor", "-1"},        {"max_cells", "0"},
+        {"max_cells", "-3"},    {"heuristic_weight", "0.5"}, {"heuristic_weight", "-1"}};
     for (const auto &[name, value] : bad)
     {
         const std::string before = planner->params()[name].getValue();
@@ -497,6 +498,10 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     EXPECT_THROW(planner->setRobotRadius(std::nan("")), ompl::Exception);
     EXPECT_THROW(planner->setRobotRadius(std::numeric_limits<double>::infinity()), ompl::Exception);
     EXPECT_THROW(planner->setInflation(std::numeric_limits<double>::infinity()), ompl::Exception);
+    EXPECT_THROW(planner->setHeuristicWeight(std::numeric_limits<double>::infinity()), ompl::Exception);
+    EXPECT_THROW(planner->setHeuristicWeight(std::nan("")), ompl::Exception);
+    EXPECT_TRUE(planner->params().setParam("heuristic_weight", "1.5"));
+    EXPECT_DOUBLE_EQ(planner->getHeuristicWeight(), 1.5);
     EXPECT_DOUBLE_EQ(planner->getRobotRadius(), -1);
     EXPECT_TRUE(planner->params().setParam("robot_radius", "0.3"));
     EXPECT_DOUBLE_EQ(planner->getRobotRadius(), 0.3);
@@ -569,6 +574,7 @@ TEST(OmplBridge, RandomConfigurationsNeverThrowOrReturnABadPath)
         maybeSet("shortcut", u(rng) < 0.5 ? "0" : "1");
         maybeSet("any_angle", u(rng) < 0.5 ? "0" : "1");
         maybeSet("max_cells", u(rng) < 0.5 ? "1000" : "100000");
+        maybeSet("heuristic_weight", u(rng) < 0.5 ? "1" : "2.5");
         ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
         randomValid(ss, start, rng, 2);
         randomValid(ss, goal, rng, 2);

@@ -168,6 +168,9 @@ TEST(PlanCli, SettingsThatWouldBlowUpEndAtOnceWithAMessage)
         test::runTool("plan --scene shapes:1 --start 1,1,1 --goal 30,30,5 --cell 1 --radius 0.2 --max-cells 5e6 --time-limit 5");
     EXPECT_EQ(coarse.status, 0) << coarse.err;
     EXPECT_THAT(test::runTool("plan --scene shapes:1 --cell 1 --max-cells 0").err, HasSubstr("--max-cells"));
+    const auto weight = test::runTool("plan --scene shapes:1 --cell 1 --heuristic-weight 0.5");
+    EXPECT_EQ(weight.status, 2);
+    EXPECT_THAT(weight.err, HasSubstr("--heuristic-weight must be finite and >= 1"));
 }
 
 TEST(PlanCli, NoAbbreviatedFlagsAndARadiusZeroWarning)

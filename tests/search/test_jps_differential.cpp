@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
+#include <type_traits>
 
 using namespace aoctomap;
 
@@ -281,4 +283,73 @@ TEST(JpsDifferential, PrecomputedJumpsAre2DOnly)
     EXPECT_EQ(jps.options().scan, JumpScan::Words);  // unchanged by the refused setting
     EXPECT_THROW(JumpPointSearch<3>({false, JumpScan::Tables}), InvalidArgument);
     EXPECT_NO_THROW(jps.setOptions({false, JumpScan::Cells}));
+}
+
+TEST(JpsDifferential, WeightedHeuristicStaysWithinItsBound)
+{
+    // With weight w the searches order by g + w h: every path found is valid and costs between
+    // the optimum (A* with w = 1) and w times it; one exists exactly when the optimal search finds
+    // one. On open 3D grids the weighted JPS expands fewer jump points in total.
+    const auto check = [](auto dimension) {
+        constexpr int D = decltype(dimension)::value;
+        std::mt19937 rng(D * 31 + 5);
+        AStar<D> optimal, weightedAStar;
+        JumpPointSearch<D> weightedJps;
+        std::size_t expandedOptimal = 0, expandedWeighted = 0;
+        int compared = 0;
+        for (int g = 0; g < 60; ++g)
+        {
+            std::array<int, D> dims;
+            dims.fill(D == 2 ? 48 : 14);
+            const OccupancyGrid<D> grid = test::randomGrid<D>(dims, 0.05 * (g % 7), rng);
+            const auto cells = test::freeCells(grid);
+            if (cells.size() < 2)
+                continue;
+            std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
+            for (int q = 0; q < 8; ++q)
+            {
+                const auto start = cells[pick(rng)], goal = cells[pick(rng)];
+                const SearchResult<D> best = optimal.search(grid, start, goal);
+                JumpPointSearch<D> plain;
+                expandedOptimal += plain.search(grid, start, goal).expanded;
+                for (const double w : {1.1, 1.5, 3.0})
+                {
+                    SearchOptions options;
+                    options.heuristicWeight = w;
+                    for (const SearchResult<D> &result :
+                         {weightedAStar.search(grid, start, goal, options), weightedJps.search(grid, start, goal, options)})
+                    {
+                        ASSERT_EQ(result.found(), best.found()) << "w " << w << " grid " << g;
+                        if (!best.found())
+                            continue;
+                        expectPathMatches<D>(grid, result, start, goal, "weighted");
+                        EXPECT_GE(result.cost, best.cost - 1e-9);
+                        EXPECT_LE(result.cost, w * best.cost + 1e-9) << "w " << w << " grid " << g;
+                        ++compared;
+                    }
+                    if (w == 1.5)
+                        expandedWeighted += weightedJps.search(grid, start, goal, options).expanded;
+                }
+            }
+        }
+        EXPECT_GT(compared, 1000);
+        if constexpr (D == 3)
+        {
+            EXPECT_LT(expandedWeighted, expandedOptimal);
+        }
+    };
+    check(std::integral_constant<int, 2>{});
+    check(std::integral_constant<int, 3>{});
+}
+
+TEST(JpsDifferential, HeuristicWeightBelowOneIsRefused)
+{
+    const OccupancyGrid<3> grid({8, 8, 8}, 1.0, OccupancyGrid<3>::Vector::Zero());
+    for (const double w : {0.99, 0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    {
+        SearchOptions options;
+        options.heuristicWeight = w;
+        EXPECT_THROW(JumpPointSearch<3>().search(grid, {0, 0, 0}, {7, 7, 7}, options), InvalidArgument) << w;
+        EXPECT_THROW(AStar<3>().search(grid, {0, 0, 0}, {7, 7, 7}, options), InvalidArgument) << w;
+    }
 }

@@ -59,6 +59,8 @@ namespace aoctomap::ompl_bridge
         declareParam<double>("corridor", this, &JpsPlanner::setCorridor, &JpsPlanner::getCorridor, "0.:0.5:1e9");
         declareParam<bool>("any_angle", this, &JpsPlanner::setAnyAngle, &JpsPlanner::getAnyAngle, "0,1");
         declareParam<double>("max_cells", this, &JpsPlanner::setMaxCells, &JpsPlanner::getMaxCells, "1:1e6:1e12");
+        declareParam<double>("heuristic_weight", this, &JpsPlanner::setHeuristicWeight, &JpsPlanner::getHeuristicWeight,
+                             "1.:0.05:10.");
     }
 
     template <int D>
@@ -139,6 +141,13 @@ namespace aoctomap::ompl_bridge
     void JpsPlanner<D>::setMaxCells(double cells)
     {
         assignChecked(options_.grid.maxCells, cells, cells >= 1 && cells <= 1e12, "max_cells", "in 1 .. 1e12");
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setHeuristicWeight(double weight)
+    {
+        assignChecked(options_.heuristicWeight, weight, weight >= 1 && std::isfinite(weight), "heuristic_weight",
+                      "finite and >= 1");
     }
 
     template <int D>

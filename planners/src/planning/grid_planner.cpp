@@ -113,6 +113,8 @@ namespace aoctomap
             if (!(options.corridorCells >= 0))
                 throw InvalidArgument("corridor half-width " + std::to_string(options.corridorCells) +
                                       " base cells must be >= 0 (infinity: the whole fine grid)");
+            if (!(options.heuristicWeight >= 1) || !std::isfinite(options.heuristicWeight))
+                throw InvalidArgument("heuristic weight " + std::to_string(options.heuristicWeight) + " must be finite and >= 1");
             if (!(options.timeLimit > 0))
                 throw InvalidArgument("time limit " + std::to_string(options.timeLimit) + " s must be > 0");
             return options;
@@ -349,6 +351,7 @@ namespace aoctomap
                 return Clock::now() > deadline || (stop && stop());
             };
             query.searchOptions.stop = query.stopNow;
+            query.searchOptions.heuristicWeight = options_.heuristicWeight;
             query.maxDepth = finestDepth();
             ending = searchRounds(query);
         }

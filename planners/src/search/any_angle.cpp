@@ -92,6 +92,7 @@ namespace aoctomap
                                                 const SearchOptions &options)
     {
         AnyAngleResult<D> result;
+        const double weight = heuristicWeight(options);
         result.status = checkEndpoints<D>(grid, start, goal);
         if (result.status != SearchStatus::Found)
             return result;
@@ -116,7 +117,7 @@ namespace aoctomap
         ws.begin(grid.cellCount());
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
-        ws.open(startIndex, 0.0, startIndex, distance(start, goal));
+        ws.open(startIndex, 0.0, startIndex, weight * distance(start, goal));
         const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);
         bool reached = false;
         while (!ws.empty())
@@ -168,7 +169,7 @@ namespace aoctomap
                 const double g = parentG + distance(parentCell, next);
                 if (ws.seen(index) && ws.node(index).g <= g)
                     continue;
-                ws.open(index, g, parent, distance(next, goal));
+                ws.open(index, g, parent, weight * distance(next, goal));
             }
         }
         if (!reached)

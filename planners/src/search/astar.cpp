@@ -27,6 +27,7 @@ namespace aoctomap
                                      const SearchOptions &options)
     {
         SearchResult<D> result;
+        const double weight = heuristicWeight(options);
         result.status = checkEndpoints<D>(grid, start, goal);
         if (result.status != SearchStatus::Found)
             return result;
@@ -46,7 +47,7 @@ namespace aoctomap
             indexStep[code] = step;
         }
         const auto heuristic = [&](const Cell &cell) {
-            return useHeuristic_ ? octileDistance<D>(cell, goal) : 0.0;
+            return useHeuristic_ ? weight * octileDistance<D>(cell, goal) : 0.0;
         };
 
         SearchWorkspace &ws = *workspace_;

@@ -1,5 +1,7 @@
 #include "aoctomap/search/grid_search.h"
 
+#include "aoctomap/error.h"
+
 #include "grid_access.h"
 
 #include <algorithm>
@@ -26,6 +28,14 @@ namespace aoctomap
             return "stopped";
         }
         return "unknown";
+    }
+
+    double heuristicWeight(const SearchOptions &options)
+    {
+        const double w = options.heuristicWeight;
+        if (!(w >= 1) || !std::isfinite(w))
+            throw InvalidArgument("heuristic weight " + std::to_string(w) + " must be finite and >= 1");
+        return w;
     }
 
     template <int D>

@@ -111,6 +111,7 @@ namespace aoctomap
         std::array<std::uint32_t, Dirs::kCount> properSub_{};
         const OccupancyGrid<D> *grid_ = nullptr;
         Cell goal_{};
+        double weight_ = 1;  // SearchOptions::heuristicWeight of the current search
         /// Directions a cell was reached by at its best cost: still to expand, and expanded.
         struct Arrivals
         {
@@ -522,7 +523,7 @@ namespace aoctomap
         Arrivals &arrivals = record.payload;
         if (!ws_.seen(record) || g < record.g - kEps)
         {
-            ws_.open(record, index, g, parent, octileDistance<D>(cell, goal_));
+            ws_.open(record, index, g, parent, weight_ * octileDistance<D>(cell, goal_));
             arrivals = {bit, 0};
             return;
         }
@@ -535,7 +536,7 @@ namespace aoctomap
         if (idle)
         {
             ws_.reopen(record);
-            ws_.push(search_detail::OpenEntry{record.g + octileDistance<D>(cell, goal_), record.g, index});
+            ws_.push(search_detail::OpenEntry{record.g + weight_ * octileDistance<D>(cell, goal_), record.g, index});
         }
     }
 
@@ -545,6 +546,7 @@ namespace aoctomap
     {
         SearchResult<D> result;
         jumpPoints_.clear();
+        weight_ = heuristicWeight(options);
         result.status = checkEndpoints<D>(grid, start, goal);
         if (result.status != SearchStatus::Found)
             return result;
@@ -562,7 +564,7 @@ namespace aoctomap
         const auto startIndex = static_cast<std::uint32_t>(grid.linearIndex(start));
         const auto goalIndex = static_cast<std::uint32_t>(grid.linearIndex(goal));
         auto &startRecord = ws_.node(startIndex);
-        ws_.open(startRecord, startIndex, 0.0, startIndex, octileDistance<D>(start, goal));
+        ws_.open(startRecord, startIndex, 0.0, startIndex, weight_ * octileDistance<D>(start, goal));
         startRecord.payload = {1u << Dirs::kCentre, 0};
 
         const std::size_t interval = std::max<std::size_t>(1, options.stopInterval);

@@ -24,7 +24,9 @@
 //   TreeValidityChecker's), inflation (-1: the radius less half a base cell), shortcut, corridor (the polish
 //   corridor in base cells; 0: off, the paper's method; default 2 in 2D, 0 in 3D, where the fine
 //   grid's cost grows with the volume around the path and the shortcut and tightening against
-//   the points already shorten it), any_angle, max_cells (the cell budget).
+//   the points already shorten it), any_angle, max_cells (the cell budget), heuristic_weight (1,
+//   the default, keeps every search optimal on its grid; w > 1 trades up to that factor of the
+//   grid path's cost for speed, SearchOptions::heuristicWeight).
 // - Benchmark columns: expanded, refinements, cells, grid_length.
 
 #include "aoctomap/ompl/state_position.h"
@@ -91,6 +93,10 @@ namespace aoctomap::ompl_bridge
         /// ompl::Exception otherwise. A base grid over it makes setup() throw and solve() return ABORT.
         void setMaxCells(double cells);
         double getMaxCells() const { return static_cast<double>(options_.grid.maxCells); }
+        /// The searches' heuristic weight (GridPlannerOptions::heuristicWeight), finite and >= 1;
+        /// throws ompl::Exception otherwise.
+        void setHeuristicWeight(double weight);
+        double getHeuristicWeight() const { return options_.heuristicWeight; }
 
     private:
         /// A setter's body: stores value in member if valid, else throws ompl::Exception naming

@@ -102,6 +102,10 @@ namespace aoctomap
         /// Off by default: it costs a second search per query for a gain on few paths
         /// (docs/benchmarks.md); a route the coarse grid closes it cannot find.
         bool anyAngleRoute = false;
+        /// The heuristic weight of every search of a query (SearchOptions::heuristicWeight): 1, the
+        /// default, finds the optimal path on each grid; w > 1 a path whose grid cost is at most
+        /// w times that optimum, sooner (the shortcut and tightening then shorten it as any other).
+        double heuristicWeight = 1;
     };
 
     /// The polish corridor (GridPlannerOptions::corridorCells) JpsPlanner and the Python planner use

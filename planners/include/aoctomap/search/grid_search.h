@@ -38,7 +38,16 @@ namespace aoctomap
         /// This is where an OMPL PlannerTerminationCondition plugs in.
         std::function<bool()> stop;
         std::size_t stopInterval = 256;
+        /// The weight w of the heuristic (weighted A*: nodes ordered by g + w h). 1 keeps the
+        /// search optimal; w > 1 finds a path that costs at most w times the optimum, and expands
+        /// fewer nodes where the straight way is blocked (in 3D, where JPS prunes little in open
+        /// space, w = 1.1 halved the total time of 60 queries on building scans). Finite and >= 1,
+        /// else the search throws InvalidArgument.
+        double heuristicWeight = 1;
     };
+
+    /// options.heuristicWeight, or InvalidArgument when it is not finite and >= 1.
+    double heuristicWeight(const SearchOptions &options);
 
     template <int D>
     struct SearchResult
