@@ -81,16 +81,20 @@ namespace aoctomap::online_detail
         /// The longest ray whose direction lies in the bins covering `d` (0 when none).
         double longestIn(const Directions &d) const;
         /// Calls visit(ray) for each ray whose direction lies in the bins covering `d`, until visit
-        /// returns true; returns whether one did.
+        /// returns true; returns whether one did. Bins whose longest ray is shorter than
+        /// `minLength` are skipped whole.
         template <typename Visit>
-        bool anyRayIn(const Directions &d, Visit &&visit) const
+        bool anyRayIn(const Directions &d, double minLength, Visit &&visit) const
         {
             const BinRange r = binsOf(d, 0);
+            const ScanArray<float> &longest = longest_.front();
             for (int e = r.e0; e <= r.e1; ++e)
                 for (int k = 0; k < r.aCount; ++k)
                 {
                     const std::size_t bin = static_cast<std::size_t>(e) * static_cast<std::size_t>(azBins_) +
                                             static_cast<std::size_t>((r.a0 + k) & (azBins_ - 1));
+                    if (longest[bin] < minLength)
+                        continue;
                     for (std::uint32_t i = binStart_[bin]; i < binStart_[bin + 1]; ++i)
                         if (visit(i))
                             return true;
