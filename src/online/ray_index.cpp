@@ -126,9 +126,10 @@ namespace aoctomap::online_detail
     template <int D>
     void RayIndex<D>::angles(const Vector &v, double &azimuth, double &elevation)
     {
-        azimuth = std::atan2(v[1], v[0]);
+        // The polynomial arc tangent: around() widens its bounds by its error once more for it.
+        azimuth = approxAtan2(v[1], v[0]);
         if constexpr (D == 3)
-            elevation = std::atan2(v[2], std::hypot(v[0], v[1]));
+            elevation = approxAtan2(v[2], std::sqrt(v[0] * v[0] + v[1] * v[1]));
         else
             elevation = 0;
     }
@@ -188,8 +189,9 @@ namespace aoctomap::online_detail
                     most = sc;
                 }
             }
-            azLo = centreAz + approxAtan2(least[0], least[1]) - 2 * kApproxAtan2Error;
-            azHi = centreAz + approxAtan2(most[0], most[1]) + 2 * kApproxAtan2Error;
+            // Two errors for the two arc tangents here, one for the ray's own (angles()).
+            azLo = centreAz + approxAtan2(least[0], least[1]) - 3 * kApproxAtan2Error;
+            azHi = centreAz + approxAtan2(most[0], most[1]) + 3 * kApproxAtan2Error;
         }
         double elLo = 0, elHi = 0;
         if constexpr (D == 3)
@@ -197,8 +199,8 @@ namespace aoctomap::online_detail
             // atan2(z, rho) is least at the lowest z with the nearest rho if z < 0 (else the
             // farthest), greatest at the highest z with the nearest rho if z > 0.
             const double zLo = box.min()[2] - origin_[2], zHi = box.max()[2] - origin_[2];
-            elLo = approxAtan2(zLo, zLo < 0 ? nearXY : farXY) - kApproxAtan2Error;
-            elHi = approxAtan2(zHi, zHi > 0 ? nearXY : farXY) + kApproxAtan2Error;
+            elLo = approxAtan2(zLo, zLo < 0 ? nearXY : farXY) - 2 * kApproxAtan2Error;  // one for the rays' own
+            elHi = approxAtan2(zHi, zHi > 0 ? nearXY : farXY) + 2 * kApproxAtan2Error;  // one for the rays' own
         }
         return padded<D>(azLo, azHi, elLo, elHi, alpha);
     }

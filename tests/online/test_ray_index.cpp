@@ -1,9 +1,11 @@
-// The ray index's approximate arc tangent against std::atan2: its error bound is what keeps the
-// clearing walk's direction bounds conservative.
+// The ray index: its approximate arc tangent against std::atan2 (its error bound is what keeps
+// the clearing walk's direction bounds conservative), and the rays it lists for a box.
 
 #include "online/ray_index.h"
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <random>
@@ -46,4 +48,73 @@ TEST(RayIndex, ApproxAtan2IsWithinItsBound)
     EXPECT_LT(worst, kApproxAtan2Error);
     // The bound is not slack by orders of magnitude: the fit's error is a quarter of it.
     EXPECT_GT(worst, kApproxAtan2Error / 10);
+}
+
+TEST(RayIndex, EveryRayToAPointOfABoxIsListedForTheBox)
+{
+    // around(box, 0) and the bins must list every ray whose hit lies in the box, also for rays
+    // on a bin's edge, past the azimuth seam at +-pi and steep above or below the origin: the
+    // approximate arc tangents of the bounds and of the rays' own bins must not drop one.
+    using aoctomap::online_detail::RayIndex;
+    using aoctomap::online_detail::ScanArray;
+    using Vector = Eigen::Vector3d;
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> u(0, 1);
+    int checked = 0;
+    for (int trial = 0; trial < 300; ++trial)
+    {
+        const Vector origin(u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 2);
+        // A box off the origin; every few trials straddling the seam (-x, y near 0) or steep.
+        Vector centre(u(rng) * 40 - 20, u(rng) * 40 - 20, u(rng) * 10 - 5);
+        if (trial % 3 == 1)
+            centre = origin + Vector(-5 - 20 * u(rng), 0.01 * (u(rng) - 0.5), u(rng) - 0.5);
+        if (trial % 3 == 2)
+            centre = origin + Vector(0.3 * (u(rng) - 0.5), 0.3 * (u(rng) - 0.5), (u(rng) < 0.5 ? -1 : 1) * (3 + 10 * u(rng)));
+        const Vector half = Vector::Constant(0.01 + 0.3 * u(rng));
+        Eigen::AlignedBox3d box(Vector(centre - half), Vector(centre + half));
+        // Every fourth trial: the box's lowest-azimuth corner (max x, min y, in the quadrant
+        // x, y > 0) on the edge between two azimuth bins (3000 hits: 128 bins), and a hit on
+        // that corner: its ray lies on the box's own bound.
+        const bool onEdge = trial % 4 == 3;
+        Vector corner = Vector::Zero();
+        if (onEdge)
+        {
+            const double azimuth = -kPi + 2 * kPi * (33 + trial % 30) / 128;  // in (0, pi / 2)
+            const double range = 5 + 20 * u(rng), w = 0.05 + 0.5 * u(rng);
+            corner = origin + Vector(range * std::cos(azimuth), range * std::sin(azimuth), 0.5 * (u(rng) - 0.5));
+            box = Eigen::AlignedBox3d(Vector(corner.x() - w, corner.y(), corner.z() - w),
+                                      Vector(corner.x(), corner.y() + w, corner.z() + w));
+        }
+        if (box.contains(origin))
+            continue;
+        ScanArray<Vector> hits;
+        for (int k = 0; k < 3000; ++k)
+        {
+            const Vector inside = box.min() + Vector(u(rng), u(rng), u(rng)).cwiseProduct(box.sizes());
+            // Half in the box, half scattered, so the bins hold rays of other directions too.
+            hits.push_back(k % 2 ? inside : Vector(origin + Vector(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * 60));
+        }
+        if (onEdge)
+            hits.front() = corner;
+        aoctomap::tree_detail::ChunkRunner runner(1, hits.size());
+        const RayIndex<3> rays(origin, hits, runner);
+        // A ray's end, origin + direction * length, is its hit to within rounding: the rays
+        // counted are those ending in the box grown by 1e-9 m, so the corner's ray counts too.
+        Eigen::AlignedBox3d grown = box;
+        grown.min().array() -= 1e-9;
+        grown.max().array() += 1e-9;
+        const auto ends = [&](std::uint32_t ray) {
+            return grown.contains(Vector(origin + rays.direction(ray) * rays.length(ray)));
+        };
+        std::size_t listed = 0, expected = 0;
+        rays.anyRayIn(rays.around(box, 0.0), 0.0, [&](std::uint32_t ray) {
+            listed += ends(ray) ? 1 : 0;
+            return false;
+        });
+        for (std::uint32_t ray = 0; ray < rays.rayCount(); ++ray)
+            expected += ends(ray) ? 1 : 0;
+        ASSERT_EQ(listed, expected) << "trial " << trial;
+        ++checked;
+    }
+    EXPECT_GT(checked, 250);
 }
