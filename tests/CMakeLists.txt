@@ -48,7 +48,7 @@ aoctomap_add_test(test_tree tree/test_adaptive_tree.cpp tree/test_tree_octomap.c
 target_link_libraries(test_tree PRIVATE aoctomap_octomap)
 aoctomap_add_test(test_online online/test_scan_update.cpp online/test_grid_updates.cpp online/test_ray_index.cpp)
 target_link_libraries(test_online PRIVATE aoctomap::online aoctomap::planners aoctomap::cgal)
-aoctomap_add_test(test_geometry geometry/test_convex_hull.cpp)
+aoctomap_add_test(test_geometry geometry/test_convex_hull.cpp geometry/test_exact_orientation.cpp)
 target_link_libraries(test_geometry PRIVATE aoctomap::cgal)
 aoctomap_add_test(test_downsampling downsampling/test_hull_downsampling.cpp downsampling/test_baselines.cpp
   downsampling/test_downsample_cli.cpp)

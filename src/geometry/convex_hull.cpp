@@ -1,4 +1,5 @@
-// Convex hulls with CGAL's exact predicates (Epick's filtered orientation tests), built here rather
+// Convex hulls with exact orientation predicates (exact_orientation.h; CGAL's Epick where its
+// filter and integers do not decide) on CGAL's points, built here rather
 // than by CGAL's hull functions, which cost too much on the small sets a tree leaf holds: 13 us
 // (convex_hull_3, triangle soup) to 25 us (Surface_mesh) for 12 points, most of a downsampling
 // budget, and convex_hull_3's triangle-soup output drops a true vertex of some nearly coplanar
@@ -62,7 +63,7 @@ namespace aoctomap::geometry_detail
             }
             chain.clear();
             const auto turnsLeft = [&](std::size_t next) {
-                return CGAL::orientation(pts[chain[chain.size() - 2]], pts[chain.back()], pts[next]) == CGAL::LEFT_TURN;
+                return orientation(pts[chain[chain.size() - 2]], pts[chain.back()], pts[next]) == CGAL::LEFT_TURN;
             };
             for (std::size_t k = 0; k < n; ++k)
             {
@@ -87,10 +88,10 @@ namespace aoctomap::geometry_detail
         {
             const std::size_t n = d.size();
             std::size_t third = 2;
-            while (third < n && CGAL::collinear(d[0], d[1], d[third]))
+            while (third < n && collinear(d[0], d[1], d[third]))
                 ++third;
             std::size_t fourth = third + 1;
-            while (fourth < n && CGAL::coplanar(d[0], d[1], d[third], d[fourth]))
+            while (fourth < n && coplanar(d[0], d[1], d[third], d[fourth]))
                 ++fourth;
             return {third, std::min(fourth, n)};
         }
@@ -103,7 +104,7 @@ namespace aoctomap::geometry_detail
             };
             // A coordinate whose dropping keeps the three basis points non-collinear.
             int dropped = 0;
-            while (CGAL::collinear(project(d[0], dropped), project(d[1], dropped), project(d[third], dropped)))
+            while (collinear(project(d[0], dropped), project(d[1], dropped), project(d[third], dropped)))
                 ++dropped;
             s.projected.clear();
             for (const P3 &p : d)
@@ -126,7 +127,7 @@ namespace aoctomap::geometry_detail
                     if (v != skipped)
                         face[k++] = simplex[v];
                 // Outward: the opposite corner on the negative side.
-                if (CGAL::orientation(d[face[0]], d[face[1]], d[face[2]], d[simplex[skipped]]) == CGAL::POSITIVE)
+                if (orientation(d[face[0]], d[face[1]], d[face[2]], d[simplex[skipped]]) == CGAL::POSITIVE)
                     std::swap(face[1], face[2]);
                 s.faces.push_back(face);
             }
@@ -157,7 +158,7 @@ namespace aoctomap::geometry_detail
                 for (std::size_t f = 0; f < s.faces.size(); ++f)
                 {
                     const Triangle &t = s.faces[f];
-                    if (CGAL::orientation(d[t[0]], d[t[1]], d[t[2]], d[q]) == CGAL::POSITIVE)
+                    if (orientation(d[t[0]], d[t[1]], d[t[2]], d[q]) == CGAL::POSITIVE)
                     {
                         s.visible[f] = 1;
                         s.visibleFaces.push_back(f);
@@ -203,14 +204,14 @@ namespace aoctomap::geometry_detail
             {
                 const Triangle &tri = faces[incident[i]];
                 const P3 &a = d[tri[0]], &b = d[tri[1]], &c = d[tri[2]];
-                if (CGAL::collinear(a, b, c))
+                if (collinear(a, b, c))
                     continue;
                 bool known = false;
                 for (std::size_t k = 0; k < planeCount && !known; ++k)
                 {
                     const Triangle &ref = *planes[k];
                     const P3 &r0 = d[ref[0]], &r1 = d[ref[1]], &r2 = d[ref[2]];
-                    known = CGAL::coplanar(r0, r1, r2, a) && CGAL::coplanar(r0, r1, r2, b) && CGAL::coplanar(r0, r1, r2, c);
+                    known = coplanar(r0, r1, r2, a) && coplanar(r0, r1, r2, b) && coplanar(r0, r1, r2, c);
                 }
                 if (!known)
                 {

@@ -2,10 +2,10 @@
 // The interior of the hull of a few points (at most 2 D: the axis-extremal points of a set), for
 // the downsampling's step 2 and for pruning before a hull. It is written here rather than asking
 // CGAL for the hull: the supporting hyperplanes of 2 D points are found by trying every D of them
-// (20 triples in 3D) with exact orientation predicates, well under a microsecond where a general
+// (20 triples in 3D) with exact orientation predicates (exact_orientation.h), well under a microsecond where a general
 // hull call costs several. Internal to aoctomap::cgal (it includes CGAL).
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "exact_orientation.h"
 
 #include <Eigen/Core>
 
@@ -16,8 +16,6 @@
 
 namespace aoctomap::geometry_detail
 {
-    using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
     template <int D>
     using CgalPoint = std::conditional_t<D == 2, Kernel::Point_2, Kernel::Point_3>;
 
@@ -33,11 +31,11 @@ namespace aoctomap::geometry_detail
     /// The side of the hyperplane through h that p lies on.
     inline CGAL::Orientation side(const std::array<Kernel::Point_2, 2> &h, const Kernel::Point_2 &p)
     {
-        return CGAL::orientation(h[0], h[1], p);
+        return orientation(h[0], h[1], p);
     }
     inline CGAL::Orientation side(const std::array<Kernel::Point_3, 3> &h, const Kernel::Point_3 &p)
     {
-        return CGAL::orientation(h[0], h[1], h[2], p);
+        return orientation(h[0], h[1], h[2], p);
     }
 
     /// Positions in pts of the axis-extremal points: for each axis the point with the lowest and
