@@ -136,7 +136,11 @@ namespace aoctomap::geometry_detail
             s.extremalPoints.clear();
             for (std::size_t position : s.extremal)
                 s.extremalPoints.push_back(d[position]);
-            const ExtremalHullInterior<3> interior(s.extremalPoints);
+            // The pruning costs about 60 orientation tests; below kPruneFrom points inserting the
+            // interior points costs less (they see no face, so the hull is the same).
+            constexpr std::size_t kPruneFrom = 32;
+            static const std::vector<P3> noPruning;
+            const ExtremalHullInterior<3> interior(d.size() >= kPruneFrom ? s.extremalPoints : noPruning);
             s.queued.assign(d.size(), 0);
             for (std::size_t position : simplex)
                 s.queued[position] = 1;

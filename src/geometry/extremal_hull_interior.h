@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <type_traits>
@@ -79,11 +80,14 @@ namespace aoctomap::geometry_detail
         explicit ExtremalHullInterior(const std::vector<CgalPoint<D>> &e)
         {
             const std::size_t n = e.size();
-            const auto tryPlane = [&](const std::array<CgalPoint<D>, D> &plane) {
+            // The plane through D points of E, tested against the other points of E.
+            const auto tryPlane = [&](const std::array<CgalPoint<D>, D> &plane, const std::array<std::size_t, D> &on) {
                 bool positive = false, negative = false;
-                for (const CgalPoint<D> &q : e)
+                for (std::size_t k = 0; k < n; ++k)
                 {
-                    const CGAL::Orientation s = side(plane, q);
+                    if (std::find(on.begin(), on.end(), k) != on.end())
+                        continue;
+                    const CGAL::Orientation s = side(plane, e[k]);
                     positive |= s == CGAL::POSITIVE;
                     negative |= s == CGAL::NEGATIVE;
                 }
@@ -98,10 +102,10 @@ namespace aoctomap::geometry_detail
                 for (std::size_t j = i + 1; j < n; ++j)
                 {
                     if constexpr (D == 2)
-                        tryPlane({e[i], e[j]});
+                        tryPlane({e[i], e[j]}, {i, j});
                     else
                         for (std::size_t k = j + 1; k < n; ++k)
-                            tryPlane({e[i], e[j], e[k]});
+                            tryPlane({e[i], e[j], e[k]}, {i, j, k});
                 }
         }
 
