@@ -49,15 +49,18 @@ namespace aoctomap::detail
     {
 #if AOCTOMAP_HUGE_PAGE_MAPPINGS
         constexpr std::size_t kHugePage = std::size_t{2} << 20;
-        /// Blocks from this size on are mappings of their own, and cached when freed.
-        constexpr std::size_t kLargeBlock = std::size_t{256} << 10;
+        /// Blocks from this size on are mappings of their own, and cached when freed. glibc maps
+        /// blocks from 128 KiB on afresh and trims its heap's freed top from 128 KiB on: a scan
+        /// update's per-frame arrays of 64-256 KiB (a 32k-ray index's bins and tables) faulted in
+        /// about 50 pages a frame that way on one thread, 1.3 ms of a 6 ms update.
+        constexpr std::size_t kLargeBlock = std::size_t{64} << 10;
 
         /// Large blocks: 2 MiB-aligned anonymous mappings of a multiple of 2 MiB, and the cache of
         /// freed ones. Thread-safe.
         class HugeBlocks
         {
         public:
-            static constexpr std::size_t kCacheBlocks = 32;
+            static constexpr std::size_t kCacheBlocks = 64;
             static constexpr std::size_t kCacheBytes = std::size_t{512} << 20;
 
             /// The process's instance, never destroyed (arrays may be freed during static destruction).
