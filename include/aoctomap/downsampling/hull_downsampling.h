@@ -13,8 +13,9 @@
 // Every kept point is an input point, every leaf keeps at least one point, and each bound of the
 // leaf's NodeBoundary stays attained by a kept point (no such point is inside conv(E), and the
 // face of a group's hull on that bound holds a vertex), so NodeBoundary and occupancy at the leaf
-// size do not change. Predicates are exact (CGAL's filtered kernel), so
-// the result does not depend on rounding, nor on the number of threads.
+// size do not change. Predicates are exact (a floating-point filter, then CGAL's interval
+// arithmetic, integers or CGAL's exact kernel), so the result does not depend on rounding, nor on
+// the number of threads.
 //
 // The implementation uses CGAL; this header does not (see geometry/convex_hull.h).
 
