@@ -366,6 +366,51 @@ TEST(ConvexHull3, MatchesBruteForceFarFromTheOrigin)
     }
 }
 
+TEST(ConvexHull3, MatchesBruteForceAtFractionalScanCoordinates)
+{
+    // Integer clouds, solid and flat, mapped by p -> offset + s p exactly (every result fits a
+    // double), s = m 2^-k with m near 2^27 and k = 30, 35, 40 (steps of 1/8 m down to 0.1 mm).
+    // The map keeps the hull's vertices, so the brute force on the integer cloud is the
+    // reference. The differences carry about 40 significant bits and their products round, so
+    // neither the filter nor interval arithmetic settles the degenerate tests: the integers do.
+    const V3 directions[] = {V3(1, 0, 0), V3(0, 0, 1), V3(1, 2, 3), V3(-2, 1, 1), V3(5, 7, -3)};
+    const double offsets[] = {0.0, 3.25, 17.0, -1234.5};
+    int flat = 0;
+    for (unsigned seed = 0; seed < 300; ++seed)
+    {
+        std::mt19937_64 rng(20000 + seed);
+        const std::size_t n = 1 + rng() % 24;
+        const int range = kRanges[seed % 4];
+        std::vector<V3> points;
+        if (seed % 2 == 0)
+            points = random3(rng, n, range);
+        else
+        {
+            const V3 &u = directions[rng() % std::size(directions)];
+            const V3 &w = directions[rng() % std::size(directions)];
+            points = randomFlat(rng, n, range, V3::Zero(), u, w);
+            ++flat;
+        }
+        const std::vector<std::size_t> expected = bruteForceVertices(points);
+        const double step = std::ldexp(static_cast<double>((1 << 27) + 29), -30 - static_cast<int>(seed % 3) * 5);
+        const double offset = offsets[seed % std::size(offsets)];
+        std::vector<V3> scan;
+        for (const V3 &p : points)
+            scan.push_back(V3::Constant(offset) + p * step);
+        for (std::size_t i = 0; i < points.size(); ++i)
+            ASSERT_EQ((scan[i] - V3::Constant(offset)) / step, points[i]) << "the map must be exact";
+        ASSERT_EQ(hull(scan), expected) << "seed " << seed << " n " << n << " step " << step << " offset " << offset;
+        // The mesh, mapped back (exactly) onto the integer cloud for the exact checks.
+        HullMesh back = mesh(scan);
+        for (V3 &v : back.vertices)
+            v = (v - V3::Constant(offset)) / step;
+        checkMesh(points, back, expected, spans3d(points));
+        if (HasFatalFailure())
+            return;
+    }
+    EXPECT_GT(flat, 100);
+}
+
 TEST(ConvexHull3, LargeBallMeshContainsEveryPoint)
 {
     // 100k lattice points in a ball of radius 1000: exact coordinates, many coplanar hull facets
