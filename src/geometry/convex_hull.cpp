@@ -1,9 +1,8 @@
-// Convex hulls with exact orientation predicates (exact_orientation.h; CGAL's Epick where its
-// filter and integers do not decide) on CGAL's points, built here rather
-// than by CGAL's hull functions, which cost too much on the small sets a tree leaf holds: 13 us
-// (convex_hull_3, triangle soup) to 25 us (Surface_mesh) for 12 points, most of a downsampling
-// budget, and convex_hull_3's triangle-soup output drops a true vertex of some nearly coplanar
-// inputs (five points of a cuboid face, within 1e-17 of a plane). So:
+// Convex hulls with exact orientation predicates (exact_orientation.h) on CGAL's points, built
+// here rather than by CGAL's hull functions, which cost too much on the small sets a tree leaf
+// holds: 13 us (convex_hull_3, triangle soup) to 25 us (Surface_mesh) for 12 points, most of a
+// downsampling budget, and convex_hull_3's triangle-soup output drops a true vertex of some
+// nearly coplanar inputs (five points of a cuboid face, within 1e-17 of a plane). So:
 // - points are made distinct and sorted lexicographically, and the affine dimension is found with
 //   exact predicates; collinear sets give their two ends;
 // - 2D sets, and 3D sets in a plane (projected by dropping a coordinate, an affine bijection of

@@ -20,14 +20,20 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 namespace aoctomap::geometry_detail
 {
     using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+    template <int D>
+    using CgalPoint = std::conditional_t<D == 2, Kernel::Point_2, Kernel::Point_3>;
 
     namespace exact_detail
     {
@@ -101,41 +107,10 @@ namespace aoctomap::geometry_detail
             return true;
         }
 
-        inline CGAL::Orientation signOf(double v)
+        template <typename T>
+        CGAL::Orientation signOf(T v)
         {
-            return v > 0 ? CGAL::POSITIVE : v < 0 ? CGAL::NEGATIVE : CGAL::ZERO;
-        }
-
-        inline CGAL::Orientation signOf(Int128 v)
-        {
-            return v > 0 ? CGAL::POSITIVE : v < 0 ? CGAL::NEGATIVE : CGAL::ZERO;
-        }
-
-        /// The sign of ux vy - uy vx (d = ux, uy, vx, vy) for rounded differences when the
-        /// filter decides. A zero axis (all points on a line x = c or y = c) decides too.
-        inline bool filteredSign2(const double (&d)[4], CGAL::Orientation &sign)
-        {
-            const double mx = std::max(std::abs(d[0]), std::abs(d[2])), my = std::max(std::abs(d[1]), std::abs(d[3]));
-            if (mx == 0.0 || my == 0.0)
-            {
-                sign = CGAL::ZERO;
-                return true;
-            }
-            const double det = d[0] * d[3] - d[1] * d[2];
-            if (!(std::max(mx, my) <= kLargestFiltered && std::abs(det) > kBound2 * mx * my + kUnderflowSlack))
-                return false;
-            sign = signOf(det);
-            return true;
-        }
-
-        /// The sign of ux vy - uy vx for exact differences, when they fit the integers.
-        inline bool integerSign2(const double (&d)[4], CGAL::Orientation &sign)
-        {
-            std::int64_t n[4];
-            if (!toIntegers(d, n))
-                return false;
-            sign = signOf(static_cast<Int128>(n[0]) * n[3] - static_cast<Int128>(n[1]) * n[2]);
-            return true;
+            return v > T(0) ? CGAL::POSITIVE : v < T(0) ? CGAL::NEGATIVE : CGAL::ZERO;
         }
 
         /// A 192-bit two's-complement integer, enough for a 3x3 determinant of 62-bit entries.
@@ -184,115 +159,165 @@ namespace aoctomap::geometry_detail
             }
         };
 
-        /// The sign of det[u, v, w] (d = u, v, w as rows) for rounded differences when the
-        /// filter decides. A zero axis (all points on a plane x = c, y = c or z = c) decides too.
-        inline bool filteredSign3(const double (&d)[9], CGAL::Orientation &sign)
+        /// The D + 1 points of an orientation test: p, then the others.
+        template <int D>
+        using Points = std::array<const CgalPoint<D> *, D + 1>;
+
+        /// The rows of the determinant: the others' differences from p, rounded, row by row.
+        template <int D>
+        [[gnu::always_inline]] inline void differences(const Points<D> &pts, double (&d)[D * D])
         {
-            const double mx = std::max({std::abs(d[0]), std::abs(d[3]), std::abs(d[6])});
-            const double my = std::max({std::abs(d[1]), std::abs(d[4]), std::abs(d[7])});
-            const double mz = std::max({std::abs(d[2]), std::abs(d[5]), std::abs(d[8])});
-            if (mx == 0.0 || my == 0.0 || mz == 0.0)
+            // By name, not operator[]: CGAL's indexed access is a switch, and this is the hot path.
+            const auto &p = *pts[0];
+            for (int row = 0; row < D; ++row)
             {
-                sign = CGAL::ZERO;
-                return true;
+                const auto &q = *pts[row + 1];
+                d[row * D] = q.x() - p.x();
+                d[row * D + 1] = q.y() - p.y();
+                if constexpr (D == 3)
+                    d[row * D + 2] = q.z() - p.z();
             }
-            const double det =
-                d[0] * (d[4] * d[8] - d[5] * d[7]) + d[1] * (d[5] * d[6] - d[3] * d[8]) + d[2] * (d[3] * d[7] - d[4] * d[6]);
-            if (!(std::max({mx, my, mz}) <= kLargestFiltered && std::abs(det) > kBound3 * mx * my * mz + kUnderflowSlack))
+        }
+
+        /// The same differences, each exact or the result false.
+        template <int D>
+        bool exactDifferences(const Points<D> &pts, double (&d)[D * D])
+        {
+            bool exact = true;
+            for (int row = 0; row < D; ++row)
+                for (int axis = 0; axis < D; ++axis)
+                    exact &= exactDifference((*pts[row + 1])[axis], (*pts[0])[axis], d[row * D + axis]);
+            return exact;
+        }
+
+        /// The determinant of the rows d, in doubles (the formula the filter's bound is for).
+        template <int D>
+        [[gnu::always_inline]] inline double determinant(const double (&d)[D * D])
+        {
+            if constexpr (D == 2)
+                return d[0] * d[3] - d[1] * d[2];
+            else
+                return d[0] * (d[4] * d[8] - d[5] * d[7]) + d[1] * (d[5] * d[6] - d[3] * d[8]) +
+                       d[2] * (d[3] * d[7] - d[4] * d[6]);
+        }
+
+        /// The sign of the determinant of rounded differences when the filter decides. A zero
+        /// axis (all points on a line or plane x = c, y = c or z = c) decides too.
+        template <int D>
+        [[gnu::always_inline]] inline bool filteredSign(const double (&d)[D * D], CGAL::Orientation &sign)
+        {
+            // Per axis the largest difference; the bound is the constant times their product.
+            double product, widest;
+            if constexpr (D == 2)
+            {
+                const double mx = std::max(std::abs(d[0]), std::abs(d[2])), my = std::max(std::abs(d[1]), std::abs(d[3]));
+                product = kBound2 * mx * my;
+                widest = std::max(mx, my);
+                if (mx == 0.0 || my == 0.0)
+                {
+                    sign = CGAL::ZERO;
+                    return true;
+                }
+            }
+            else
+            {
+                const double mx = std::max({std::abs(d[0]), std::abs(d[3]), std::abs(d[6])});
+                const double my = std::max({std::abs(d[1]), std::abs(d[4]), std::abs(d[7])});
+                const double mz = std::max({std::abs(d[2]), std::abs(d[5]), std::abs(d[8])});
+                product = kBound3 * mx * my * mz;
+                widest = std::max({mx, my, mz});
+                if (mx == 0.0 || my == 0.0 || mz == 0.0)
+                {
+                    sign = CGAL::ZERO;
+                    return true;
+                }
+            }
+            const double det = determinant<D>(d);
+            if (!(widest <= kLargestFiltered && std::abs(det) > product + kUnderflowSlack))
                 return false;
             sign = signOf(det);
             return true;
         }
 
-        /// The sign of det[u, v, w] for exact differences, when they fit the integers.
-        inline bool integerSign3(const double (&d)[9], CGAL::Orientation &sign)
+        /// The sign of the determinant of exact differences, when they fit the integers.
+        template <int D>
+        bool integerSign(const double (&d)[D * D], CGAL::Orientation &sign)
         {
-            std::int64_t n[9];
+            std::int64_t n[D * D];
             if (!toIntegers(d, n))
                 return false;
             const auto minor = [&](int a, int b, int c, int e) {
                 return static_cast<Int128>(n[a]) * n[b] - static_cast<Int128>(n[c]) * n[e];
             };
-            const Int192 total = Int192::product(minor(4, 8, 5, 7), n[0]) + Int192::product(minor(5, 6, 3, 8), n[1]) +
-                                 Int192::product(minor(3, 7, 4, 6), n[2]);
-            sign = total.sign();
+            if constexpr (D == 2)
+                sign = signOf(minor(0, 3, 1, 2));
+            else
+                sign = (Int192::product(minor(4, 8, 5, 7), n[0]) + Int192::product(minor(5, 6, 3, 8), n[1]) +
+                        Int192::product(minor(3, 7, 4, 6), n[2]))
+                           .sign();
             return true;
         }
 
-        /// Steps 1 (repeated points) to 4, out of line: the filter decides most calls.
-        [[gnu::noinline]] inline CGAL::Orientation exactOrientation(const Kernel::Point_2 &p, const Kernel::Point_2 &q,
-                                                                    const Kernel::Point_2 &r)
+        /// CGAL's orientation of the points in interval arithmetic, uncertain where it cannot tell.
+        template <int D>
+        CGAL::Uncertain<CGAL::Orientation> intervalOrientation(const Points<D> &pts)
         {
-            if (p == q || p == r || q == r)
-                return CGAL::ZERO;
-            double d[4];
-            bool exact = true;
-            for (int axis = 0; axis < 2; ++axis)
+            const CGAL::Protect_FPU_rounding<true> upward;
+            using I = CGAL::Interval_nt<false>;
+            const auto &p = *pts[0], &q = *pts[1], &r = *pts[2];
+            if constexpr (D == 2)
+                return CGAL::orientationC2(I(p.x()), I(p.y()), I(q.x()), I(q.y()), I(r.x()), I(r.y()));
+            else
             {
-                exact &= exactDifference(q[axis], p[axis], d[axis]);
-                exact &= exactDifference(r[axis], p[axis], d[2 + axis]);
+                const auto &s = *pts[3];
+                return CGAL::orientationC3(I(p.x()), I(p.y()), I(p.z()), I(q.x()), I(q.y()), I(q.z()), I(r.x()), I(r.y()),
+                                           I(r.z()), I(s.x()), I(s.y()), I(s.z()));
             }
-            {
-                const CGAL::Protect_FPU_rounding<true> upward;
-                using I = CGAL::Interval_nt<false>;
-                const CGAL::Uncertain<CGAL::Orientation> bounded =
-                    CGAL::orientationC2(I(p.x()), I(p.y()), I(q.x()), I(q.y()), I(r.x()), I(r.y()));
-                if (CGAL::is_certain(bounded))
-                    return CGAL::get_certain(bounded);
-            }
-            CGAL::Orientation sign;
-            if (exact && integerSign2(d, sign))
-                return sign;
-            return CGAL::orientation(p, q, r);
         }
 
-        [[gnu::noinline]] inline CGAL::Orientation exactOrientation(const Kernel::Point_3 &p, const Kernel::Point_3 &q,
-                                                                    const Kernel::Point_3 &r, const Kernel::Point_3 &s)
+        /// Steps 1 (repeated points) to 4, out of line: the filter decides most calls.
+        template <int D>
+        [[gnu::noinline]] CGAL::Orientation exactOrientation(const Points<D> &pts)
         {
-            if (p == q || p == r || p == s || q == r || q == s || r == s)
-                return CGAL::ZERO;  // a repeated point, as in a plane tested against its own points
-            double d[9];
-            bool exact = true;
-            for (int axis = 0; axis < 3; ++axis)
-            {
-                exact &= exactDifference(q[axis], p[axis], d[axis]);
-                exact &= exactDifference(r[axis], p[axis], d[3 + axis]);
-                exact &= exactDifference(s[axis], p[axis], d[6 + axis]);
-            }
-            {
-                const CGAL::Protect_FPU_rounding<true> upward;
-                using I = CGAL::Interval_nt<false>;
-                const CGAL::Uncertain<CGAL::Orientation> bounded =
-                    CGAL::orientationC3(I(p.x()), I(p.y()), I(p.z()), I(q.x()), I(q.y()), I(q.z()), I(r.x()), I(r.y()), I(r.z()),
-                                        I(s.x()), I(s.y()), I(s.z()));
-                if (CGAL::is_certain(bounded))
-                    return CGAL::get_certain(bounded);
-            }
+            for (int a = 0; a < D + 1; ++a)
+                for (int b = a + 1; b < D + 1; ++b)
+                    if (*pts[a] == *pts[b])
+                        return CGAL::ZERO;  // a repeated point, as in a plane tested against its own points
+            const CGAL::Uncertain<CGAL::Orientation> bounded = intervalOrientation<D>(pts);
+            if (CGAL::is_certain(bounded))
+                return CGAL::get_certain(bounded);
+            double d[D * D];
             CGAL::Orientation sign;
-            if (exact && integerSign3(d, sign))
+            if (exactDifferences<D>(pts, d) && integerSign<D>(d, sign))
                 return sign;
-            return CGAL::orientation(p, q, r, s);
+            if constexpr (D == 2)
+                return CGAL::orientation(*pts[0], *pts[1], *pts[2]);
+            else
+                return CGAL::orientation(*pts[0], *pts[1], *pts[2], *pts[3]);
+        }
+
+        /// The filter inline, the rest out of line.
+        template <int D>
+        [[gnu::always_inline]] inline CGAL::Orientation orientationOf(const Points<D> &pts)
+        {
+            double d[D * D];
+            differences<D>(pts, d);
+            CGAL::Orientation sign;
+            if (filteredSign<D>(d, sign))
+                return sign;
+            return exactOrientation<D>(pts);
         }
     }  // namespace exact_detail
 
     inline CGAL::Orientation orientation(const Kernel::Point_2 &p, const Kernel::Point_2 &q, const Kernel::Point_2 &r)
     {
-        const double d[4] = {q.x() - p.x(), q.y() - p.y(), r.x() - p.x(), r.y() - p.y()};
-        CGAL::Orientation sign;
-        if (exact_detail::filteredSign2(d, sign))
-            return sign;
-        return exact_detail::exactOrientation(p, q, r);
+        return exact_detail::orientationOf<2>({&p, &q, &r});
     }
 
     inline CGAL::Orientation orientation(const Kernel::Point_3 &p, const Kernel::Point_3 &q, const Kernel::Point_3 &r,
                                          const Kernel::Point_3 &s)
     {
-        const double d[9] = {q.x() - p.x(), q.y() - p.y(), q.z() - p.z(), r.x() - p.x(), r.y() - p.y(),
-                             r.z() - p.z(), s.x() - p.x(), s.y() - p.y(), s.z() - p.z()};
-        CGAL::Orientation sign;
-        if (exact_detail::filteredSign3(d, sign))
-            return sign;
-        return exact_detail::exactOrientation(p, q, r, s);
+        return exact_detail::orientationOf<3>({&p, &q, &r, &s});
     }
 
     inline bool coplanar(const Kernel::Point_3 &p, const Kernel::Point_3 &q, const Kernel::Point_3 &r, const Kernel::Point_3 &s)

@@ -2,8 +2,9 @@
 // The interior of the hull of a few points (at most 2 D: the axis-extremal points of a set), for
 // the downsampling's step 2 and for pruning before a hull. It is written here rather than asking
 // CGAL for the hull: the supporting hyperplanes of 2 D points are found by trying every D of them
-// (20 triples in 3D) with exact orientation predicates (exact_orientation.h), well under a microsecond where a general
-// hull call costs several. Internal to aoctomap::cgal (it includes CGAL).
+// (20 triples in 3D) with exact orientation predicates (exact_orientation.h), well under a
+// microsecond where a general hull call costs several. Internal to aoctomap::cgal (it includes
+// CGAL).
 
 #include "exact_orientation.h"
 
@@ -12,14 +13,10 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <type_traits>
 #include <vector>
 
 namespace aoctomap::geometry_detail
 {
-    template <int D>
-    using CgalPoint = std::conditional_t<D == 2, Kernel::Point_2, Kernel::Point_3>;
-
     template <int D>
     CgalPoint<D> toCgal(const Eigen::Matrix<double, D, 1> &p)
     {
