@@ -44,6 +44,25 @@ namespace
                     EXPECT_EQ(shortened.back(), path.back());
                     EXPECT_LE(pathLength(shortened), pathLength(path) + 1e-9);
                     EXPECT_EQ(test::brutePathProblem<D>(cloud, shortened, r, region), "");
+
+                    // The same path cut into thirds, each third told to see the end of its
+                    // segment: the search starts there, and the result is as valid.
+                    std::vector<Vector> dense{path.front()};
+                    std::vector<std::size_t> seenUpTo;
+                    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+                    {
+                        for (int k = 1; k < 3; ++k)
+                            dense.push_back(path[i] + (path[i + 1] - path[i]) * (k / 3.0));
+                        dense.push_back(path[i + 1]);
+                        seenUpTo.resize(dense.size() - 1, dense.size() - 1);
+                    }
+                    seenUpTo.push_back(dense.size() - 1);
+                    std::vector<Vector> fromDense;
+                    ASSERT_FALSE(shortcutPath(tree, dense, r, fromDense, &seenUpTo));
+                    EXPECT_EQ(fromDense.front(), path.front());
+                    EXPECT_EQ(fromDense.back(), path.back());
+                    EXPECT_LE(pathLength(fromDense), pathLength(path) + 1e-9);
+                    EXPECT_EQ(test::brutePathProblem<D>(cloud, fromDense, r, region), "") << "seed " << seed;
                 }
                 else if (blocked)
                 {

@@ -166,6 +166,41 @@ namespace aoctomap
             }
         }
 
+        /// The vertices of [start, cells..., goal] that begin or end a straight run: start, goal, the
+        /// first and last cell and the cells where the step changes. The steps of a run are
+        /// collinear, so one segment check covers the run.
+        template <int D>
+        std::vector<std::size_t> runEnds(const std::vector<typename OccupancyGrid<D>::Cell> &cells)
+        {
+            std::vector<std::size_t> ends{0};
+            for (std::size_t v = 1; v <= cells.size(); ++v)
+            {
+                const bool inner = v >= 2 && v + 1 <= cells.size();
+                bool turns = !inner;
+                for (int axis = 0; axis < D && !turns; ++axis)
+                    turns = cells[v - 1][axis] - cells[v - 2][axis] != cells[v][axis] - cells[v - 1][axis];
+                if (turns)
+                    ends.push_back(v);
+            }
+            ends.push_back(cells.size() + 1);
+            return ends;
+        }
+
+        /// The shortcut of a path through cell centres, run on its straight runs' ends; the index of
+        /// the first vertex of a blocked run, or nothing.
+        template <int D>
+        std::optional<std::size_t> shortcutRuns(const AdaptiveTree<D> &tree, const WorldPath<D> &centres,
+                                                const std::vector<std::size_t> &ends, double r, WorldPath<D> &out)
+        {
+            WorldPath<D> corners;
+            corners.reserve(ends.size());
+            for (const std::size_t v : ends)
+                corners.push_back(centres[v]);
+            if (const auto blocked = shortcutPath(tree, corners, r, out))
+                return ends[*blocked];
+            return std::nullopt;
+        }
+
         /// start, the centres of `cells` on `grid`, goal.
         template <int D>
         WorldPath<D> throughCells(const Eigen::Matrix<double, D, 1> &start, const OccupancyGrid<D> &grid,
@@ -285,7 +320,7 @@ namespace aoctomap
             return false;  // also when stopped: the path found first stands
         const WorldPath<D> centres = throughCells(start, grid, search.path, goal);
         WorldPath<D> shortened;
-        if (shortcutPath(tree, centres, r, shortened))
+        if (shortcutRuns(tree, centres, runEnds<D>(search.path), r, shortened))
             return false;  // a step too close to a point: the inflated grid should not give one
         WorldPath<D> path = tightenPath(tree, std::move(shortened), r, grid.cellSize());
         const double length = pathLength(path);
@@ -406,7 +441,7 @@ namespace aoctomap
             }
             const WorldPath<D> centres = throughCells(query.start, query.grid->grid(), search.path, query.goal);
             WorldPath<D> shortened;
-            if (repairFailedSteps(query, centres, shortened))
+            if (repairFailedSteps(query, search.path, centres, shortened))
             {
                 ++query.result.refinements;
                 continue;
@@ -522,17 +557,19 @@ namespace aoctomap
     }
 
     template <int D>
-    bool GridPlanner<D>::repairFailedSteps(Query &query, const WorldPath<D> &centres, WorldPath<D> &shortened)
+    bool GridPlanner<D>::repairFailedSteps(Query &query, const std::vector<Cell> &cells, const WorldPath<D> &centres,
+                                           WorldPath<D> &shortened)
     {
         const Tree &tree = *tree_;
         const double r = options_.radius;
+        const std::vector<std::size_t> ends = runEnds<D>(cells);
         std::optional<std::size_t> blocked;
         if (options_.shortcut)
-            blocked = shortcutPath(tree, centres, r, shortened);
+            blocked = shortcutRuns(tree, centres, ends, r, shortened);
         else
-            for (std::size_t i = 0; i + 1 < centres.size() && !blocked; ++i)
-                if (tree.anyPointNearSegment(centres[i], centres[i + 1], r))
-                    blocked = i;
+            for (std::size_t k = 0; k + 1 < ends.size() && !blocked; ++k)
+                if (tree.anyPointNearSegment(centres[ends[k]], centres[ends[k + 1]], r))
+                    blocked = ends[k];
         if (!blocked)
             return false;
         // The grid was optimistic here. Every step of the path that fails: refine the leaves near
@@ -571,10 +608,17 @@ namespace aoctomap
         PlanResult<D> &result = query.result;
         result.gridPath = throughCells(query.start, cells, jps_->jumpPoints(), query.goal);
         result.gridLength = pathLength(centres);
-        result.path = options_.shortcut ? tightenPath(tree, std::move(shortened), r, std::min(cells.cellSize(), tree.leafSize()))
-                                        : result.gridPath;
+        result.path =
+            options_.shortcut ? tightenPath(tree, shortened, r, std::min(cells.cellSize(), tree.leafSize())) : result.gridPath;
         // The check that stands behind every reported path, independent of how it was made.
-        const PathCheck<D> check = checkPath(tree, result.path, r, region());
+        PathCheck<D> check = checkPath(tree, result.path, r, region());
+        if (!check.valid && options_.shortcut)
+        {
+            // The tightening takes the pieces of checked segments as seen without asking again;
+            // should rounding ever make one fail, the shortcut path (every segment checked) stands.
+            result.path = std::move(shortened);
+            check = checkPath(tree, result.path, r, region());
+        }
         if (!check.valid)
         {
             result.path.clear();

@@ -47,7 +47,7 @@ namespace aoctomap
 
     template <int D>
     std::optional<std::size_t> shortcutPath(const AdaptiveTree<D> &tree, const WorldPath<D> &path, double radius,
-                                            WorldPath<D> &out)
+                                            WorldPath<D> &out, const std::vector<std::size_t> *seenUpTo)
     {
         out.clear();
         if (path.empty())
@@ -56,33 +56,42 @@ namespace aoctomap
         const auto clear = [&](std::size_t a, std::size_t b) {
             return !tree.anyPointNearSegment(path[a], path[b], radius);
         };
+        const std::size_t last = path.size() - 1;
         std::size_t i = 0;
-        while (i + 1 < path.size())
+        while (i < last)
         {
-            if (!clear(i, i + 1))
-                return i;
-            // The farthest vertex seen from i: the last one if visible, else a galloping search
-            // (steps 2, 4, 8, ... then bisection between the last clear and the first blocked), so
-            // a long straight run costs O(log n) checks rather than one check per vertex.
-            std::size_t j = i + 1;
-            if (clear(i, path.size() - 1))
-                j = path.size() - 1;
-            else
+            // j: the farthest vertex known to be seen from i.
+            std::size_t j = seenUpTo ? std::max((*seenUpTo)[i], i) : i;
+            if (j == i)
             {
-                std::size_t blocked = path.size() - 1;
-                for (std::size_t step = 2; i + step < blocked; step *= 2)
+                if (!clear(i, i + 1))
+                    return i;
+                j = i + 1;
+            }
+            // Farther: the last vertex if visible, else a galloping search (j + 1, j + 3, j + 7,
+            // ... then bisection between the last clear and the first blocked), so a long straight
+            // run costs O(log n) checks rather than one check per vertex.
+            if (j < last)
+            {
+                if (clear(i, last))
+                    j = last;
+                else
                 {
-                    if (!clear(i, i + step))
+                    std::size_t blocked = last;
+                    for (std::size_t step = 2, base = j - 1; base + step < blocked; step *= 2)
                     {
-                        blocked = i + step;
-                        break;
+                        if (!clear(i, base + step))
+                        {
+                            blocked = base + step;
+                            break;
+                        }
+                        j = base + step;
                     }
-                    j = i + step;
-                }
-                while (blocked - j > 1)
-                {
-                    const std::size_t mid = j + (blocked - j) / 2;
-                    (clear(i, mid) ? j : blocked) = mid;
+                    while (blocked - j > 1)
+                    {
+                        const std::size_t mid = j + (blocked - j) / 2;
+                        (clear(i, mid) ? j : blocked) = mid;
+                    }
                 }
             }
             out.push_back(path[j]);
@@ -96,9 +105,12 @@ namespace aoctomap
     {
         double length = pathLength(path);
         WorldPath<D> dense, shorter;
+        // Each dense vertex sees the end of the checked segment it lies on.
+        std::vector<std::size_t> seenUpTo;
         for (int pass = 0; pass < maxPasses && path.size() > 2; ++pass)
         {
             dense.assign(1, path.front());
+            seenUpTo.clear();
             for (std::size_t i = 0; i + 1 < path.size(); ++i)
             {
                 const auto step = path[i + 1] - path[i];
@@ -106,8 +118,10 @@ namespace aoctomap
                 for (int k = 1; k < pieces; ++k)
                     dense.push_back(path[i] + step * (static_cast<double>(k) / pieces));
                 dense.push_back(path[i + 1]);  // exactly: the goal stays the goal
+                seenUpTo.resize(dense.size() - 1, dense.size() - 1);
             }
-            if (shortcutPath(tree, dense, radius, shorter))
+            seenUpTo.push_back(dense.size() - 1);
+            if (shortcutPath(tree, dense, radius, shorter, &seenUpTo))
                 break;  // not reached for a valid path: every dense segment lies on a checked one
             const double shorterLength = pathLength(shorter);
             const bool gain = shorterLength < length * (1 - 1e-3);
@@ -128,8 +142,10 @@ namespace aoctomap
                                        const Eigen::AlignedBox<double, 3> &);
     template double pathLength<2>(const WorldPath<2> &);
     template double pathLength<3>(const WorldPath<3> &);
-    template std::optional<std::size_t> shortcutPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, WorldPath<2> &);
+    template std::optional<std::size_t> shortcutPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, WorldPath<2> &,
+                                                        const std::vector<std::size_t> *);
     template WorldPath<2> tightenPath<2>(const AdaptiveTree<2> &, WorldPath<2>, double, double, int);
     template WorldPath<3> tightenPath<3>(const AdaptiveTree<3> &, WorldPath<3>, double, double, int);
-    template std::optional<std::size_t> shortcutPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, WorldPath<3> &);
+    template std::optional<std::size_t> shortcutPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, WorldPath<3> &,
+                                                        const std::vector<std::size_t> *);
 }  // namespace aoctomap

@@ -240,9 +240,10 @@ namespace aoctomap
         SearchResult<D> searchConnections(Query &query);
         /// Dynamic partition after a failed search; false when nothing can go deeper.
         bool partition(Query &query);
-        /// Checks (and shortcuts) the path through the cell centres; true when a step failed and
-        /// the grid was refined or blocked around it.
-        bool repairFailedSteps(Query &query, const WorldPath<D> &centres, WorldPath<D> &shortened);
+        /// Checks (and shortcuts) the path through the cell centres (start, `cells`, goal), a check
+        /// per straight run; true when a step failed and the grid was refined or blocked around it.
+        bool repairFailedSteps(Query &query, const std::vector<Cell> &cells, const WorldPath<D> &centres,
+                               WorldPath<D> &shortened);
         /// The final check and the polish of a path whose steps all passed.
         Ending acceptPath(Query &query, const WorldPath<D> &centres, WorldPath<D> shortened);
         /// The copy of the base grid that this query refines (made when first needed).

@@ -41,9 +41,11 @@ namespace aoctomap
     /// farthest visible vertex; every kept segment is checked. The output keeps the first and last
     /// vertex and is never longer than the input. Returns the index of an input segment that is
     /// itself blocked (the input path is then not valid and `out` is unspecified), or nothing.
+    /// `seenUpTo`, if given, holds for each vertex i the last vertex known to be seen from it (the
+    /// path from i to there lies on one segment already checked): the search starts there.
     template <int D>
     std::optional<std::size_t> shortcutPath(const AdaptiveTree<D> &tree, const WorldPath<D> &path, double radius,
-                                            WorldPath<D> &out);
+                                            WorldPath<D> &out, const std::vector<std::size_t> *seenUpTo = nullptr);
     /// Shortens a valid path further: repeatedly inserts vertices every `spacing` along its
     /// segments and shortcuts again (so corners can slide along the obstacles), until a pass gains
     /// less than 0.1% or after maxPasses. Every vertex added lies on a checked segment, so the
