@@ -105,6 +105,11 @@ namespace aoctomap::online_detail
             direction_[slot] = unit[i];
             length_[slot] = length[i];
         }
+        // Each bin's rays longest first, so that a query for rays of at least some length stops
+        // at the first shorter one. On a surface most rays near a leaf end there, too short to
+        // reach past it. Equal lengths keep the hits' order: the index stays deterministic.
+        for (std::size_t b = 0; b < bins; ++b)
+            sortLongestFirst(binStart_[b], binStart_[b + 1]);
         // The pyramid: each level halves both axes (elevation down to one bin).
         longest_.push_back(std::move(longest));
         for (int level = 1; (azBins_ >> (level - 1)) > 1; ++level)
@@ -121,6 +126,38 @@ namespace aoctomap::online_detail
                 }
             longest_.push_back(std::move(next));
         }
+    }
+
+    template <int D>
+    void RayIndex<D>::sortLongestFirst(std::uint32_t begin, std::uint32_t end)
+    {
+        if (end - begin < 2)
+            return;
+        // Bins hold a few rays: an insertion sort, stable, on the two arrays together. A bin
+        // of many (a scan of few directions) goes through an index order instead.
+        if (end - begin <= 32)
+        {
+            for (std::uint32_t i = begin + 1; i < end; ++i)
+                for (std::uint32_t j = i; j > begin && length_[j - 1] < length_[j]; --j)
+                {
+                    std::swap(length_[j - 1], length_[j]);
+                    std::swap(direction_[j - 1], direction_[j]);
+                }
+            return;
+        }
+        std::vector<std::uint32_t> order(end - begin);
+        for (std::uint32_t i = 0; i < order.size(); ++i)
+            order[i] = begin + i;
+        std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return length_[a] > length_[b]; });
+        std::vector<Vector> directions(order.size());
+        std::vector<double> lengths(order.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+        {
+            directions[i] = direction_[order[i]];
+            lengths[i] = length_[order[i]];
+        }
+        std::copy(directions.begin(), directions.end(), direction_.begin() + begin);
+        std::copy(lengths.begin(), lengths.end(), length_.begin() + begin);
     }
 
     template <int D>

@@ -59,9 +59,9 @@ namespace aoctomap::online_detail
     public:
         using Vector = Eigen::Matrix<double, D, 1>;
 
-        /// The rays from origin to each hit, numbered in bin order (not the hits' order); hits at
-        /// the origin make no ray. The rays are binned on the runner's threads; the index is the
-        /// same for any thread count.
+        /// The rays from origin to each hit, numbered in bin order (not the hits' order), longest
+        /// first within a bin; hits at the origin make no ray. The rays are binned on the runner's
+        /// threads; the index is the same for any thread count.
         RayIndex(const Vector &origin, const ScanArray<Vector> &hits, tree_detail::ChunkRunner &runner);
 
         const Vector &origin() const { return origin_; }
@@ -80,9 +80,10 @@ namespace aoctomap::online_detail
 
         /// The longest ray whose direction lies in the bins covering `d` (0 when none).
         double longestIn(const Directions &d) const;
-        /// Calls visit(ray) for each ray whose direction lies in the bins covering `d`, until visit
-        /// returns true; returns whether one did. Bins whose longest ray is shorter than
-        /// `minLength` are skipped whole.
+        /// Calls visit(ray) for each ray of at least `minLength` whose direction lies in the bins
+        /// covering `d`, until visit returns true; returns whether one did. A bin's rays come
+        /// longest first, so the shorter ones cost nothing, and a bin whose longest ray is
+        /// shorter is skipped whole.
         template <typename Visit>
         bool anyRayIn(const Directions &d, double minLength, Visit &&visit) const
         {
@@ -95,7 +96,7 @@ namespace aoctomap::online_detail
                                             static_cast<std::size_t>((r.a0 + k) & (azBins_ - 1));
                     if (longest[bin] < minLength)
                         continue;
-                    for (std::uint32_t i = binStart_[bin]; i < binStart_[bin + 1]; ++i)
+                    for (std::uint32_t i = binStart_[bin]; i < binStart_[bin + 1] && length_[i] >= minLength; ++i)
                         if (visit(i))
                             return true;
                 }
@@ -110,6 +111,8 @@ namespace aoctomap::online_detail
         /// The bins of pyramid level `level` (0: the finest) covering d.
         BinRange binsOf(const Directions &d, int level) const;
         std::size_t binOf(double azimuth, double elevation) const;
+        /// Orders the rays begin .. end - 1 (one bin) by length, longest first, stably.
+        void sortLongestFirst(std::uint32_t begin, std::uint32_t end);
 
         Vector origin_;
         int azBins_ = 1, elBins_ = 1;  // powers of two; elBins_ = 1 in 2D

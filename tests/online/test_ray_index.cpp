@@ -118,3 +118,37 @@ TEST(RayIndex, EveryRayToAPointOfABoxIsListedForTheBox)
     }
     EXPECT_GT(checked, 250);
 }
+
+TEST(RayIndex, ALengthBoundListsExactlyTheRaysThatLong)
+{
+    // Rays come longest first within a bin, and anyRayIn stops a bin at the first shorter than
+    // the bound: every ray of that length or more is still listed, each once, and no other.
+    using aoctomap::online_detail::RayIndex;
+    using aoctomap::online_detail::ScanArray;
+    using Vector = Eigen::Vector3d;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    ScanArray<Vector> hits;
+    const Vector origin(0.5, -0.2, 1);
+    for (int k = 0; k < 20000; ++k)
+    {
+        // Few directions (many rays a bin) and many lengths, some repeated exactly.
+        const Vector direction = Vector(k % 7 - 3, (k / 7) % 5 - 2, 0.5).normalized();
+        const double length = k % 3 == 0 ? 10.0 : 1 + 30 * (u(rng) + 1) / 2;
+        hits.push_back(origin + direction * length);
+    }
+    aoctomap::tree_detail::ChunkRunner runner(2, hits.size());
+    const RayIndex<3> rays(origin, hits, runner);
+    aoctomap::online_detail::Directions all;
+    all.all = true;
+    for (const double bound : {0.0, 5.0, 10.0, 10.000001, 25.0, 40.0})
+    {
+        std::vector<int> seen(rays.rayCount(), 0);
+        rays.anyRayIn(all, bound, [&](std::uint32_t ray) {
+            ++seen[ray];
+            return false;
+        });
+        for (std::uint32_t ray = 0; ray < rays.rayCount(); ++ray)
+            ASSERT_EQ(seen[ray], rays.length(ray) >= bound ? 1 : 0) << "bound " << bound << " ray " << ray;
+    }
+}
