@@ -15,7 +15,8 @@ namespace aoctomap::online_detail
 
         /// The directions within alpha of the interval [azLo, azHi] x [elLo, elHi] (elevation 0
         /// in 2D). In 3D, directions within alpha of one at elevation el differ in azimuth by at
-        /// most asin(sin alpha / cos el), while no pole is within reach.
+        /// most asin(sin alpha / cos el), while no pole is within reach; bounded here by
+        /// asinAbove(alpha / cosBelow(el)), as sin alpha <= alpha.
         template <int D>
         Directions padded(double azLo, double azHi, double elLo, double elHi, double alpha)
         {
@@ -26,7 +27,8 @@ namespace aoctomap::online_detail
             if constexpr (D == 3)
             {
                 const double steepest = std::max(std::abs(d.elLo), std::abs(d.elHi));
-                spread = steepest >= kPi / 2 ? kPi : std::asin(std::min(1.0, std::sin(alpha) / std::cos(steepest)));
+                const double cosine = steepest >= kPi / 2 ? 0.0 : cosBelow(steepest);
+                spread = alpha >= cosine ? kPi : asinAbove(alpha / cosine);
             }
             d.azLo = azLo - spread;
             d.azHi = azHi + spread;

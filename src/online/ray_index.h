@@ -53,6 +53,22 @@ namespace aoctomap::online_detail
     }
     constexpr double kApproxAtan2Error = 1e-6;
 
+    /// Bounds for the direction intervals, which need only be wide enough, at a few products
+    /// each: std::asin, std::sin and std::cos took 8% of the clearing walk's instructions.
+    /// asin x <= x + (pi/2 - 1) x^3 on [0, 1]: equal at both ends, and the difference is convex,
+    /// then concave in between, so never negative.
+    inline double asinAbove(double x)
+    {
+        return x + (1.57079632679489661923 - 1) * x * x * x;
+    }
+    /// cos x >= 1 - x^2/2 + x^4/24 - x^6/720 on [0, pi/2]: the series cut after a negative term
+    /// (the remainder's cos xi x^8 / 8! is not negative there).
+    inline double cosBelow(double x)
+    {
+        const double x2 = x * x;
+        return 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+    }
+
     template <int D>
     class RayIndex
     {

@@ -183,7 +183,7 @@ namespace aoctomap
             const double near = bounds.exteriorDistance(o);
             const double far = (bounds.min() - o).cwiseAbs().cwiseMax((bounds.max() - o).cwiseAbs()).norm();
             const double widest = s.rayRadius + far * s.tanAngle;
-            const double alpha = near > widest ? std::asin(widest / near) : kPi;
+            const double alpha = near > widest ? online_detail::asinAbove(widest / near) : kPi;  // >= the angle
             // A point of the box on a ray's free part has t >= sqrt(near^2 - widest^2).
             around = rays.around(bounds, alpha);
             nearest = near > widest ? std::sqrt(near * near - widest * widest) : 0.0;

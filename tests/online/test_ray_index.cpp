@@ -1,5 +1,6 @@
-// The ray index: its approximate arc tangent against std::atan2 (its error bound is what keeps
-// the clearing walk's direction bounds conservative), and the rays it lists for a box.
+// The ray index: its approximate arc tangent against std::atan2 and its bounds on asin and cos
+// against the functions (what keeps the clearing walk's direction bounds conservative), and the
+// rays it lists for a box.
 
 #include "online/ray_index.h"
 
@@ -48,6 +49,24 @@ TEST(RayIndex, ApproxAtan2IsWithinItsBound)
     EXPECT_LT(worst, kApproxAtan2Error);
     // The bound is not slack by orders of magnitude: the fit's error is a quarter of it.
     EXPECT_GT(worst, kApproxAtan2Error / 10);
+}
+
+TEST(RayIndex, CheapBoundsStayOnTheirSide)
+{
+    // asinAbove and cosBelow widen the direction intervals: they must never cross the function.
+    using aoctomap::online_detail::asinAbove;
+    using aoctomap::online_detail::cosBelow;
+    constexpr int kSteps = 1 << 20;
+    for (int i = 0; i <= kSteps; ++i)
+    {
+        const double x = static_cast<double>(i) / kSteps;
+        ASSERT_GE(asinAbove(x), std::asin(x)) << "x = " << x;
+        const double angle = x * kPi / 2;
+        ASSERT_LE(cosBelow(angle), std::cos(angle)) << "angle = " << angle;
+    }
+    // Tight where the walk uses them most: small angles.
+    EXPECT_LT(asinAbove(0.1) - std::asin(0.1), 1e-3);
+    EXPECT_LT(std::cos(0.5) - cosBelow(0.5), 1e-6);
 }
 
 TEST(RayIndex, EveryRayToAPointOfABoxIsListedForTheBox)
