@@ -5,6 +5,7 @@
 #include "aoctomap/error.h"
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <string>
 
@@ -30,7 +31,12 @@ namespace aoctomap
                 throw InvalidArgument("removePointsIf: node " + std::to_string(leaf) + " is not a leaf of the tree");
         std::size_t removed = 0;
         std::vector<NodeIndex> dead;
-        std::vector<NodeIndex> touched;  // ancestors whose boxes change
+        // The ancestors whose boxes change, each once, by depth. Leaves of one scan share most of
+        // their ancestors: listing every leaf's whole chain and sorting it took 5% of a scan
+        // update's instructions.
+        std::array<std::vector<NodeIndex>, kMaxDepth + 1> touched;
+        LargeArray<std::uint8_t> inTouched(nodes_.size());
+        std::fill(inTouched.begin(), inTouched.end(), std::uint8_t{0});
         for (const NodeIndex leaf : leaves)
         {
             Node &n = nodes_[static_cast<std::size_t>(leaf)];
@@ -66,27 +72,29 @@ namespace aoctomap
                                  nodes_[static_cast<std::size_t>(parent)].children.end(), child, kNone);
                 child = parent;
             }
-            // From the lowest node still holding points (the leaf itself keeps its fresh box).
-            for (NodeIndex up = child == leaf ? node(leaf).parent : child; up != kNone; up = node(up).parent)
-                touched.push_back(up);
+            // From the lowest node still holding points (the leaf itself keeps its fresh box), up
+            // to the first one listed already: its own ancestors are listed too.
+            for (NodeIndex up = child == leaf ? node(leaf).parent : child;
+                 up != kNone && !inTouched[static_cast<std::size_t>(up)]; up = node(up).parent)
+            {
+                inTouched[static_cast<std::size_t>(up)] = 1;
+                touched[node(up).depth].push_back(up);
+            }
         }
         if (removed == 0)
             return 0;
         // Boxes bottom-up: deeper ancestors first, each from its children's boxes.
-        std::sort(touched.begin(), touched.end(), [&](NodeIndex a, NodeIndex b) {
-            return node(a).depth != node(b).depth ? node(a).depth > node(b).depth : a < b;
-        });
-        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-        for (const NodeIndex index : touched)
-        {
-            Node &n = nodes_[static_cast<std::size_t>(index)];
-            if (n.isLeaf())
-                continue;
-            n.nodeBoundary.setEmpty();
-            for (const NodeIndex c : n.children)
-                if (c != kNone)
-                    n.nodeBoundary.extend(node(c).nodeBoundary);
-        }
+        for (int depth = kMaxDepth; depth >= 0; --depth)
+            for (const NodeIndex index : touched[static_cast<std::size_t>(depth)])
+            {
+                Node &n = nodes_[static_cast<std::size_t>(index)];
+                if (n.isLeaf())
+                    continue;
+                n.nodeBoundary.setEmpty();
+                for (const NodeIndex c : n.children)
+                    if (c != kNone)
+                        n.nodeBoundary.extend(node(c).nodeBoundary);
+            }
         livePoints_ -= removed;
         if (!dead.empty())
             dropNodes(std::move(dead));
