@@ -577,13 +577,27 @@ namespace aoctomap
         // (the grid inflated where it failed), or, with a radius of 0, the cell it enters. All
         // failing steps at once, so a round is not spent per step.
         std::vector<std::size_t> failing;
+        const auto findFailing = [&](std::size_t from) {
+            for (std::size_t i = from; i + 1 < centres.size(); ++i)
+                if (tree.anyPointNearSegment(centres[i], centres[i + 1], r))
+                    failing.push_back(i);
+        };
+        findFailing(*blocked);
+        if (failing.empty())
+        {
+            // A run failed as a whole while each of its steps passes (rounding, along a point at
+            // the radius from the line): the steps decide, as they would without the runs.
+            blocked.reset();
+            if (options_.shortcut)
+                blocked = shortcutPath(tree, centres, r, shortened);
+            if (!blocked)
+                return false;
+            findFailing(*blocked);
+        }
         std::vector<typename Tree::NodeIndex> leaves;
-        for (std::size_t i = *blocked; i + 1 < centres.size(); ++i)
+        for (const std::size_t i : failing)
         {
             const Vector &a = centres[i], &b = centres[i + 1];
-            if (!tree.anyPointNearSegment(a, b, r))
-                continue;
-            failing.push_back(i);
             const auto near = tree.leavesInBox(Box(Vector(a.cwiseMin(b).array() - r), Vector(a.cwiseMax(b).array() + r)));
             leaves.insert(leaves.end(), near.begin(), near.end());
         }
