@@ -622,8 +622,12 @@ namespace aoctomap
         PlanResult<D> &result = query.result;
         result.gridPath = throughCells(query.start, cells, jps_->jumpPoints(), query.goal);
         result.gridLength = pathLength(centres);
-        result.path =
-            options_.shortcut ? tightenPath(tree, shortened, r, std::min(cells.cellSize(), tree.leafSize())) : result.gridPath;
+        // One pass of the tightening, its corners sliding in steps of two cells: on the scans
+        // (bench_plan_3d, JPS alone) the passes after the first and the steps of one cell took 8%
+        // of a desk scan's median query and 4% of a building's, for at most 1.1% of length (the
+        // median path's unchanged). The polish, when on, tightens its own path finer.
+        const double slide = 2 * std::min(cells.cellSize(), tree.leafSize());
+        result.path = options_.shortcut ? tightenPath(tree, shortened, r, slide, 1) : result.gridPath;
         // The check that stands behind every reported path, independent of how it was made.
         PathCheck<D> check = checkPath(tree, result.path, r, region());
         if (!check.valid && options_.shortcut)
