@@ -224,16 +224,19 @@ namespace aoctomap::ompl_bridge
     template <int D>
     bool JpsPlanner<D>::passesSpaceInformation(const ::ompl::geometric::PathGeometric &path, std::string &why) const
     {
+        // The tree's own checkers on this tree, with no larger radius, ask what GridPlanner's
+        // final check of the path already proved (every segment, so every waypoint, clear of the
+        // points by the radius), and that the states lie in the bounds. Asking the motion
+        // validator again cost a segment query per step: 10% of a 2D Perlin query (median over 17
+        // maps); the validity checker, a ball query per waypoint: 1% of a desk scan's.
+        const auto *states = dynamic_cast<const TreeValidityChecker<D> *>(si_->getStateValidityChecker().get());
+        const bool provenValid = states && states->getTree() == tree_ && states->getRobotRadius() <= planner_->options().radius;
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            if (!si_->isValid(path.getState(i)))
+            if (provenValid ? !si_->satisfiesBounds(path.getState(i)) : !si_->isValid(path.getState(i)))
             {
                 why = "waypoint " + std::to_string(i) + " fails the SpaceInformation's validity checker";
                 return false;
             }
-        // The tree's own motion validator on this tree, with no larger radius, asks what
-        // GridPlanner's final check of the path already proved (every segment clear of the points
-        // by the radius), and that each segment's end lies in the bounds. Asking it again cost a
-        // segment query per step: 10% of a 2D Perlin query (median over 17 maps).
         const auto *motions = dynamic_cast<const TreeMotionValidator<D> *>(si_->getMotionValidator().get());
         if (motions && motions->getTree() == tree_ && motions->getRobotRadius() <= planner_->options().radius)
         {
