@@ -33,10 +33,10 @@ namespace aoctomap
         std::vector<NodeIndex> dead;
         // The ancestors whose boxes change, each once, by depth. Leaves of one scan share most of
         // their ancestors: listing every leaf's whole chain and sorting it took 5% of a scan
-        // update's instructions.
+        // update's instructions. A listed ancestor's box is emptied, to be rebuilt from its
+        // children below, and marks it as listed: an ancestor still holding points has no empty
+        // box otherwise, and no mark costs a pass over the tree's nodes.
         std::array<std::vector<NodeIndex>, kMaxDepth + 1> touched;
-        LargeArray<std::uint8_t> inTouched(nodes_.size());
-        std::fill(inTouched.begin(), inTouched.end(), std::uint8_t{0});
         for (const NodeIndex leaf : leaves)
         {
             Node &n = nodes_[static_cast<std::size_t>(leaf)];
@@ -74,10 +74,10 @@ namespace aoctomap
             }
             // From the lowest node still holding points (the leaf itself keeps its fresh box), up
             // to the first one listed already: its own ancestors are listed too.
-            for (NodeIndex up = child == leaf ? node(leaf).parent : child;
-                 up != kNone && !inTouched[static_cast<std::size_t>(up)]; up = node(up).parent)
+            for (NodeIndex up = child == leaf ? node(leaf).parent : child; up != kNone && !node(up).nodeBoundary.isEmpty();
+                 up = node(up).parent)
             {
-                inTouched[static_cast<std::size_t>(up)] = 1;
+                nodes_[static_cast<std::size_t>(up)].nodeBoundary.setEmpty();
                 touched[node(up).depth].push_back(up);
             }
         }
@@ -89,8 +89,7 @@ namespace aoctomap
             {
                 Node &n = nodes_[static_cast<std::size_t>(index)];
                 if (n.isLeaf())
-                    continue;
-                n.nodeBoundary.setEmpty();
+                    continue;  // left without children: dropped below
                 for (const NodeIndex c : n.children)
                     if (c != kNone)
                         n.nodeBoundary.extend(node(c).nodeBoundary);
