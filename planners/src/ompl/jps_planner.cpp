@@ -229,16 +229,17 @@ namespace aoctomap::ompl_bridge
         // points by the radius), and that the states lie in the bounds. Asking the motion
         // validator again cost a segment query per step: 10% of a 2D Perlin query (median over 17
         // maps); the validity checker, a ball query per waypoint: 1% of a desk scan's.
-        const auto *states = dynamic_cast<const TreeValidityChecker<D> *>(si_->getStateValidityChecker().get());
-        const bool provenValid = states && states->getTree() == tree_ && states->getRobotRadius() <= planner_->options().radius;
+        const auto ownTree = [&](const auto *checker) {
+            return checker && checker->getTree() == tree_ && checker->getRobotRadius() <= planner_->options().radius;
+        };
+        const bool provenValid = ownTree(dynamic_cast<const TreeValidityChecker<D> *>(si_->getStateValidityChecker().get()));
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
             if (provenValid ? !si_->satisfiesBounds(path.getState(i)) : !si_->isValid(path.getState(i)))
             {
                 why = "waypoint " + std::to_string(i) + " fails the SpaceInformation's validity checker";
                 return false;
             }
-        const auto *motions = dynamic_cast<const TreeMotionValidator<D> *>(si_->getMotionValidator().get());
-        if (motions && motions->getTree() == tree_ && motions->getRobotRadius() <= planner_->options().radius)
+        if (ownTree(dynamic_cast<const TreeMotionValidator<D> *>(si_->getMotionValidator().get())))
         {
             for (std::size_t i = 1; i < path.getStateCount(); ++i)
                 if (!si_->satisfiesBounds(path.getState(i)))
