@@ -7,6 +7,7 @@
 #include "../geometry/hull_kernels.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -157,8 +158,10 @@ namespace aoctomap
         const std::size_t chunks = (leaves.size() + kLeavesPerChunk - 1) / kLeavesPerChunk;
         std::vector<ChunkOutput> outputs(chunks);
 
+        // One scratch per worker for the whole call: buffers grown once, not once per chunk.
+        tbb::enumerable_thread_specific<LeafScratch<D>> scratches;
         const auto runChunk = [&](std::size_t chunk) {
-            LeafScratch<D> scratch;
+            LeafScratch<D> &scratch = scratches.local();
             ChunkOutput &out = outputs[chunk];
             const std::size_t last = std::min(leaves.size(), (chunk + 1) * kLeavesPerChunk);
             for (std::size_t l = chunk * kLeavesPerChunk; l < last; ++l)
