@@ -10,10 +10,10 @@
 //     bound (Shewchuk's stage A, "Adaptive Precision Floating-Point Arithmetic and Fast Robust
 //     Geometric Predicates", 1997, bounded through the largest difference per axis); a zero axis
 //     or a repeated point gives zero;
-//  2. CGAL's interval arithmetic;
-//  3. when every coordinate difference is exact in double (Sterbenz: the points of one leaf are
+//  2. when every coordinate difference is exact in double (Sterbenz: the points of one leaf are
 //     close together) and all of them are integer multiples of one power of two spanning at
 //     most 61 bits, the determinant in integers (128 bits in 2D, 192 in 3D);
+//  3. CGAL's interval arithmetic;
 //  4. otherwise CGAL's own predicate.
 // Signs follow CGAL: orientation(p, q, r) is the sign of det[q - p, r - p], orientation(p, q, r,
 // s) that of det[q - p, r - p, s - p].
@@ -283,13 +283,16 @@ namespace aoctomap::geometry_detail
                 for (int b = a + 1; b < D + 1; ++b)
                     if (*pts[a] == *pts[b])
                         return CGAL::ZERO;  // a repeated point, as in a plane tested against its own points
-            const CGAL::Uncertain<CGAL::Orientation> bounded = intervalOrientation<D>(pts);
-            if (CGAL::is_certain(bounded))
-                return CGAL::get_certain(bounded);
+            // Integers before intervals: what reaches here is mostly exactly degenerate (points on
+            // a plane), which intervals cannot decide, and switching the rounding mode costs more
+            // than the integer determinant.
             double d[D * D];
             CGAL::Orientation sign;
             if (exactDifferences<D>(pts, d) && integerSign<D>(d, sign))
                 return sign;
+            const CGAL::Uncertain<CGAL::Orientation> bounded = intervalOrientation<D>(pts);
+            if (CGAL::is_certain(bounded))
+                return CGAL::get_certain(bounded);
             if constexpr (D == 2)
                 return CGAL::orientation(*pts[0], *pts[1], *pts[2]);
             else
