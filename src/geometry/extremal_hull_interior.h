@@ -6,7 +6,7 @@
 // microsecond where a general hull call costs several. Internal to aoctomap::cgal (it includes
 // CGAL).
 
-#include "exact_orientation.h"
+#include "oriented_plane.h"
 
 #include <Eigen/Core>
 
@@ -26,16 +26,6 @@ namespace aoctomap::geometry_detail
             return {p.x(), p.y(), p.z()};
     }
 
-    /// The side of the hyperplane through h that p lies on.
-    inline CGAL::Orientation side(const std::array<Kernel::Point_2, 2> &h, const Kernel::Point_2 &p)
-    {
-        return orientation(h[0], h[1], p);
-    }
-    inline CGAL::Orientation side(const std::array<Kernel::Point_3, 3> &h, const Kernel::Point_3 &p)
-    {
-        return orientation(h[0], h[1], h[2], p);
-    }
-
     /// Positions in pts of the axis-extremal points: for each axis the point with the lowest and
     /// the one with the highest coordinate (the first on ties), without repeated coordinates.
     template <int D>
@@ -44,24 +34,42 @@ namespace aoctomap::geometry_detail
         positions.clear();
         if (pts.empty())
             return;
+        // One pass, coordinates by name: CGAL's indexed access is a switch.
+        const auto coordinates = [](const CgalPoint<D> &p) {
+            if constexpr (D == 2)
+                return std::array<double, 2>{p.x(), p.y()};
+            else
+                return std::array<double, 3>{p.x(), p.y(), p.z()};
+        };
+        std::array<std::size_t, 2 * D> extreme{};
+        std::array<double, 2 * D> value{};
+        const std::array<double, D> first = coordinates(pts[0]);
         for (int axis = 0; axis < D; ++axis)
+            value[2 * axis] = value[2 * axis + 1] = first[axis];
+        for (std::size_t i = 1; i < pts.size(); ++i)
         {
-            std::size_t low = 0, high = 0;
-            for (std::size_t i = 1; i < pts.size(); ++i)
+            const std::array<double, D> c = coordinates(pts[i]);
+            for (int axis = 0; axis < D; ++axis)
             {
-                if (pts[i][axis] < pts[low][axis])
-                    low = i;
-                if (pts[i][axis] > pts[high][axis])
-                    high = i;
+                if (c[axis] < value[2 * axis])
+                {
+                    value[2 * axis] = c[axis];
+                    extreme[2 * axis] = i;
+                }
+                if (c[axis] > value[2 * axis + 1])
+                {
+                    value[2 * axis + 1] = c[axis];
+                    extreme[2 * axis + 1] = i;
+                }
             }
-            for (std::size_t candidate : {low, high})
-            {
-                bool repeated = false;
-                for (std::size_t known : positions)
-                    repeated |= pts[known] == pts[candidate];
-                if (!repeated)
-                    positions.push_back(candidate);
-            }
+        }
+        for (std::size_t candidate : extreme)
+        {
+            bool repeated = false;
+            for (std::size_t known : positions)
+                repeated |= pts[known] == pts[candidate];
+            if (!repeated)
+                positions.push_back(candidate);
         }
     }
 
@@ -73,53 +81,69 @@ namespace aoctomap::geometry_detail
     template <int D>
     class ExtremalHullInterior
     {
+        // D-subsets of at most 2 D points: 6 pairs in 2D, 20 triples in 3D.
+        static constexpr int kMaxPlanes = D == 2 ? 6 : 20;
+
     public:
         explicit ExtremalHullInterior(const std::vector<CgalPoint<D>> &e)
         {
             const std::size_t n = e.size();
+            // Points of E on each kept plane, as bits: a D-subset of a kept plane's points spans
+            // that plane again (E has coplanar points on flat or axis-aligned leaves).
+            std::array<unsigned, kMaxPlanes> onPlane{};
             // The plane through D points of E, tested against the other points of E.
-            const auto tryPlane = [&](const std::array<CgalPoint<D>, D> &plane, const std::array<std::size_t, D> &on) {
+            const auto tryPlane = [&](const std::array<CgalPoint<D>, D> &through, unsigned on) {
+                for (int k = 0; k < count_; ++k)
+                    if ((onPlane[k] & on) == on)
+                        return;
+                const OrientedPlane<D> plane(through);
                 bool positive = false, negative = false;
                 for (std::size_t k = 0; k < n; ++k)
                 {
-                    if (std::find(on.begin(), on.end(), k) != on.end())
+                    if ((on >> k) & 1u)
                         continue;
-                    const CGAL::Orientation s = side(plane, e[k]);
+                    const CGAL::Orientation s = plane.side(e[k]);
                     positive |= s == CGAL::POSITIVE;
                     negative |= s == CGAL::NEGATIVE;
+                    if (s == CGAL::ZERO)
+                        on |= 1u << k;
                 }
                 if (positive != negative)
                 {
-                    planes_[count_] = plane;
-                    inner_[count_] = positive ? CGAL::POSITIVE : CGAL::NEGATIVE;
-                    ++count_;
+                    onPlane[count_] = on;
+                    add(plane, positive);
                 }
             };
             for (std::size_t i = 0; i < n; ++i)
                 for (std::size_t j = i + 1; j < n; ++j)
                 {
                     if constexpr (D == 2)
-                        tryPlane({e[i], e[j]}, {i, j});
+                        tryPlane({e[i], e[j]}, (1u << i) | (1u << j));
                     else
                         for (std::size_t k = j + 1; k < n; ++k)
-                            tryPlane({e[i], e[j], e[k]}, {i, j, k});
+                            tryPlane({e[i], e[j], e[k]}, (1u << i) | (1u << j) | (1u << k));
                 }
         }
 
         bool empty() const { return count_ == 0; }
 
+        /// Strictly inside.
         bool contains(const CgalPoint<D> &p) const
         {
             for (int k = 0; k < count_; ++k)
-                if (side(planes_[k], p) != inner_[k])
+                if (planes_[k].side(p) != inner_[k])
                     return false;
             return count_ > 0;
         }
 
     private:
-        // D-subsets of at most 2 D points: 6 pairs in 2D, 20 triples in 3D.
-        static constexpr int kMaxPlanes = D == 2 ? 6 : 20;
-        std::array<std::array<CgalPoint<D>, D>, kMaxPlanes> planes_;
+        void add(const OrientedPlane<D> &plane, bool innerPositive)
+        {
+            planes_[count_] = plane;
+            inner_[count_++] = innerPositive ? CGAL::POSITIVE : CGAL::NEGATIVE;
+        }
+
+        std::array<OrientedPlane<D>, kMaxPlanes> planes_;
         std::array<CGAL::Orientation, kMaxPlanes> inner_{};
         int count_ = 0;
     };

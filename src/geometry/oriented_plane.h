@@ -1,0 +1,115 @@
+#pragma once
+// A hyperplane through D points, prepared for many side tests: orientation(h[0], .., h[D-1], q)
+// for a stream of points q, exactly as exact_orientation.h decides it, at the cost of a dot
+// product where the filter decides.
+//
+// The determinant det[h1 - h0, .., q - h0] is evaluated as (q - h0) . n with n the cofactors of
+// the other rows (the cross product of h1 - h0 and h2 - h0 in 3D), computed once. Each term is a
+// rounded difference times a rounded 2 x 2 minor (3D) or difference (2D) of rounded differences:
+// the form of Shewchuk's stage-A filter, with the expansion along the last row instead of a
+// column, so his bounds hold with his permanent, (|q - h0|) . m, m the matching sums of absolute
+// products ((7 + 56 eps) eps in 3D, (3 + 16 eps) eps in 2D; the constants below round up). A
+// result the filter cannot tell (near the plane, subnormal or overflowing products, which give
+// NaN or infinity and fail the comparison) goes to orientation().
+
+#include "exact_orientation.h"
+
+#include <array>
+#include <cmath>
+
+namespace aoctomap::geometry_detail
+{
+    template <int D>
+    class OrientedPlane
+    {
+    public:
+        OrientedPlane() = default;
+
+        explicit OrientedPlane(const std::array<CgalPoint<D>, D> &through) : through_(through)
+        {
+            const CgalPoint<D> &o = through[0];
+            if constexpr (D == 2)
+            {
+                const double bx = through[1].x() - o.x(), by = through[1].y() - o.y();
+                // det[b, q] = b.x q.y - b.y q.x
+                normal_ = {-by, bx};
+                weight_ = {std::abs(by), std::abs(bx)};
+            }
+            else
+            {
+                const double bx = through[1].x() - o.x(), by = through[1].y() - o.y(), bz = through[1].z() - o.z();
+                const double cx = through[2].x() - o.x(), cy = through[2].y() - o.y(), cz = through[2].z() - o.z();
+                // det[b, c, q] = q . (b x c)
+                const double yz = by * cz, zy = bz * cy, zx = bz * cx, xz = bx * cz, xy = bx * cy, yx = by * cx;
+                normal_ = {yz - zy, zx - xz, xy - yx};
+                weight_ = {std::abs(yz) + std::abs(zy), std::abs(zx) + std::abs(xz), std::abs(xy) + std::abs(yx)};
+            }
+        }
+
+        const std::array<CgalPoint<D>, D> &through() const { return through_; }
+
+
+        /// orientation(through..., q), exact; height is det in doubles (its sign may be wrong
+        /// where the filter did not decide), for ranking points by distance.
+        CGAL::Orientation side(const CgalPoint<D> &q, double &height) const
+        {
+            const CgalPoint<D> &o = through_[0];
+            double det, permanent;
+            if constexpr (D == 2)
+            {
+                const double qx = q.x() - o.x(), qy = q.y() - o.y();
+                det = qx * normal_[0] + qy * normal_[1];
+                permanent = std::abs(qx) * weight_[0] + std::abs(qy) * weight_[1];
+            }
+            else
+            {
+                const double qx = q.x() - o.x(), qy = q.y() - o.y(), qz = q.z() - o.z();
+                det = qx * normal_[0] + qy * normal_[1] + qz * normal_[2];
+                permanent = std::abs(qx) * weight_[0] + std::abs(qy) * weight_[1] + std::abs(qz) * weight_[2];
+            }
+            height = det;
+            const double bound = kBound * permanent + exact_detail::kUnderflowSlack;
+            if (det > bound)
+                return CGAL::POSITIVE;
+            if (det < -bound)
+                return CGAL::NEGATIVE;
+            return exactSide(q);
+        }
+
+        /// The determinant in doubles alone: a distance to the plane times a fixed factor, up to
+        /// rounding.
+        double height(const CgalPoint<D> &q) const
+        {
+            const CgalPoint<D> &o = through_[0];
+            if constexpr (D == 2)
+                return (q.x() - o.x()) * normal_[0] + (q.y() - o.y()) * normal_[1];
+            else
+                return (q.x() - o.x()) * normal_[0] + (q.y() - o.y()) * normal_[1] + (q.z() - o.z()) * normal_[2];
+        }
+
+        CGAL::Orientation side(const CgalPoint<D> &q) const
+        {
+            double height;
+            return side(q, height);
+        }
+
+    private:
+        static constexpr double kBound = D == 2 ? 3.34e-16 : 7.78e-16;  // 3.3307e-16, 7.7716e-16
+
+
+        [[gnu::noinline]] CGAL::Orientation exactSide(const CgalPoint<D> &q) const
+        {
+            // Mostly a copy of a point the plane goes through (scans repeat points).
+            for (const CgalPoint<D> &p : through_)
+                if (p == q)
+                    return CGAL::ZERO;
+            if constexpr (D == 2)
+                return orientation(through_[0], through_[1], q);
+            else
+                return orientation(through_[0], through_[1], through_[2], q);
+        }
+
+        std::array<CgalPoint<D>, D> through_{};
+        std::array<double, D> normal_{}, weight_{};
+    };
+}  // namespace aoctomap::geometry_detail
