@@ -3,16 +3,18 @@
 // holds: 13 us (convex_hull_3, triangle soup) to 25 us (Surface_mesh) for 12 points, most of a
 // downsampling budget, and convex_hull_3's triangle-soup output drops a true vertex of some
 // nearly coplanar inputs (five points of a cuboid face, within 1e-17 of a plane). So:
-// - points are made distinct and sorted lexicographically, and the affine dimension is found with
-//   exact predicates; collinear sets give their two ends;
+// - the affine dimension is found from a simplex of far apart points (chosen in doubles, accepted
+//   by exact predicates); collinear sets give their two ends;
 // - 2D sets, and 3D sets in a plane (projected by dropping a coordinate, an affine bijection of
-//   the plane, so extreme points stay extreme), go through Andrew's monotone chain, popping on
-//   every turn that is not strictly left, so points inside hull edges are not vertices;
-// - 3D sets go through beneath-beyond: the axis-extremal points first (so most others fall inside
-//   early; points inside the hull of the extremal points are never inserted), each new point
-//   tested against every face, O(n h). Points on a face's plane count as beneath it, so the
+//   the plane, so extreme points stay extreme), are made distinct and sorted lexicographically
+//   for Andrew's monotone chain, popping on every turn that is not strictly left, so points
+//   inside hull edges are not vertices;
+// - 3D sets go through quickhull with outside lists (quickHull3), each face's side test a
+//   prepared plane (oriented_plane.h). Points on a face's plane count as beneath it, so the
 //   surface may keep vertices that end inside a flat facet or on an edge; each vertex is then
 //   checked for three distinct planes among its triangles.
+// Of equal points the first is the one kept: every choice (extremes, farthest points) takes the
+// first on ties, and a copy of a hull vertex lies on the faces through it, so it sees none.
 
 #include "aoctomap/geometry/convex_hull.h"
 
@@ -81,43 +83,137 @@ namespace aoctomap::geometry_detail
             out.insert(out.end(), chain.begin(), chain.end());
         }
 
-        /// For distinct points with d[0] != d[1]: the first position not collinear with d[0] and
-        /// d[1], and the first after it not coplanar with the three; d.size() where none.
-        std::array<std::size_t, 2> affineBasis(const std::vector<P3> &d)
-        {
-            const std::size_t n = d.size();
-            std::size_t third = 2;
-            while (third < n && collinear(d[0], d[1], d[third]))
-                ++third;
-            std::size_t fourth = third + 1;
-            while (fourth < n && coplanar(d[0], d[1], d[third], d[fourth]))
-                ++fourth;
-            return {third, std::min(fourth, n)};
-        }
-
-        /// Extreme points of distinct coplanar (not collinear) points, as positions in d.
-        void planarExtremes(const std::vector<P3> &d, std::size_t third, HullScratch &s, std::vector<std::size_t> &out)
+        /// Extreme points of coplanar points, not all collinear, as positions in pts: a, b and c
+        /// are positions of three points that are not collinear.
+        void planarExtremes(const std::vector<P3> &pts, std::size_t a, std::size_t b, std::size_t c, HullScratch &s,
+                            std::vector<std::size_t> &out)
         {
             const auto project = [](const P3 &p, int dropped) {
                 return dropped == 0 ? P2(p.y(), p.z()) : dropped == 1 ? P2(p.x(), p.z()) : P2(p.x(), p.y());
             };
             // A coordinate whose dropping keeps the three basis points non-collinear.
             int dropped = 0;
-            while (collinear(project(d[0], dropped), project(d[1], dropped), project(d[third], dropped)))
+            while (collinear(project(pts[a], dropped), project(pts[b], dropped), project(pts[c], dropped)))
                 ++dropped;
             s.projected.clear();
-            for (const P3 &p : d)
+            for (const P3 &p : pts)
                 s.projected.push_back(project(p, dropped));
-            distinctOrder(s.projected, s.projectedOrder);
+            distinctOrder(s.projected, s.projectedOrder);  // an affine bijection: equal images are equal points
             monotoneChain(s.projected, s.projectedOrder, s.chain, out);
         }
 
-        /// Beneath-beyond over distinct points whose positions 0, 1, third and fourth span a
-        /// tetrahedron; the surface is left in s.faces, counter-clockwise seen from outside.
-        void incrementalHull3(const std::vector<P3> &d, std::size_t third, std::size_t fourth, HullScratch &s)
+        /// The affine hull of a set, by four positions: simplex[k] for k < dimension + 1 span it.
+        struct AffineBasis
         {
-            const std::array<std::size_t, 4> simplex{0, 1, third, fourth};
+            int dimension = -1;  // -1 for no points
+            std::array<std::size_t, 4> simplex{};
+        };
+
+        /// Two axis-extremal points along the widest axis, then the farthest points from their
+        /// line and from the plane of the three (in doubles, so far apart points start the hull;
+        /// an exact test accepts them, and an exact scan takes over where rounding misled the
+        /// choice). Each chosen point is the first of its equal points.
+        AffineBasis affineBasis(const std::vector<P3> &pts, HullScratch &s)
+        {
+            AffineBasis basis;
+            if (pts.empty())
+                return basis;
+            basis.dimension = 0;
+            basis.simplex[0] = 0;
+            axisExtremalPositions<3>(pts, s.extremal);
+            if (s.extremal.size() < 2)
+                return basis;  // all points equal
+            double widest = -1;
+            for (std::size_t k = 0; k + 1 < s.extremal.size(); ++k)
+                for (std::size_t l = k + 1; l < s.extremal.size(); ++l)
+                {
+                    const P3 &p = pts[s.extremal[k]], &q = pts[s.extremal[l]];
+                    const double d2 = CGAL::squared_distance(p, q);
+                    if (d2 > widest)
+                    {
+                        widest = d2;
+                        basis.simplex[0] = std::min(s.extremal[k], s.extremal[l]);
+                        basis.simplex[1] = std::max(s.extremal[k], s.extremal[l]);
+                    }
+                }
+            basis.dimension = 1;
+            const P3 &a = pts[basis.simplex[0]], &b = pts[basis.simplex[1]];
+            const Kernel::Vector_3 ab = b - a;
+            std::size_t third = 0;
+            double farthest = -1;
+            for (std::size_t i = 0; i < pts.size(); ++i)
+            {
+                const double d2 = CGAL::cross_product(ab, pts[i] - a).squared_length();
+                if (d2 > farthest)
+                {
+                    farthest = d2;
+                    third = i;
+                }
+            }
+            if (collinear(a, b, pts[third]))
+            {
+                third = 0;
+                while (third < pts.size() && collinear(a, b, pts[third]))
+                    ++third;
+                if (third == pts.size())
+                    return basis;
+            }
+            basis.dimension = 2;
+            basis.simplex[2] = third;
+            const OrientedPlane<3> plane({a, b, pts[third]});
+            std::size_t fourth = 0;
+            farthest = -1;
+            for (std::size_t i = 0; i < pts.size(); ++i)
+            {
+                const double h = std::abs(plane.height(pts[i]));
+                if (h > farthest)
+                {
+                    farthest = h;
+                    fourth = i;
+                }
+            }
+            if (plane.side(pts[fourth]) == CGAL::ZERO)
+            {
+                fourth = 0;
+                while (fourth < pts.size() && plane.side(pts[fourth]) == CGAL::ZERO)
+                    ++fourth;
+                if (fourth == pts.size())
+                    return basis;
+            }
+            basis.dimension = 3;
+            basis.simplex[3] = fourth;
+            return basis;
+        }
+
+        constexpr std::size_t kNoPoint = static_cast<std::size_t>(-1);
+
+        /// Quickhull over points whose positions simplex span a tetrahedron: each point outside
+        /// the hull so far is listed on one face it sees (strictly), the farthest point of a
+        /// face's list is added, and only the points listed on the faces it removes are tested
+        /// again, against the new faces: a point above a removed face is either inside the new
+        /// hull or above a new face. Points seeing no face are dropped for good, and so are equal
+        /// points (they lie on the faces through their first copy). The faces a new point sees
+        /// form a disk around the face it came from, found by walking face neighbours, so an
+        /// insertion costs what it changes, not the size of the hull. The surface is left in
+        /// s.faces and s.facePlanes, counter-clockwise seen from outside.
+        void quickHull3(const std::vector<P3> &d, const std::array<std::size_t, 4> &simplex, HullScratch &s)
+        {
             s.faces.clear();
+            s.facePlanes.clear();
+            s.faceNeighbours.clear();
+            s.faceHead.clear();
+            s.faceFarthest.clear();
+            s.faceHeight.clear();
+            s.visible.clear();
+            const auto addFace = [&](const Triangle &t) {
+                s.faces.push_back(t);
+                s.facePlanes.emplace_back(std::array<P3, 3>{d[t[0]], d[t[1]], d[t[2]]});
+                s.faceNeighbours.push_back({kNoPoint, kNoPoint, kNoPoint});
+                s.faceHead.push_back(kNoPoint);
+                s.faceFarthest.push_back(kNoPoint);
+                s.faceHeight.push_back(0);
+                s.visible.push_back(0);
+            };
             for (int skipped = 0; skipped < 4; ++skipped)
             {
                 Triangle face{};
@@ -128,97 +224,141 @@ namespace aoctomap::geometry_detail
                 // Outward: the opposite corner on the negative side.
                 if (orientation(d[face[0]], d[face[1]], d[face[2]], d[simplex[skipped]]) == CGAL::POSITIVE)
                     std::swap(face[1], face[2]);
-                s.faces.push_back(face);
+                addFace(face);
             }
+            // Edge e of a face runs from corner e to corner e + 1; its neighbour has it reversed.
+            const auto edgeOf = [&](std::size_t f, std::size_t u, std::size_t v) {
+                for (int e = 0; e < 3; ++e)
+                    if (s.faces[f][e] == u && s.faces[f][(e + 1) % 3] == v)
+                        return e;
+                return -1;
+            };
+            for (std::size_t f = 0; f < 4; ++f)
+                for (int e = 0; e < 3; ++e)
+                    for (std::size_t g = 0; g < 4; ++g)
+                        if (g != f && edgeOf(g, s.faces[f][(e + 1) % 3], s.faces[f][e]) >= 0)
+                            s.faceNeighbours[f][e] = g;
 
-            axisExtremalPositions<3>(d, s.extremal);
-            s.extremalPoints.clear();
-            for (std::size_t position : s.extremal)
-                s.extremalPoints.push_back(d[position]);
-            // The pruning costs about 60 orientation tests; below kPruneFrom points inserting the
-            // interior points costs less (they see no face, so the hull is the same).
-            constexpr std::size_t kPruneFrom = 32;
-            static const std::vector<P3> noPruning;
-            const ExtremalHullInterior<3> interior(d.size() >= kPruneFrom ? s.extremalPoints : noPruning);
-            s.queued.assign(d.size(), 0);
-            for (std::size_t position : simplex)
-                s.queued[position] = 1;
-            s.insertion.clear();
-            for (std::size_t position : s.extremal)
-                if (!s.queued[position])
+            s.next.assign(d.size(), kNoPoint);
+            s.vertexFace.resize(d.size());
+            // Lists the point on the first face of [first, end) it sees; false when it sees none.
+            const auto assign = [&](std::size_t p, std::size_t first) {
+                for (std::size_t f = first; f < s.faces.size(); ++f)
                 {
-                    s.queued[position] = 1;
-                    s.insertion.push_back(position);
-                }
-            for (std::size_t position = 0; position < d.size(); ++position)
-                if (!s.queued[position] && !interior.contains(d[position]))
-                    s.insertion.push_back(position);
-
-            for (std::size_t q : s.insertion)
-            {
-                s.visible.assign(s.faces.size(), 0);
-                s.visibleFaces.clear();
-                for (std::size_t f = 0; f < s.faces.size(); ++f)
-                {
-                    const Triangle &t = s.faces[f];
-                    if (orientation(d[t[0]], d[t[1]], d[t[2]], d[q]) == CGAL::POSITIVE)
+                    double height;
+                    if (s.facePlanes[f].side(d[p], height) != CGAL::POSITIVE)
+                        continue;
+                    s.next[p] = s.faceHead[f];
+                    s.faceHead[f] = p;
+                    if (s.faceFarthest[f] == kNoPoint || height > s.faceHeight[f] ||
+                        (height == s.faceHeight[f] && p < s.faceFarthest[f]))
                     {
-                        s.visible[f] = 1;
-                        s.visibleFaces.push_back(f);
+                        s.faceFarthest[f] = p;
+                        s.faceHeight[f] = height;
                     }
+                    return;
                 }
-                if (s.visibleFaces.empty())
-                    continue;  // in the closed hull: not a vertex of it
-                // The horizon: edges of visible faces whose opposite edge is on a face not visible.
-                s.horizon.clear();
-                for (std::size_t f : s.visibleFaces)
+            };
+            for (std::size_t p = 0; p < d.size(); ++p)
+                if (std::find(simplex.begin(), simplex.end(), p) == simplex.end())
+                    assign(p, 0);
+
+            // s.visible: 1 for a removed face, 2 for one tested this round and not seen.
+            for (std::size_t f = 0; f < s.faces.size(); ++f)
+            {
+                if (s.visible[f] == 1 || s.faceHead[f] == kNoPoint)
+                    continue;
+                const std::size_t q = s.faceFarthest[f];
+                // The faces q sees: a walk from f over neighbours that q sees.
+                s.visibleFaces.assign(1, f);
+                s.visible[f] = 1;
+                s.tested.clear();
+                for (std::size_t k = 0; k < s.visibleFaces.size(); ++k)
+                    for (std::size_t g : s.faceNeighbours[s.visibleFaces[k]])
+                    {
+                        if (s.visible[g] != 0)
+                            continue;
+                        if (s.facePlanes[g].side(d[q]) == CGAL::POSITIVE)
+                        {
+                            s.visible[g] = 1;
+                            s.visibleFaces.push_back(g);
+                        }
+                        else
+                        {
+                            s.visible[g] = 2;
+                            s.tested.push_back(g);
+                        }
+                    }
+                for (std::size_t g : s.tested)
+                    s.visible[g] = 0;
+                // The horizon: edges of visible faces whose neighbour stays. A new face u, v, q
+                // over each (u, v keeps its direction, so the face is outward), glued to the
+                // face that stays and to the new faces at v and at u.
+                const std::size_t firstNew = s.faces.size();
+                for (std::size_t g : s.visibleFaces)
                     for (int e = 0; e < 3; ++e)
                     {
-                        const std::size_t u = s.faces[f][e], v = s.faces[f][(e + 1) % 3];
-                        bool inner = false;
-                        for (std::size_t k = 0; k < s.visibleFaces.size() && !inner; ++k)
-                        {
-                            const Triangle &g = s.faces[s.visibleFaces[k]];
-                            inner = (g[0] == v && g[1] == u) || (g[1] == v && g[2] == u) || (g[2] == v && g[0] == u);
-                        }
-                        if (!inner)
-                            s.horizon.push_back({u, v});
+                        const std::size_t outside = s.faceNeighbours[g][e];
+                        if (s.visible[outside] == 1)
+                            continue;
+                        const std::size_t u = s.faces[g][e], v = s.faces[g][(e + 1) % 3];
+                        const std::size_t created = s.faces.size();
+                        addFace({u, v, q});
+                        s.faceNeighbours[created][0] = outside;
+                        s.faceNeighbours[outside][edgeOf(outside, v, u)] = created;
+                        s.vertexFace[u] = created;  // the new face whose horizon edge starts at u
                     }
-                std::size_t alive = 0;
-                for (std::size_t f = 0; f < s.faces.size(); ++f)
-                    if (!s.visible[f])
-                        s.faces[alive++] = s.faces[f];
-                s.faces.resize(alive);
-                // A visible face u, v, w turned outward; u, v, q keeps its orientation.
-                for (const auto &[u, v] : s.horizon)
-                    s.faces.push_back({u, v, q});
+                for (std::size_t created = firstNew; created < s.faces.size(); ++created)
+                {
+                    const std::size_t v = s.faces[created][1];
+                    s.faceNeighbours[created][1] = s.vertexFace[v];  // edge v -> q
+                    s.faceNeighbours[s.vertexFace[v]][2] = created;  // its edge q -> v
+                }
+                for (std::size_t g : s.visibleFaces)
+                    for (std::size_t p = s.faceHead[g]; p != kNoPoint;)
+                    {
+                        const std::size_t following = s.next[p];
+                        if (p != q)
+                            assign(p, firstNew);
+                        p = following;
+                    }
             }
+            std::size_t alive = 0;
+            for (std::size_t f = 0; f < s.faces.size(); ++f)
+                if (s.visible[f] != 1)
+                {
+                    s.faces[alive] = s.faces[f];
+                    s.facePlanes[alive++] = s.facePlanes[f];
+                }
+            s.faces.resize(alive);
+            s.facePlanes.resize(alive);
         }
 
-        /// True when the non-degenerate triangles around a surface vertex lie in at least three
-        /// distinct planes. A point inside a hull facet sees one plane, a point inside a hull edge
-        /// two.
-        bool isExtremeVertex(const std::vector<P3> &d, const std::vector<Triangle> &faces, const std::size_t *incident,
-                             std::size_t count)
+        /// True when the triangles around a surface vertex lie in at least three distinct
+        /// planes. A point inside a hull facet sees one plane, a point inside a hull edge two.
+        /// Hull triangles are never degenerate: each was made from an edge and a point strictly
+        /// above a face through that edge.
+        bool isExtremeVertex(const std::vector<P3> &d, const HullScratch &s, const std::size_t *incident, std::size_t count)
         {
-            std::array<const Triangle *, 3> planes{};
+            std::array<std::size_t, 3> planes{};
             std::size_t planeCount = 0;
             for (std::size_t i = 0; i < count; ++i)
             {
-                const Triangle &tri = faces[incident[i]];
-                const P3 &a = d[tri[0]], &b = d[tri[1]], &c = d[tri[2]];
-                if (collinear(a, b, c))
-                    continue;
+                const Triangle &tri = s.faces[incident[i]];
                 bool known = false;
                 for (std::size_t k = 0; k < planeCount && !known; ++k)
                 {
-                    const Triangle &ref = *planes[k];
-                    const P3 &r0 = d[ref[0]], &r1 = d[ref[1]], &r2 = d[ref[2]];
-                    known = coplanar(r0, r1, r2, a) && coplanar(r0, r1, r2, b) && coplanar(r0, r1, r2, c);
+                    // The corners the two triangles share are on the plane already.
+                    const Triangle &through = s.faces[planes[k]];
+                    const OrientedPlane<3> &plane = s.facePlanes[planes[k]];
+                    known = true;
+                    for (std::size_t corner : tri)
+                        if (known && std::find(through.begin(), through.end(), corner) == through.end())
+                            known = plane.side(d[corner]) == CGAL::ZERO;
                 }
                 if (!known)
                 {
-                    planes[planeCount++] = &tri;
+                    planes[planeCount++] = incident[i];
                     if (planeCount == 3)
                         return true;
                 }
@@ -248,7 +388,7 @@ namespace aoctomap::geometry_detail
                 const std::size_t count = s.incidentStart[v + 1] - s.incidentStart[v];
                 if (count == 0)
                     continue;
-                if (isExtremeVertex(d, s.faces, s.incident.data() + s.incidentStart[v], count))
+                if (isExtremeVertex(d, s, s.incident.data() + s.incidentStart[v], count))
                     out.push_back(v);
                 else
                     all = false;
@@ -264,53 +404,39 @@ namespace aoctomap::geometry_detail
             out.clear();
             if (triangles != nullptr)
                 triangles->clear();
-            distinctOrder(pts, s.order);
-            const std::size_t m = s.order.size();
-            s.distinct.clear();
-            for (std::size_t position : s.order)
-                s.distinct.push_back(pts[position]);
-            s.local.clear();
-            std::array<std::size_t, 2> basis{m, m};
-            if (m >= 3)
-                basis = affineBasis(s.distinct);
-            const auto [third, fourth] = basis;
-            if (m <= 2)
-                for (std::size_t k = 0; k < m; ++k)
-                    s.local.push_back(k);
-            else if (third == m)
-                s.local = {0, m - 1};
-            else if (fourth == m)
+            const AffineBasis basis = affineBasis(pts, s);
+            const auto &simplex = basis.simplex;
+            if (basis.dimension <= 1)
+                out.insert(out.end(), simplex.begin(), simplex.begin() + (basis.dimension + 1));
+            else if (basis.dimension == 2)
             {
-                planarExtremes(s.distinct, third, s, s.local);  // counter-clockwise in the projection
+                planarExtremes(pts, simplex[0], simplex[1], simplex[2], s, out);  // counter-clockwise
                 if (triangles != nullptr && fanFlat)
-                    for (std::size_t k = 1; k + 1 < s.local.size(); ++k)
-                        triangles->push_back({s.order[s.local[0]], s.order[s.local[k]], s.order[s.local[k + 1]]});
+                    for (std::size_t k = 1; k + 1 < out.size(); ++k)
+                        triangles->push_back({out[0], out[k], out[k + 1]});
             }
             else
             {
-                incrementalHull3(s.distinct, third, fourth, s);
-                const bool allExtreme = extremeSurfaceVertices(s.distinct, s, s.local);
+                quickHull3(pts, simplex, s);
+                const bool allExtreme = extremeSurfaceVertices(pts, s, out);
                 if (triangles != nullptr && allExtreme)
-                    for (const Triangle &t : s.faces)
-                        triangles->push_back({s.order[t[0]], s.order[t[1]], s.order[t[2]]});
+                    triangles->insert(triangles->end(), s.faces.begin(), s.faces.end());
                 else if (triangles != nullptr)
                 {
                     // Some surface vertices were not extreme: the hull of the extreme points alone
                     // has the same surface and only extreme vertices (no three of them are
                     // collinear, so no triangle is degenerate either). Rare, so fresh buffers.
                     std::vector<P3> extremePts;
-                    for (std::size_t position : s.local)
-                        extremePts.push_back(s.distinct[position]);
+                    for (std::size_t position : out)
+                        extremePts.push_back(pts[position]);
                     HullScratch inner;
                     std::vector<std::size_t> innerOut;
                     std::vector<Triangle> innerTriangles;
                     hull3(extremePts, inner, innerOut, &innerTriangles);
                     for (const Triangle &t : innerTriangles)
-                        triangles->push_back({s.order[s.local[t[0]]], s.order[s.local[t[1]]], s.order[s.local[t[2]]]});
+                        triangles->push_back({out[t[0]], out[t[1]], out[t[2]]});
                 }
             }
-            for (std::size_t position : s.local)
-                out.push_back(s.order[position]);
             std::sort(out.begin(), out.end());
         }
     }  // namespace

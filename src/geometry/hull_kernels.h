@@ -4,6 +4,7 @@
 // per set once the buffers have grown. Internal to aoctomap::cgal (it includes CGAL).
 
 #include "extremal_hull_interior.h"
+#include "oriented_plane.h"
 
 #include <array>
 #include <cstddef>
@@ -18,11 +19,14 @@ namespace aoctomap::geometry_detail
     {
         std::vector<std::size_t> order, chain, projectedOrder;
         std::vector<Kernel::Point_2> projected;
-        std::vector<Kernel::Point_3> distinct;
-        std::vector<std::size_t> extremal, insertion, visibleFaces;
-        std::vector<char> queued, visible;
-        std::vector<Kernel::Point_3> extremalPoints;
+        std::vector<std::size_t> extremal, visibleFaces;
+        std::vector<char> visible;
         std::vector<Triangle> faces, surface;
+        std::vector<OrientedPlane<3>> facePlanes;                // of faces, position by position
+        std::vector<std::array<std::size_t, 3>> faceNeighbours;  // across each edge
+        std::vector<std::size_t> faceHead, faceFarthest, next;   // quickhull's outside lists
+        std::vector<std::size_t> tested, vertexFace;
+        std::vector<double> faceHeight;
         std::vector<std::array<std::size_t, 2>> horizon;
         std::vector<std::size_t> incidentStart, incident, local;
     };

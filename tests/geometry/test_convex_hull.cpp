@@ -328,6 +328,55 @@ TEST(ConvexHull3, MatchesBruteForceOnRandomIntegerClouds)
     EXPECT_GT(solid, 250);
 }
 
+TEST(ConvexHull3, MatchesBruteForceWhenMostPointsAreVertices)
+{
+    // Lattice points on a thin spherical shell, some repeated and some inside: nearly every point
+    // is added to the hull, so faces are removed and glued again many times per cloud.
+    for (unsigned seed = 0; seed < 40; ++seed)
+    {
+        std::mt19937_64 rng(7000 + seed);
+        const int radius = 6 + static_cast<int>(seed % 5) * 3;
+        std::uniform_int_distribution<int> u(-radius, radius);
+        std::vector<V3> points;
+        const std::size_t n = 16 + rng() % 13;
+        while (points.size() < n)
+        {
+            const V3 p(u(rng), u(rng), u(rng));
+            const double r2 = p.squaredNorm();
+            if (r2 < (radius - 2) * (radius - 2) && rng() % 8 == 0)
+                points.push_back(p);  // inside
+            else if (r2 <= radius * radius && r2 >= (radius - 1) * (radius - 1))
+                points.push_back(p);
+            if (points.size() > 2 && rng() % 10 == 0)
+                points.push_back(points[rng() % points.size()]);
+        }
+        const std::vector<std::size_t> expected = bruteForceVertices(points);
+        ASSERT_EQ(hull(points), expected) << "seed " << seed;
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        checkMesh(points, mesh(points), expected, spans3d(points));
+        if (HasFatalFailure())
+            return;
+    }
+}
+
+TEST(ConvexHull3, LargeShellMeshIsClosedAndOutward)
+{
+    // 5000 lattice points on a shell of radius 400: thousands of vertices, every face checked
+    // against every point.
+    std::mt19937_64 rng(43);
+    std::uniform_int_distribution<int> u(-400, 400);
+    std::vector<V3> points;
+    while (points.size() < 5000)
+    {
+        const V3 p(u(rng), u(rng), u(rng));
+        if (p.squaredNorm() <= 160000 && p.squaredNorm() >= 399 * 399)
+            points.push_back(p);
+    }
+    const std::vector<std::size_t> vertices = hull(points);
+    ASSERT_GT(vertices.size(), 1000u);
+    checkMesh(points, mesh(points), vertices, true);
+}
+
 TEST(ConvexHull3, MatchesBruteForceOnFlatClouds)
 {
     // Coplanar and collinear clouds in general directions, including planes that are parallel to
