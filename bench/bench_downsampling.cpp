@@ -106,6 +106,9 @@ namespace
         double leafSize, planningCell, voxelLeaf;
         std::size_t leafCells, planCells;
         MethodQuality hull, voxel, random;
+        /// The voxel-grid centroid filter on the hull's own depth-7 leaves (tree build included),
+        /// the anchor of the hull's time.
+        double sameLeavesVoxelMs = 0;
     };
 
     template <int D>
@@ -135,9 +138,9 @@ namespace
     }
 
     template <int D>
-    QualityRow measureQuality(const Scene &scene, int threads)
+    QualityRow measureQuality(const Scene &scene, int threads, int repeats)
     {
-        QualityRow row{scene.name, D, scene.cloud.size(), 0, scene.planningCell, 0, 0, 0, {}, {}, {}};
+        QualityRow row{scene.name, D, scene.cloud.size(), 0, scene.planningCell, 0, 0, 0, {}, {}, {}, 0};
         const Tree<D> tree(scene.cloud, TreeResolution::depth(kDepth));
         row.leafSize = tree.leafSize();
         {
@@ -151,7 +154,17 @@ namespace
         HullDownsampleOptions options;
         options.threads = threads;
         HullDownsampleResult hull;
-        row.hull.ms = bench::timeMs([&] { hull = hullDownsample(Tree<D>(scene.cloud, TreeResolution::depth(kDepth)), options); });
+        // Medians of alternating runs, so that both see the same state of a noisy machine.
+        std::vector<double> hullMs, voxelMs;
+        for (int r = 0; r < repeats; ++r)
+        {
+            hullMs.push_back(
+                bench::timeMs([&] { hull = hullDownsample(Tree<D>(scene.cloud, TreeResolution::depth(kDepth)), options); }));
+            voxelMs.push_back(
+                bench::timeMs([&] { voxelGridDownsample(Tree<D>(scene.cloud, TreeResolution::depth(kDepth)), scene.cloud); }));
+        }
+        row.hull.ms = bench::median(hullMs);
+        row.sameLeavesVoxelMs = bench::median(voxelMs);
         fillQuality<D>(scene, tree, selectPoints(scene.cloud, hull.kept), row.hull);
 
         row.voxelLeaf = voxelEdgeForCount<D>(scene.cloud, hull.kept.size());
@@ -196,7 +209,7 @@ namespace
                               "data directory (the real scans in DIR/pointclouds)")(
             "csv", po::value<std::string>(), "write PREFIX_scaling.csv and PREFIX_quality.csv")(
             "png", po::value<std::string>(), "write the original / voxel grid / hull picture of a Perlin map window")(
-            "repeats", po::value<int>()->default_value(5), "timed runs per scaling size (medians), 1 or more")(
+            "repeats", po::value<int>()->default_value(5), "timed runs per scaling size and per scene (medians), 1 or more")(
             "threads", po::value<int>()->default_value(2),
             "hull method's threads, 0 for every core")("quick", "3 scaling sizes instead of 9, and one real scan at most");
         po::variables_map values;
@@ -253,23 +266,25 @@ namespace
         }
         std::vector<QualityRow> quality;
         std::printf("\nQuality at the hull's retention (depth %d; voxel edge bisected to keep as many points; random "
-                    "sampling seeded)\n",
+                    "sampling seeded; vox ms: the voxel grid on the hull's own leaves, both with the tree build)\n",
                     kDepth);
-        std::printf("%-32s %8s %7s %8s | %9s %9s %9s | %9s %9s %9s | %13s %13s | %13s %13s\n", "scene", "points", "kept %",
-                    "hull ms", "chamf hul", "chamf vox", "chamf rnd", "haus hull", "haus vox", "haus rnd", "leaf lost h/v",
-                    "leaf added v", "plan lost h/v", "plan added v");
+        std::printf("%-32s %8s %7s %8s %8s %6s | %9s %9s %9s | %9s %9s %9s | %13s %13s | %13s %13s\n", "scene", "points",
+                    "kept %", "hull ms", "vox ms", "h / v", "chamf hul", "chamf vox", "chamf rnd", "haus hull", "haus vox",
+                    "haus rnd", "leaf lost h/v", "leaf added v", "plan lost h/v", "plan added v");
         for (std::size_t k = 0; k < scenes.size(); ++k)
         {
             const Scene &scene = scenes[k];
             std::fprintf(stderr, "\rquality %zu/%zu %s          ", k + 1, scenes.size(), scene.name.c_str());
-            const QualityRow row = scene.dim == 2 ? measureQuality<2>(scene, threads) : measureQuality<3>(scene, threads);
+            const QualityRow row =
+                scene.dim == 2 ? measureQuality<2>(scene, threads, repeats) : measureQuality<3>(scene, threads, repeats);
             quality.push_back(row);
-            std::printf("%-32s %8zu %7.1f %8.1f | %9.4f %9.4f %9.4f | %9.4f %9.4f %9.4f | %6zu/%-6zu %13zu | %6zu/%-6zu %13zu\n",
-                        row.scene.c_str(), row.points, 100.0 * row.hull.kept / row.points, row.hull.ms,
-                        row.hull.distances.chamfer, row.voxel.distances.chamfer, row.random.distances.chamfer,
-                        row.hull.distances.hausdorff, row.voxel.distances.hausdorff, row.random.distances.hausdorff,
-                        row.hull.leafLost, row.voxel.leafLost, row.voxel.leafAdded, row.hull.planLost, row.voxel.planLost,
-                        row.voxel.planAdded);
+            std::printf("%-32s %8zu %7.1f %8.1f %8.1f %6.1f | %9.4f %9.4f %9.4f | %9.4f %9.4f %9.4f | %6zu/%-6zu %13zu | "
+                        "%6zu/%-6zu %13zu\n",
+                        row.scene.c_str(), row.points, 100.0 * row.hull.kept / row.points, row.hull.ms, row.sameLeavesVoxelMs,
+                        row.hull.ms / row.sameLeavesVoxelMs, row.hull.distances.chamfer, row.voxel.distances.chamfer,
+                        row.random.distances.chamfer, row.hull.distances.hausdorff, row.voxel.distances.hausdorff,
+                        row.random.distances.hausdorff, row.hull.leafLost, row.voxel.leafLost, row.voxel.leafAdded,
+                        row.hull.planLost, row.voxel.planLost, row.voxel.planAdded);
             std::fflush(stdout);
         }
         std::fprintf(stderr, "\n");
@@ -303,7 +318,7 @@ namespace
                 csv << r.points << ',' << r.buildMs << ',' << r.hullMs << ',' << r.hullRetention << ',' << r.voxelMs << ','
                     << r.voxelRetention << ',' << r.matchedVoxelMs << ',' << r.matchedVoxelLeaf << '\n';
             std::ofstream q(csvPrefix + "_quality.csv");
-            q << "scene,dim,points,leaf_size,planning_cell,leaf_cells,planning_cells,voxel_leaf";
+            q << "scene,dim,points,leaf_size,planning_cell,leaf_cells,planning_cells,voxel_leaf,same_leaves_voxel_ms";
             for (const char *m : {"hull", "voxel", "random"})
                 for (const char *f : {"kept", "ms", "chamfer", "hausdorff", "mean_original_to_sample", "leaf_lost", "leaf_added",
                                       "plan_lost", "plan_added"})
@@ -312,7 +327,7 @@ namespace
             for (const QualityRow &r : quality)
             {
                 q << '"' << r.scene << "\"," << r.dim << ',' << r.points << ',' << r.leafSize << ',' << r.planningCell << ','
-                  << r.leafCells << ',' << r.planCells << ',' << r.voxelLeaf;
+                  << r.leafCells << ',' << r.planCells << ',' << r.voxelLeaf << ',' << r.sameLeavesVoxelMs;
                 for (const MethodQuality *m : {&r.hull, &r.voxel, &r.random})
                     q << ',' << m->kept << ',' << m->ms << ',' << m->distances.chamfer << ',' << m->distances.hausdorff << ','
                       << m->distances.meanOriginalToSample << ',' << m->leafLost << ',' << m->leafAdded << ',' << m->planLost

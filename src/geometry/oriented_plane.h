@@ -25,7 +25,8 @@ namespace aoctomap::geometry_detail
     public:
         OrientedPlane() = default;
 
-        explicit OrientedPlane(const std::array<CgalPoint<D>, D> &through) : through_(through)
+        explicit OrientedPlane(const std::array<CgalPoint<D>, D> &through)
+          : through_(through)
         {
             const CgalPoint<D> &o = through[0];
             if constexpr (D == 2)
@@ -47,7 +48,6 @@ namespace aoctomap::geometry_detail
         }
 
         const std::array<CgalPoint<D>, D> &through() const { return through_; }
-
 
         /// orientation(through..., q), exact; height is det in doubles (its sign may be wrong
         /// where the filter did not decide), for ranking points by distance.
@@ -95,7 +95,6 @@ namespace aoctomap::geometry_detail
 
     private:
         static constexpr double kBound = D == 2 ? 3.34e-16 : 7.78e-16;  // 3.3307e-16, 7.7716e-16
-
 
         [[gnu::noinline]] CGAL::Orientation exactSide(const CgalPoint<D> &q) const
         {
