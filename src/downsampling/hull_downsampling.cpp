@@ -61,7 +61,10 @@ namespace aoctomap
                 scratch.extremal.push_back(scratch.cgalPoints[position]);
 
             // Steps 2 and 3: drop the interior of conv(E), group the rest by the sides of the centre.
-            const ExtremalHullInterior<D> interior(scratch.extremal);
+            // When every point is extremal (small leaves), each lies on a bound of the leaf, so
+            // none is inside conv(E) and the planes need not be found.
+            static const std::vector<CgalPoint<D>> kNoPoints;
+            const ExtremalHullInterior<D> interior(scratch.extremalPositions.size() == n ? kNoPoints : scratch.extremal);
             for (int g = 0; g < (1 << D); ++g)
             {
                 scratch.groupPoints[g].clear();

@@ -396,6 +396,81 @@ namespace aoctomap::geometry_detail
             return all;
         }
 
+        /// The positions of the two ends of distinct collinear points `on` (at least two), by
+        /// the axis they spread most on: along it their order is their order on the line.
+        template <std::size_t N>
+        std::array<std::size_t, 2> lineEnds(const std::vector<P3> &pts, const std::array<std::size_t, N> &on, std::size_t count)
+        {
+            int axis = 0;
+            double widest = -1;
+            for (int a = 0; a < 3; ++a)
+            {
+                double lo = pts[on[0]][a], hi = lo;
+                for (std::size_t k = 1; k < count; ++k)
+                {
+                    lo = std::min(lo, pts[on[k]][a]);
+                    hi = std::max(hi, pts[on[k]][a]);
+                }
+                if (hi - lo > widest)
+                {
+                    widest = hi - lo;
+                    axis = a;
+                }
+            }
+            std::size_t low = on[0], high = on[0];
+            for (std::size_t k = 1; k < count; ++k)
+            {
+                if (pts[on[k]][axis] < pts[low][axis])
+                    low = on[k];
+                if (pts[on[k]][axis] > pts[high][axis])
+                    high = on[k];
+            }
+            return {std::min(low, high), std::max(low, high)};
+        }
+
+        /// Extreme points of at most four points, ascending, into out, without the general
+        /// path's basis search. Distinct points are all extreme except the inner ones of
+        /// collinear sets; four that are not coplanar have no three collinear; four coplanar
+        /// ones go through the monotone chain. Most groups of sparse scans' leaves are this
+        /// small, many of them on a plane of a depth-quantized sensor.
+        void smallExtremes(const std::vector<P3> &pts, HullScratch &s, std::vector<std::size_t> &out)
+        {
+            std::array<std::size_t, 4> first{};
+            std::size_t m = 0;
+            for (std::size_t i = 0; i < pts.size(); ++i)
+            {
+                bool repeated = false;
+                for (std::size_t k = 0; k < m && !repeated; ++k)
+                    repeated = pts[first[k]] == pts[i];
+                if (!repeated)
+                    first[m++] = i;
+            }
+            out.clear();
+            if (m == 4 && orientation(pts[first[0]], pts[first[1]], pts[first[2]], pts[first[3]]) == CGAL::ZERO)
+            {
+                // A triangle among them: 0, 1 and 2 or 3, unless all lie on the line 0-1.
+                const std::size_t third = !collinear(pts[first[0]], pts[first[1]], pts[first[2]])   ? first[2]
+                                          : !collinear(pts[first[0]], pts[first[1]], pts[first[3]]) ? first[3]
+                                                                                                    : pts.size();
+                if (third == pts.size())
+                {
+                    const auto ends = lineEnds(pts, first, 4);
+                    out.assign(ends.begin(), ends.end());
+                    return;
+                }
+                planarExtremes(pts, first[0], first[1], third, s, out);
+                std::sort(out.begin(), out.end());
+                return;
+            }
+            if (m == 3 && collinear(pts[first[0]], pts[first[1]], pts[first[2]]))
+            {
+                const auto ends = lineEnds(pts, first, 3);
+                out.assign(ends.begin(), ends.end());
+                return;
+            }
+            out.assign(first.begin(), first.begin() + m);
+        }
+
         /// extremePositions / hullSurface for 3D: extreme positions in pts, ascending, into out,
         /// and the surface over them when triangles is given.
         void hull3(const std::vector<P3> &pts, HullScratch &s, std::vector<std::size_t> &out, std::vector<Triangle> *triangles,
@@ -404,6 +479,11 @@ namespace aoctomap::geometry_detail
             out.clear();
             if (triangles != nullptr)
                 triangles->clear();
+            else if (pts.size() <= 4)
+            {
+                smallExtremes(pts, s, out);
+                return;
+            }
             const AffineBasis basis = affineBasis(pts, s);
             const auto &simplex = basis.simplex;
             if (basis.dimension <= 1)
