@@ -596,10 +596,16 @@ namespace aoctomap
     template <int D>
     std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::insert(const PointCloud &cloud)
     {
+        return insert(Span<const Point3>(cloud.points));
+    }
+
+    template <int D>
+    std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::insert(Span<const Point3> cloud)
+    {
         const Box box = domain();
         for (std::size_t i = 0; i < cloud.size(); ++i)
         {
-            const Vector p = project<D>(cloud.points[i]);
+            const Vector p = project<D>(cloud[i]);
             if (!p.allFinite())
                 throw InvalidArgument("insert: point " + std::to_string(i) + " has a non-finite coordinate");
             if (!box.contains(p))
@@ -620,7 +626,7 @@ namespace aoctomap
         int lastShift = 0;
         for (std::size_t i = 0; i < cloud.size(); ++i)
         {
-            const Key key = keyOf(project<D>(cloud.points[i]));
+            const Key key = keyOf(project<D>(cloud[i]));
             if (lastLeaf != kNone && (key >> lastShift) == lastPrefix)
             {
                 targets.emplace_back(lastLeaf, static_cast<std::uint32_t>(i));
@@ -678,7 +684,7 @@ namespace aoctomap
             for (std::size_t v = t; v < u; ++v)
             {
                 const std::uint32_t i = targets[v].second;
-                const Vector p = project<D>(cloud.points[i]);
+                const Vector p = project<D>(cloud[i]);
                 points_.push_back(p);
                 inputIndex_.push_back(nextInputIndex_ + i);
                 added.extend(p);

@@ -631,6 +631,7 @@ TEST(AdaptiveTree, ParallelBuildIsTheSerialBuild)
         for (int threads : {2, 3, 0})
             expectSameTree(serial, Tree<2>(cloud2, TreeResolution::depth(depth), {}, threads));
     }
+
     for (int depth : {5, 9})
     {
         const Tree<3> serial(cloud3, TreeResolution::depth(depth), {}, 1);
@@ -638,6 +639,20 @@ TEST(AdaptiveTree, ParallelBuildIsTheSerialBuild)
         for (int threads : {2, 0})
             expectSameTree(serial, Tree<3>(cloud3, TreeResolution::depth(depth), {}, threads));
     }
+}
+
+TEST(AdaptiveTree, InsertFromASpanMatchesInsertFromACloud)
+{
+    const PointCloud cloud = randomCloud(800, 21);
+    const PointCloud first = randomCloud(300, 22), second = randomCloud(200, 23);
+    const Tree<3>::Box domain(Tree<3>::Vector(-1, -1, -1), Tree<3>::Vector(11, 11, 11));
+    Tree<3> fromClouds(cloud, TreeResolution::depth(4), domain), fromSpans(cloud, TreeResolution::depth(4), domain);
+    const auto leavesA = fromClouds.insert(first);
+    const auto leavesB = fromSpans.insert(Span<const Point3>(first.points));
+    EXPECT_EQ(leavesA, leavesB);
+    EXPECT_EQ(fromClouds.insert(second), fromSpans.insert(Span<const Point3>(second.points.data(), second.size())));
+    expectSameTree(fromClouds, fromSpans);
+    EXPECT_TRUE(fromSpans.insert(Span<const Point3>()).empty());
 }
 
 TEST(AdaptiveTree, BuildErrorsDoNotDependOnThreads)

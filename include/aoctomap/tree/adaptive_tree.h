@@ -192,6 +192,9 @@ namespace aoctomap
         /// each once. Throws InvalidArgument (and changes nothing) for a non-finite point or one
         /// outside the domain.
         std::vector<NodeIndex> insert(const PointCloud &cloud);
+        /// The same for points held elsewhere (a reused buffer: a scan update's hits), the input
+        /// indices following on in the span's order.
+        std::vector<NodeIndex> insert(Span<const Point3> points);
         /// Removes every point of the leaves whose SplitBoundary intersects `box` for which
         /// remove(point, slot) is true (slot: the point's index into point() before the call).
         /// Leaves and ancestors left without points go, and the last nodes move into their places
