@@ -241,7 +241,7 @@ namespace aoctomap::geometry_detail
 
             s.next.assign(d.size(), kNoPoint);
             s.vertexFace.resize(d.size());
-            // Lists the point on the first face of [first, end) it sees; false when it sees none.
+            // Lists the point on the first face of [first, end) it sees; one that sees none is dropped.
             const auto assign = [&](std::size_t p, std::size_t first) {
                 for (std::size_t f = first; f < s.faces.size(); ++f)
                 {
