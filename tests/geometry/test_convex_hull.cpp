@@ -6,8 +6,14 @@
 #include "aoctomap/geometry/convex_hull.h"
 
 #include "aoctomap/error.h"
+#include "aoctomap/io/point_cloud_io.h"
+#include "aoctomap/tree/adaptive_tree.h"
 
 #include "geometry/exact_hull_reference.h"
+#include "test_support.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/convex_hull_3.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -500,4 +506,37 @@ TEST(ConvexHull3, LargeBallMeshContainsEveryPoint)
     const auto hi = std::max_element(points.begin(), points.end(), lexLess);
     EXPECT_TRUE(vertexSet.count(static_cast<std::size_t>(lo - points.begin())));
     EXPECT_TRUE(vertexSet.count(static_cast<std::size_t>(hi - points.begin())));
+}
+
+TEST(ConvexHull3, MatchesCgalExactExtremePointsOnRealScanLeaves)
+{
+    // Every depth-7 leaf of two real scans against CGAL's extreme_points_3 in exact
+    // constructions, a hull built independently of ours: room_scan1 (float coordinates, every
+    // point twice, depth-quantized planes) and geb079 (an OctoMap's voxel centres: lattice
+    // points, so coplanar and collinear sets everywhere).
+    using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+    for (const char *file : {"pointclouds/room_scan1.pcd", "pointclouds/geb079.bt"})
+    {
+        const AdaptiveTree<3> tree(readPointCloud(test::dataPath(file)), TreeResolution::depth(7));
+        std::size_t leaves = 0, solid = 0;
+        tree.forEachLeaf([&](AdaptiveTree<3>::NodeIndex leaf) {
+            const auto points = tree.leafPoints(leaf);
+            std::vector<Exact::Point_3> exact;
+            for (const V3 &p : points)
+                exact.emplace_back(p.x(), p.y(), p.z());
+            std::vector<Exact::Point_3> extreme;
+            CGAL::extreme_points_3(exact, std::back_inserter(extreme));
+            // Positions of the first copies of the extreme points, as ours are given.
+            std::vector<std::size_t> expected;
+            for (const Exact::Point_3 &e : extreme)
+                expected.push_back(static_cast<std::size_t>(std::find(exact.begin(), exact.end(), e) - exact.begin()));
+            std::sort(expected.begin(), expected.end());
+            expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+            ASSERT_EQ(convexHullVertices(points), expected) << file << " leaf " << leaf << " of " << points.size() << " points";
+            ++leaves;
+            solid += expected.size() >= 4 ? 1 : 0;
+        });
+        EXPECT_GT(leaves, 4000u) << file;
+        EXPECT_GT(solid, 1000u) << file;
+    }
 }
