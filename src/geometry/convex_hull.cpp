@@ -109,6 +109,31 @@ namespace aoctomap::geometry_detail
             std::array<std::size_t, 4> simplex{};
         };
 
+        /// The position of the point of largest `distance` (in doubles, the first on ties) when
+        /// `spans` accepts it, else of the first point `spans` accepts (rounding misled the
+        /// choice), else pts.size().
+        template <typename Distance, typename Spans>
+        std::size_t farthestSpanning(const std::vector<P3> &pts, Distance distance, Spans spans)
+        {
+            std::size_t farthest = 0;
+            double largest = -1;
+            for (std::size_t i = 0; i < pts.size(); ++i)
+            {
+                const double d = distance(pts[i]);
+                if (d > largest)
+                {
+                    largest = d;
+                    farthest = i;
+                }
+            }
+            if (spans(pts[farthest]))
+                return farthest;
+            std::size_t i = 0;
+            while (i < pts.size() && !spans(pts[i]))
+                ++i;
+            return i;
+        }
+
         /// Two axis-extremal points along the widest axis, then the farthest points from their
         /// line and from the plane of the three (in doubles, so far apart points start the hull;
         /// an exact test accepts them, and an exact scan takes over where rounding misled the
@@ -139,47 +164,19 @@ namespace aoctomap::geometry_detail
             basis.dimension = 1;
             const P3 &a = pts[basis.simplex[0]], &b = pts[basis.simplex[1]];
             const Kernel::Vector_3 ab = b - a;
-            std::size_t third = 0;
-            double farthest = -1;
-            for (std::size_t i = 0; i < pts.size(); ++i)
-            {
-                const double d2 = CGAL::cross_product(ab, pts[i] - a).squared_length();
-                if (d2 > farthest)
-                {
-                    farthest = d2;
-                    third = i;
-                }
-            }
-            if (collinear(a, b, pts[third]))
-            {
-                third = 0;
-                while (third < pts.size() && collinear(a, b, pts[third]))
-                    ++third;
-                if (third == pts.size())
-                    return basis;
-            }
+            const std::size_t third = farthestSpanning(
+                pts, [&](const P3 &p) { return CGAL::cross_product(ab, p - a).squared_length(); },
+                [&](const P3 &p) { return !collinear(a, b, p); });
+            if (third == pts.size())
+                return basis;
             basis.dimension = 2;
             basis.simplex[2] = third;
             const OrientedPlane<3> plane({a, b, pts[third]});
-            std::size_t fourth = 0;
-            farthest = -1;
-            for (std::size_t i = 0; i < pts.size(); ++i)
-            {
-                const double h = std::abs(plane.height(pts[i]));
-                if (h > farthest)
-                {
-                    farthest = h;
-                    fourth = i;
-                }
-            }
-            if (plane.side(pts[fourth]) == CGAL::ZERO)
-            {
-                fourth = 0;
-                while (fourth < pts.size() && plane.side(pts[fourth]) == CGAL::ZERO)
-                    ++fourth;
-                if (fourth == pts.size())
-                    return basis;
-            }
+            const std::size_t fourth = farthestSpanning(
+                pts, [&](const P3 &p) { return std::abs(plane.height(p)); },
+                [&](const P3 &p) { return plane.side(p) != CGAL::ZERO; });
+            if (fourth == pts.size())
+                return basis;
             basis.dimension = 3;
             basis.simplex[3] = fourth;
             return basis;
@@ -396,20 +393,20 @@ namespace aoctomap::geometry_detail
             return all;
         }
 
-        /// The positions of the two ends of distinct collinear points `on` (at least two), by
-        /// the axis they spread most on: along it their order is their order on the line.
-        template <std::size_t N>
-        std::array<std::size_t, 2> lineEnds(const std::vector<P3> &pts, const std::array<std::size_t, N> &on, std::size_t count)
+        /// The positions of the two ends of distinct collinear points `on` (at least two),
+        /// ascending, by the axis they spread most on: along it their order is their order on
+        /// the line, and the coordinates compare exactly.
+        std::array<std::size_t, 2> lineEnds(const std::vector<P3> &pts, Span<const std::size_t> on)
         {
             int axis = 0;
             double widest = -1;
             for (int a = 0; a < 3; ++a)
             {
                 double lo = pts[on[0]][a], hi = lo;
-                for (std::size_t k = 1; k < count; ++k)
+                for (const std::size_t k : on)
                 {
-                    lo = std::min(lo, pts[on[k]][a]);
-                    hi = std::max(hi, pts[on[k]][a]);
+                    lo = std::min(lo, pts[k][a]);
+                    hi = std::max(hi, pts[k][a]);
                 }
                 if (hi - lo > widest)
                 {
@@ -418,12 +415,12 @@ namespace aoctomap::geometry_detail
                 }
             }
             std::size_t low = on[0], high = on[0];
-            for (std::size_t k = 1; k < count; ++k)
+            for (const std::size_t k : on)
             {
-                if (pts[on[k]][axis] < pts[low][axis])
-                    low = on[k];
-                if (pts[on[k]][axis] > pts[high][axis])
-                    high = on[k];
+                if (pts[k][axis] < pts[low][axis])
+                    low = k;
+                if (pts[k][axis] > pts[high][axis])
+                    high = k;
             }
             return {std::min(low, high), std::max(low, high)};
         }
@@ -454,7 +451,7 @@ namespace aoctomap::geometry_detail
                                                                                                     : pts.size();
                 if (third == pts.size())
                 {
-                    const auto ends = lineEnds(pts, first, 4);
+                    const auto ends = lineEnds(pts, Span<const std::size_t>(first.data(), 4));
                     out.assign(ends.begin(), ends.end());
                     return;
                 }
@@ -464,7 +461,7 @@ namespace aoctomap::geometry_detail
             }
             if (m == 3 && collinear(pts[first[0]], pts[first[1]], pts[first[2]]))
             {
-                const auto ends = lineEnds(pts, first, 3);
+                const auto ends = lineEnds(pts, Span<const std::size_t>(first.data(), 3));
                 out.assign(ends.begin(), ends.end());
                 return;
             }
@@ -486,8 +483,15 @@ namespace aoctomap::geometry_detail
             }
             const AffineBasis basis = affineBasis(pts, s);
             const auto &simplex = basis.simplex;
-            if (basis.dimension <= 1)
+            if (basis.dimension <= 0)  // no point, or one point (and its copies)
                 out.insert(out.end(), simplex.begin(), simplex.begin() + (basis.dimension + 1));
+            else if (basis.dimension == 1)
+            {
+                // The ends among the axis extremes, compared exactly (the simplex's first edge
+                // came from rounded distances).
+                const auto ends = lineEnds(pts, Span<const std::size_t>(s.extremal));
+                out.assign(ends.begin(), ends.end());
+            }
             else if (basis.dimension == 2)
             {
                 planarExtremes(pts, simplex[0], simplex[1], simplex[2], s, out);  // counter-clockwise
