@@ -111,7 +111,8 @@ namespace aoctomap::geometry_detail
                 if (positive != negative)
                 {
                     onPlane[count_] = on;
-                    add(plane, positive);
+                    planes_[count_] = plane;
+                    inner_[count_++] = positive ? CGAL::POSITIVE : CGAL::NEGATIVE;
                 }
             };
             for (std::size_t i = 0; i < n; ++i)
@@ -137,12 +138,6 @@ namespace aoctomap::geometry_detail
         }
 
     private:
-        void add(const OrientedPlane<D> &plane, bool innerPositive)
-        {
-            planes_[count_] = plane;
-            inner_[count_++] = innerPositive ? CGAL::POSITIVE : CGAL::NEGATIVE;
-        }
-
         std::array<OrientedPlane<D>, kMaxPlanes> planes_;
         std::array<CGAL::Orientation, kMaxPlanes> inner_{};
         int count_ = 0;

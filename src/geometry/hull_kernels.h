@@ -27,8 +27,7 @@ namespace aoctomap::geometry_detail
         std::vector<std::size_t> faceHead, faceFarthest, next;   // quickhull's outside lists
         std::vector<std::size_t> tested, vertexFace;
         std::vector<double> faceHeight;
-        std::vector<std::array<std::size_t, 2>> horizon;
-        std::vector<std::size_t> incidentStart, incident, local;
+        std::vector<std::size_t> incidentStart, incident;
     };
 
     /// Positions in pts of the extreme points of their convex hull, ascending; of identical points

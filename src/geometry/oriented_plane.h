@@ -47,45 +47,26 @@ namespace aoctomap::geometry_detail
             }
         }
 
-        const std::array<CgalPoint<D>, D> &through() const { return through_; }
-
         /// orientation(through..., q), exact; height is det in doubles (its sign may be wrong
         /// where the filter did not decide), for ranking points by distance.
         CGAL::Orientation side(const CgalPoint<D> &q, double &height) const
         {
-            const CgalPoint<D> &o = through_[0];
-            double det, permanent;
-            if constexpr (D == 2)
-            {
-                const double qx = q.x() - o.x(), qy = q.y() - o.y();
-                det = qx * normal_[0] + qy * normal_[1];
-                permanent = std::abs(qx) * weight_[0] + std::abs(qy) * weight_[1];
-            }
-            else
-            {
-                const double qx = q.x() - o.x(), qy = q.y() - o.y(), qz = q.z() - o.z();
-                det = qx * normal_[0] + qy * normal_[1] + qz * normal_[2];
-                permanent = std::abs(qx) * weight_[0] + std::abs(qy) * weight_[1] + std::abs(qz) * weight_[2];
-            }
-            height = det;
+            const std::array<double, D> v = offset(q);
+            double permanent = 0;
+            for (int axis = 0; axis < D; ++axis)
+                permanent += std::abs(v[axis]) * weight_[axis];
+            height = dot(v);
             const double bound = kBound * permanent + exact_detail::kUnderflowSlack;
-            if (det > bound)
+            if (height > bound)
                 return CGAL::POSITIVE;
-            if (det < -bound)
+            if (height < -bound)
                 return CGAL::NEGATIVE;
             return exactSide(q);
         }
 
         /// The determinant in doubles alone: a distance to the plane times a fixed factor, up to
         /// rounding.
-        double height(const CgalPoint<D> &q) const
-        {
-            const CgalPoint<D> &o = through_[0];
-            if constexpr (D == 2)
-                return (q.x() - o.x()) * normal_[0] + (q.y() - o.y()) * normal_[1];
-            else
-                return (q.x() - o.x()) * normal_[0] + (q.y() - o.y()) * normal_[1] + (q.z() - o.z()) * normal_[2];
-        }
+        double height(const CgalPoint<D> &q) const { return dot(offset(q)); }
 
         CGAL::Orientation side(const CgalPoint<D> &q) const
         {
@@ -95,6 +76,25 @@ namespace aoctomap::geometry_detail
 
     private:
         static constexpr double kBound = D == 2 ? 3.34e-16 : 7.78e-16;  // 3.3307e-16, 7.7716e-16
+
+        /// q - through[0], the row the determinant is expanded along.
+        std::array<double, D> offset(const CgalPoint<D> &q) const
+        {
+            const CgalPoint<D> &o = through_[0];
+            if constexpr (D == 2)
+                return {q.x() - o.x(), q.y() - o.y()};
+            else
+                return {q.x() - o.x(), q.y() - o.y(), q.z() - o.z()};
+        }
+
+        /// The determinant in the order the filter's bound is for: ((v0 n0 + v1 n1) + v2 n2).
+        double dot(const std::array<double, D> &v) const
+        {
+            double sum = v[0] * normal_[0];
+            for (int axis = 1; axis < D; ++axis)
+                sum += v[axis] * normal_[axis];
+            return sum;
+        }
 
         [[gnu::noinline]] CGAL::Orientation exactSide(const CgalPoint<D> &q) const
         {
