@@ -135,6 +135,21 @@ namespace
 
     /// Coordinate ranges from "everything collides" to "almost general position".
     constexpr int kRanges[] = {1, 2, 3, 5, 10, 1000};
+    /// `count` seeded lattice points p, uniform over the cube of half-edge `outer`, with inner <=
+    /// |p| <= outer.
+    std::vector<V3> latticeShell(unsigned seed, std::size_t count, int outer, int inner)
+    {
+        std::mt19937_64 rng(seed);
+        std::uniform_int_distribution<int> u(-outer, outer);
+        std::vector<V3> points;
+        while (points.size() < count)
+        {
+            const V3 p(u(rng), u(rng), u(rng));
+            if (p.squaredNorm() <= double(outer) * outer && p.squaredNorm() >= double(inner) * inner)
+                points.push_back(p);
+        }
+        return points;
+    }
 }  // namespace
 
 TEST(ConvexHull2, EmptySingleAndIdentical)
@@ -369,15 +384,7 @@ TEST(ConvexHull3, LargeShellMeshIsClosedAndOutward)
 {
     // 5000 lattice points on a shell of radius 400: thousands of vertices, every face checked
     // against every point.
-    std::mt19937_64 rng(43);
-    std::uniform_int_distribution<int> u(-400, 400);
-    std::vector<V3> points;
-    while (points.size() < 5000)
-    {
-        const V3 p(u(rng), u(rng), u(rng));
-        if (p.squaredNorm() <= 160000 && p.squaredNorm() >= 399 * 399)
-            points.push_back(p);
-    }
+    const std::vector<V3> points = latticeShell(43, 5000, 400, 399);
     const std::vector<std::size_t> vertices = hull(points);
     ASSERT_GT(vertices.size(), 1000u);
     checkMesh(points, mesh(points), vertices, true);
@@ -470,15 +477,7 @@ TEST(ConvexHull3, LargeBallMeshContainsEveryPoint)
 {
     // 100k lattice points in a ball of radius 1000: exact coordinates, many coplanar hull facets
     // and lattice points on them.
-    std::mt19937_64 rng(42);
-    std::uniform_int_distribution<int> u(-1000, 1000);
-    std::vector<V3> points;
-    while (points.size() < 100000)
-    {
-        const V3 p(u(rng), u(rng), u(rng));
-        if (p.squaredNorm() <= 1e6)
-            points.push_back(p);
-    }
+    const std::vector<V3> points = latticeShell(42, 100000, 1000, 0);
     const std::vector<std::size_t> vertices = hull(points);
     const HullMesh m = mesh(points);
     ASSERT_GT(vertices.size(), 20u);
