@@ -572,6 +572,7 @@ namespace aoctomap
             std::copy(movedPoints.begin(), movedPoints.end(), points_.begin() + begin);
             std::copy(movedInput.begin(), movedInput.end(), inputIndex_.begin() + begin);
             --leafCount_;  // the leaf becomes internal; each child below is a new leaf
+            NodeIndex lastChild = kNone;
             for (int digit = 0; digit < kChildren; ++digit)
             {
                 const std::uint32_t first = begin + bounds[digit], last = begin + bounds[digit + 1];
@@ -586,9 +587,14 @@ namespace aoctomap
                     c.nodeBoundary.extend(points_[i]);
                 created.push_back(child);
                 ++leafCount_;
+                lastChild = child;
             }
+            // The leaf's spare slots follow its last child's range.
             Node &parent = nodes_[static_cast<std::size_t>(leaf)];
+            if (lastChild != kNone)
+                nodes_[static_cast<std::size_t>(lastChild)].spare = parent.spare;
             parent.begin = parent.end = 0;
+            parent.spare = 0;
         }
         return created;
     }
@@ -663,7 +669,10 @@ namespace aoctomap
         }
         std::stable_sort(targets.begin(), targets.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
 
-        // Each receiving leaf moves to the end of the slot arrays with its new points.
+        // Each receiving leaf takes its new points into its spare slots. When they do not fit, it
+        // moves to the end of the slot arrays first, with a quarter of its new size spare: moving
+        // on every insertion copied each receiving leaf whole, every scan, and the garbage it left
+        // forced a compaction of the whole map every few scans.
         std::vector<NodeIndex> receiving;
         for (std::size_t t = 0; t < targets.size();)
         {
@@ -673,11 +682,18 @@ namespace aoctomap
             while (u < targets.size() && targets[u].first == leaf)
                 ++u;
             Node &n = nodes_[static_cast<std::size_t>(leaf)];
-            const auto begin = static_cast<std::uint32_t>(points_.size());
-            for (std::uint32_t s = n.begin; s < n.end; ++s)
+            std::size_t room = n.spare;
+            if (u - t > room)
             {
-                points_.push_back(points_[s]);
-                inputIndex_.push_back(inputIndex_[s]);
+                const std::size_t held = n.end - n.begin, size = held + (u - t);
+                const std::size_t begin = points_.size(), spare = std::min<std::size_t>(size / 4, 0xFFFF);
+                points_.resize(begin + size + spare);
+                inputIndex_.resize(begin + size + spare);
+                std::copy(points_.begin() + n.begin, points_.begin() + n.end, points_.begin() + begin);
+                std::copy(inputIndex_.begin() + n.begin, inputIndex_.begin() + n.end, inputIndex_.begin() + begin);
+                n.begin = static_cast<std::uint32_t>(begin);
+                n.end = static_cast<std::uint32_t>(begin + held);
+                room = size - held + spare;
             }
             Box added;
             added.setEmpty();
@@ -685,13 +701,12 @@ namespace aoctomap
             {
                 const std::uint32_t i = targets[v].second;
                 const Vector p = project<D>(cloud[i]);
-                points_.push_back(p);
-                inputIndex_.push_back(nextInputIndex_ + i);
+                points_[n.end] = p;
+                inputIndex_[n.end] = nextInputIndex_ + i;
+                ++n.end;
                 added.extend(p);
             }
-            Node &moved = nodes_[static_cast<std::size_t>(leaf)];
-            moved.begin = begin;
-            moved.end = static_cast<std::uint32_t>(points_.size());
+            n.spare = static_cast<std::uint16_t>(room - (u - t));
             // Boxes nest: above the first ancestor whose box holds the new points, all do.
             const auto count = static_cast<std::uint32_t>(u - t);
             bool grow = true;
@@ -707,9 +722,17 @@ namespace aoctomap
         }
         livePoints_ += cloud.size();
         nextInputIndex_ += static_cast<std::uint32_t>(cloud.size());
-        if (points_.size() > 2 * livePoints_)
-            compact();
+        compactIfSparse();
         return receiving;
+    }
+
+    template <int D>
+    void AdaptiveTree<D>::compactIfSparse()
+    {
+        // A compacted leaf keeps at most a quarter of its points spare, so the slots are then at
+        // most 1.25 times the points, well below the bound.
+        if (points_.size() > 2 * livePoints_ + 1024)
+            compact();
     }
 
     template <int D>
@@ -717,8 +740,8 @@ namespace aoctomap
     {
         LargeArray<Vector> points;
         LargeArray<std::uint32_t> input;
-        points.reserve(livePoints_);
-        input.reserve(livePoints_);
+        points.reserve(livePoints_ + livePoints_ / 4);
+        input.reserve(livePoints_ + livePoints_ / 4);
         for (Node &n : nodes_)
         {
             if (!n.isLeaf())
@@ -731,6 +754,9 @@ namespace aoctomap
             }
             n.begin = begin;
             n.end = static_cast<std::uint32_t>(points.size());
+            n.spare = static_cast<std::uint16_t>(std::min<std::uint32_t>(n.spare, (n.end - n.begin) / 4));
+            points.resize(points.size() + n.spare);
+            input.resize(input.size() + n.spare);
         }
         points_.swap(points);
         inputIndex_.swap(input);

@@ -40,7 +40,8 @@ namespace aoctomap
         for (const NodeIndex leaf : leaves)
         {
             Node &n = nodes_[static_cast<std::size_t>(leaf)];
-            // Kept points move down over the removed ones; the leaf's range only shrinks.
+            // Kept points move down over the removed ones; the leaf's range shrinks, the freed slots
+            // join its spare ones.
             std::uint32_t kept = n.begin;
             for (std::uint32_t s = n.begin; s < n.end; ++s)
             {
@@ -55,6 +56,7 @@ namespace aoctomap
                 continue;
             removed += gone;
             n.end = kept;
+            n.spare = static_cast<std::uint16_t>(std::min<std::uint32_t>(n.spare + gone, 0xFFFF));
             n.nodeBoundary.setEmpty();
             for (std::uint32_t s = n.begin; s < n.end; ++s)
                 n.nodeBoundary.extend(points_[s]);
@@ -97,8 +99,7 @@ namespace aoctomap
         livePoints_ -= removed;
         if (!dead.empty())
             dropNodes(std::move(dead));
-        if (points_.size() > 2 * livePoints_ + 1024)
-            compact();
+        compactIfSparse();
         return removed;
     }
 

@@ -114,6 +114,16 @@ namespace
             }
         }
         EXPECT_EQ(leaves, tree.leafCount());
+        // Leaves' slots, their spare ones included, never overlap: an insertion writes there.
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;
+        for (const auto &n : tree.nodes())
+            if (n.isLeaf())
+                ranges.emplace_back(n.begin, n.end + n.spare);
+            else
+                ASSERT_EQ(n.spare, 0u) << "an internal node holds spare slots";
+        std::sort(ranges.begin(), ranges.end());
+        for (std::size_t k = 1; k < ranges.size(); ++k)
+            ASSERT_LE(ranges[k - 1].second, ranges[k].first) << "two leaves share slots";
         int deepest = 0;
         for (const auto &n : tree.nodes())
             deepest = std::max<int>(deepest, n.depth);
@@ -551,6 +561,60 @@ TEST(AdaptiveTree, RemovalKeepsInvariants3D)
 {
     for (unsigned seed = 0; seed < 3; ++seed)
         removalKeepsInvariants<3>(seed);
+}
+
+TEST(AdaptiveTree, RepeatedSmallInsertsKeepInvariants)
+{
+    // A scan update's pattern: many small batches into the same leaves, with removals and a
+    // refinement in between, so that leaves fill their spare slots, move, shrink and split.
+    const Tree<3>::Box domain(Tree<3>::Vector::Zero(), Tree<3>::Vector::Constant(10));
+    PointCloud all = randomCloud(1500, 5, 0, 10);
+    Tree<3> tree(all, TreeResolution::depth(3), domain);
+    std::vector<bool> alive(all.size(), true);
+    std::mt19937_64 rng(9);
+    std::size_t inPlace = 0;
+    for (int round = 0; round < 40; ++round)
+    {
+        PointCloud batch = randomCloud(5 + round % 7 * 10, 100 + round, 2, 3);
+        // The leaf of the batch's first point, and where its slots start: if it has room for
+        // every point of the batch that falls in its cell, its points must not move.
+        const auto leaf = tree.leafAt(batch.points[0]);
+        std::size_t landing = 0;
+        for (const Point3 &p : batch.points)
+            landing += leaf != Tree<3>::kNone && tree.splitBoundary(leaf).contains(p) ? 1 : 0;
+        const bool fits = leaf != Tree<3>::kNone && tree.node(leaf).isLeaf() && landing <= tree.node(leaf).spare;
+        const std::uint32_t begin = fits ? tree.node(leaf).begin : 0;
+        tree.insert(batch);
+        if (fits)
+        {
+            EXPECT_EQ(tree.node(leaf).begin, begin) << "round " << round << ": a leaf with room moved";
+            ++inPlace;
+        }
+        all.points.insert(all.points.end(), batch.points.begin(), batch.points.end());
+        alive.resize(all.size(), true);
+        if (round % 5 == 4)
+        {
+            // Every other point of a box: the freed slots join the leaves' spare ones.
+            const Tree<3>::Box box(Tree<3>::Vector::Constant(1.5), Tree<3>::Vector::Constant(4));
+            tree.removePointsIf(box, [&](const Tree<3>::Vector &, std::size_t slot) { return slot % 2 == 0; });
+            std::fill(alive.begin(), alive.end(), false);
+            tree.forEachLeaf([&](auto l) {
+                for (const std::uint32_t i : tree.leafInputIndices(l))
+                    alive[i] = true;
+            });
+        }
+        if (round == 20)
+        {
+            std::vector<Tree<3>::NodeIndex> some;
+            tree.forEachLeaf([&](auto l) {
+                if (rng() % 4 == 0)
+                    some.push_back(l);
+            });
+            tree.subdivide(some);
+        }
+        checkInvariants(tree, all, &alive);
+    }
+    EXPECT_GT(inPlace, 5u) << "too few insertions went into spare slots to test them";
 }
 
 TEST(AdaptiveTree, InsertIntoAnEmptyTree)

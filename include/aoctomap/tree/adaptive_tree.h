@@ -85,6 +85,9 @@ namespace aoctomap
             /// Points below this node.
             std::uint32_t count = 0;
             std::uint8_t depth = 0;
+            /// Leaves: the slots [end, end + spare) are free, for insertions to fill in place (in
+            /// the node's padding: no byte more per node).
+            std::uint16_t spare = 0;
             /// Integer coordinates of the node's cell among the 2^depth cells per axis.
             std::array<std::uint32_t, D> cell{};
             /// Tight box of the points below (the paper's NodeBoundary).
@@ -241,6 +244,8 @@ namespace aoctomap
         template <typename Prefix, typename Source>
         void sortIntoLeaves(const Source &in, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
         void compact();
+        /// compact() once the slots are over twice the points.
+        void compactIfSparse();
         /// Drops the dead nodes (emptied leaves and their emptied ancestors, already unlinked from
         /// their parents), moving the last nodes into their places.
         void dropNodes(std::vector<NodeIndex> dead);
@@ -256,7 +261,8 @@ namespace aoctomap
         std::size_t leafCount_ = 0;
         // Slots: points and their input indices, grouped by leaf (a point's key is recomputed
         // from it when needed, cheaper than storing 8 bytes per point). Slots left by leaves that
-        // moved on insertion are garbage until the next compaction.
+        // moved on insertion are garbage until the next compaction; a leaf's spare slots follow
+        // its points.
         LargeArray<Vector> points_;
         LargeArray<std::uint32_t> inputIndex_;
         std::size_t livePoints_ = 0;
