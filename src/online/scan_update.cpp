@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -344,12 +345,14 @@ namespace aoctomap
             int shift_ = 60;
         };
 
-        /// Whether p lies within `spacing` of a point of its own leaf. A scan's hits come in beam
-        /// order, so most lie in the leaf of the hit before them: `leaf` keeps it, and the descent
-        /// from the root is skipped while p stays strictly inside that leaf's box.
+        constexpr std::uint32_t kNoSlot = ~std::uint32_t{0};
+
+        /// The slot of a point of p's own leaf within `spacing` of p, kNoSlot if none. A scan's hits
+        /// come in beam order, so most lie in the leaf of the hit before them: `leaf` keeps it,
+        /// and the descent from the root is skipped while p stays strictly inside that leaf's box.
         template <int D>
-        bool nearLeafPoint(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p, double spacing2,
-                           typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox)
+        std::uint32_t nearLeafPoint(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p, double spacing2,
+                                    typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox)
         {
             using Tree = AdaptiveTree<D>;
             if (!((p.array() > leafBox.min().array()).all() && (p.array() < leafBox.max().array()).all()))
@@ -358,43 +361,78 @@ namespace aoctomap
                 if (leaf == Tree::kNone)
                 {
                     leafBox.setEmpty();
-                    return false;
+                    return kNoSlot;
                 }
                 leafBox = tree.splitBoundary(leaf);
             }
-            for (const auto &q : tree.leafPoints(leaf))
-                if ((q - p).squaredNorm() <= spacing2)
-                    return true;
-            return false;
+            const auto &node = tree.node(leaf);
+            for (std::uint32_t slot = node.begin; slot < node.end; ++slot)
+                if ((tree.point(slot) - p).squaredNorm() <= spacing2)
+                    return slot;
+            return kNoSlot;
         }
 
-        /// The hits to insert: inside the domain, and (with a spacing) not within it of a map point
-        /// of their leaf or of a hit kept before them. The test against the map reads the tree
-        /// only, so it runs on the threads; the one against earlier hits follows, in scan order.
-        template <int D>
-        ScanArray<Point3> hitsToInsert(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits,
-                                       double spacing, tree_detail::ChunkRunner &runner, ScanUpdateResult &result)
+        /// Each hit against the map: outside the domain, near a map point of its leaf (with that
+        /// point's slot), or neither. It reads the tree only, so it runs beside the clearing, on
+        /// the map before the removal; hitsToInsert tests again the few hits whose witness was
+        /// cleared.
+        struct MapVerdicts
         {
-            using Vector = Eigen::Matrix<double, D, 1>;
-            const auto domain = tree.domain();
-            const double spacing2 = spacing * spacing;
             enum : std::uint8_t
             {
                 kKeep,
                 kOutside,
                 kNearMap
             };
-            ScanArray<std::uint8_t> verdict(hits.size(), kKeep);
+            ScanArray<std::uint8_t> verdict;
+            ScanArray<std::uint32_t> witness;  // kNearMap: the slot of a map point within spacing
+        };
+
+        template <int D>
+        MapVerdicts testAgainstMap(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits,
+                                   double spacing, tree_detail::ChunkRunner &runner)
+        {
+            const auto domain = tree.domain();
+            MapVerdicts out;
+            out.verdict.assign(hits.size(), MapVerdicts::kKeep);
+            out.witness.assign(hits.size(), kNoSlot);
             runner.forEachChunk(hits.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
                 auto leaf = AdaptiveTree<D>::kNone;
                 Eigen::AlignedBox<double, D> leafBox;
                 leafBox.setEmpty();
                 for (std::size_t i = begin; i < end; ++i)
                     if (!domain.contains(hits[i]))
-                        verdict[i] = kOutside;
-                    else if (spacing > 0 && nearLeafPoint(tree, hits[i], spacing2, leaf, leafBox))
-                        verdict[i] = kNearMap;
+                        out.verdict[i] = MapVerdicts::kOutside;
+                    else if (spacing > 0 &&
+                             (out.witness[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox)) != kNoSlot)
+                        out.verdict[i] = MapVerdicts::kNearMap;
             });
+            return out;
+        }
+
+        /// The hits to insert: inside the domain, and (with a spacing) not within it of a map point
+        /// of their leaf or of a hit kept before them. `verdicts` come from the map before the
+        /// removal of `clearedSlots` (sorted): a hit held back by a cleared point is tested again.
+        /// The test against earlier hits follows, in scan order.
+        template <int D>
+        ScanArray<Point3> hitsToInsert(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits,
+                                       double spacing, MapVerdicts &verdicts, const std::vector<std::size_t> &clearedSlots,
+                                       ScanUpdateResult &result)
+        {
+            using Vector = Eigen::Matrix<double, D, 1>;
+            const double spacing2 = spacing * spacing;
+            constexpr auto kKeep = MapVerdicts::kKeep, kOutside = MapVerdicts::kOutside, kNearMap = MapVerdicts::kNearMap;
+            ScanArray<std::uint8_t> &verdict = verdicts.verdict;
+            if (!clearedSlots.empty())
+            {
+                auto leaf = AdaptiveTree<D>::kNone;
+                Eigen::AlignedBox<double, D> leafBox;
+                leafBox.setEmpty();
+                for (std::size_t i = 0; i < hits.size(); ++i)
+                    if (verdict[i] == kNearMap &&
+                        std::binary_search(clearedSlots.begin(), clearedSlots.end(), std::size_t{verdicts.witness[i]}))
+                        verdict[i] = nearLeafPoint(tree, hits[i], spacing2, leaf, leafBox) != kNoSlot ? kNearMap : kKeep;
+            }
             // From the block cache, not std::vector: a fresh mapping of a scan's worth of points
             // (over malloc's 128 KiB threshold) faulted in some 80 pages a frame, 1 ms of a
             // 5 ms update on the shapes scene.
@@ -513,8 +551,16 @@ namespace aoctomap
             hits.push_back(scan.points[i].template head<D>());
         }
         ScanUpdateResult result;
-        const RayIndex<D> rays(origin.template head<D>(), hits, runner);
-        const Cleared<D> free = freeSlots(tree, rays, settings, runner);
+        // The clearing and the hits' test against the map read the tree only: side by side.
+        std::optional<RayIndex<D>> rays;
+        Cleared<D> free;
+        MapVerdicts verdicts;
+        runner.both(
+            [&] {
+                rays.emplace(origin.template head<D>(), hits, runner);
+                free = freeSlots(tree, *rays, settings, runner);
+            },
+            [&] { verdicts = testAgainstMap(tree, hits, settings.spacing, runner); });
         if (!free.slots.empty())
         {
             // The cells of the cleared leaves, before the removal renumbers the nodes.
@@ -525,7 +571,7 @@ namespace aoctomap
                 [&](const Vector &, std::size_t slot) { return std::binary_search(free.slots.begin(), free.slots.end(), slot); });
             merge(result.changed, toBox3<D>(free.box));
         }
-        const ScanArray<Point3> batch = hitsToInsert(tree, hits, settings.spacing, runner, result);
+        const ScanArray<Point3> batch = hitsToInsert(tree, hits, settings.spacing, verdicts, free.slots, result);
         const std::vector<typename AdaptiveTree<D>::NodeIndex> gained = tree.insert(Span<const Point3>(batch));
         result.inserted = batch.size();
         for (const Point3 &p : batch)

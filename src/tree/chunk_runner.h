@@ -7,6 +7,7 @@
 #include "aoctomap/error.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
@@ -56,6 +57,21 @@ namespace aoctomap::tree_detail
                     std::size_t{0}, chunks_, [&](std::size_t c) { f(c, n * c / chunks_, n * (c + 1) / chunks_); },
                     tbb::simple_partitioner{});
             });
+        }
+
+        /// f() and g() at once (each may run passes of its own): two independent passes of one
+        /// update keep both threads busy where each alone would leave one waiting on its
+        /// serial parts.
+        template <typename F, typename G>
+        void both(const F &f, const G &g)
+        {
+            if (chunks_ == 1)
+            {
+                f();
+                g();
+                return;
+            }
+            arena_->execute([&] { tbb::parallel_invoke(f, g); });
         }
 
     private:

@@ -213,15 +213,68 @@ TEST(ScanUpdate, AnyThreadCountGivesTheSameMap)
     }
 }
 
+namespace
+{
+    /// Points uniform in the cube [0, edge]^3.
+    PointCloud uniformCube(std::size_t n, double edge, std::mt19937_64 &rng)
+    {
+        std::uniform_real_distribution<double> u(0, edge);
+        PointCloud cloud;
+        for (std::size_t i = 0; i < n; ++i)
+            cloud.points.emplace_back(u(rng), u(rng), u(rng));
+        return cloud;
+    }
+
+    /// The spacing rule by brute force, in scan order: a hit in the domain is dropped when it lies
+    /// within `spacing` of a point left in its leaf of `before` (cleared[input index] false) or of
+    /// a hit kept before it.
+    struct SpacingBrute
+    {
+        std::vector<Eigen::Vector3d> kept;
+        std::size_t dropped = 0;
+        std::size_t nearOnlyCleared = 0;  ///< kept hits within spacing of cleared points only
+    };
+
+    SpacingBrute spacingBrute(const AdaptiveTree<3> &before, const PointCloud &scan, double spacing,
+                              const std::vector<bool> &cleared)
+    {
+        SpacingBrute out;
+        for (const Point3 &h : scan.points)
+        {
+            if (!before.domain().contains(Eigen::Vector3d(h)))
+                continue;
+            bool nearLeft = false, nearCleared = false;
+            const auto leaf = before.leafAt(h);
+            if (leaf != AdaptiveTree<3>::kNone)
+            {
+                const auto points = before.leafPoints(leaf);
+                const auto inputs = before.leafInputIndices(leaf);
+                for (std::size_t k = 0; k < points.size(); ++k)
+                    if ((points[k] - h).norm() <= spacing)
+                        (cleared[inputs[k]] ? nearCleared : nearLeft) = true;
+            }
+            for (const auto &k : out.kept)
+                nearLeft = nearLeft || (k - h).norm() <= spacing;
+            if (nearLeft)
+                ++out.dropped;
+            else
+            {
+                out.kept.push_back(h);
+                out.nearOnlyCleared += nearCleared ? 1 : 0;
+            }
+        }
+        return out;
+    }
+}  // namespace
+
 TEST(ScanUpdate, HitsKeepTheirSpacing)
 {
     // Each hit kept lies more than minSpacing from the map points of its leaf and from the hits
     // kept before it; each one dropped lies within it of one of those.
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(0, 4);
-    PointCloud map, scan;
-    for (int i = 0; i < 3000; ++i)
-        map.points.emplace_back(u(rng), u(rng), u(rng));
+    const PointCloud map = uniformCube(3000, 4, rng);
+    PointCloud scan;
     for (int i = 0; i < 3000; ++i)
         scan.points.push_back(i % 2 ? map.points[rng() % map.size()] + Point3::Constant(0.01) : Point3(u(rng), u(rng), u(rng)));
     const AdaptiveTree<3>::Box domain(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(4));
@@ -233,28 +286,50 @@ TEST(ScanUpdate, HitsKeepTheirSpacing)
     options.margin = 1e9;  // no clearing: only the spacing rule acts
     const ScanUpdateResult result = updateWithScan(tree, scan, Point3(2, 2, 2), options);
     EXPECT_EQ(result.cleared, 0u);
-    std::vector<Eigen::Vector3d> kept;
-    std::size_t dropped = 0;
-    for (const Point3 &h : scan.points)
+    const SpacingBrute expected = spacingBrute(before, scan, 0.06, std::vector<bool>(map.size(), false));
+    EXPECT_EQ(result.nearMap, expected.dropped);
+    EXPECT_EQ(result.inserted, expected.kept.size());
+    EXPECT_GT(expected.dropped, 1400u);
+    EXPECT_EQ(tree.pointCount(), map.size() + expected.kept.size());
+}
+
+TEST(ScanUpdate, HitsNearClearedPointsGoIn)
+{
+    // The spacing rule reads the map after the clearing: a hit next to a map point that another
+    // ray clears is kept, and one next to a point that stays is dropped. Brute force: the cleared
+    // points by the rule, then the spacing against the points left in the hit's leaf and the hits
+    // kept before it.
+    std::mt19937_64 rng(21);
+    const PointCloud map = uniformCube(4000, 10, rng);
+    PointCloud scan;
+    const Point3 origin(5, 5, 5);
+    for (int i = 0; i < 3000; ++i)
     {
-        if (!domain.contains(Eigen::Vector3d(h)))
-            continue;
-        bool near = false;
-        const auto leaf = before.leafAt(h);
-        if (leaf != AdaptiveTree<3>::kNone)
-            for (const auto &q : before.leafPoints(leaf))
-                near = near || (q - h).norm() <= 0.06;
-        for (const auto &k : kept)
-            near = near || (k - h).norm() <= 0.06;
-        if (near)
-            ++dropped;
-        else
-            kept.push_back(h);
+        const Point3 &p = map.points[rng() % map.size()];
+        // Half the hits just off a map point, half beyond one (their rays clear what they pass).
+        scan.points.push_back(i % 2 ? Point3(p + Point3(0.02, -0.01, 0.01)) : Point3(origin + 1.4 * (p - origin)));
     }
-    EXPECT_EQ(result.nearMap, dropped);
-    EXPECT_EQ(result.inserted, kept.size());
-    EXPECT_GT(dropped, 1400u);
-    EXPECT_EQ(tree.pointCount(), map.size() + kept.size());
+    const AdaptiveTree<3>::Box domain(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(10));
+    AdaptiveTree<3> tree(map, TreeResolution::depth(4), domain);
+    const AdaptiveTree<3> before = tree;
+    ScanUpdateOptions options;
+    options.rayRadius = 0.08;
+    options.margin = 0.2;
+    options.minSpacing = 0.05;
+    options.leafBudget = 0;
+    const Rule rule{0.08, 0.0, 0.2, options.grazingAngle};
+    const ScanUpdateResult result = updateWithScan(tree, scan, origin, options);
+    std::vector<bool> cleared(map.size(), false);
+    for (std::size_t i = 0; i < map.size(); ++i)
+        for (const Point3 &h : scan.points)
+            if (!cleared[i] && clearsBrute<3>(origin, h, map.points[i], rule))
+                cleared[i] = true;
+    const SpacingBrute expected = spacingBrute(before, scan, 0.05, cleared);
+    EXPECT_GT(expected.nearOnlyCleared, 50u) << "too few hits lie next to cleared points only to test the rule";
+    EXPECT_EQ(result.cleared, static_cast<std::size_t>(std::count(cleared.begin(), cleared.end(), true)));
+    EXPECT_EQ(result.nearMap, expected.dropped);
+    EXPECT_EQ(result.inserted, expected.kept.size());
+    EXPECT_EQ(tree.pointCount(), map.size() - result.cleared + expected.kept.size());
 }
 
 TEST(ScanUpdate, FullLeavesAreCompactedToTheirHulls)

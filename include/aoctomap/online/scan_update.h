@@ -26,7 +26,9 @@
 // The cost grows with the map points near the rays' free parts, not with the map: the clearing
 // walks the tree from the root and skips every node whose box no ray's free part can reach (its
 // rays are found by direction in a binned range image of the scan). The rays' binning, the walk's
-// subtrees and the hits' test against the map are shared among threads (ScanUpdateOptions::threads).
+// subtrees and the hits' test against the map are shared among threads (ScanUpdateOptions::threads);
+// the hits' test runs beside the binning and the walk, on the map before the removal, and tests
+// again the hits held back only by a point the rays cleared.
 
 #include "aoctomap/point_cloud.h"
 #include "aoctomap/tree/adaptive_tree.h"
