@@ -347,12 +347,14 @@ namespace aoctomap
 
         constexpr std::uint32_t kNoSlot = ~std::uint32_t{0};
 
-        /// The slot of a point of p's own leaf within `spacing` of p, kNoSlot if none. A scan's hits
+        /// The slot of a point of p's own leaf within `spacing` of p, kNoSlot if none; the slots
+        /// in `ignored` (sorted) do not count. A scan's hits
         /// come in beam order, so most lie in the leaf of the hit before them: `leaf` keeps it,
         /// and the descent from the root is skipped while p stays strictly inside that leaf's box.
         template <int D>
         std::uint32_t nearLeafPoint(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p, double spacing2,
-                                    typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox)
+                                    typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox,
+                                    Span<const std::size_t> ignored = {})
         {
             using Tree = AdaptiveTree<D>;
             if (!((p.array() > leafBox.min().array()).all() && (p.array() < leafBox.max().array()).all()))
@@ -367,15 +369,16 @@ namespace aoctomap
             }
             const auto &node = tree.node(leaf);
             for (std::uint32_t slot = node.begin; slot < node.end; ++slot)
-                if ((tree.point(slot) - p).squaredNorm() <= spacing2)
+                if ((tree.point(slot) - p).squaredNorm() <= spacing2 &&
+                    !std::binary_search(ignored.begin(), ignored.end(), std::size_t{slot}))
                     return slot;
             return kNoSlot;
         }
 
         /// Each hit against the map: outside the domain, near a map point of its leaf (with that
         /// point's slot), or neither. It reads the tree only, so it runs beside the clearing, on
-        /// the map before the removal; hitsToInsert tests again the few hits whose witness was
-        /// cleared.
+        /// the map before the removal; retestHeldBack then tests again the few hits whose witness
+        /// was cleared.
         struct MapVerdicts
         {
             enum : std::uint8_t
@@ -410,29 +413,38 @@ namespace aoctomap
             return out;
         }
 
-        /// The hits to insert: inside the domain, and (with a spacing) not within it of a map point
-        /// of their leaf or of a hit kept before them. `verdicts` come from the map before the
-        /// removal of `clearedSlots` (sorted): a hit held back by a cleared point is tested again.
-        /// The test against earlier hits follows, in scan order.
+        /// The hits held back by a map point that the rays clear (`clearedSlots`, sorted) only:
+        /// tested again against the other points of their leaf, still before the removal, so that
+        /// the verdicts are those of the cleared map.
         template <int D>
-        ScanArray<Point3> hitsToInsert(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits,
-                                       double spacing, MapVerdicts &verdicts, const std::vector<std::size_t> &clearedSlots,
-                                       ScanUpdateResult &result)
+        void retestHeldBack(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
+                            const std::vector<std::size_t> &clearedSlots, MapVerdicts &verdicts)
+        {
+            if (clearedSlots.empty())
+                return;
+            auto leaf = AdaptiveTree<D>::kNone;
+            Eigen::AlignedBox<double, D> leafBox;
+            leafBox.setEmpty();
+            const Span<const std::size_t> ignored(clearedSlots);
+            for (std::size_t i = 0; i < hits.size(); ++i)
+                if (verdicts.verdict[i] == MapVerdicts::kNearMap &&
+                    std::binary_search(clearedSlots.begin(), clearedSlots.end(), std::size_t{verdicts.witness[i]}))
+                    verdicts.verdict[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox, ignored) != kNoSlot
+                                              ? MapVerdicts::kNearMap
+                                              : MapVerdicts::kKeep;
+        }
+
+        /// The hits to insert: inside the domain, and (with a spacing) not within it of a map point
+        /// of their leaf (`verdicts`) or of a hit kept before them, in scan order. It reads no
+        /// tree, so it runs beside the removal.
+        template <int D>
+        ScanArray<Point3> hitsToInsert(const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
+                                       const MapVerdicts &verdicts, ScanUpdateResult &result)
         {
             using Vector = Eigen::Matrix<double, D, 1>;
             const double spacing2 = spacing * spacing;
             constexpr auto kKeep = MapVerdicts::kKeep, kOutside = MapVerdicts::kOutside, kNearMap = MapVerdicts::kNearMap;
-            ScanArray<std::uint8_t> &verdict = verdicts.verdict;
-            if (!clearedSlots.empty())
-            {
-                auto leaf = AdaptiveTree<D>::kNone;
-                Eigen::AlignedBox<double, D> leafBox;
-                leafBox.setEmpty();
-                for (std::size_t i = 0; i < hits.size(); ++i)
-                    if (verdict[i] == kNearMap &&
-                        std::binary_search(clearedSlots.begin(), clearedSlots.end(), std::size_t{verdicts.witness[i]}))
-                        verdict[i] = nearLeafPoint(tree, hits[i], spacing2, leaf, leafBox) != kNoSlot ? kNearMap : kKeep;
-            }
+            const ScanArray<std::uint8_t> &verdict = verdicts.verdict;
             // From the block cache, not std::vector: a fresh mapping of a scan's worth of points
             // (over malloc's 128 KiB threshold) faulted in some 80 pages a frame, 1 ms of a
             // 5 ms update on the shapes scene.
@@ -561,17 +573,23 @@ namespace aoctomap
                 free = freeSlots(tree, *rays, settings, runner);
             },
             [&] { verdicts = testAgainstMap(tree, hits, settings.spacing, runner); });
-        if (!free.slots.empty())
-        {
-            // The cells of the cleared leaves, before the removal renumbers the nodes.
-            for (const auto leaf : free.leaves)
-                result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
-            result.cleared = tree.removePointsIf(
-                Span<const typename AdaptiveTree<D>::NodeIndex>(free.leaves),
-                [&](const Vector &, std::size_t slot) { return std::binary_search(free.slots.begin(), free.slots.end(), slot); });
-            merge(result.changed, toBox3<D>(free.box));
-        }
-        const ScanArray<Point3> batch = hitsToInsert(tree, hits, settings.spacing, verdicts, free.slots, result);
+        retestHeldBack(tree, hits, settings.spacing, free.slots, verdicts);
+        // The removal, and beside it the hits' spacing among themselves (no tree read).
+        ScanArray<Point3> batch;
+        runner.both(
+            [&] {
+                if (free.slots.empty())
+                    return;
+                // The cells of the cleared leaves, before the removal renumbers the nodes.
+                for (const auto leaf : free.leaves)
+                    result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
+                result.cleared = tree.removePointsIf(Span<const typename AdaptiveTree<D>::NodeIndex>(free.leaves),
+                                                     [&](const Vector &, std::size_t slot) {
+                                                         return std::binary_search(free.slots.begin(), free.slots.end(), slot);
+                                                     });
+                merge(result.changed, toBox3<D>(free.box));
+            },
+            [&] { batch = hitsToInsert(hits, settings.spacing, verdicts, result); });
         const std::vector<typename AdaptiveTree<D>::NodeIndex> gained = tree.insert(Span<const Point3>(batch));
         result.inserted = batch.size();
         for (const Point3 &p : batch)
