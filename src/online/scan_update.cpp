@@ -1,6 +1,7 @@
 #include "aoctomap/online/scan_update.h"
 
 #include "../tree/chunk_runner.h"
+#include "../tree/radix_sort.h"
 #include "aoctomap/downsampling/hull_downsampling.h"
 #include "aoctomap/error.h"
 #include "ray_index.h"
@@ -83,6 +84,51 @@ namespace aoctomap
             std::sort(boxes.begin(), boxes.end(), [&](const Box3 &a, const Box3 &b) { return key(a) < key(b); });
             boxes.erase(std::unique(boxes.begin(), boxes.end(), [&](const Box3 &a, const Box3 &b) { return key(a) == key(b); }),
                         boxes.end());
+        }
+
+        /// The same for cells of the tree (SplitBoundary boxes), by an integer key: the corner's
+        /// coordinates among the cells of the deepest depth present, packed x first, then the
+        /// depth reversed (of two cells with one corner the smaller sorts first, as by the box).
+        /// A radix sort of the keys: the comparisons of six doubles took 5% of a scan update.
+        template <int D>
+        void sortUniqueCells(std::vector<Box3> &cells, const AdaptiveTree<D> &tree)
+        {
+            constexpr int kDepthBits = 5;
+            if (cells.size() < 2)
+                return;
+            ScanArray<int> depth(cells.size());
+            int deepest = 0;
+            for (std::size_t i = 0; i < cells.size(); ++i)
+            {
+                // size / edge is 2^depth up to rounding: its exponent, once scaled by 1.5.
+                depth[i] = std::ilogb(1.5 * tree.domainSize() / (cells[i].max.x() - cells[i].min.x()));
+                deepest = std::max(deepest, depth[i]);
+            }
+            if (D * deepest + kDepthBits > 64 || deepest >= (1 << kDepthBits))
+            {
+                sortUniqueBoxes(cells);
+                return;
+            }
+            const double scale = std::ldexp(1.0, deepest) / tree.domainSize();
+            tree_detail::PrefixRecords<std::uint64_t> order(cells.size()), buffer;
+            const tree_detail::RadixDigits digits(D * deepest + kDepthBits);
+            tree_detail::RadixHistograms histograms(digits);
+            for (std::size_t i = 0; i < cells.size(); ++i)
+            {
+                std::uint64_t key = 0;
+                for (int a = 0; a < D; ++a)
+                    key = key << deepest | static_cast<std::uint64_t>(std::llround((cells[i].min[a] - tree.origin()[a]) * scale));
+                key = key << kDepthBits | static_cast<std::uint64_t>((1 << kDepthBits) - 1 - depth[i]);
+                order[i] = {key, static_cast<std::uint32_t>(i)};
+                histograms.add(digits, key);
+            }
+            tree_detail::radixSort(order, buffer, digits, histograms);
+            std::vector<Box3> sorted;
+            sorted.reserve(cells.size());
+            for (std::size_t k = 0; k < order.size(); ++k)
+                if (k == 0 || order[k].prefix != order[k - 1].prefix)
+                    sorted.push_back(cells[order[k].index]);
+            cells.swap(sorted);
         }
 
         /// Where ray i's free part ends (t beyond it never clears), by the header's rule.
@@ -599,7 +645,7 @@ namespace aoctomap
         // Compaction only touches leaves that took hits: their cells are listed already.
         if (settings.leafBudget > 0)
             compactLeaves(tree, gained, settings.leafBudget, result);
-        sortUniqueBoxes(result.changedCells);
+        sortUniqueCells(result.changedCells, tree);
         return result;
     }
 

@@ -425,6 +425,13 @@ TEST(ScanUpdate, ChangedCellsAreTheLeavesWhosePointsChanged)
         map.points.push_back(centre + Point3(1.5, 0.4, -0.3) + Point3(u(rng), u(rng), u(rng)));
     const AdaptiveTree<3> world(room, TreeResolution::leafSize(0.1));
     AdaptiveTree<3> tree(map, TreeResolution::leafSize(0.1), world.domain());
+    // Leaves of two depths: every third one split.
+    std::vector<AdaptiveTree<3>::NodeIndex> split;
+    tree.forEachLeaf([&](auto leaf) {
+        if (leaf % 3 == 0)
+            split.push_back(leaf);
+    });
+    tree.subdivide(split);
     const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 512), {30, 0.05, 0.01, 1});
     using Corner = std::array<double, 6>;
     const auto cellsOf = [](const AdaptiveTree<3> &t) {
@@ -454,9 +461,18 @@ TEST(ScanUpdate, ChangedCellsAreTheLeavesWhosePointsChanged)
                     expected.insert(corner);
             }
         std::set<Corner> reported;
+        std::vector<Corner> inOrder;
         for (const Box3 &b : result.changedCells)
-            reported.insert({b.min.x(), b.min.y(), b.min.z(), b.max.x(), b.max.y(), b.max.z()});
+        {
+            inOrder.push_back({b.min.x(), b.min.y(), b.min.z(), b.max.x(), b.max.y(), b.max.z()});
+            reported.insert(inOrder.back());
+        }
         EXPECT_EQ(reported.size(), result.changedCells.size()) << "each cell once";
+        EXPECT_TRUE(std::is_sorted(inOrder.begin(), inOrder.end())) << "sorted by corner, then by the far corner";
+        std::set<long> edges;  // log2 of the edges
+        for (const Corner &c : inOrder)
+            edges.insert(std::lround(std::log2(c[3] - c[0])));
+        EXPECT_GE(edges.size(), 2u) << "cells of two depths";
         EXPECT_GT(expected.size(), 100u) << "frame " << f;
         EXPECT_EQ(reported, expected) << "frame " << f;
     }
