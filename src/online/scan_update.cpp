@@ -472,9 +472,16 @@ namespace aoctomap
             Eigen::AlignedBox<double, D> leafBox;
             leafBox.setEmpty();
             const Span<const std::size_t> ignored(clearedSlots);
+            // The cleared slots as bits: most hits of a scan are held back, and a binary search
+            // for each of their witnesses cost 5% of an update.
+            ScanArray<std::uint64_t> cleared((clearedSlots.back() >> 6) + 1, 0);
+            for (const std::size_t slot : clearedSlots)
+                cleared[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+            const auto isCleared = [&](std::uint32_t slot) {
+                return (slot >> 6) < cleared.size() && (cleared[slot >> 6] >> (slot & 63) & 1) != 0;
+            };
             for (std::size_t i = 0; i < hits.size(); ++i)
-                if (verdicts.verdict[i] == MapVerdicts::kNearMap &&
-                    std::binary_search(clearedSlots.begin(), clearedSlots.end(), std::size_t{verdicts.witness[i]}))
+                if (verdicts.verdict[i] == MapVerdicts::kNearMap && isCleared(verdicts.witness[i]))
                     verdicts.verdict[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox, ignored) != kNoSlot
                                               ? MapVerdicts::kNearMap
                                               : MapVerdicts::kKeep;
