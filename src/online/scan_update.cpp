@@ -328,7 +328,6 @@ namespace aoctomap
                 if (!part.box.isEmpty())
                     all.box.extend(part.box);
             }
-            std::sort(all.slots.begin(), all.slots.end());
             return all;
         }
 
@@ -393,14 +392,39 @@ namespace aoctomap
 
         constexpr std::uint32_t kNoSlot = ~std::uint32_t{0};
 
+        /// Tree slots as bits, one word per 64 slots up to the last: membership at one load. A
+        /// binary search among a scan's cleared slots, for each hit held back by a map point and
+        /// each point of the cleared leaves, cost 5-8% of an update.
+        class SlotSet
+        {
+        public:
+            SlotSet() = default;
+            explicit SlotSet(const std::vector<std::size_t> &slots)
+            {
+                if (slots.empty())
+                    return;
+                words_.assign((*std::max_element(slots.begin(), slots.end()) >> 6) + 1, 0);
+                for (const std::size_t slot : slots)
+                    words_[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+            }
+
+            bool contains(std::size_t slot) const
+            {
+                return (slot >> 6) < words_.size() && (words_[slot >> 6] >> (slot & 63) & 1) != 0;
+            }
+
+        private:
+            ScanArray<std::uint64_t> words_;
+        };
+
         /// The slot of a point of p's own leaf within `spacing` of p, kNoSlot if none; the slots
-        /// in `ignored` (sorted) do not count. A scan's hits
+        /// in `ignored` do not count. A scan's hits
         /// come in beam order, so most lie in the leaf of the hit before them: `leaf` keeps it,
         /// and the descent from the root is skipped while p stays strictly inside that leaf's box.
         template <int D>
         std::uint32_t nearLeafPoint(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p, double spacing2,
                                     typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox,
-                                    Span<const std::size_t> ignored = {})
+                                    const SlotSet &ignored = SlotSet())
         {
             using Tree = AdaptiveTree<D>;
             if (!((p.array() > leafBox.min().array()).all() && (p.array() < leafBox.max().array()).all()))
@@ -415,8 +439,7 @@ namespace aoctomap
             }
             const auto &node = tree.node(leaf);
             for (std::uint32_t slot = node.begin; slot < node.end; ++slot)
-                if ((tree.point(slot) - p).squaredNorm() <= spacing2 &&
-                    !std::binary_search(ignored.begin(), ignored.end(), std::size_t{slot}))
+                if ((tree.point(slot) - p).squaredNorm() <= spacing2 && !ignored.contains(slot))
                     return slot;
             return kNoSlot;
         }
@@ -459,30 +482,19 @@ namespace aoctomap
             return out;
         }
 
-        /// The hits held back by a map point that the rays clear (`clearedSlots`, sorted) only:
-        /// tested again against the other points of their leaf, still before the removal, so that
-        /// the verdicts are those of the cleared map.
+        /// The hits held back by a map point that the rays clear (`cleared`) only: tested again
+        /// against the other points of their leaf, still before the removal, so that the verdicts
+        /// are those of the cleared map.
         template <int D>
         void retestHeldBack(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
-                            const std::vector<std::size_t> &clearedSlots, MapVerdicts &verdicts)
+                            const SlotSet &cleared, MapVerdicts &verdicts)
         {
-            if (clearedSlots.empty())
-                return;
             auto leaf = AdaptiveTree<D>::kNone;
             Eigen::AlignedBox<double, D> leafBox;
             leafBox.setEmpty();
-            const Span<const std::size_t> ignored(clearedSlots);
-            // The cleared slots as bits: most hits of a scan are held back, and a binary search
-            // for each of their witnesses cost 5% of an update.
-            ScanArray<std::uint64_t> cleared((clearedSlots.back() >> 6) + 1, 0);
-            for (const std::size_t slot : clearedSlots)
-                cleared[slot >> 6] |= std::uint64_t{1} << (slot & 63);
-            const auto isCleared = [&](std::uint32_t slot) {
-                return (slot >> 6) < cleared.size() && (cleared[slot >> 6] >> (slot & 63) & 1) != 0;
-            };
             for (std::size_t i = 0; i < hits.size(); ++i)
-                if (verdicts.verdict[i] == MapVerdicts::kNearMap && isCleared(verdicts.witness[i]))
-                    verdicts.verdict[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox, ignored) != kNoSlot
+                if (verdicts.verdict[i] == MapVerdicts::kNearMap && cleared.contains(verdicts.witness[i]))
+                    verdicts.verdict[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox, cleared) != kNoSlot
                                               ? MapVerdicts::kNearMap
                                               : MapVerdicts::kKeep;
         }
@@ -626,7 +638,9 @@ namespace aoctomap
                 free = freeSlots(tree, *rays, settings, runner);
             },
             [&] { verdicts = testAgainstMap(tree, hits, settings.spacing, runner); });
-        retestHeldBack(tree, hits, settings.spacing, free.slots, verdicts);
+        const SlotSet cleared(free.slots);
+        if (!free.slots.empty())
+            retestHeldBack(tree, hits, settings.spacing, cleared, verdicts);
         // The removal, and beside it the hits' spacing among themselves (no tree read).
         ScanArray<Point3> batch;
         runner.both(
@@ -637,9 +651,7 @@ namespace aoctomap
                 for (const auto leaf : free.leaves)
                     result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
                 result.cleared = tree.removePointsIf(Span<const typename AdaptiveTree<D>::NodeIndex>(free.leaves),
-                                                     [&](const Vector &, std::size_t slot) {
-                                                         return std::binary_search(free.slots.begin(), free.slots.end(), slot);
-                                                     });
+                                                     [&](const Vector &, std::size_t slot) { return cleared.contains(slot); });
                 merge(result.changed, toBox3<D>(free.box));
             },
             [&] { batch = hitsToInsert(hits, settings.spacing, verdicts, result); });
