@@ -285,7 +285,7 @@ namespace aoctomap
                              tree_detail::ChunkRunner &runner)
         {
             using Tree = AdaptiveTree<D>;
-            constexpr std::size_t kSubtrees = 256;
+            constexpr std::size_t kSubtrees = 256, kWalkChunks = 64;
             Cleared<D> all;
             if (tree.empty() || rays.rayCount() == 0)
                 return all;
@@ -316,8 +316,10 @@ namespace aoctomap
                 if (!deeper)
                     break;
             }
-            std::vector<Cleared<D>> parts(runner.chunks());
-            runner.forEachChunk(level.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+            // Subtrees near the sensor cost far more than the others: many small chunks.
+            const std::size_t chunks = runner.chunks() == 1 ? 1 : std::min<std::size_t>(level.size(), kWalkChunks);
+            std::vector<Cleared<D>> parts(chunks);
+            runner.forEachChunk(level.size(), chunks, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
                 for (std::size_t k = begin; k < end; ++k)
                     clearBelow(tree, level[k], rays, s, parts[chunk]);
             });

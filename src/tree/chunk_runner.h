@@ -47,14 +47,22 @@ namespace aoctomap::tree_detail
         template <typename F>
         void forEachChunk(std::size_t n, const F &f)
         {
-            if (chunks_ == 1)
+            forEachChunk(n, chunks_, f);
+        }
+
+        /// The same in `parts` chunks when running on threads (one chunk otherwise): for items
+        /// of very unequal cost, where a few chunks per thread would leave one thread the dearest.
+        template <typename F>
+        void forEachChunk(std::size_t n, std::size_t parts, const F &f)
+        {
+            if (chunks_ == 1 || parts <= 1)
             {
                 f(std::size_t{0}, std::size_t{0}, n);
                 return;
             }
             arena_->execute([&] {
                 tbb::parallel_for(
-                    std::size_t{0}, chunks_, [&](std::size_t c) { f(c, n * c / chunks_, n * (c + 1) / chunks_); },
+                    std::size_t{0}, parts, [&](std::size_t c) { f(c, n * c / parts, n * (c + 1) / parts); },
                     tbb::simple_partitioner{});
             });
         }
