@@ -608,6 +608,16 @@ namespace aoctomap
     template <int D>
     std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::insert(Span<const Point3> cloud)
     {
+        return insert(cloud, Span<const NodeIndex>());
+    }
+
+    template <int D>
+    std::vector<typename AdaptiveTree<D>::NodeIndex> AdaptiveTree<D>::insert(Span<const Point3> cloud,
+                                                                             Span<const NodeIndex> hints)
+    {
+        if (!hints.empty() && hints.size() != cloud.size())
+            throw InvalidArgument("insert: " + std::to_string(hints.size()) + " leaf hints for " + std::to_string(cloud.size()) +
+                                  " points (one per point, or none)");
         const Box box = domain();
         for (std::size_t i = 0; i < cloud.size(); ++i)
         {
@@ -636,6 +646,14 @@ namespace aoctomap
             if (lastLeaf != kNone && (key >> lastShift) == lastPrefix)
             {
                 targets.emplace_back(lastLeaf, static_cast<std::uint32_t>(i));
+                continue;
+            }
+            if (!hints.empty() && isLeafOf(hints[i], key))
+            {
+                targets.emplace_back(hints[i], static_cast<std::uint32_t>(i));
+                lastLeaf = hints[i];
+                lastShift = D * (kMaxDepth - node(lastLeaf).depth);
+                lastPrefix = key >> lastShift;
                 continue;
             }
             NodeIndex current = 0;
@@ -724,6 +742,17 @@ namespace aoctomap
         nextInputIndex_ += static_cast<std::uint32_t>(cloud.size());
         compactIfSparse();
         return receiving;
+    }
+
+    template <int D>
+    bool AdaptiveTree<D>::isLeafOf(NodeIndex index, Key key) const
+    {
+        if (index < 0 || static_cast<std::size_t>(index) >= nodes_.size())
+            return false;
+        const Node &n = node(index);
+        // Leaves above depth_ are a branch being grown; below it, the prefix names the cell.
+        return n.isLeaf() && n.depth >= depth_ && n.count > 0 &&
+               (key >> (D * (kMaxDepth - n.depth))) == tree_detail::interleaveLow<D>(n.cell, n.depth);
     }
 
     template <int D>

@@ -719,6 +719,50 @@ TEST(AdaptiveTree, InsertFromASpanMatchesInsertFromACloud)
     EXPECT_TRUE(fromSpans.insert(Span<const Point3>()).empty());
 }
 
+TEST(AdaptiveTree, LeafHintsNeverChangeTheTree)
+{
+    // Right hints, stale ones (another cell's leaf, an internal node, out of range) and none: the
+    // tree comes out the same as without hints, new branches included.
+    const PointCloud cloud = randomCloud(1500, 31);
+    const Tree<3>::Box domain(Tree<3>::Vector(-1, -1, -1), Tree<3>::Vector(13, 13, 13));
+    Tree<3> plain(cloud, TreeResolution::depth(4), domain), hinted(cloud, TreeResolution::depth(4), domain);
+    std::vector<Tree<3>::NodeIndex> some;
+    plain.forEachLeaf([&](auto leaf) {
+        if (leaf % 5 == 0)
+            some.push_back(leaf);
+    });
+    plain.subdivide(some);
+    hinted.subdivide(some);
+    std::mt19937 rng(3);
+    for (int round = 0; round < 4; ++round)
+    {
+        const PointCloud batch = randomCloud(400, 40 + round, -1, 14);  // some land where no leaf is
+        std::vector<Tree<3>::NodeIndex> hints;
+        for (const Point3 &p : batch.points)
+            switch (rng() % 5)
+            {
+            case 0:
+                hints.push_back(Tree<3>::kNone);
+                break;
+            case 1:
+                hints.push_back(static_cast<Tree<3>::NodeIndex>(rng() % hinted.nodeCount()));
+                break;
+            case 2:
+                hints.push_back(static_cast<Tree<3>::NodeIndex>(hinted.nodeCount() + rng() % 10));
+                break;
+            default:
+                hints.push_back(hinted.leafAt(p));  // right, or kNone where no leaf is yet
+            }
+        EXPECT_EQ(plain.insert(batch), hinted.insert(Span<const Point3>(batch.points), Span<const Tree<3>::NodeIndex>(hints)));
+        expectSameTree(plain, hinted);
+    }
+    // One hint per point, or none.
+    const PointCloud two = randomCloud(2, 50);
+    const std::vector<Tree<3>::NodeIndex> one{Tree<3>::kNone};
+    EXPECT_THROW(hinted.insert(Span<const Point3>(two.points), Span<const Tree<3>::NodeIndex>(one)), InvalidArgument);
+    expectSameTree(plain, hinted);
+}
+
 TEST(AdaptiveTree, BuildErrorsDoNotDependOnThreads)
 {
     // Two bad points in different chunks: the message names the first, whatever the threads.

@@ -198,6 +198,12 @@ namespace aoctomap
         /// The same for points held elsewhere (a reused buffer: a scan update's hits), the input
         /// indices following on in the span's order.
         std::vector<NodeIndex> insert(Span<const Point3> points);
+        /// The same with a guess of each point's leaf (leafHints[i] for points[i], kNone when
+        /// unknown), such as a scan update has from testing its hits against the map: a right
+        /// guess saves the descent from the root, a wrong one (no leaf, or another cell) costs a
+        /// check and then the descent. InvalidArgument (changing nothing) unless there is one
+        /// hint per point.
+        std::vector<NodeIndex> insert(Span<const Point3> points, Span<const NodeIndex> leafHints);
         /// Removes every point of the leaves whose SplitBoundary intersects `box` for which
         /// remove(point, slot) is true (slot: the point's index into point() before the call).
         /// Leaves and ancestors left without points go, and the last nodes move into their places
@@ -243,6 +249,8 @@ namespace aoctomap
         /// Prefix holds D * depth_ bits.
         template <typename Prefix, typename Source>
         void sortIntoLeaves(const Source &in, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
+        /// Whether the node is a leaf whose cell holds the key.
+        bool isLeafOf(NodeIndex index, Key key) const;
         void compact();
         /// compact() once the slots are over twice the points.
         void compactIfSparse();
