@@ -450,6 +450,7 @@ namespace aoctomap
         /// point's slot), or neither. It reads the tree only, so it runs beside the clearing, on
         /// the map before the removal; retestHeldBack then tests again the few hits whose witness
         /// was cleared.
+        template <int D>
         struct MapVerdicts
         {
             enum : std::uint8_t
@@ -460,26 +461,33 @@ namespace aoctomap
             };
             ScanArray<std::uint8_t> verdict;
             ScanArray<std::uint32_t> witness;  // kNearMap: the slot of a map point within spacing
+            /// The hit's leaf before the removal (kNone if none was looked up), a hint for the
+            /// insertion: the tree checks it.
+            ScanArray<typename AdaptiveTree<D>::NodeIndex> leaf;
         };
 
         template <int D>
-        MapVerdicts testAgainstMap(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits,
-                                   double spacing, tree_detail::ChunkRunner &runner)
+        MapVerdicts<D> testAgainstMap(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits,
+                                      double spacing, tree_detail::ChunkRunner &runner)
         {
             const auto domain = tree.domain();
-            MapVerdicts out;
-            out.verdict.assign(hits.size(), MapVerdicts::kKeep);
+            MapVerdicts<D> out;
+            out.verdict.assign(hits.size(), MapVerdicts<D>::kKeep);
             out.witness.assign(hits.size(), kNoSlot);
+            out.leaf.assign(hits.size(), AdaptiveTree<D>::kNone);
             runner.forEachChunk(hits.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
                 auto leaf = AdaptiveTree<D>::kNone;
                 Eigen::AlignedBox<double, D> leafBox;
                 leafBox.setEmpty();
                 for (std::size_t i = begin; i < end; ++i)
                     if (!domain.contains(hits[i]))
-                        out.verdict[i] = MapVerdicts::kOutside;
-                    else if (spacing > 0 &&
-                             (out.witness[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox)) != kNoSlot)
-                        out.verdict[i] = MapVerdicts::kNearMap;
+                        out.verdict[i] = MapVerdicts<D>::kOutside;
+                    else if (spacing > 0)
+                    {
+                        out.witness[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox);
+                        out.verdict[i] = out.witness[i] != kNoSlot ? MapVerdicts<D>::kNearMap : MapVerdicts<D>::kKeep;
+                        out.leaf[i] = leaf;
+                    }
             });
             return out;
         }
@@ -489,34 +497,44 @@ namespace aoctomap
         /// are those of the cleared map.
         template <int D>
         void retestHeldBack(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
-                            const SlotSet &cleared, MapVerdicts &verdicts)
+                            const SlotSet &cleared, MapVerdicts<D> &verdicts)
         {
             auto leaf = AdaptiveTree<D>::kNone;
             Eigen::AlignedBox<double, D> leafBox;
             leafBox.setEmpty();
             for (std::size_t i = 0; i < hits.size(); ++i)
-                if (verdicts.verdict[i] == MapVerdicts::kNearMap && cleared.contains(verdicts.witness[i]))
+                if (verdicts.verdict[i] == MapVerdicts<D>::kNearMap && cleared.contains(verdicts.witness[i]))
                     verdicts.verdict[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox, cleared) != kNoSlot
-                                              ? MapVerdicts::kNearMap
-                                              : MapVerdicts::kKeep;
+                                              ? MapVerdicts<D>::kNearMap
+                                              : MapVerdicts<D>::kKeep;
         }
+
+        /// The hits to insert and a guess of each one's leaf.
+        template <int D>
+        struct HitBatch
+        {
+            ScanArray<Point3> points;
+            ScanArray<typename AdaptiveTree<D>::NodeIndex> leafHints;
+        };
 
         /// The hits to insert: inside the domain, and (with a spacing) not within it of a map point
         /// of their leaf (`verdicts`) or of a hit kept before them, in scan order. It reads no
         /// tree, so it runs beside the removal.
         template <int D>
-        ScanArray<Point3> hitsToInsert(const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
-                                       const MapVerdicts &verdicts, ScanUpdateResult &result)
+        HitBatch<D> hitsToInsert(const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
+                                 const MapVerdicts<D> &verdicts, ScanUpdateResult &result)
         {
             using Vector = Eigen::Matrix<double, D, 1>;
             const double spacing2 = spacing * spacing;
-            constexpr auto kKeep = MapVerdicts::kKeep, kOutside = MapVerdicts::kOutside, kNearMap = MapVerdicts::kNearMap;
+            constexpr auto kKeep = MapVerdicts<D>::kKeep, kOutside = MapVerdicts<D>::kOutside,
+                           kNearMap = MapVerdicts<D>::kNearMap;
             const ScanArray<std::uint8_t> &verdict = verdicts.verdict;
             // From the block cache, not std::vector: a fresh mapping of a scan's worth of points
             // (over malloc's 128 KiB threshold) faulted in some 80 pages a frame, 1 ms of a
             // 5 ms update on the shapes scene.
-            ScanArray<Point3> batch;
-            batch.reserve(hits.size());
+            HitBatch<D> batch;
+            batch.points.reserve(hits.size());
+            batch.leafHints.reserve(hits.size());
             ScanArray<Vector> kept;
             ScanArray<std::uint32_t> next;  // kept hits by cell: a chain from cells' head
             std::size_t candidates = 0;
@@ -569,7 +587,8 @@ namespace aoctomap
                 }
                 Point3 p = Point3::Zero();
                 p.head<D>() = h;
-                batch.push_back(p);
+                batch.points.push_back(p);
+                batch.leafHints.push_back(verdicts.leaf[i]);
             }
             return batch;
         }
@@ -633,7 +652,7 @@ namespace aoctomap
         // The clearing and the hits' test against the map read the tree only: side by side.
         std::optional<RayIndex<D>> rays;
         Cleared<D> free;
-        MapVerdicts verdicts;
+        MapVerdicts<D> verdicts;
         runner.both(
             [&] {
                 rays.emplace(origin.template head<D>(), hits, runner);
@@ -644,7 +663,7 @@ namespace aoctomap
         if (!free.slots.empty())
             retestHeldBack(tree, hits, settings.spacing, cleared, verdicts);
         // The removal, and beside it the hits' spacing among themselves (no tree read).
-        ScanArray<Point3> batch;
+        HitBatch<D> batch;
         runner.both(
             [&] {
                 if (free.slots.empty())
@@ -657,9 +676,12 @@ namespace aoctomap
                 merge(result.changed, toBox3<D>(free.box));
             },
             [&] { batch = hitsToInsert(hits, settings.spacing, verdicts, result); });
-        const std::vector<typename AdaptiveTree<D>::NodeIndex> gained = tree.insert(Span<const Point3>(batch));
-        result.inserted = batch.size();
-        for (const Point3 &p : batch)
+        // The hits' leaves from their test against the map spare most descents from the root;
+        // a leaf the removal took or renumbered fails the tree's check.
+        const std::vector<typename AdaptiveTree<D>::NodeIndex> gained =
+            tree.insert(Span<const Point3>(batch.points), Span<const typename AdaptiveTree<D>::NodeIndex>(batch.leafHints));
+        result.inserted = batch.points.size();
+        for (const Point3 &p : batch.points)
             result.changed.extend(p);
         for (const auto leaf : gained)
             result.changedCells.push_back(toBox3<D>(tree.splitBoundary(leaf)));
