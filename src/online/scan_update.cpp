@@ -420,9 +420,9 @@ namespace aoctomap
         };
 
         /// The slot of a point of p's own leaf within `spacing` of p, kNoSlot if none; the slots
-        /// in `ignored` do not count. A scan's hits
-        /// come in beam order, so most lie in the leaf of the hit before them: `leaf` keeps it,
-        /// and the descent from the root is skipped while p stays strictly inside that leaf's box.
+        /// in `ignored` do not count. A scan's hits come in beam order, so most lie in the leaf
+        /// of the hit before them: `leaf` keeps it (and so p's leaf on return), and the descent
+        /// from the root is skipped while p stays strictly inside that leaf's box.
         template <int D>
         std::uint32_t nearLeafPoint(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p, double spacing2,
                                     typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox,
