@@ -51,37 +51,53 @@ namespace aoctomap::online_detail
       : origin_(origin)
     {
         const std::size_t n = hits.size();
-        // About one ray per bin where the rays are (a 2D scan), or a few (a 3D sensor covers a
-        // band of elevations only).
-        if constexpr (D == 2)
-            azBins_ = static_cast<int>(std::bit_ceil(std::clamp<std::size_t>(n, 16, 1 << 16)));
-        else
-        {
-            elBins_ = static_cast<int>(std::bit_ceil(
-                std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) / 2))), 8, 512)));
-            azBins_ = 2 * elBins_;
-        }
-        const std::size_t bins = static_cast<std::size_t>(azBins_) * static_cast<std::size_t>(elBins_);
-        // Each hit's direction, length and bin on the threads (two arc tangents a ray: most of
-        // the index's time); a hit at the origin makes no ray and gets no bin.
-        constexpr auto kNoRay = ~std::uint32_t{0};
+        // Each hit's direction, length and angles on the threads (two arc tangents a ray: most of
+        // the index's time); a hit at the origin makes no ray.
         ScanArray<Vector> unit(n);
-        ScanArray<double> length(n);
-        ScanArray<std::uint32_t> binOfHit(n);
-        runner.forEachChunk(n, [&](std::size_t, std::size_t begin, std::size_t end) {
+        ScanArray<double> length(n), azimuthOf(n), elevationOf(n);
+        std::vector<std::pair<double, double>> band(runner.chunks(), {kPi, -kPi});  // elevations, per chunk
+        runner.forEachChunk(n, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i)
             {
                 const Vector v = hits[i] - origin;
                 length[i] = v.norm();
-                binOfHit[i] = kNoRay;
                 if (!(length[i] > 0))
                     continue;
                 unit[i] = v / length[i];
-                double azimuth, elevation;
-                angles(unit[i], azimuth, elevation);
-                binOfHit[i] = static_cast<std::uint32_t>(binOf(azimuth, elevation));
+                angles(unit[i], azimuthOf[i], elevationOf[i]);
+                band[chunk].first = std::min(band[chunk].first, elevationOf[i]);
+                band[chunk].second = std::max(band[chunk].second, elevationOf[i]);
             }
         });
+        // About one ray per bin where the rays are (a 2D scan), or a few (a 3D sensor covers a
+        // band of elevations only). In 3D only the rows of bins that the rays' band of
+        // elevations meets are kept: a 32-ring sensor's 41 degrees leave three rows in four
+        // empty, and every pass over the bins (their order, the pyramid) paid for those too.
+        if constexpr (D == 2)
+            azBins_ = static_cast<int>(std::bit_ceil(std::clamp<std::size_t>(n, 16, 1 << 16)));
+        else
+        {
+            const int rows = static_cast<int>(std::bit_ceil(
+                std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) / 2))), 8, 512)));
+            azBins_ = 2 * rows;
+            double lo = kPi / 2, hi = -kPi / 2;
+            for (const auto &[chunkLo, chunkHi] : band)
+            {
+                lo = std::min(lo, chunkLo);
+                hi = std::max(hi, chunkHi);
+            }
+            const double height = kPi / rows;
+            const int first = floorToInt((lo + kPi / 2) / height, 0, rows - 1);
+            const int last = std::max(first, floorToInt((hi + kPi / 2) / height, 0, rows - 1));
+            elBins_ = last - first + 1;
+            elLo_ = -kPi / 2 + first * height;
+            elScale_ = 1 / height;
+        }
+        const std::size_t bins = static_cast<std::size_t>(azBins_) * static_cast<std::size_t>(elBins_);
+        constexpr auto kNoRay = ~std::uint32_t{0};
+        ScanArray<std::uint32_t> binOfHit(n);
+        for (std::size_t i = 0; i < n; ++i)
+            binOfHit[i] = length[i] > 0 ? static_cast<std::uint32_t>(binOf(azimuthOf[i], elevationOf[i])) : kNoRay;
         binStart_.assign(bins + 1, 0);
         ScanArray<float> longest(bins, 0.0f);
         for (std::size_t i = 0; i < n; ++i)
@@ -177,7 +193,7 @@ namespace aoctomap::online_detail
     std::size_t RayIndex<D>::binOf(double azimuth, double elevation) const
     {
         const int a = floorToInt((azimuth + kPi) / (2 * kPi) * azBins_, 0, azBins_ - 1);
-        const int e = D == 3 ? floorToInt((elevation + kPi / 2) / kPi * elBins_, 0, elBins_ - 1) : 0;
+        const int e = D == 3 ? floorToInt((elevation - elLo_) * elScale_, 0, elBins_ - 1) : 0;
         return static_cast<std::size_t>(e) * static_cast<std::size_t>(azBins_) + static_cast<std::size_t>(a);
     }
 
@@ -269,8 +285,18 @@ namespace aoctomap::online_detail
         }
         else
         {
-            r.e0 = floorToInt((d.elLo + kPi / 2) / kPi * elBins_, 0, elBins_ - 1) >> level;
-            r.e1 = std::min(el - 1, floorToInt((d.elHi + kPi / 2) / kPi * elBins_, 0, elBins_ - 1) >> level);
+            // Rows past the band hold no ray, except one on either side that rounding may have
+            // put into the band's end rows.
+            const int lo = floorToInt((d.elLo - elLo_) * elScale_, -2, elBins_ + 1);
+            const int hi = floorToInt((d.elHi - elLo_) * elScale_, -2, elBins_ + 1);
+            if (hi < -1 || lo > elBins_)
+            {
+                r.e0 = 1;
+                r.e1 = 0;  // no row
+                return r;
+            }
+            r.e0 = std::min(el - 1, std::max(lo, 0) >> level);
+            r.e1 = std::min(el - 1, std::min(hi, elBins_ - 1) >> level);
         }
         return r;
     }

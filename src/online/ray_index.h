@@ -131,7 +131,10 @@ namespace aoctomap::online_detail
         void sortLongestFirst(std::uint32_t begin, std::uint32_t end);
 
         Vector origin_;
-        int azBins_ = 1, elBins_ = 1;  // powers of two; elBins_ = 1 in 2D
+        int azBins_ = 1, elBins_ = 1;  // azBins_ a power of two; elBins_ = 1 in 2D
+        // Elevation row e holds [elLo_ + e / elScale_, elLo_ + (e + 1) / elScale_): the rows of
+        // the band the rays cover.
+        double elLo_ = -1.57079632679489661923, elScale_ = 1 / 3.14159265358979323846;
         ScanArray<Vector> direction_;
         ScanArray<double> length_;
         ScanArray<std::uint32_t> binStart_;      // the rays of bin b: binStart_[b] .. binStart_[b + 1] - 1

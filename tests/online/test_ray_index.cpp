@@ -11,9 +11,21 @@
 #include <cmath>
 #include <random>
 
+using aoctomap::online_detail::RayIndex;
+using aoctomap::online_detail::ScanArray;
+using Vector = Eigen::Vector3d;
+
 namespace
 {
     constexpr double kPi = 3.14159265358979323846;
+
+    /// Whether the ray ends in the box grown by 1e-9 m: a ray's end, origin + direction * length,
+    /// is its hit to within rounding, so a hit on the box's bound counts.
+    bool endsIn(const RayIndex<3> &rays, std::uint32_t ray, const Eigen::AlignedBox3d &box)
+    {
+        const Vector end = rays.origin() + rays.direction(ray) * rays.length(ray);
+        return (end.array() >= box.min().array() - 1e-9).all() && (end.array() <= box.max().array() + 1e-9).all();
+    }
 
     /// |a - b| with angles that differ by 2 pi counted as equal (at +-pi either sign may come).
     double angleError(double a, double b)
@@ -74,9 +86,6 @@ TEST(RayIndex, EveryRayToAPointOfABoxIsListedForTheBox)
     // around(box, 0) and the bins must list every ray whose hit lies in the box, also for rays
     // on a bin's edge, past the azimuth seam at +-pi and steep above or below the origin: the
     // approximate arc tangents of the bounds and of the rays' own bins must not drop one.
-    using aoctomap::online_detail::RayIndex;
-    using aoctomap::online_detail::ScanArray;
-    using Vector = Eigen::Vector3d;
     std::mt19937_64 rng(17);
     std::uniform_real_distribution<double> u(0, 1);
     int checked = 0;
@@ -117,34 +126,77 @@ TEST(RayIndex, EveryRayToAPointOfABoxIsListedForTheBox)
             hits.front() = corner;
         aoctomap::tree_detail::ChunkRunner runner(1, hits.size());
         const RayIndex<3> rays(origin, hits, runner);
-        // A ray's end, origin + direction * length, is its hit to within rounding: the rays
-        // counted are those ending in the box grown by 1e-9 m, so the corner's ray counts too.
-        Eigen::AlignedBox3d grown = box;
-        grown.min().array() -= 1e-9;
-        grown.max().array() += 1e-9;
-        const auto ends = [&](std::uint32_t ray) {
-            return grown.contains(Vector(origin + rays.direction(ray) * rays.length(ray)));
-        };
         std::size_t listed = 0, expected = 0;
         rays.anyRayIn(rays.around(box, 0.0), 0.0, [&](std::uint32_t ray) {
-            listed += ends(ray) ? 1 : 0;
+            listed += endsIn(rays, ray, box) ? 1 : 0;
             return false;
         });
         for (std::uint32_t ray = 0; ray < rays.rayCount(); ++ray)
-            expected += ends(ray) ? 1 : 0;
+            expected += endsIn(rays, ray, box) ? 1 : 0;
         ASSERT_EQ(listed, expected) << "trial " << trial;
         ++checked;
     }
     EXPECT_GT(checked, 250);
 }
 
+TEST(RayIndex, RaysOfARingSensorsBandAreListedAtItsEdges)
+{
+    // A 3D index keeps only the rows of bins that the rays' band of elevations meets. Boxes at
+    // the band's top and bottom rings, and across them, must still list every ray ending in them,
+    // and the pyramid must not report them shorter than they are.
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(0, 1);
+    int checked = 0;
+    for (int trial = 0; trial < 60; ++trial)
+    {
+        const Vector origin(u(rng) * 4 - 2, u(rng) * 4 - 2, 1 + u(rng));
+        const double top = 0.1 + 0.2 * u(rng), spacing = 0.02;
+        ScanArray<Vector> hits;
+        for (int ring = 0; ring < 36; ++ring)
+            for (int step = 0; step < 256; ++step)
+            {
+                const double elevation = top - ring * spacing, azimuth = -kPi + 2 * kPi * (step + 0.5 * u(rng)) / 256;
+                const double range = 3 + 27 * u(rng);
+                hits.push_back(origin + range * Vector(std::cos(elevation) * std::cos(azimuth),
+                                                       std::cos(elevation) * std::sin(azimuth), std::sin(elevation)));
+            }
+        aoctomap::tree_detail::ChunkRunner runner(1, hits.size());
+        const RayIndex<3> rays(origin, hits, runner);
+        for (int query = 0; query < 20; ++query)
+        {
+            // A hit of the top or bottom ring (or any ring), and a box around it.
+            const int ring = query % 3 == 0 ? 0 : query % 3 == 1 ? 35 : static_cast<int>(rng() % 36);
+            const Vector &hit = hits[static_cast<std::size_t>(ring * 256) + rng() % 256];
+            const Vector half = Vector::Constant(0.005 + 0.3 * u(rng));
+            const Eigen::AlignedBox3d box(Vector(hit - half), Vector(hit + half));
+            if (box.contains(origin))
+                continue;
+            std::size_t listed = 0, expected = 0;
+            double longest = 0;
+            for (std::uint32_t ray = 0; ray < rays.rayCount(); ++ray)
+                if (endsIn(rays, ray, box))
+                {
+                    ++expected;
+                    longest = std::max(longest, rays.length(ray));
+                }
+            const auto directions = rays.around(box, 0.0);
+            rays.anyRayIn(directions, 0.0, [&](std::uint32_t ray) {
+                listed += endsIn(rays, ray, box) ? 1 : 0;
+                return false;
+            });
+            ASSERT_GT(expected, 0u);
+            ASSERT_EQ(listed, expected) << "trial " << trial << ", ring " << ring;
+            ASSERT_GE(rays.longestIn(directions), longest) << "trial " << trial << ", ring " << ring;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 1000);
+}
+
 TEST(RayIndex, ALengthBoundListsExactlyTheRaysThatLong)
 {
     // Rays come longest first within a bin, and anyRayIn stops a bin at the first shorter than
     // the bound: every ray of that length or more is still listed, each once, and no other.
-    using aoctomap::online_detail::RayIndex;
-    using aoctomap::online_detail::ScanArray;
-    using Vector = Eigen::Vector3d;
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
     ScanArray<Vector> hits;
