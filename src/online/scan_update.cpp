@@ -419,26 +419,32 @@ namespace aoctomap
             ScanArray<std::uint64_t> words_;
         };
 
-        /// The slot of a point of p's own leaf within `spacing` of p, kNoSlot if none; the slots
-        /// in `ignored` do not count. A scan's hits come in beam order, so most lie in the leaf
-        /// of the hit before them: `leaf` keeps it (and so p's leaf on return), and the descent
+        /// The leaf whose cell holds p, kNone if none. A scan's hits come in beam order, so most
+        /// lie in the leaf of the hit before them: `leaf` and `leafBox` keep it, and the descent
         /// from the root is skipped while p stays strictly inside that leaf's box.
         template <int D>
-        std::uint32_t nearLeafPoint(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p, double spacing2,
-                                    typename AdaptiveTree<D>::NodeIndex &leaf, Eigen::AlignedBox<double, D> &leafBox,
-                                    const SlotSet &ignored = SlotSet())
+        typename AdaptiveTree<D>::NodeIndex leafOf(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p,
+                                                   typename AdaptiveTree<D>::NodeIndex &leaf,
+                                                   Eigen::AlignedBox<double, D> &leafBox)
         {
-            using Tree = AdaptiveTree<D>;
-            if (!((p.array() > leafBox.min().array()).all() && (p.array() < leafBox.max().array()).all()))
-            {
-                leaf = tree.leafAt(p);
-                if (leaf == Tree::kNone)
-                {
-                    leafBox.setEmpty();
-                    return kNoSlot;
-                }
+            if ((p.array() > leafBox.min().array()).all() && (p.array() < leafBox.max().array()).all())
+                return leaf;
+            leaf = tree.leafAt(p);
+            if (leaf == AdaptiveTree<D>::kNone)
+                leafBox.setEmpty();
+            else
                 leafBox = tree.splitBoundary(leaf);
-            }
+            return leaf;
+        }
+
+        /// The slot of a point of `leaf` (kNone: none) within `spacing` of p, kNoSlot if none;
+        /// the slots in `ignored` do not count.
+        template <int D>
+        std::uint32_t nearLeafPoint(const AdaptiveTree<D> &tree, typename AdaptiveTree<D>::NodeIndex leaf,
+                                    const Eigen::Matrix<double, D, 1> &p, double spacing2, const SlotSet &ignored = SlotSet())
+        {
+            if (leaf == AdaptiveTree<D>::kNone)
+                return kNoSlot;
             const auto &node = tree.node(leaf);
             for (std::uint32_t slot = node.begin; slot < node.end; ++slot)
                 if ((tree.point(slot) - p).squaredNorm() <= spacing2 && !ignored.contains(slot))
@@ -484,27 +490,24 @@ namespace aoctomap
                         out.verdict[i] = MapVerdicts<D>::kOutside;
                     else if (spacing > 0)
                     {
-                        out.witness[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox);
+                        out.leaf[i] = leafOf(tree, hits[i], leaf, leafBox);
+                        out.witness[i] = nearLeafPoint(tree, out.leaf[i], hits[i], spacing * spacing);
                         out.verdict[i] = out.witness[i] != kNoSlot ? MapVerdicts<D>::kNearMap : MapVerdicts<D>::kKeep;
-                        out.leaf[i] = leaf;
                     }
             });
             return out;
         }
 
         /// The hits held back by a map point that the rays clear (`cleared`) only: tested again
-        /// against the other points of their leaf, still before the removal, so that the verdicts
-        /// are those of the cleared map.
+        /// against the other points of their leaf (the one the first test found), still before
+        /// the removal, so that the verdicts are those of the cleared map.
         template <int D>
         void retestHeldBack(const AdaptiveTree<D> &tree, const ScanArray<Eigen::Matrix<double, D, 1>> &hits, double spacing,
                             const SlotSet &cleared, MapVerdicts<D> &verdicts)
         {
-            auto leaf = AdaptiveTree<D>::kNone;
-            Eigen::AlignedBox<double, D> leafBox;
-            leafBox.setEmpty();
             for (std::size_t i = 0; i < hits.size(); ++i)
                 if (verdicts.verdict[i] == MapVerdicts<D>::kNearMap && cleared.contains(verdicts.witness[i]))
-                    verdicts.verdict[i] = nearLeafPoint(tree, hits[i], spacing * spacing, leaf, leafBox, cleared) != kNoSlot
+                    verdicts.verdict[i] = nearLeafPoint(tree, verdicts.leaf[i], hits[i], spacing * spacing, cleared) != kNoSlot
                                               ? MapVerdicts<D>::kNearMap
                                               : MapVerdicts<D>::kKeep;
         }
