@@ -648,38 +648,8 @@ namespace aoctomap
                 targets.emplace_back(lastLeaf, static_cast<std::uint32_t>(i));
                 continue;
             }
-            if (!hints.empty() && isLeafOf(hints[i], key))
-            {
-                targets.emplace_back(hints[i], static_cast<std::uint32_t>(i));
-                lastLeaf = hints[i];
-                lastShift = D * (kMaxDepth - node(lastLeaf).depth);
-                lastPrefix = key >> lastShift;
-                continue;
-            }
-            NodeIndex current = 0;
-            if (nodes_.empty())
-            {
-                current = newNode(kNone, 0, key);
-                ++leafCount_;
-            }
-            while (true)
-            {
-                const int depth = node(current).depth;
-                // Leaves above depth_ are only the branch being grown here.
-                const bool leaf = node(current).isLeaf();
-                if (leaf && depth >= depth_)
-                    break;
-                const NodeIndex next = node(current).children[childDigit(key, depth)];
-                if (next != kNone)
-                {
-                    current = next;
-                    continue;
-                }
-                // A child under a leaf of the new branch replaces it as a leaf; under an internal
-                // node it is one more.
-                leafCount_ += leaf ? 0 : 1;
-                current = newNode(current, depth + 1, key);
-            }
+            // A hint the tree confirms spares the descent.
+            const NodeIndex current = !hints.empty() && isLeafOf(hints[i], key) ? hints[i] : growLeafFor(key);
             targets.emplace_back(current, static_cast<std::uint32_t>(i));
             lastLeaf = current;
             lastShift = D * (kMaxDepth - node(current).depth);
@@ -704,7 +674,7 @@ namespace aoctomap
             if (u - t > room)
             {
                 const std::size_t held = n.end - n.begin, size = held + (u - t);
-                const std::size_t begin = points_.size(), spare = std::min<std::size_t>(size / 4, 0xFFFF);
+                const std::size_t begin = points_.size(), spare = std::min<std::size_t>(size / 4, kMaxSpare);
                 points_.resize(begin + size + spare);
                 inputIndex_.resize(begin + size + spare);
                 std::copy(points_.begin() + n.begin, points_.begin() + n.end, points_.begin() + begin);
@@ -745,13 +715,42 @@ namespace aoctomap
     }
 
     template <int D>
+    typename AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::growLeafFor(Key key)
+    {
+        NodeIndex current = 0;
+        if (nodes_.empty())
+        {
+            current = newNode(kNone, 0, key);
+            ++leafCount_;
+        }
+        while (true)
+        {
+            const int depth = node(current).depth;
+            // Leaves above depth_ are only the branch being grown here.
+            const bool leaf = node(current).isLeaf();
+            if (leaf && depth >= depth_)
+                return current;
+            const NodeIndex next = node(current).children[childDigit(key, depth)];
+            if (next != kNone)
+            {
+                current = next;
+                continue;
+            }
+            // A child under a leaf of the new branch replaces it as a leaf; under an internal
+            // node it is one more.
+            leafCount_ += leaf ? 0 : 1;
+            current = newNode(current, depth + 1, key);
+        }
+    }
+
+    template <int D>
     bool AdaptiveTree<D>::isLeafOf(NodeIndex index, Key key) const
     {
         if (index < 0 || static_cast<std::size_t>(index) >= nodes_.size())
             return false;
         const Node &n = node(index);
         // Leaves above depth_ are a branch being grown; below it, the prefix names the cell.
-        return n.isLeaf() && n.depth >= depth_ && n.count > 0 &&
+        return n.isLeaf() && n.depth >= depth_ &&
                (key >> (D * (kMaxDepth - n.depth))) == tree_detail::interleaveLow<D>(n.cell, n.depth);
     }
 

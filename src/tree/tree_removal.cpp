@@ -56,7 +56,7 @@ namespace aoctomap
                 continue;
             removed += gone;
             n.end = kept;
-            n.spare = static_cast<std::uint16_t>(std::min<std::uint32_t>(n.spare + gone, 0xFFFF));
+            n.spare = static_cast<std::uint16_t>(std::min<std::uint32_t>(n.spare + gone, kMaxSpare));
             n.nodeBoundary.setEmpty();
             for (std::uint32_t s = n.begin; s < n.end; ++s)
                 n.nodeBoundary.extend(points_[s]);

@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -223,6 +224,9 @@ namespace aoctomap
         template <typename T>
         using LargeArray = std::vector<T, detail::HugePageAllocator<T>>;
 
+        /// The most spare slots a leaf keeps (Node::spare's range).
+        static constexpr std::uint32_t kMaxSpare = std::numeric_limits<std::uint16_t>::max();
+
         /// A node of one level during construction: its prefix (the top D * depth bits of its
         /// keys), its range [first, first + count) of points (leaves) or of nodes in the level
         /// below (others), the points below it, its parent's position in the level above, and the
@@ -249,6 +253,9 @@ namespace aoctomap
         /// Prefix holds D * depth_ bits.
         template <typename Prefix, typename Source>
         void sortIntoLeaves(const Source &in, tree_detail::ChunkRunner &runner, LargeArray<LevelNode> &leaves);
+        /// The leaf whose cell holds the key, made (with the missing branch down to depth_)
+        /// where there is none.
+        NodeIndex growLeafFor(Key key);
         /// Whether the node is a leaf whose cell holds the key.
         bool isLeafOf(NodeIndex index, Key key) const;
         void compact();
