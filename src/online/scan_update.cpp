@@ -419,24 +419,6 @@ namespace aoctomap
             ScanArray<std::uint64_t> words_;
         };
 
-        /// The leaf whose cell holds p, kNone if none. A scan's hits come in beam order, so most
-        /// lie in the leaf of the hit before them: `leaf` and `leafBox` keep it, and the descent
-        /// from the root is skipped while p stays strictly inside that leaf's box.
-        template <int D>
-        typename AdaptiveTree<D>::NodeIndex leafOf(const AdaptiveTree<D> &tree, const Eigen::Matrix<double, D, 1> &p,
-                                                   typename AdaptiveTree<D>::NodeIndex &leaf,
-                                                   Eigen::AlignedBox<double, D> &leafBox)
-        {
-            if ((p.array() > leafBox.min().array()).all() && (p.array() < leafBox.max().array()).all())
-                return leaf;
-            leaf = tree.leafAt(p);
-            if (leaf == AdaptiveTree<D>::kNone)
-                leafBox.setEmpty();
-            else
-                leafBox = tree.splitBoundary(leaf);
-            return leaf;
-        }
-
         /// The slot of a point of `leaf` (kNone: none) within `spacing` of p, kNoSlot if none;
         /// the slots in `ignored` do not count.
         template <int D>
@@ -482,15 +464,18 @@ namespace aoctomap
             out.witness.assign(hits.size(), kNoSlot);
             out.leaf.assign(hits.size(), AdaptiveTree<D>::kNone);
             runner.forEachChunk(hits.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
-                auto leaf = AdaptiveTree<D>::kNone;
-                Eigen::AlignedBox<double, D> leafBox;
-                leafBox.setEmpty();
+                // Every hit's leaf by descents side by side, their cache misses overlapping. This
+                // replaced a walk hit by hit that skipped the descent while a hit lay strictly
+                // inside the leaf of the hit before (64% of them on a shapes-scene loop's
+                // frames): the descents that remained, one after the other, cost more.
+                if (spacing > 0)
+                    tree.leavesAt(Span<const Eigen::Matrix<double, D, 1>>(hits.data() + begin, end - begin),
+                                  Span<typename AdaptiveTree<D>::NodeIndex>(out.leaf.data() + begin, end - begin));
                 for (std::size_t i = begin; i < end; ++i)
                     if (!domain.contains(hits[i]))
                         out.verdict[i] = MapVerdicts<D>::kOutside;
                     else if (spacing > 0)
                     {
-                        out.leaf[i] = leafOf(tree, hits[i], leaf, leafBox);
                         out.witness[i] = nearLeafPoint(tree, out.leaf[i], hits[i], spacing * spacing);
                         out.verdict[i] = out.witness[i] != kNoSlot ? MapVerdicts<D>::kNearMap : MapVerdicts<D>::kKeep;
                     }

@@ -41,6 +41,53 @@ namespace aoctomap
     }
 
     template <int D>
+    void AdaptiveTree<D>::leavesAt(Span<const Vector> points, Span<NodeIndex> leaves) const
+    {
+        if (points.size() != leaves.size())
+            throw InvalidArgument("leavesAt: " + std::to_string(points.size()) + " points but " + std::to_string(leaves.size()) +
+                                  " leaves to fill");
+        // Groups of kLanes descents: enough loads in flight to cover a miss, few enough that the
+        // group's keys and nodes stay in registers and L1.
+        constexpr std::size_t kLanes = 16;
+        const Box box = domain();
+        std::array<Key, kLanes> keys{};
+        for (std::size_t first = 0; first < points.size(); first += kLanes)
+        {
+            const std::size_t lanes = std::min(kLanes, points.size() - first);
+            NodeIndex *current = leaves.data() + first;
+            for (std::size_t k = 0; k < lanes; ++k)
+            {
+                const Vector &p = points[first + k];
+                const bool inside = !nodes_.empty() && p.allFinite() && box.contains(p);
+                current[k] = inside ? 0 : kNone;
+                keys[k] = inside ? keyOf(p) : 0;
+            }
+            for (bool descending = true; descending;)
+            {
+                descending = false;
+                for (std::size_t k = 0; k < lanes; ++k)
+                {
+                    if (current[k] == kNone)
+                        continue;
+                    const Node &n = node(current[k]);
+                    if (n.isLeaf())
+                        continue;
+                    const NodeIndex child = n.children[childDigit(keys[k], n.depth)];
+                    current[k] = child;
+                    if (child == kNone)
+                        continue;
+                    // A node's children and depth lie in its first 48 bytes, which may straddle
+                    // two cache lines.
+                    const char *record = reinterpret_cast<const char *>(&node(child));
+                    __builtin_prefetch(record);
+                    __builtin_prefetch(record + 47);
+                    descending = true;
+                }
+            }
+        }
+    }
+
+    template <int D>
     typename AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::nodeAt(const Vector &p, int depth) const
     {
         if (nodes_.empty() || !p.allFinite() || !domain().contains(p))
@@ -223,6 +270,7 @@ namespace aoctomap
     // The class itself is instantiated in adaptive_tree.cpp; here only the members defined above.
 #define AOCTOMAP_INSTANTIATE_TREE_QUERIES(D)                                                                                     \
     template AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::leafAt(const AdaptiveTree<D>::Vector &) const;                          \
+    template void AdaptiveTree<D>::leavesAt(Span<const AdaptiveTree<D>::Vector>, Span<AdaptiveTree<D>::NodeIndex>) const;        \
     template AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::nodeAt(const AdaptiveTree<D>::Vector &, int) const;                     \
     template void AdaptiveTree<D>::visitNodes(const AdaptiveTree<D>::Box &,                                                      \
                                               const std::function<bool(AdaptiveTree<D>::NodeIndex)> &) const;                    \

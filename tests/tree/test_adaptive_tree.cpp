@@ -920,3 +920,58 @@ TEST(AdaptiveTree, NodeAtFindsTheNodeHoldingThePoint)
     nodeAtFindsTheNodeHoldingThePoint<2>(3);
     nodeAtFindsTheNodeHoldingThePoint<3>(4);
 }
+
+namespace
+{
+    /// leavesAt against leafAt point by point, on a tree with leaves at several depths: points
+    /// inside, on the cells' faces, outside the domain and not finite, in a count that leaves a
+    /// part-filled group of descents.
+    template <int D>
+    void leavesAtIsLeafAtForEachPoint(unsigned seed)
+    {
+        using Vector = typename AdaptiveTree<D>::Vector;
+        AdaptiveTree<D> tree(randomCloud(3000, seed, 0, 10, D), TreeResolution::depth(D == 2 ? 5 : 4));
+        std::vector<typename AdaptiveTree<D>::NodeIndex> deeper;
+        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
+            if (deeper.size() < 40 && tree.node(leaf).end - tree.node(leaf).begin > 2)
+                deeper.push_back(leaf);
+        });
+        tree.subdivide(Span<const typename AdaptiveTree<D>::NodeIndex>(deeper));
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(-1, 11);
+        const double edge = tree.cellSize(tree.depth());
+        std::vector<Vector> points;
+        for (int k = 0; k < 1007; ++k)
+        {
+            Vector p;
+            for (int axis = 0; axis < D; ++axis)
+                p[axis] = u(rng);
+            if (k % 5 == 1)  // on a face of the finest cells
+                p[0] = tree.origin()[0] + std::round((p[0] - tree.origin()[0]) / edge) * edge;
+            if (k % 97 == 2)
+                p[D - 1] = std::numeric_limits<double>::quiet_NaN();
+            points.push_back(p);
+        }
+        std::vector<typename AdaptiveTree<D>::NodeIndex> leaves(points.size(), 12345);
+        tree.leavesAt(Span<const Vector>(points), Span<typename AdaptiveTree<D>::NodeIndex>(leaves));
+        std::size_t found = 0;
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+            ASSERT_EQ(leaves[i], tree.leafAt(points[i])) << "point " << i << ": " << points[i].transpose();
+            found += leaves[i] != AdaptiveTree<D>::kNone ? 1 : 0;
+        }
+        EXPECT_GT(found, 150u);
+        EXPECT_THROW(tree.leavesAt(Span<const Vector>(points), Span<typename AdaptiveTree<D>::NodeIndex>(leaves.data(), 3)),
+                     InvalidArgument);
+        const AdaptiveTree<D> empty;
+        empty.leavesAt(Span<const Vector>(points.data(), 20), Span<typename AdaptiveTree<D>::NodeIndex>(leaves.data(), 20));
+        for (std::size_t i = 0; i < 20; ++i)
+            EXPECT_EQ(leaves[i], AdaptiveTree<D>::kNone);
+    }
+}  // namespace
+
+TEST(AdaptiveTree, LeavesAtIsLeafAtForEachPoint)
+{
+    leavesAtIsLeafAtForEachPoint<2>(5);
+    leavesAtIsLeafAtForEachPoint<3>(6);
+}

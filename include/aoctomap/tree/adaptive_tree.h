@@ -167,6 +167,10 @@ namespace aoctomap
         // --- Queries (const, exact) --------------------------------------------------------------
         /// The leaf whose cell holds p, or kNone (outside the domain, or no points there).
         NodeIndex leafAt(const Vector &p) const;
+        /// leafAt of many points: leaves[i] for points[i] (sizes must match: InvalidArgument). The
+        /// descents go a level at a time side by side, each node's load started a step before it
+        /// is read, so that where the caches do not hold the tree their misses overlap.
+        void leavesAt(Span<const Vector> points, Span<NodeIndex> leaves) const;
         /// The node at `depth` whose cell holds p, or kNone (outside the domain, no points there, or
         /// a leaf above that depth holds p).
         NodeIndex nodeAt(const Vector &p, int depth) const;
