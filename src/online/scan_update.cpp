@@ -258,9 +258,17 @@ namespace aoctomap
                 const auto &node = tree.node(index);
                 if (!node.isLeaf())
                 {
+                    // The children's loads started together: they are tested one after the other
+                    // next, and on a map the caches no longer hold (between a loop's frames the
+                    // sensor and the planner run) each was a miss of its own.
                     for (const auto child : node.children)
                         if (child != Tree::kNone)
+                        {
+                            const char *record = reinterpret_cast<const char *>(&tree.node(child));
+                            __builtin_prefetch(record);
+                            __builtin_prefetch(record + sizeof(typename Tree::Node) - 1);
                             stack.push_back(child);
+                        }
                     continue;
                 }
                 raysNearBox(rays, s, node.nodeBoundary, around, nearest, candidates);
