@@ -480,6 +480,16 @@ namespace aoctomap
                     tree.leavesAt(Span<const Eigen::Matrix<double, D, 1>>(hits.data() + begin, end - begin),
                                   Span<typename AdaptiveTree<D>::NodeIndex>(out.leaf.data() + begin, end - begin));
                 for (std::size_t i = begin; i < end; ++i)
+                {
+                    // The leaves are known ahead: the first points of a leaf kLookahead hits on
+                    // are on their way while this hit's leaf is read.
+                    constexpr std::size_t kLookahead = 8;
+                    if (i + kLookahead < end && out.leaf[i + kLookahead] != AdaptiveTree<D>::kNone)
+                    {
+                        const auto *first = &tree.point(tree.node(out.leaf[i + kLookahead]).begin);
+                        __builtin_prefetch(first);
+                        __builtin_prefetch(first + 2);  // the next line: 24-byte points
+                    }
                     if (!domain.contains(hits[i]))
                         out.verdict[i] = MapVerdicts<D>::kOutside;
                     else if (spacing > 0)
@@ -487,6 +497,7 @@ namespace aoctomap
                         out.witness[i] = nearLeafPoint(tree, out.leaf[i], hits[i], spacing * spacing);
                         out.verdict[i] = out.witness[i] != kNoSlot ? MapVerdicts<D>::kNearMap : MapVerdicts<D>::kKeep;
                     }
+                }
             });
             return out;
         }
