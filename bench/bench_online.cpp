@@ -15,7 +15,12 @@
 // the scan's points, the update times and their ratio, the grid times and their ratio, and the
 // map's points and bytes at the end.
 //
-// Usage: bench_online [--frames N] [--csv OUT.csv]
+// --static-room N: instead, the memory of a map that sees the same room N times (at least 100):
+// room_scan1's tree updated by N scans of the same sensor swaying by 0.3 m about the room's
+// centre; the tree's bytes (AdaptiveTree::memoryBytes, the arrays' capacity) and points every 100
+// frames, and the last bytes over those after frame 100. --csv writes them frame by frame.
+//
+// Usage: bench_online [--frames N] [--static-room N] [--csv OUT.csv]
 
 #include "bench_common.h"
 
@@ -99,39 +104,89 @@ namespace
         return out;
     }
 
+    /// The 3D sensor of both modes: HDL-32 elevations, 1024 azimuth steps, 30 m, 1 cm noise.
+    RangeSensor<3> ringLidar()
+    {
+        return RangeSensor<3>(ringBeams(hdl32Elevations(), 1024), {30, 0.05, 0.01, 1});
+    }
+    /// Its rays widen by half the ring spacing.
+    constexpr double kRingSpacing = 1.33 * M_PI / 180;
+    const std::string kRoomScan = std::string(AOCTOMAP_DATA_DIR) + "/pointclouds/room_scan1.pcd";
+
+    /// --static-room: a map that keeps seeing the same room must not keep growing.
+    int runStaticRoom(int frames, const std::string &csvPath)
+    {
+        const PointCloud cloud = readPointCloud(kRoomScan);
+        const AdaptiveTree<3> world(cloud, TreeResolution::leafSize(0.1));
+        AdaptiveTree<3> map(cloud, TreeResolution::leafSize(0.1), world.domain());
+        const Box3 b = cloud.bounds();
+        const Point3 centre = (b.min + b.max) / 2;
+        const RangeSensor<3> lidar = ringLidar();
+        ScanUpdateOptions options;
+        options.rayAngle = kRingSpacing / 2;
+        std::ofstream csv;
+        if (!csvPath.empty())
+        {
+            csv.open(csvPath);
+            csv << "frame,map_points,map_bytes,cleared,inserted,compacted_points\n";
+        }
+        std::printf("bench_online on %s: room_scan1 seen %d times by a sensor swaying by 0.3 m\n\n", bench::machineName().c_str(),
+                    frames);
+        std::printf("| frames | map points | map MB | MB / MB after 100 frames |\n|---|---|---|---|\n");
+        std::size_t bytesAt100 = 0;
+        for (int f = 0; f < frames; ++f)
+        {
+            std::cerr << "\rstatic room: frame " << f + 1 << "/" << frames << "   " << std::flush;
+            const Point3 origin = centre + Point3(0.3 * std::sin(f * 0.1), 0.3 * std::cos(f * 0.13), 0);
+            const ScanUpdateResult result = updateWithScan(
+                map, lidar.scan(world, origin, Eigen::Quaterniond::Identity(), static_cast<std::uint64_t>(f)), origin, options);
+            if (csv)
+                csv << f + 1 << ',' << map.pointCount() << ',' << map.memoryBytes() << ',' << result.cleared << ','
+                    << result.inserted << ',' << result.compactedPoints << '\n';
+            if (f + 1 == 100)
+                bytesAt100 = map.memoryBytes();
+            if ((f + 1) % 100 == 0)
+                std::printf("| %d | %zu | %.1f | %.2f |\n", f + 1, map.pointCount(), static_cast<double>(map.memoryBytes()) / 1e6,
+                            static_cast<double>(map.memoryBytes()) / static_cast<double>(bytesAt100));
+        }
+        std::cerr << "\n";
+        return 0;
+    }
+
     int runBench(const std::vector<std::string> &args)
     {
         po::options_description flags("options");
-        flags.add_options()("frames", po::value<int>()->default_value(30),
-                            "frames per scene, 1 or more")("csv", po::value<std::string>(), "write every frame as CSV");
+        flags.add_options()("frames", po::value<int>()->default_value(30), "frames per scene, 1 or more")(
+            "static-room", po::value<int>(), "instead: the map's bytes over this many scans of the same room (100 or more)")(
+            "csv", po::value<std::string>(), "write every frame as CSV");
         po::variables_map values;
-        if (!cli::parseOptions("bench_online", "[--frames N] [--csv OUT.csv]", args, flags, values))
+        if (!cli::parseOptions("bench_online", "[--frames N] [--static-room N] [--csv OUT.csv]", args, flags, values))
             return 0;
         const int frames = cli::atLeast(values, "frames", 1);
         const std::string csvPath = values.count("csv") ? values["csv"].as<std::string>() : "";
+        if (values.count("static-room"))
+            return runStaticRoom(cli::atLeast(values, "static-room", 100), csvPath);
 
         std::vector<Frame> rows;
-        const double ringSpacing = 1.33 * M_PI / 180;
-        const RangeSensor<3> lidar(ringBeams(hdl32Elevations(), 1024), {30, 0.05, 0.01, 1});
-        const std::string room = std::string(AOCTOMAP_DATA_DIR) + "/pointclouds/room_scan1.pcd";
-        if (std::filesystem::exists(room))
+        const RangeSensor<3> lidar = ringLidar();
+        if (std::filesystem::exists(kRoomScan))
         {
-            const PointCloud cloud = readPointCloud(room);
+            const PointCloud cloud = readPointCloud(kRoomScan);
             const Box3 b = cloud.bounds();
             const Point3 centre = (b.min + b.max) / 2;
             for (const Frame &f : runScene<3>("room_scan1 (3D)", cloud, b, 0.1, lidar, centre - Point3(4, 0, 0),
-                                              Point3(0.25, 0, 0), 0.0, frames, ringSpacing / 2))
+                                              Point3(0.25, 0, 0), 0.0, frames, kRingSpacing / 2))
                 rows.push_back(f);
         }
         else
-            std::cerr << "bench_online: " << room << " is missing: the room scene is skipped\n";
+            std::cerr << "bench_online: " << kRoomScan << " is missing: the room scene is skipped\n";
         {
             ShapesSceneOptions options;
             options.seed = 1;
             const PointCloud cloud = generateShapesScene(options);
             const Box3 box{Point3::Zero(), Point3(options.width, options.depth, options.height)};
             for (const Frame &f : runScene<3>("shapes 1 (3D)", cloud, box, 0.1, lidar, Point3(5, 20, 1.5), Point3(0.25, 0, 0),
-                                              0.0, frames, ringSpacing / 2))
+                                              0.0, frames, kRingSpacing / 2))
                 rows.push_back(f);
         }
         {
