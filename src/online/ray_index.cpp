@@ -65,8 +65,11 @@ namespace aoctomap::online_detail
                     continue;
                 unit[i] = v / length[i];
                 angles(unit[i], azimuthOf[i], elevationOf[i]);
-                band[chunk].first = std::min(band[chunk].first, elevationOf[i]);
-                band[chunk].second = std::max(band[chunk].second, elevationOf[i]);
+                if constexpr (D == 3)  // a 2D index has one row
+                {
+                    band[chunk].first = std::min(band[chunk].first, elevationOf[i]);
+                    band[chunk].second = std::max(band[chunk].second, elevationOf[i]);
+                }
             }
         });
         // About one ray per bin where the rays are (a 2D scan), or a few (a 3D sensor covers a
