@@ -651,17 +651,10 @@ namespace aoctomap
         {
             if (cell.empty())
                 continue;
-            const double edge = cell.max.x() - cell.min.x();
-            const int cellDepth = static_cast<int>(std::lround(std::log2(tree.domainSize() / edge)));
-            UnitKey key{{}, std::clamp(cellDepth, 0, baseDepth_)};
-            const double s = tree.cellSize(key.depth);
-            const double last = std::ldexp(1.0, key.depth) - 1;
-            for (int axis = 0; axis < D; ++axis)
-            {
-                const double centre = (cell.min[axis] + cell.max[axis]) / 2;
-                key.cell[static_cast<std::size_t>(axis)] =
-                    static_cast<std::uint32_t>(std::clamp(std::floor((centre - tree.origin()[axis]) / s), 0.0, last));
-            }
+            const auto address = tree.cellOfBox(Box(cell.min.head<D>(), cell.max.head<D>()));
+            UnitKey key{address.cell, std::min(address.depth, baseDepth_)};
+            for (std::uint32_t &c : key.cell)
+                c >>= address.depth - key.depth;  // the ancestor at the base depth
             keys.push_back(key);
         }
         std::sort(keys.begin(), keys.end());

@@ -94,31 +94,31 @@ namespace aoctomap
         void sortUniqueCells(std::vector<Box3> &cells, const AdaptiveTree<D> &tree)
         {
             constexpr int kDepthBits = 5;
+            using Box = typename AdaptiveTree<D>::Box;
             if (cells.size() < 2)
                 return;
-            ScanArray<int> depth(cells.size());
+            ScanArray<typename AdaptiveTree<D>::CellAddress> addresses(cells.size());
             int deepest = 0;
             for (std::size_t i = 0; i < cells.size(); ++i)
             {
-                // size / edge is 2^depth up to rounding: its exponent, once scaled by 1.5.
-                depth[i] = std::ilogb(1.5 * tree.domainSize() / (cells[i].max.x() - cells[i].min.x()));
-                deepest = std::max(deepest, depth[i]);
+                addresses[i] = tree.cellOfBox(Box(cells[i].min.head<D>(), cells[i].max.head<D>()));
+                deepest = std::max(deepest, addresses[i].depth);
             }
             if (D * deepest + kDepthBits > 64 || deepest >= (1 << kDepthBits))
             {
                 sortUniqueBoxes(cells);
                 return;
             }
-            const double scale = std::ldexp(1.0, deepest) / tree.domainSize();
             tree_detail::PrefixRecords<std::uint64_t> order(cells.size()), buffer;
             const tree_detail::RadixDigits digits(D * deepest + kDepthBits);
             tree_detail::RadixHistograms histograms(digits);
             for (std::size_t i = 0; i < cells.size(); ++i)
             {
+                const auto &address = addresses[i];
                 std::uint64_t key = 0;
                 for (int a = 0; a < D; ++a)
-                    key = key << deepest | static_cast<std::uint64_t>(std::llround((cells[i].min[a] - tree.origin()[a]) * scale));
-                key = key << kDepthBits | static_cast<std::uint64_t>((1 << kDepthBits) - 1 - depth[i]);
+                    key = key << deepest | std::uint64_t{address.cell[static_cast<std::size_t>(a)]} << (deepest - address.depth);
+                key = key << kDepthBits | static_cast<std::uint64_t>((1 << kDepthBits) - 1 - address.depth);
                 order[i] = {key, static_cast<std::uint32_t>(i)};
                 histograms.add(digits, key);
             }

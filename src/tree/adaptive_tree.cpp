@@ -481,6 +481,24 @@ namespace aoctomap
     }
 
     template <int D>
+    typename AdaptiveTree<D>::CellAddress AdaptiveTree<D>::cellOfBox(const Box &box) const
+    {
+        // size / edge is 2^depth up to rounding: the exponent of 1.5 times it.
+        const double edge = box.max()[0] - box.min()[0];
+        const int depth = edge > 0 ? std::clamp(std::ilogb(1.5 * size_ / edge), 0, kMaxDepth) : kMaxDepth;
+        CellAddress address;
+        address.depth = depth;
+        const double s = cellSize(depth), last = std::ldexp(1.0, depth) - 1;
+        for (int axis = 0; axis < D; ++axis)
+        {
+            const double centre = (box.min()[axis] + box.max()[axis]) / 2;
+            address.cell[static_cast<std::size_t>(axis)] =
+                static_cast<std::uint32_t>(std::clamp(std::floor((centre - origin_[axis]) / s), 0.0, last));
+        }
+        return address;
+    }
+
+    template <int D>
     typename AdaptiveTree<D>::Box AdaptiveTree<D>::splitBoundary(NodeIndex index) const
     {
         const Node &n = node(index);

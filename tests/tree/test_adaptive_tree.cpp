@@ -975,3 +975,34 @@ TEST(AdaptiveTree, LeavesAtIsLeafAtForEachPoint)
     leavesAtIsLeafAtForEachPoint<2>(5);
     leavesAtIsLeafAtForEachPoint<3>(6);
 }
+
+namespace
+{
+    /// cellOfBox inverts splitBoundary on every node of a tree with leaves at several depths, on a
+    /// domain whose origin and edge are not powers of two.
+    template <int D>
+    void cellOfBoxInvertsSplitBoundary(unsigned seed)
+    {
+        AdaptiveTree<D> tree(randomCloud(2000, seed, -3.7, 10.3, D), TreeResolution::depth(5));
+        std::vector<typename AdaptiveTree<D>::NodeIndex> deeper;
+        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
+            if (deeper.size() < 30 && tree.node(leaf).end - tree.node(leaf).begin > 2)
+                deeper.push_back(leaf);
+        });
+        tree.subdivide(Span<const typename AdaptiveTree<D>::NodeIndex>(deeper));
+        for (std::size_t i = 0; i < tree.nodes().size(); ++i)
+        {
+            const auto index = static_cast<typename AdaptiveTree<D>::NodeIndex>(i);
+            const auto address = tree.cellOfBox(tree.splitBoundary(index));
+            ASSERT_EQ(address.depth, tree.node(index).depth) << "node " << i;
+            ASSERT_EQ(address.cell, tree.node(index).cell) << "node " << i;
+        }
+        EXPECT_GT(tree.maxDepth(), tree.depth());
+    }
+}  // namespace
+
+TEST(AdaptiveTree, CellOfBoxInvertsSplitBoundary)
+{
+    cellOfBoxInvertsSplitBoundary<2>(7);
+    cellOfBoxInvertsSplitBoundary<3>(8);
+}

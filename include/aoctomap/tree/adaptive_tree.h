@@ -143,6 +143,16 @@ namespace aoctomap
         int maxDepth() const { return maxDepth_; }
         double leafSize() const { return cellSize(depth_); }
         double cellSize(int depth) const;
+        /// A cell of the tree by its depth and integer coordinates among the 2^depth per axis.
+        struct CellAddress
+        {
+            int depth = 0;
+            std::array<std::uint32_t, D> cell{};
+        };
+        /// The cell whose SplitBoundary a box is (as splitBoundary() gives it, or a scan update's
+        /// changed cells): its edge gives the depth (rounded to the nearest, clamped to
+        /// 0..kMaxDepth), its centre the cell (clamped into the domain).
+        CellAddress cellOfBox(const Box &box) const;
 
         bool empty() const { return nodes_.empty(); }
         NodeIndex root() const { return nodes_.empty() ? kNone : 0; }
