@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -486,9 +487,10 @@ namespace aoctomap
                     constexpr std::size_t kLookahead = 8;
                     if (i + kLookahead < end && out.leaf[i + kLookahead] != AdaptiveTree<D>::kNone)
                     {
-                        const auto *first = &tree.point(tree.node(out.leaf[i + kLookahead]).begin);
-                        __builtin_prefetch(first);
-                        __builtin_prefetch(first + 2);  // the next line: 24-byte points
+                        const auto at = reinterpret_cast<std::uintptr_t>(&tree.point(tree.node(out.leaf[i + kLookahead]).begin));
+                        __builtin_prefetch(reinterpret_cast<const void *>(at));
+                        // The next line too, as an address only: the leaf may end before it.
+                        __builtin_prefetch(reinterpret_cast<const void *>(at + 64));
                     }
                     if (!domain.contains(hits[i]))
                         out.verdict[i] = MapVerdicts<D>::kOutside;
