@@ -643,19 +643,38 @@ namespace aoctomap
     ScanUpdateResult updateWithScan(AdaptiveTree<D> &tree, const PointCloud &scan, const Point3 &origin,
                                     const ScanUpdateOptions &options)
     {
+        return updateWithScan(tree, scan, origin, options, PointCloud{});
+    }
+
+    template <int D>
+    ScanUpdateResult updateWithScan(AdaptiveTree<D> &tree, const PointCloud &scan, const Point3 &origin,
+                                    const ScanUpdateOptions &options, const PointCloud &misses)
+    {
         using Vector = Eigen::Matrix<double, D, 1>;
         const Settings settings = settle(tree, options);
         // One runner for the update's two parallel passes; it also checks the thread count.
-        tree_detail::ChunkRunner runner(options.threads, scan.size(), kParallelRays, "scan update");
+        tree_detail::ChunkRunner runner(options.threads, scan.size() + misses.size(), kParallelRays, "scan update");
         if (!origin.allFinite())
             throw InvalidArgument("scan update: the sensor origin is not finite");
-        ScanArray<Vector> hits;
+        // The rays' ends: the hits, then the misses (rays only).
+        ScanArray<Vector> hits, rayEnds;
         hits.reserve(scan.size());
         for (std::size_t i = 0; i < scan.size(); ++i)
         {
             if (!scan.points[i].allFinite())
                 throw InvalidArgument("scan update: hit " + std::to_string(i) + " has a non-finite coordinate");
             hits.push_back(scan.points[i].template head<D>());
+        }
+        if (!misses.empty())
+        {
+            rayEnds.reserve(hits.size() + misses.size());
+            rayEnds.assign(hits.begin(), hits.end());
+            for (std::size_t i = 0; i < misses.size(); ++i)
+            {
+                if (!misses.points[i].allFinite())
+                    throw InvalidArgument("scan update: miss " + std::to_string(i) + " has a non-finite coordinate");
+                rayEnds.push_back(misses.points[i].template head<D>());
+            }
         }
         ScanUpdateResult result;
         // The clearing and the hits' test against the map read the tree only: side by side.
@@ -664,7 +683,7 @@ namespace aoctomap
         MapVerdicts<D> verdicts;
         runner.both(
             [&] {
-                rays.emplace(origin.template head<D>(), hits, runner);
+                rays.emplace(origin.template head<D>(), misses.empty() ? hits : rayEnds, runner);
                 free = freeSlots(tree, *rays, settings, runner);
             },
             [&] { verdicts = testAgainstMap(tree, hits, settings.spacing, runner); });
@@ -703,4 +722,8 @@ namespace aoctomap
 
     template ScanUpdateResult updateWithScan<2>(AdaptiveTree<2> &, const PointCloud &, const Point3 &, const ScanUpdateOptions &);
     template ScanUpdateResult updateWithScan<3>(AdaptiveTree<3> &, const PointCloud &, const Point3 &, const ScanUpdateOptions &);
+    template ScanUpdateResult updateWithScan<2>(AdaptiveTree<2> &, const PointCloud &, const Point3 &, const ScanUpdateOptions &,
+                                                const PointCloud &);
+    template ScanUpdateResult updateWithScan<3>(AdaptiveTree<3> &, const PointCloud &, const Point3 &, const ScanUpdateOptions &,
+                                                const PointCloud &);
 }  // namespace aoctomap

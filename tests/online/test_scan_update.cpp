@@ -60,8 +60,10 @@ namespace
 
     /// Random map and scan; hits land beyond random map points (so rays pass through the map),
     /// short of others, and in empty space. Checks which map points went against brute force.
+    /// With `withMisses`, as many misses again, through map points too: they clear as rays and
+    /// add nothing.
     template <int D>
-    void randomScansClearAsTheRuleSays(unsigned seed, double rayAngle)
+    void randomScansClearAsTheRuleSays(unsigned seed, double rayAngle, bool withMisses = false)
     {
         using Vector = Eigen::Matrix<double, D, 1>;
         std::mt19937_64 rng(seed);
@@ -82,6 +84,12 @@ namespace
             const double stretch = std::uniform_real_distribution<double>(0.3, 1.6)(rng);
             scan.points.push_back(origin + stretch * (through - origin));
         }
+        PointCloud misses;
+        for (int i = 0; withMisses && i < (D == 2 ? 400 : 1500); ++i)
+        {
+            const Point3 &through = map.points[rng() % map.size()];
+            misses.points.push_back(origin + std::uniform_real_distribution<double>(1.1, 2.0)(rng) * (through - origin));
+        }
         ScanUpdateOptions options;
         options.rayRadius = 0.08;
         options.rayAngle = rayAngle;
@@ -94,8 +102,9 @@ namespace
         for (std::uint32_t i = 0; i < map.size(); ++i)
         {
             bool cleared = false;
-            for (const Point3 &h : scan.points)
-                cleared = cleared || clearsBrute<D>(origin.head<D>(), h.head<D>(), map.points[i].head<D>(), rule);
+            for (const PointCloud *rays : {&scan, &misses})
+                for (const Point3 &h : rays->points)
+                    cleared = cleared || clearsBrute<D>(origin.head<D>(), h.head<D>(), map.points[i].head<D>(), rule);
             if (!cleared)
                 expectedHeld.insert(i);
         }
@@ -105,7 +114,8 @@ namespace
             if (domain.contains(Vector(h.head<D>())))
                 expectedHeld.insert(next++);
         ASSERT_GT(map.size() + scan.size() - expectedHeld.size(), 50u) << "the scan must clear something to test";
-        const ScanUpdateResult result = updateWithScan(tree, scan, origin, options);
+        const ScanUpdateResult result =
+            withMisses ? updateWithScan(tree, scan, origin, options, misses) : updateWithScan(tree, scan, origin, options);
         const std::set<std::uint32_t> held = heldInputs(tree);
         for (const std::uint32_t i : expectedHeld)
             EXPECT_TRUE(held.count(i)) << "point " << i << " was cleared; the rule keeps it";
@@ -130,6 +140,15 @@ TEST(ScanUpdate, RandomScansClearAsTheRuleSays3D)
 {
     for (unsigned seed = 0; seed < 3; ++seed)
         randomScansClearAsTheRuleSays<3>(seed, seed % 2 ? 0.01 : 0.0);
+}
+
+TEST(ScanUpdate, MissesClearAsRaysAndAddNothing)
+{
+    for (unsigned seed = 10; seed < 12; ++seed)
+    {
+        randomScansClearAsTheRuleSays<2>(seed, seed % 2 ? 0.01 : 0.0, true);
+        randomScansClearAsTheRuleSays<3>(seed, seed % 2 ? 0.01 : 0.0, true);
+    }
 }
 
 TEST(ScanUpdate, TheRealRoomClearsAsTheRuleSays)
@@ -402,6 +421,20 @@ TEST(ScanUpdate, BadSettingsChangeNothing)
     PointCloud bad = scan;
     bad.points.emplace_back(0, 0, INFINITY);
     refused({}, origin, bad);
+    // A bad miss names itself, after the scan's good hits and its good misses.
+    PointCloud misses;
+    misses.points.push_back(map.points[1]);
+    misses.points.emplace_back(std::nan(""), 0, 0);
+    try
+    {
+        updateWithScan(tree, scan, origin, {}, misses);
+        ADD_FAILURE() << "a non-finite miss must be refused";
+    }
+    catch (const InvalidArgument &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("miss 1"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(tree.pointCount(), points);
     // A hit outside the domain is dropped and counted, not an error.
     PointCloud far;
     far.points.emplace_back(1e6, 0, 0);

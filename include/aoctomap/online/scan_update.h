@@ -14,7 +14,11 @@
 //     from its plane, keeps its points (a point seen again is never cleared by its own ray).
 // A cleared point is removed before the scan's hits go in, so a scan never clears its own hits.
 // Range noise of standard deviation s: a margin of at least 3 s keeps a surface's noisy points.
-// Only hits are rays: a beam with no return says nothing here (the scan holds no such beam).
+// A beam with no return within the sensor's range is a ray only when it is given, as a miss: the
+// point at the range along the beam. A miss clears by the same rule as a hit at that point (its
+// margin too: past the range nothing is known) and adds nothing. Without misses, a point that
+// only such beams pass (a ghost in the open, or near the edge of a map with nothing behind it) is
+// never cleared.
 //
 // Then the hits: one that lies outside the tree's domain is dropped (counted); one within
 // minSpacing of a map point of its leaf, or of an earlier hit of the scan, is dropped too (the
@@ -85,9 +89,18 @@ namespace aoctomap
     template <int D>
     ScanUpdateResult updateWithScan(AdaptiveTree<D> &tree, const PointCloud &scan, const Point3 &origin,
                                     const ScanUpdateOptions &options = {});
+    /// The same with the scan's misses (the rule above): rays that clear, not hits. InvalidArgument
+    /// (changing nothing) for a non-finite miss too.
+    template <int D>
+    ScanUpdateResult updateWithScan(AdaptiveTree<D> &tree, const PointCloud &scan, const Point3 &origin,
+                                    const ScanUpdateOptions &options, const PointCloud &misses);
 
     extern template ScanUpdateResult updateWithScan<2>(AdaptiveTree<2> &, const PointCloud &, const Point3 &,
                                                        const ScanUpdateOptions &);
     extern template ScanUpdateResult updateWithScan<3>(AdaptiveTree<3> &, const PointCloud &, const Point3 &,
                                                        const ScanUpdateOptions &);
+    extern template ScanUpdateResult updateWithScan<2>(AdaptiveTree<2> &, const PointCloud &, const Point3 &,
+                                                       const ScanUpdateOptions &, const PointCloud &);
+    extern template ScanUpdateResult updateWithScan<3>(AdaptiveTree<3> &, const PointCloud &, const Point3 &,
+                                                       const ScanUpdateOptions &, const PointCloud &);
 }  // namespace aoctomap
