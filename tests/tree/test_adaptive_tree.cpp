@@ -923,6 +923,19 @@ TEST(AdaptiveTree, NodeAtFindsTheNodeHoldingThePoint)
 
 namespace
 {
+    /// Splits the first `count` leaves (in Morton order) that hold more than two points, so that
+    /// the tree has leaves at two depths.
+    template <int D>
+    void splitSomeLeaves(AdaptiveTree<D> &tree, std::size_t count)
+    {
+        std::vector<typename AdaptiveTree<D>::NodeIndex> chosen;
+        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
+            if (chosen.size() < count && tree.node(leaf).end - tree.node(leaf).begin > 2)
+                chosen.push_back(leaf);
+        });
+        tree.subdivide(Span<const typename AdaptiveTree<D>::NodeIndex>(chosen));
+    }
+
     /// leavesAt against leafAt point by point, on a tree with leaves at several depths: points
     /// inside, on the cells' faces, outside the domain and not finite, in a count that leaves a
     /// part-filled group of descents.
@@ -931,12 +944,7 @@ namespace
     {
         using Vector = typename AdaptiveTree<D>::Vector;
         AdaptiveTree<D> tree(randomCloud(3000, seed, 0, 10, D), TreeResolution::depth(D == 2 ? 5 : 4));
-        std::vector<typename AdaptiveTree<D>::NodeIndex> deeper;
-        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
-            if (deeper.size() < 40 && tree.node(leaf).end - tree.node(leaf).begin > 2)
-                deeper.push_back(leaf);
-        });
-        tree.subdivide(Span<const typename AdaptiveTree<D>::NodeIndex>(deeper));
+        splitSomeLeaves(tree, 40);
         std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> u(-1, 11);
         const double edge = tree.cellSize(tree.depth());
@@ -984,12 +992,7 @@ namespace
     void cellOfBoxInvertsSplitBoundary(unsigned seed)
     {
         AdaptiveTree<D> tree(randomCloud(2000, seed, -3.7, 10.3, D), TreeResolution::depth(5));
-        std::vector<typename AdaptiveTree<D>::NodeIndex> deeper;
-        tree.forEachLeaf([&](typename AdaptiveTree<D>::NodeIndex leaf) {
-            if (deeper.size() < 30 && tree.node(leaf).end - tree.node(leaf).begin > 2)
-                deeper.push_back(leaf);
-        });
-        tree.subdivide(Span<const typename AdaptiveTree<D>::NodeIndex>(deeper));
+        splitSomeLeaves(tree, 30);
         for (std::size_t i = 0; i < tree.nodes().size(); ++i)
         {
             const auto index = static_cast<typename AdaptiveTree<D>::NodeIndex>(i);
