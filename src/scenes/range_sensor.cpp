@@ -119,15 +119,15 @@ namespace aoctomap
 
     template <int D>
     PointCloud RangeSensor<D>::scan(const AdaptiveTree<D> &world, const Eigen::Vector3d &origin,
-                                    const Eigen::Quaterniond &orientation, std::uint64_t frame) const
+                                    const Eigen::Quaterniond &orientation, std::uint64_t frame, PointCloud *misses) const
     {
-        return scan(world, {}, 0, origin, orientation, frame);
+        return scan(world, {}, 0, origin, orientation, frame, misses);
     }
 
     template <int D>
     PointCloud RangeSensor<D>::scan(const AdaptiveTree<D> &world, const std::vector<MovingObstacle> &obstacles, double t,
-                                    const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation,
-                                    std::uint64_t frame) const
+                                    const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation, std::uint64_t frame,
+                                    PointCloud *misses) const
     {
         if (!std::isfinite(t))
             throw InvalidArgument("range sensor: the time must be finite");
@@ -144,6 +144,8 @@ namespace aoctomap
         const std::uint64_t noiseKey = scenes_detail::streamKey(options_.seed, frame);
         PointCloud hits;
         hits.points.reserve(pattern_.directions.size());
+        if (misses)
+            misses->points.clear();
         for (std::size_t beam = 0; beam < pattern_.directions.size(); ++beam)
         {
             const Eigen::Vector3d d = rotation * pattern_.directions[beam];
@@ -157,7 +159,15 @@ namespace aoctomap
                     range = hit;
             }
             if (range < 0)
+            {
+                if (misses)
+                {
+                    Point3 end = origin;
+                    end.head<D>() += options_.maxRange * direction;
+                    misses->points.push_back(end);
+                }
                 continue;
+            }
             if (options_.noiseSigma > 0)
                 range = std::clamp(range + options_.noiseSigma * gaussianAt(noiseKey, beam), 0.0, options_.maxRange);
             if (range < options_.minRange)

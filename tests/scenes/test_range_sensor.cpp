@@ -153,6 +153,47 @@ namespace aoctomap
             ASSERT_TRUE(tree.anyPointNear(hit, options.hitRadius + 1e-9)) << "a hit lies at a world point";
     }
 
+    TEST(RangeSensor, MissesAreTheBeamsWithoutAReturn)
+    {
+        // The room scan from the middle of its box, turned so the beams leave through its open
+        // parts too: every beam is a hit or a miss at maxRange along it, in beam order, and a miss
+        // is exactly a beam whose first hit (checked against brute force above) is beyond range.
+        const PointCloud world = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
+        const AdaptiveTree<3> tree(world, TreeResolution::leafSize(0.1));
+        const Box3 bounds = world.bounds();
+        const Eigen::Vector3d centre = (bounds.min + bounds.max) / 2;
+        RangeSensorOptions options;
+        options.maxRange = 3;
+        const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 64), options);
+        const Eigen::Quaterniond pose(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+        PointCloud misses;
+        misses.points.emplace_back(1, 2, 3);  // a stale point: the call replaces what was there
+        const PointCloud hits = sensor.scan(tree, centre, pose, 0, &misses);
+        ASSERT_EQ(hits.size() + misses.size(), sensor.pattern().directions.size());
+        ASSERT_GT(misses.size(), 50u);
+        ASSERT_GT(hits.size(), 50u);
+        std::size_t hit = 0, miss = 0;
+        for (const Eigen::Vector3d &beam : sensor.pattern().directions)
+        {
+            const Eigen::Vector3d d = pose * beam;
+            if (sensor.firstHit(tree, centre, d) < 0)
+                ASSERT_TRUE(misses.points[miss++].isApprox(centre + options.maxRange * d, 1e-12));
+            else
+                ASSERT_NEAR((hits.points[hit++] - centre).normalized().dot(d), 1, 1e-12);
+        }
+        EXPECT_EQ(hits.points, sensor.scan(tree, centre, pose).points) << "asking for misses changes no hit";
+
+        // A beam cut short by the blind zone returned something: it is neither a hit nor a miss.
+        PointCloud wall;
+        for (int i = -20; i <= 20; ++i)
+            wall.points.emplace_back(0.05, 0.01 * i, 0);
+        const RangeSensor<2> blind(planarBeams(3, 20));
+        const PointCloud none = blind.scan(AdaptiveTree<2>(wall, TreeResolution::leafSize(0.25)), Eigen::Vector3d::Zero(),
+                                           Eigen::Quaterniond::Identity(), 0, &misses);
+        EXPECT_TRUE(none.empty());
+        EXPECT_TRUE(misses.empty());
+    }
+
     TEST(RangeSensor, ThePoseTurnsAndMovesTheBeams)
     {
         // A wall at x = 10 (2D): a sensor at (2, 1) facing +x sees it at range 8; turned by 90

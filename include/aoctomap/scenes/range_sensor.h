@@ -67,13 +67,16 @@ namespace aoctomap
         RangeSensor(BeamPattern pattern, const RangeSensorOptions &options = {});
 
         /// The hits of one scan in the world frame, in beam order. `frame` numbers the scan for
-        /// the noise. Throws InvalidArgument for a non-finite pose.
+        /// the noise. With `misses`, it is set to the beams that returned nothing within maxRange,
+        /// as the point at maxRange along each, in beam order (what a scan update clears along;
+        /// a beam cut short by minRange is not one). Throws InvalidArgument for a non-finite pose.
         PointCloud scan(const AdaptiveTree<D> &world, const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation,
-                        std::uint64_t frame = 0) const;
+                        std::uint64_t frame = 0, PointCloud *misses = nullptr) const;
         /// The same among moving obstacles at time t (seconds): a beam returns the nearer of the
         /// world's hit and the obstacles' surfaces (cast exactly).
         PointCloud scan(const AdaptiveTree<D> &world, const std::vector<MovingObstacle> &obstacles, double t,
-                        const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation, std::uint64_t frame = 0) const;
+                        const Eigen::Vector3d &origin, const Eigen::Quaterniond &orientation, std::uint64_t frame = 0,
+                        PointCloud *misses = nullptr) const;
 
         /// The range of one beam in world coordinates (direction of unit length), without noise;
         /// negative when nothing lies within maxRange.
