@@ -189,12 +189,13 @@ namespace aoctomap::cli
             "moving obstacles")("noise", po::value<double>()->default_value(0.01),
                                 "range noise sigma, m")("out", po::value<std::string>(), "write the run into this new folder")(
             "sequence", po::value<std::string>(), "replay a recorded folder instead of the simulator")(
+            "misses", po::value<std::string>(), "on|off: clear along beams without a return (default: on in 2D, off in 3D)")(
             "runs", po::value<int>()->default_value(1), "seeds SEED .. SEED + N - 1, a JSON line each and the totals")(
             "csv", po::value<std::string>(), "with --runs: one row per run");
         po::variables_map values;
         if (!parseOptions("online",
                           "--scene perlin:SEED|shapes:SEED [--frames N] [--speed V] [--obstacles K] [--noise SIGMA] "
-                          "[--out DIR] [--sequence DIR] [--runs N [--csv FILE]]",
+                          "[--misses on|off] [--out DIR] [--sequence DIR] [--runs N [--csv FILE]]",
                           args, options, values))
             return 0;
         OnlineConfig config;
@@ -207,6 +208,13 @@ namespace aoctomap::cli
         config.noise = values["noise"].as<double>();
         if (!(config.noise >= 0 && config.noise <= 1))
             throw UsageError("--noise " + std::to_string(config.noise) + ": expected [0, 1] m");
+        if (values.count("misses"))
+        {
+            const std::string misses = values["misses"].as<std::string>();
+            if (misses != "on" && misses != "off")
+                throw UsageError("--misses " + misses + ": expected on or off");
+            config.clearWithMisses = misses == "on";
+        }
         if (values.count("sequence"))
             config.sequence = values["sequence"].as<std::string>();
         const int runs = atLeast(values, "runs", 1);

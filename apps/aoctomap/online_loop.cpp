@@ -161,7 +161,7 @@ namespace aoctomap::cli
                 spin_ = status_ == "invalid_start" ? spin_ + kPi / 2 : 0.0;
                 pose.orientation =
                     Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(ahead[1], ahead[0]) + spin_, Eigen::Vector3d::UnitZ()));
-                PointCloud scan;
+                PointCloud scan, misses;
                 if (replay_)
                 {
                     // A recording moves the robot: it scans where the sensor stood, plans from
@@ -176,13 +176,14 @@ namespace aoctomap::cli
                     moveTo_ = poses[std::min(i + 1, poses.size() - 1)].origin.head<D>();
                 }
                 else
-                    scan = sensor_.scan(world_, obstacles_, row.t, pose.origin, pose.orientation, pose.frame);
+                    scan = sensor_.scan(world_, obstacles_, row.t, pose.origin, pose.orientation, pose.frame,
+                                        config_.clearWithMisses.value_or(D == 2) ? &misses : nullptr);
                 if (recorder_)
                     recorder_->write(pose, scan);
                 row.scanPoints = scan.size();
                 const auto began = Clock::now();
                 std::vector<Box3> changed = clearFootprint();
-                const ScanUpdateResult update = updateWithScan(map_, scan, pose.origin, update_);
+                const ScanUpdateResult update = updateWithScan(map_, scan, pose.origin, update_, misses);
                 inserted_ += update.inserted;
                 row.updateMs = msSince(began);
                 watermarks_.push_back(inserted_);

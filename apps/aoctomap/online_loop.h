@@ -5,8 +5,8 @@
 // Per frame (every dt seconds): scan (the simulator at time t, or the recorded frame), drop the
 // map points within r + 0.02 m of the robot (its body and the band its paths keep clear: a point
 // there is a moving obstacle that drove into it, or the ghost one left where the short rays of a
-// robot beside a wall cannot clear it), update the map (updateWithScan: free space cleared, hits
-// added, so what is still there comes back), replan from the robot's position when the
+// robot beside a wall cannot clear it), update the map (updateWithScan: free space cleared along the hits
+// and, in 2D, the beams without a return; hits added, so what is still there comes back), replan from the robot's position when the
 // robot has no path or its remaining path comes within the planning radius of a map point, then
 // move the robot along its path by speed * dt. The planner is a GridPlanner over the map with
 // radius r + 0.25 m (an obstacle and the robot close up to 0.25 m per frame), made at the first
@@ -29,6 +29,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,12 @@ namespace aoctomap::cli
         double noise = 0.01;
         double radius = 0.2;
         double dt = 0.1;
+        /// Clear along the beams that returned nothing (updateWithScan's misses), unset: in 2D,
+        /// not in 3D. A planar scan's beams past the last wall return nothing, and without them
+        /// a ghost there (an obstacle that drove by) is never cleared; a 3D scan's beams without
+        /// a return point at the sky, about 2.3 per hit, and would double the update's time.
+        /// A replayed sequence holds hits only: it clears along them alone.
+        std::optional<bool> clearWithMisses;
         /// Replay this recorded folder instead of the simulator: in each frame the robot scans
         /// where the recorded sensor stood, plans from there and moves to where it stands next
         /// (the scene still gives the world for the clearance, the start and the goal).

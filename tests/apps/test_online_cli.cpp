@@ -98,15 +98,29 @@ TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
 
 TEST(OnlineCli, AnObstacleThatDroveIntoTheRobotLeavesNoGhostToHoldIt)
 {
-    // On Perlin seed 6 an obstacle drives into the robot as it passes a wall. The points it left
-    // on the robot lie where the short rays toward that wall clear nothing; kept, they made every
-    // start invalid and the robot turned on the spot until the frame limit.
-    const auto run = runTool("online --scene perlin:6 --frames 1500");
+    // On Perlin seed 71 obstacles drive into the robot in 45 frames, and the points they leave on
+    // it lie where the short rays toward a wall beside it may clear nothing. The loop drops the map
+    // points within r + 0.02 m of the robot before each update; without that the robot is sent
+    // round detours of up to 73 m and is still short of the goal at frame 2000.
+    const auto run = runTool("online --scene perlin:71 --frames 2000");
     ASSERT_EQ(run.status, 0) << run.err;
     const std::string json = lastLine(run.out);
     EXPECT_GE(jsonInteger(json, "obstacle_hits"), 1) << json;
     EXPECT_EQ(jsonInteger(json, "collisions"), 0) << json;
     EXPECT_THAT(json, HasSubstr("\"reached_goal\":true"));
+}
+
+TEST(OnlineCli, AGhostPastTheLastWallIsClearedByTheBeamsWithoutAReturn)
+{
+    // On Perlin seed 35 an obstacle drives past the goal, 1.4 m from the map's edge, and leaves
+    // points 0.17 m from it. Beyond the edge no beam returns, so no hit's ray passes them: only the
+    // beams without a return clear them. Without those the goal stays blocked to the frame limit.
+    const auto run = runTool("online --scene perlin:35 --frames 1200");
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_THAT(lastLine(run.out), HasSubstr("\"reached_goal\":true"));
+    const auto hitsOnly = runTool("online --scene perlin:35 --frames 1200 --misses off");
+    ASSERT_EQ(hitsOnly.status, 0) << hitsOnly.err;
+    EXPECT_THAT(lastLine(hitsOnly.out), HasSubstr("\"reached_goal\":false"));
 }
 
 TEST(OnlineCli, RunsGiveALineEachAndTheTotals)
@@ -126,9 +140,9 @@ TEST(OnlineCli, RunsGiveALineEachAndTheTotals)
 
 TEST(OnlineCli, BadFlagsAndFoldersAreRefused)
 {
-    for (const char *bad :
-         {"--scene perlin", "--scene moon:1", "--scene perlin:-3", "--scene shapes:x", "--scene perlin:1 --frames 0",
-          "--scene perlin:1 --speed 0", "--scene perlin:1 --noise -1", "--scene perlin:1 --obstacles -2"})
+    for (const char *bad : {"--scene perlin", "--scene moon:1", "--scene perlin:-3", "--scene shapes:x",
+                            "--scene perlin:1 --frames 0", "--scene perlin:1 --speed 0", "--scene perlin:1 --noise -1",
+                            "--scene perlin:1 --obstacles -2", "--scene perlin:1 --misses yes"})
     {
         const auto run = runTool(std::string("online ") + bad);
         EXPECT_EQ(run.status, 2) << bad << ": " << run.err;
