@@ -29,6 +29,18 @@ def test_a_ray_clears_a_ghost():
     assert tree.nearest((10, 0, 0))[1] == 0
 
 
+def test_misses_clear_as_rays_and_add_nothing():
+    # A beam with no return along +x: the ghost on it goes, and nothing is added at the range.
+    ghost = np.array([[5.0, 0.0, 0.0], [-5.0, 0.0, 0.0]])
+    tree = aoctomap.Tree(ghost, leaf_size=0.25, domain=((-16, -16, -16), (16, 16, 16)))
+    counts = aoctomap.update_with_scan(tree, np.empty((0, 3)), (0, 0, 0), misses=np.array([[12.0, 0.0, 0.0]]))
+    assert counts["cleared"] == 1 and counts["inserted"] == 0
+    assert tree.point_count == 1 and tree.nearest((-5, 0, 0))[1] == 0
+    with pytest.raises(ValueError, match="miss 0"):
+        aoctomap.update_with_scan(tree, np.empty((0, 3)), (0, 0, 0), misses=np.array([[np.nan, 0.0, 0.0]]))
+    assert tree.point_count == 1
+
+
 def test_a_bad_thread_count_is_refused_and_changes_nothing():
     tree = aoctomap.Tree(np.array([[1.0, 0.0, 0.0]]), leaf_size=0.25, domain=((-4, -4, -4), (4, 4, 4)))
     with pytest.raises(ValueError, match="threads -1"):
