@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <bit>
 #include <string>
 
 namespace aoctomap
@@ -29,6 +30,8 @@ namespace aoctomap
         template <int D>
         struct LeafScratch
         {
+            std::vector<std::uint32_t> slots;
+            std::vector<std::size_t> distinct;
             std::vector<CgalPoint<D>> cgalPoints, extremal;
             std::vector<std::size_t> extremalPositions;
             std::array<std::vector<CgalPoint<D>>, (1 << D)> groupPoints;
@@ -39,23 +42,79 @@ namespace aoctomap
             TriangleMesh leafMesh;
         };
 
+        /// Keeps in scratch.cgalPoints the first of each set of equal points, in order, and their
+        /// positions before into scratch.distinct. Scans repeat points (room_scan1 holds each
+        /// twice), every later step costs per point, and a copy of a hull vertex ends each test
+        /// against the faces through it in the exact predicate. An open-addressing table of ranks
+        /// (linear probing, at most half full) keyed by the coordinates' bits: -0 and 0 key apart,
+        /// and such a pair stays, as any pair of equal points would without this step.
+        template <int D>
+        void keepFirstOfEqualPoints(LeafScratch<D> &scratch)
+        {
+            constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
+            constexpr std::array<std::uint64_t, 3> kMultipliers{0x9E3779B97F4A7C15ull, 0xC2B2AE3D27D4EB4Full,
+                                                                0x165667B19E3779F9ull};
+            std::vector<CgalPoint<D>> &pts = scratch.cgalPoints;
+            const std::size_t n = pts.size();
+            int bits = 4;
+            while ((std::size_t{1} << bits) < 2 * n)
+                ++bits;
+            const std::size_t mask = (std::size_t{1} << bits) - 1;
+            scratch.slots.assign(mask + 1, kEmpty);
+            scratch.distinct.resize(n);
+            std::size_t m = 0;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const CgalPoint<D> p = pts[i];
+                std::uint64_t key = 0;
+                for (int axis = 0; axis < D; ++axis)
+                    key ^= std::bit_cast<std::uint64_t>(p[axis]) * kMultipliers[axis];
+                std::size_t at = static_cast<std::size_t>(key >> (64 - bits));
+                bool repeated = false;
+                for (; scratch.slots[at] != kEmpty && !repeated; at = (at + 1) & mask)
+                    repeated = pts[scratch.slots[at]] == p;
+                if (repeated)
+                    continue;
+                scratch.slots[at] = static_cast<std::uint32_t>(m);
+                scratch.distinct[m] = i;
+                pts[m++] = p;
+            }
+            scratch.distinct.resize(m);
+            pts.resize(m);
+        }
+
+        /// Algorithm 3 on one leaf: scratch.kept = the positions in points of the kept ones,
+        /// ascending. Of equal points only the first takes part (step 4 keeps no other).
         template <int D>
         void keepLeafHullPoints(Span<const Vector<D>> points, const Vector<D> &centre, LeafScratch<D> &scratch)
         {
             scratch.kept.clear();
-            scratch.cgalPoints.clear();
-            for (const Vector<D> &p : points)
-                scratch.cgalPoints.push_back(toCgal<D>(p));
-            const std::size_t n = points.size();
-            if (n <= 1)
+            if (points.size() <= 1)
             {
-                if (n == 1)
+                if (points.size() == 1)
                     scratch.kept.push_back(0);
                 return;
             }
-
-            // Step 1: the extremal points along each axis, the first one on ties.
-            geometry_detail::axisExtremalPositions<D>(scratch.cgalPoints, scratch.extremalPositions);
+            // Step 1: the extremal points along each axis, the first one on ties. Where that pass
+            // sees a repeated point, the copies go: a hashing pass over every leaf cost scans
+            // without copies 10-12% of the downsampling.
+            scratch.cgalPoints.resize(points.size());
+            for (std::size_t i = 0; i < points.size(); ++i)
+                scratch.cgalPoints[i] = toCgal<D>(points[i]);
+            bool repeats = false;
+            geometry_detail::axisExtremalPositions<D>(scratch.cgalPoints, scratch.extremalPositions, &repeats);
+            if (repeats)
+            {
+                // An extremal point is the first of its copies: its rank among the first ones.
+                keepFirstOfEqualPoints<D>(scratch);
+                for (std::size_t &position : scratch.extremalPositions)
+                    position = static_cast<std::size_t>(
+                        std::lower_bound(scratch.distinct.begin(), scratch.distinct.end(), position) - scratch.distinct.begin());
+            }
+            const std::size_t n = scratch.cgalPoints.size();
+            const auto inputPosition = [&](std::size_t i) {
+                return repeats ? scratch.distinct[i] : i;
+            };
             scratch.extremal.clear();
             for (std::size_t position : scratch.extremalPositions)
                 scratch.extremal.push_back(scratch.cgalPoints[position]);
@@ -76,7 +135,7 @@ namespace aoctomap
                     continue;
                 int group = 0;
                 for (int axis = 0; axis < D; ++axis)
-                    group |= (points[i][axis] >= centre[axis] ? 1 : 0) << axis;
+                    group |= (points[inputPosition(i)][axis] >= centre[axis] ? 1 : 0) << axis;
                 scratch.groupPoints[group].push_back(scratch.cgalPoints[i]);
                 scratch.groupPositions[group].push_back(i);
             }
@@ -88,7 +147,7 @@ namespace aoctomap
                     continue;
                 geometry_detail::extremePositions(scratch.groupPoints[g], scratch.hull, scratch.vertices);
                 for (std::size_t vertex : scratch.vertices)
-                    scratch.kept.push_back(scratch.groupPositions[g][vertex]);
+                    scratch.kept.push_back(inputPosition(scratch.groupPositions[g][vertex]));
             }
             std::sort(scratch.kept.begin(), scratch.kept.end());
         }
@@ -111,14 +170,14 @@ namespace aoctomap
                 mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
         }
 
-        /// Appends the hull surface of the leaf's kept points (scratch.kept, positions into
-        /// scratch.cgalPoints): a solid hull as its surface, a flat one (a wall patch) as a fan
-        /// over its polygon, fewer than three non-collinear points as nothing.
-        void appendLeafMesh(LeafScratch<3> &scratch, TriangleMesh &mesh)
+        /// Appends the hull surface of the leaf's kept points (scratch.kept, positions in points):
+        /// a solid hull as its surface, a flat one (a wall patch) as a fan over its polygon, fewer
+        /// than three non-collinear points as nothing.
+        void appendLeafMesh(Span<const Eigen::Vector3d> points, LeafScratch<3> &scratch, TriangleMesh &mesh)
         {
             scratch.keptPoints.clear();
             for (std::size_t position : scratch.kept)
-                scratch.keptPoints.push_back(scratch.cgalPoints[position]);
+                scratch.keptPoints.push_back(toCgal<3>(points[position]));
             TriangleMesh &leafMesh = scratch.leafMesh;
             geometry_detail::hullSurface(scratch.keptPoints, scratch.hull, scratch.vertices, leafMesh.triangles, true);
             if (leafMesh.triangles.empty())
@@ -179,7 +238,7 @@ namespace aoctomap
                 std::sort(out.kept.begin() + static_cast<std::ptrdiff_t>(first), out.kept.end());
                 if constexpr (D == 3)
                     if (options.meshes)
-                        appendLeafMesh(scratch, out.mesh);
+                        appendLeafMesh(points, scratch, out.mesh);
             }
         };
 

@@ -28,8 +28,11 @@ namespace aoctomap::geometry_detail
 
     /// Positions in pts of the axis-extremal points: for each axis the point with the lowest and
     /// the one with the highest coordinate (the first on ties), without repeated coordinates.
+    /// With repeatSeen, it is set when a later point equals the lowest or highest in x so far:
+    /// a sign, found at the cost of two comparisons a point, that pts repeats points.
     template <int D>
-    void axisExtremalPositions(const std::vector<CgalPoint<D>> &pts, std::vector<std::size_t> &positions)
+    void axisExtremalPositions(const std::vector<CgalPoint<D>> &pts, std::vector<std::size_t> &positions,
+                               bool *repeatSeen = nullptr)
     {
         positions.clear();
         if (pts.empty())
@@ -46,9 +49,12 @@ namespace aoctomap::geometry_detail
         const std::array<double, D> first = coordinates(pts[0]);
         for (int axis = 0; axis < D; ++axis)
             value[2 * axis] = value[2 * axis + 1] = first[axis];
+        bool repeat = false;
         for (std::size_t i = 1; i < pts.size(); ++i)
         {
             const std::array<double, D> c = coordinates(pts[i]);
+            if (repeatSeen != nullptr && (c[0] == value[0] || c[0] == value[1]))
+                repeat |= pts[i] == pts[extreme[c[0] == value[0] ? 0 : 1]];
             for (int axis = 0; axis < D; ++axis)
             {
                 if (c[axis] < value[2 * axis])
@@ -63,6 +69,8 @@ namespace aoctomap::geometry_detail
                 }
             }
         }
+        if (repeatSeen != nullptr)
+            *repeatSeen = repeat;
         for (std::size_t candidate : extreme)
         {
             bool repeated = false;

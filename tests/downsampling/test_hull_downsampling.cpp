@@ -271,6 +271,9 @@ TEST(LeafHullPoints, DegenerateLeavesKeepTheirExtremalPoints)
     EXPECT_THAT(leafHullPoints<3>(one, centre), testing::ElementsAre(0u));
     const std::vector<V3> same(7, V3(0.1, 0.1, 0.1));
     EXPECT_THAT(leafHullPoints<3>(same, centre), testing::ElementsAre(0u));
+    // -0 and 0 are equal coordinates with other bits: still one point, the first.
+    const std::vector<V3> signedZeros{V3(0.0, -0.0, 0.2), V3(-0.0, 0.0, 0.2), V3(0.0, 0.0, 0.2), V3(-0.0, -0.0, 0.2)};
+    EXPECT_THAT(leafHullPoints<3>(signedZeros, centre), testing::ElementsAre(0u));
     // Collinear points on one side of the centre: the two ends.
     std::vector<V3> line;
     for (int i = 0; i < 9; ++i)
