@@ -162,6 +162,7 @@ namespace aoctomap::cli
                 pose.orientation =
                     Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(ahead[1], ahead[0]) + spin_, Eigen::Vector3d::UnitZ()));
                 PointCloud scan, misses;
+                const bool clearWithMisses = config_.clearWithMisses.value_or(D == 2);
                 if (replay_)
                 {
                     // A recording moves the robot: it scans where the sensor stood, plans from
@@ -170,6 +171,8 @@ namespace aoctomap::cli
                     const auto i = static_cast<std::size_t>(f);
                     pose = poses[i];
                     scan = replay_->hits(i);
+                    if (clearWithMisses)
+                        misses = replay_->misses(i);
                     robot_ = pose.origin.head<D>();
                     if (!path_.empty())
                         path_.front() = robot_;
@@ -177,9 +180,9 @@ namespace aoctomap::cli
                 }
                 else
                     scan = sensor_.scan(world_, obstacles_, row.t, pose.origin, pose.orientation, pose.frame,
-                                        config_.clearWithMisses.value_or(D == 2) ? &misses : nullptr);
+                                        clearWithMisses ? &misses : nullptr);
                 if (recorder_)
-                    recorder_->write(pose, scan);
+                    recorder_->write(pose, scan, misses);
                 row.scanPoints = scan.size();
                 const auto began = Clock::now();
                 std::vector<Box3> changed = clearFootprint();

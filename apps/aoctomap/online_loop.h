@@ -49,7 +49,8 @@ namespace aoctomap::cli
         /// not in 3D. A planar scan's beams past the last wall return nothing, and without them
         /// a ghost there (an obstacle that drove by) is never cleared; a 3D scan's beams without
         /// a return point at the sky, about 2.3 per hit, and would double the update's time.
-        /// A replayed sequence holds hits only: it clears along them alone.
+        /// A recording holds the misses used (DIR/misses/), and a replay clears along those it
+        /// finds.
         std::optional<bool> clearWithMisses;
         /// Replay this recorded folder instead of the simulator: in each frame the robot scans
         /// where the recorded sensor stood, plans from there and moves to where it stands next

@@ -74,11 +74,24 @@ namespace aoctomap
         }
     }  // namespace
 
+    namespace
+    {
+        std::string framePath(const std::string &dir, const char *folder, std::uint64_t frame)
+        {
+            char name[32];
+            std::snprintf(name, sizeof name, "%06llu.pcd", static_cast<unsigned long long>(frame));
+            return dir + "/" + folder + "/" + name;
+        }
+    }  // namespace
+
     std::string scanFramePath(const std::string &dir, std::uint64_t frame)
     {
-        char name[32];
-        std::snprintf(name, sizeof name, "%06llu.pcd", static_cast<unsigned long long>(frame));
-        return dir + "/frames/" + name;
+        return framePath(dir, "frames", frame);
+    }
+
+    std::string scanMissesPath(const std::string &dir, std::uint64_t frame)
+    {
+        return framePath(dir, "misses", frame);
     }
 
     ScanSequenceWriter::ScanSequenceWriter(std::string dir)
@@ -95,8 +108,21 @@ namespace aoctomap
 
     void ScanSequenceWriter::write(const ScanPose &pose, const PointCloud &hits)
     {
+        write(pose, hits, PointCloud{});
+    }
+
+    void ScanSequenceWriter::write(const ScanPose &pose, const PointCloud &hits, const PointCloud &misses)
+    {
         if (const std::string problem = poseProblem(pose, poses_.empty() ? nullptr : &poses_.back()); !problem.empty())
             throw InvalidArgument("scan sequence " + dir_ + ": " + problem);
+        if (!misses.empty())
+        {
+            std::error_code error;
+            std::filesystem::create_directories(dir_ + "/misses", error);
+            if (error)
+                throw Error("cannot make the sequence folder " + dir_ + "/misses: " + error.message());
+            writePointCloud(scanMissesPath(dir_, pose.frame), misses);
+        }
         writePointCloud(scanFramePath(dir_, pose.frame), hits);
         std::string table = table_;
         appendRow(table, pose);
@@ -125,11 +151,22 @@ namespace aoctomap
         }
     }
 
-    PointCloud ScanSequence::hits(std::size_t i) const
+    std::uint64_t ScanSequence::frameAt(std::size_t i) const
     {
         if (i >= poses_.size())
             throw InvalidArgument("scan sequence " + dir_ + ": frame index " + std::to_string(i) + " is past its " +
                                   std::to_string(poses_.size()) + " frames");
-        return readPointCloud(scanFramePath(dir_, poses_[i].frame));
+        return poses_[i].frame;
+    }
+
+    PointCloud ScanSequence::hits(std::size_t i) const
+    {
+        return readPointCloud(scanFramePath(dir_, frameAt(i)));
+    }
+
+    PointCloud ScanSequence::misses(std::size_t i) const
+    {
+        const std::string path = scanMissesPath(dir_, frameAt(i));
+        return std::filesystem::is_regular_file(path) ? readPointCloud(path) : PointCloud{};
     }
 }  // namespace aoctomap

@@ -79,21 +79,42 @@ TEST(OnlineCli, APerlinRunWritesEveryOutputAndIsDeterministic)
 TEST(OnlineCli, ReplayingTheRecordingRetracesTheRun)
 {
     const std::string live = test::freshTmpPath("online_live"), replay = test::freshTmpPath("online_replay");
+    const std::string hitsOnly = test::freshTmpPath("online_replay_hits");
     ASSERT_EQ(runTool("online --scene perlin:5 --frames 40 --out " + live).status, 0);
     const auto run = runTool("online --scene perlin:5 --frames 40 --sequence " + live + "/sequence --out " + replay);
     ASSERT_EQ(run.status, 0) << run.err;
-    // The robot stands where the recorded sensor stood: the same clearances frame by frame (the
-    // stored hits are float32, so the map's point counts may differ by a point or two). The last
-    // frame differs: the recording does not say where the robot went after it.
-    const auto clearances = [](const std::string &csv) {
-        return csvColumns(csv, [](std::size_t k) { return k == 9 || k == 10; });  // world_clearance, obstacle_clearance
+    ASSERT_TRUE(std::filesystem::is_regular_file(scanMissesPath(live + "/sequence", 10))) << "a 2D run records its misses";
+    // The robot stands where the recorded sensor stood: the same clearances frame by frame. The
+    // map clears along the recorded misses too, so it holds the live run's points (the stored
+    // points are float32: a count may differ by a point or two). The last frame differs: the
+    // recording does not say where the robot went after it.
+    const auto columns = [](const std::string &dir, std::size_t column) {
+        auto rows = csvColumns(test::slurp(dir + "/frames.csv"), [&](std::size_t k) { return k == column; });
+        rows.pop_back();
+        return rows;
     };
-    auto replayed = clearances(test::slurp(replay + "/frames.csv")), recorded = clearances(test::slurp(live + "/frames.csv"));
-    ASSERT_EQ(replayed.size(), 41u);
-    ASSERT_EQ(recorded.size(), 41u);
-    replayed.pop_back();
-    recorded.pop_back();
-    EXPECT_EQ(replayed, recorded);
+    const std::size_t kWorldClearance = 9, kObstacleClearance = 10, kMapPoints = 12;
+    EXPECT_EQ(columns(replay, kWorldClearance), columns(live, kWorldClearance));
+    EXPECT_EQ(columns(replay, kObstacleClearance), columns(live, kObstacleClearance));
+    const auto counts = [&](const std::string &dir) {
+        std::vector<long> out;
+        for (const std::string &row : columns(dir, kMapPoints))
+            out.push_back(row == "map_points," ? -1 : std::stol(row));
+        return out;
+    };
+    const std::vector<long> recorded = counts(live), replayed = counts(replay);
+    ASSERT_EQ(recorded.size(), 40u);
+    ASSERT_EQ(replayed.size(), recorded.size());
+    long worst = 0;
+    for (std::size_t f = 0; f < recorded.size(); ++f)
+        worst = std::max(worst, std::abs(replayed[f] - recorded[f]));
+    EXPECT_LE(worst, 2);
+    // Without the misses the replay's map keeps points the live run cleared.
+    ASSERT_EQ(
+        runTool("online --scene perlin:5 --frames 40 --misses off --sequence " + live + "/sequence --out " + hitsOnly).status, 0);
+    const std::vector<long> withoutMisses = counts(hitsOnly);
+    ASSERT_EQ(withoutMisses.size(), recorded.size());
+    EXPECT_GT(withoutMisses.back(), recorded.back() + 2);
 }
 
 TEST(OnlineCli, AnObstacleThatDroveIntoTheRobotLeavesNoGhostToHoldIt)

@@ -1,4 +1,4 @@
-// Scan sequences: frames of a simulated sensor written and read back, and every malformed
+// Scan sequences: frames of a simulated sensor written and read back (with and without misses), and every malformed
 // poses.csv row refused at its line.
 
 #include "aoctomap/io/scan_sequence.h"
@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 using namespace aoctomap;
 using ::testing::HasSubstr;
@@ -26,6 +27,7 @@ TEST(ScanSequence, FramesOfTheRoomRoundTrip)
     const std::string dir = test::freshTmpPath("sequence_roundtrip");
     ScanSequenceWriter writer(dir);
     std::vector<PointCloud> written;
+    std::map<std::size_t, PointCloud> writtenMisses;
     for (std::uint64_t f = 0; f < 4; ++f)
     {
         ScanPose pose;
@@ -34,7 +36,17 @@ TEST(ScanSequence, FramesOfTheRoomRoundTrip)
         pose.origin = (b.min + b.max) / 2 + Point3(0.3 * static_cast<double>(f), 0, 0);
         pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * static_cast<double>(f), Eigen::Vector3d::UnitZ()));
         written.push_back(sensor.scan(world, pose.origin, pose.orientation, f));
-        writer.write(pose, written.back());
+        if (f % 2 == 0)
+            writer.write(pose, written.back());
+        else
+        {
+            // Misses are points at the range along beams; any cloud round-trips the same way.
+            PointCloud misses;
+            for (std::size_t k = 0; k < written.back().size(); k += 7)
+                misses.points.push_back(pose.origin + 30 * (written.back().points[k] - pose.origin).normalized());
+            writer.write(pose, written.back(), misses);
+            writtenMisses[f] = misses;
+        }
     }
     const ScanSequence sequence(dir);
     ASSERT_EQ(sequence.size(), 4u);
@@ -49,7 +61,20 @@ TEST(ScanSequence, FramesOfTheRoomRoundTrip)
         ASSERT_EQ(hits.size(), written[i].size());
         for (std::size_t k = 0; k < hits.size(); ++k)
             EXPECT_LE((hits.points[k] - written[i].points[k]).norm(), 1e-5);  // float32 in the PCD
+        const PointCloud misses = sequence.misses(i);
+        if (i % 2 == 0)
+        {
+            EXPECT_TRUE(misses.empty()) << "a frame written without misses has none";
+            continue;
+        }
+        ASSERT_GT(misses.size(), 10u);
+        ASSERT_EQ(misses.size(), writtenMisses[i].size());
+        for (std::size_t k = 0; k < misses.size(); ++k)
+            EXPECT_LE((misses.points[k] - writtenMisses[i].points[k]).norm(), 1e-4);
     }
+    EXPECT_TRUE(std::filesystem::exists(dir + "/misses/000012.pcd"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/misses/000010.pcd"));
+    EXPECT_THROW(sequence.misses(4), InvalidArgument);
     EXPECT_TRUE(std::filesystem::exists(dir + "/frames/000016.pcd"));
     EXPECT_THROW(sequence.hits(4), InvalidArgument);
     EXPECT_THROW(ScanSequenceWriter{dir}, Error);  // poses.csv is there: a new folder only

@@ -6,6 +6,9 @@
 //                        sensor's origin and its orientation as a unit quaternion, world frame
 //   DIR/frames/NNNNNN.pcd  the frame's hits, world frame (the frame number in six digits or more;
 //                        written PCD binary_compressed, read in any format readPointCloud takes)
+//   DIR/misses/NNNNNN.pcd  optional: the frame's beams that returned nothing, as the point at the
+//                        sensor's range along each (updateWithScan's misses); a frame without the
+//                        file has none
 //
 // The reader checks the whole table first (a bad row throws ParseError naming poses.csv and the
 // line) and that every frame's file exists; frames are read one at a time when asked for.
@@ -30,6 +33,8 @@ namespace aoctomap
 
     /// The file of a frame: DIR/frames/NNNNNN.pcd.
     std::string scanFramePath(const std::string &dir, std::uint64_t frame);
+    /// The file of a frame's misses: DIR/misses/NNNNNN.pcd.
+    std::string scanMissesPath(const std::string &dir, std::uint64_t frame);
 
     /// Writes a sequence as frames arrive. The folder is created if missing; poses.csv is written
     /// whole after every frame (a crash leaves the frames written so far readable).
@@ -42,6 +47,8 @@ namespace aoctomap
         /// before the last, a non-finite pose or an orientation that is not unit length (within
         /// 1e-6); Error when a file cannot be written.
         void write(const ScanPose &pose, const PointCloud &hits);
+        /// The same, and the frame's misses into DIR/misses/ (made at the first such frame).
+        void write(const ScanPose &pose, const PointCloud &hits, const PointCloud &misses);
         const std::vector<ScanPose> &poses() const { return poses_; }
 
     private:
@@ -59,8 +66,13 @@ namespace aoctomap
         std::size_t size() const { return poses_.size(); }
         /// The hits of the i-th row's frame (ParseError for a malformed file).
         PointCloud hits(std::size_t i) const;
+        /// The misses of the i-th row's frame: empty when it has no misses file.
+        PointCloud misses(std::size_t i) const;
 
     private:
+        /// The i-th row's frame number; InvalidArgument past the last row.
+        std::uint64_t frameAt(std::size_t i) const;
+
         std::string dir_;
         std::vector<ScanPose> poses_;
     };
