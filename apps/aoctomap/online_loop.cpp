@@ -26,6 +26,12 @@ namespace aoctomap::cli
         constexpr double kPlanningMargin = 0.25;  // on top of r: an obstacle and the robot close up to 0.25 m per frame
         constexpr double kTightMargin = 0.02;     // the fallback's, where the margin finds no path
         constexpr int kRecentFrames = 5;          // map points this young may be a moving obstacle
+        // A path that young points block, where the way round them is this much longer, is kept
+        // while the robot waits up to kBlockedWaitFrames for them to move off, unless they come
+        // within kBlockedWaitDistance of it.
+        constexpr double kDetourFactor = 1.5, kDetourSlack = 5.0;
+        constexpr int kBlockedWaitFrames = 30;
+        constexpr double kBlockedWaitDistance = 1.0;
         // Changed cells the fallback planner may fall behind by before a new one is cheaper (its
         // grid counts about this many units on the shapes scenes).
         constexpr std::size_t kTightPendingCells = 100'000;
@@ -206,11 +212,29 @@ namespace aoctomap::cli
                         tightPending_.clear();
                     }
                 }
-                if (path_.empty() || !checkPath(map_, path_, config_.radius + kTightMargin, region_).valid)
+                const bool blocked = path_.empty() || !checkPath(map_, path_, config_.radius + kTightMargin, region_).valid;
+                if (!blocked)
+                    blockedWait_ = 0;
+                else if (blockedWait_ > 0 && blockedWait_ < kBlockedWaitFrames && blockedByYoungPoints(f, false))
+                    ++blockedWait_;  // still waiting for the obstacle to move off the kept path
+                else
                 {
                     const auto planBegan = Clock::now();
-                    replan();
+                    PlanResult<D> result = replan();
                     row.replanMs = msSince(planBegan);
+                    // A moving obstacle crossing the path (points of the last few frames, none
+                    // near the robot) with only a long way round: wait for it rather than take
+                    // the detour, which would be kept once it has gone (a path is only replaced
+                    // when blocked), e.g. out of the dead-end corridor to the goal.
+                    if (blockedWait_ == 0 && result.found() && path_.size() > 1 &&
+                        result.length > kDetourFactor * pathLength(path_) + kDetourSlack && blockedByYoungPoints(f, true))
+                        blockedWait_ = 1;
+                    else
+                    {
+                        blockedWait_ = 0;
+                        status_ = planStatusName(result.status);
+                        path_ = result.found() ? result.path : WorldPath<D>{};
+                    }
                 }
                 row.status = status_;
                 const Vector before = robot_;
@@ -219,7 +243,7 @@ namespace aoctomap::cli
                     robot_ = *moveTo_;
                     row.moved = robot_ != before;
                 }
-                else if (!mustWait(f))
+                else if (blockedWait_ == 0 && !mustWait(f))
                     row.moved = advance(config_.speed * config_.dt);
                 row.pathLength = path_.empty() ? 0 : pathLength(path_);
                 row.worldClearance = world_.nearest(robot_).distance - config_.radius;
@@ -264,7 +288,7 @@ namespace aoctomap::cli
             /// the robot's own radius, by a second planner made at the first such replan and
             /// brought up to date with the cells changed since its last query (a robot beside a
             /// wall needs it frame after frame).
-            void replan()
+            PlanResult<D> replan()
             {
                 if (!kept_)
                     kept_.emplace(map_, region_, planOptions(map_, config_.radius + kPlanningMargin));
@@ -278,8 +302,7 @@ namespace aoctomap::cli
                     tightPending_.clear();
                     result = tight_->plan(robot_, goal_);
                 }
-                status_ = planStatusName(result.status);
-                path_ = result.found() ? result.path : WorldPath<D>{};
+                return result;
             }
 
             /// Drops the map points within r + kTightMargin of the robot, before the scan goes in.
@@ -327,6 +350,23 @@ namespace aoctomap::cli
                 return near;
             }
 
+            /// Whether points block the path, none within kBlockedWaitDistance of the robot and,
+            /// if `young`, all went in during the last kRecentFrames frames.
+            bool blockedByYoungPoints(int f, bool young) const
+            {
+                const std::size_t since = watermarks_[static_cast<std::size_t>(std::max(0, f - kRecentFrames))];
+                bool any = false;
+                for (std::size_t i = 0; i + 1 < path_.size(); ++i)
+                    for (const std::size_t slot : map_.pointsNearSegment(path_[i], path_[i + 1], config_.radius + kTightMargin))
+                    {
+                        if ((young && map_.inputIndex(slot) < since) ||
+                            (map_.point(slot) - robot_).norm() <= kBlockedWaitDistance)
+                            return false;
+                        any = true;
+                    }
+                return any;
+            }
+
             /// Moves the robot `distance` along its path; returns whether it moved.
             bool advance(double distance)
             {
@@ -372,6 +412,7 @@ namespace aoctomap::cli
             std::size_t inserted_ = 0;             // map points inserted so far (their input indices)
             std::vector<std::size_t> watermarks_;  // inserted_ after each frame's update
             int waited_ = 0;                       // frames waited in a row
+            int blockedWait_ = 0;                  // frames waited in a row on a blocked path (0: not)
             double spin_ = 0;                      // the turn of a robot that cannot plan
             Vector robot_, goal_;
             double z_;

@@ -2,26 +2,31 @@
 // The closed loop of `aoctomap online`: a robot with a range sensor in a simulated scene among
 // moving obstacles, or a recorded scan sequence, mapping online and replanning.
 //
-// Per frame (every dt seconds): scan (the simulator at time t, or the recorded frame), drop the
-// map points within r + 0.02 m of the robot (its body and the band its paths keep clear: a point
-// there is a moving obstacle that drove into it, or the ghost one left where the short rays of a
-// robot beside a wall cannot clear it), update the map (updateWithScan: free space cleared along the hits
-// and, in 2D, the beams without a return; hits added, so what is still there comes back), replan from the robot's position when the
-// robot has no path or its remaining path comes within the planning radius of a map point, then
-// move the robot along its path by speed * dt. The planner is a GridPlanner over the map with
-// radius r + 0.25 m (an obstacle and the robot close up to 0.25 m per frame), made at the first
-// replan and kept: after each update its grid is redrawn where the map changed (updateMap, timed
-// apart as the frame's grid time). Where it finds no path (the robot stands nearer a wall, or a
-// passage is narrower), a second planner tries r + 0.02 m, made at the first such replan and
-// brought up to date with the cells changed since its last query. Both polish as JpsPlanner
-// does by default: in 2D, not in 3D. A path is
-// blocked when it comes within r + 0.02 m of a map point. The robot waits (up to 5 frames) while
-// its next step passes within r + 0.25 m of a map point inserted in the last 5 frames: most
-// likely a moving obstacle. A robot that cannot plan from where it stands turns a quarter turn
-// per frame, so its sensor also sees what lies in its blind sector. A frame's clearance is
-// the robot's true distance to the world's points and the obstacles (at the end of the frame)
-// less r; below 0 is a collision, counted apart (obstacleHits) when the robot would have been hit
-// where it stood before the frame's move too: an obstacle drove into it.
+// Per frame (every dt seconds): scan (the simulator at time t, or the recorded frame), drop the map
+// points within r + 0.02 m of the robot (its body and the band its paths keep clear: a point there
+// is a moving obstacle that drove into it, or the ghost one left where the short rays of a robot
+// beside a wall cannot clear it), update the map (updateWithScan: free space cleared along the hits
+// and, in 2D, the beams without a return; hits added, so what is still there comes back), replan
+// from the robot's position when the robot has no path or its remaining path comes within the
+// planning radius of a map point, then move the robot along its path by speed * dt. The planner is
+// a GridPlanner over the map with radius r + 0.25 m (an obstacle and the robot close up to 0.25 m
+// per frame), made at the first replan and kept: after each update its grid is redrawn where the
+// map changed (updateMap, timed apart as the frame's grid time). Where it finds no path (the robot
+// stands nearer a wall, or a passage is narrower), a second planner tries r + 0.02 m, made at the
+// first such replan and brought up to date with the cells changed since its last query. Both polish
+// as JpsPlanner does by default: in 2D, not in 3D. A path is blocked when it comes within r + 0.02
+// m of a map point. A blocked path is kept, and the robot waits on it facing along it (so its scans
+// clear the points once they have moved on), when the replan's path is more than 1.5 times the
+// blocked one plus 5 m and every point on the blocked path went in during the last 5 frames (a
+// moving obstacle crossing it), none within 1 m of the robot; it waits while that holds, up to 30
+// frames, then takes the replan. Otherwise the detour would be kept after the obstacle has gone, as
+// a path is replaced only when blocked, and the obstacle's points, left behind the robot, would
+// stay. The robot waits (up to 5 frames) while its next step passes within r + 0.25 m of a map
+// point inserted in the last 5 frames: most likely a moving obstacle. A robot that cannot plan from
+// where it stands turns a quarter turn per frame, so its sensor also sees what lies in its blind
+// sector. A frame's clearance is the robot's true distance to the world's points and the obstacles
+// (at the end of the frame) less r; below 0 is a collision, counted apart (obstacleHits) when the
+// robot would have been hit where it stood before the frame's move too: an obstacle drove into it.
 
 #include "aoctomap/io/scan_sequence.h"
 #include "aoctomap/point_cloud.h"

@@ -144,6 +144,19 @@ TEST(OnlineCli, AGhostPastTheLastWallIsClearedByTheBeamsWithoutAReturn)
     EXPECT_THAT(lastLine(hitsOnly.out), HasSubstr("\"reached_goal\":false"));
 }
 
+TEST(OnlineCli, AnObstacleCrossingTheWayToTheGoalIsWaitedFor)
+{
+    // On Perlin seed 4 the only way to the goal is a dead-end corridor that a moving obstacle
+    // crosses. Taking the detour of over 100 m that the replan offers while the obstacle blocks
+    // the corridor, the robot kept it after the obstacle had gone, and was still short of the goal
+    // at frame 6000; waiting on the blocked path, it reaches the goal.
+    const auto run = runTool("online --scene perlin:4 --frames 3500");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::string json = lastLine(run.out);
+    EXPECT_THAT(json, HasSubstr("\"reached_goal\":true"));
+    EXPECT_EQ(jsonInteger(json, "collisions"), 0) << json;
+}
+
 TEST(OnlineCli, RunsGiveALineEachAndTheTotals)
 {
     const auto run = runTool("online --scene perlin:2 --frames 20 --runs 2");
