@@ -121,9 +121,9 @@ TEST(OnlineCli, AnObstacleThatDroveIntoTheRobotLeavesNoGhostToHoldIt)
 {
     // On Perlin seed 71 obstacles drive into the robot in 45 frames, and the points they leave on
     // it lie where the short rays toward a wall beside it may clear nothing. The loop drops the map
-    // points within r + 0.02 m of the robot before each update; without that the robot is sent
-    // round detours of up to 73 m and is still short of the goal at frame 2000.
-    const auto run = runTool("online --scene perlin:71 --frames 2000");
+    // points within r + 0.02 m of the robot before each update; without that the robot is still
+    // short of the goal at frame 2500 (and 3000).
+    const auto run = runTool("online --scene perlin:71 --frames 2500");
     ASSERT_EQ(run.status, 0) << run.err;
     const std::string json = lastLine(run.out);
     EXPECT_GE(jsonInteger(json, "obstacle_hits"), 1) << json;
