@@ -27,7 +27,7 @@ namespace aoctomap
     template <int D>
     typename AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::leafAt(const Vector &p) const
     {
-        if (nodes_.empty() || !p.allFinite() || !domain().contains(p))
+        if (!descendsTo(p))
             return kNone;
         const Key key = keyOf(p);
         NodeIndex current = 0;
@@ -49,7 +49,6 @@ namespace aoctomap
         // Groups of kLanes descents: enough loads in flight to cover a miss, few enough that the
         // group's keys and nodes stay in registers and L1.
         constexpr std::size_t kLanes = 16;
-        const Box box = domain();
         std::array<Key, kLanes> keys{};
         for (std::size_t first = 0; first < points.size(); first += kLanes)
         {
@@ -58,7 +57,7 @@ namespace aoctomap
             for (std::size_t k = 0; k < lanes; ++k)
             {
                 const Vector &p = points[first + k];
-                const bool inside = !nodes_.empty() && p.allFinite() && box.contains(p);
+                const bool inside = descendsTo(p);
                 current[k] = inside ? 0 : kNone;
                 keys[k] = inside ? keyOf(p) : 0;
             }
@@ -90,7 +89,7 @@ namespace aoctomap
     template <int D>
     typename AdaptiveTree<D>::NodeIndex AdaptiveTree<D>::nodeAt(const Vector &p, int depth) const
     {
-        if (nodes_.empty() || !p.allFinite() || !domain().contains(p))
+        if (!descendsTo(p))
             return kNone;
         const Key key = keyOf(p);
         NodeIndex current = 0;

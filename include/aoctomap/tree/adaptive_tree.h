@@ -261,6 +261,9 @@ namespace aoctomap
         void chooseRootCell(const TreeResolution &resolution, const std::optional<Box> &domain, const Box &bounds, std::size_t n);
         void buildNodes(LargeArray<LevelNode> leaves);
         Key keyOf(const Vector &p) const;
+        /// Whether a descent by p's key can start: the tree has a root and p is a finite point of
+        /// the domain.
+        bool descendsTo(const Vector &p) const { return !nodes_.empty() && p.allFinite() && domain().contains(p); }
         int childDigit(Key key, int parentDepth) const;
         NodeIndex newNode(NodeIndex parent, int depth, Key key);
         /// Fills points_ and inputIndex_ in leaf order and lists the leaves (with their boxes);
