@@ -158,23 +158,22 @@ namespace aoctomap
                 if (hit >= 0 && hit <= options_.maxRange && (range < 0 || hit < range))
                     range = hit;
             }
+            const auto alongBeam = [&](double distance) {
+                Point3 p = origin;
+                p.head<D>() += distance * direction;
+                return p;
+            };
             if (range < 0)
             {
                 if (misses)
-                {
-                    Point3 end = origin;
-                    end.head<D>() += options_.maxRange * direction;
-                    misses->points.push_back(end);
-                }
+                    misses->points.push_back(alongBeam(options_.maxRange));
                 continue;
             }
             if (options_.noiseSigma > 0)
                 range = std::clamp(range + options_.noiseSigma * gaussianAt(noiseKey, beam), 0.0, options_.maxRange);
             if (range < options_.minRange)
                 continue;
-            Point3 hit = origin;
-            hit.head<D>() += range * direction;
-            hits.points.push_back(hit);
+            hits.points.push_back(alongBeam(range));
         }
         return hits;
     }
