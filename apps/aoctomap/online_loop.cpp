@@ -338,7 +338,7 @@ namespace aoctomap::cli
                     waited_ = 0;
                     return false;
                 }
-                const std::size_t since = watermarks_[static_cast<std::size_t>(std::max(0, f - kRecentFrames))];
+                const std::size_t since = youngSince(f);
                 const Vector a = robot_, leg = path_[1] - robot_;
                 const Vector b = leg.norm() > config_.speed * config_.dt
                                      ? Vector(a + leg.normalized() * config_.speed * config_.dt)
@@ -350,11 +350,15 @@ namespace aoctomap::cli
                 return near;
             }
 
+            /// The first input index of the map points that went in during the last
+            /// kRecentFrames frames before frame f: points this young may be a moving obstacle.
+            std::size_t youngSince(int f) const { return watermarks_[static_cast<std::size_t>(std::max(0, f - kRecentFrames))]; }
+
             /// Whether points block the path, none within kBlockedWaitDistance of the robot and,
             /// if `young`, all went in during the last kRecentFrames frames.
             bool blockedByYoungPoints(int f, bool young) const
             {
-                const std::size_t since = watermarks_[static_cast<std::size_t>(std::max(0, f - kRecentFrames))];
+                const std::size_t since = youngSince(f);
                 bool any = false;
                 for (std::size_t i = 0; i + 1 < path_.size(); ++i)
                     for (const std::size_t slot : map_.pointsNearSegment(path_[i], path_[i + 1], config_.radius + kTightMargin))
