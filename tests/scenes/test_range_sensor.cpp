@@ -47,6 +47,14 @@ namespace aoctomap
             return v.normalized();
         }
 
+        /// room_scan1.pcd as a world, in a tree of 0.1 m leaves, with the middle of its box.
+        struct RoomScene
+        {
+            PointCloud world = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
+            AdaptiveTree<3> tree{world, TreeResolution::leafSize(0.1)};
+            Eigen::Vector3d centre = (world.bounds().min + world.bounds().max) / 2;
+        };
+
         template <int D>
         void firstHitsMatchBruteForce()
         {
@@ -130,10 +138,10 @@ namespace aoctomap
     {
         // room_scan1.pcd as the world, scanned from the middle of its box by a 32-ring sensor: a
         // sample of the beams against brute force over all 112,586 points.
-        const PointCloud world = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
-        const AdaptiveTree<3> tree(world, TreeResolution::leafSize(0.1));
-        const Box3 bounds = world.bounds();
-        const Eigen::Vector3d centre = (bounds.min + bounds.max) / 2;
+        const RoomScene room;
+        const PointCloud &world = room.world;
+        const AdaptiveTree<3> &tree = room.tree;
+        const Eigen::Vector3d &centre = room.centre;
         RangeSensorOptions options;
         options.hitRadius = 0.05;
         const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 128), options);
@@ -158,10 +166,9 @@ namespace aoctomap
         // The room scan from the middle of its box, turned so the beams leave through its open
         // parts too: every beam is a hit or a miss at maxRange along it, in beam order, and a miss
         // is exactly a beam whose first hit (checked against brute force above) is beyond range.
-        const PointCloud world = readPointCloud(test::dataPath("pointclouds/room_scan1.pcd"));
-        const AdaptiveTree<3> tree(world, TreeResolution::leafSize(0.1));
-        const Box3 bounds = world.bounds();
-        const Eigen::Vector3d centre = (bounds.min + bounds.max) / 2;
+        const RoomScene room;
+        const AdaptiveTree<3> &tree = room.tree;
+        const Eigen::Vector3d &centre = room.centre;
         RangeSensorOptions options;
         options.maxRange = 3;
         const RangeSensor<3> sensor(ringBeams(hdl32Elevations(), 64), options);
