@@ -20,6 +20,10 @@ namespace aoctomap::tree_detail
             inverseLength2 = length2 > 0 ? 1.0 / length2 : 0.0;
             for (int axis = 0; axis < a.size(); ++axis)
                 inverse[axis] = d[axis] != 0 ? 1.0 / d[axis] : 0.0;
+            // The distance formulas round by a few ulps of the coordinates, not of the distance:
+            // at r = 0 a point the exact test counts may come out a hair away from the segment.
+            const double scale = std::max(a.cwiseAbs().maxCoeff(), to.cwiseAbs().maxCoeff());
+            slack = scale * 1e-12 + 1e-300;
         }
 
         /// Whether the segment meets the closed box [lo, hi] (slab test), with products by the
@@ -47,11 +51,7 @@ namespace aoctomap::tree_detail
 
         /// How much to grow a box before meetsBox so that rounding in the slab test never prunes
         /// a point at distance exactly r: a hair more than r, relative to the coordinates too.
-        Vector growthFor(double r) const
-        {
-            const double scale = std::max(a.cwiseAbs().maxCoeff(), (a + d).cwiseAbs().maxCoeff());
-            return Vector::Constant(r * (1 + 1e-12) + scale * 1e-15 + 1e-300);
-        }
+        Vector growthFor(double r) const { return Vector::Constant(r * (1 + 1e-12) + slack); }
 
         /// Squared distance from p to the segment.
         double distanceSquared(const Vector &p) const
@@ -82,5 +82,8 @@ namespace aoctomap::tree_detail
 
         Vector a, d, inverse;
         double length2, inverseLength2;
+        /// An absolute bound (in metres) on the rounding of either distance formula, far above
+        /// it: 1e-12 of the largest coordinate.
+        double slack;
     };
 }  // namespace aoctomap::tree_detail

@@ -229,10 +229,11 @@ namespace aoctomap
                     // The leaf's points lie in the ball around its NodeBoundary's centre that holds
                     // the box. A segment farther than r from the whole ball skips the points (the
                     // grown box above lets corners through); one within r of all of it has every
-                    // point near, untested. Both bounds keep a margin over the product's error.
+                    // point near, untested. Both bounds keep a margin over the product's error,
+                    // absolute too: r and the ball may both be 0 (equal points).
                     const double ball = 0.5 * n.nodeBoundary.diagonal().norm();
                     const double centre = segment.approximateDistanceSquared(n.nodeBoundary.center());
-                    const double far = r + ball, near = r - ball;
+                    const double far = r + ball + segment.slack, near = r - ball - segment.slack;
                     if (centre > far * far * (1 + 1e-6))
                         continue;
                     const bool allNear = near > 0 && centre < near * near * (1 - 1e-6);

@@ -452,3 +452,32 @@ TEST(GridPlanner, DefaultDepthsFollowTheRadiusAndTheBudget)
     EXPECT_EQ(given.base, 3);
     EXPECT_EQ(given.refinements, 3);
 }
+
+TEST(GridPlanner, APointRobotGoesAroundAPointOnItsStraightLine)
+{
+    // r = 0, three equal points on the diagonal from start to goal, and a few elsewhere: the
+    // straight line touches them, so the path must bend (found by fuzzing).
+    PointCloud cloud;
+    for (const auto &[x, y] : std::vector<std::pair<double, double>>{{0, 0.15234375},
+                                                                     {9.03515625, 9.03515625},
+                                                                     {9.03515625, 9.03515625},
+                                                                     {9.03515625, 9.03515625},
+                                                                     {9.03515625, 0.03515625},
+                                                                     {-69.2734375, -69.2734375},
+                                                                     {19.7265625, 112.0625},
+                                                                     {10.25, 111.3984375}})
+        cloud.points.emplace_back(x, y, 0.0);
+    const AdaptiveTree<2> tree(cloud, TreeResolution::depth(13));
+    GridPlannerOptions options;
+    options.grid.depth = 6;
+    options.radius = 0;
+    options.maxRefinements = 2;
+    GridPlanner<2> planner(tree, tree.domain(), options);
+    const Eigen::Vector2d lo = tree.domain().min(), hi = tree.domain().max();
+    const Eigen::Vector2d start = lo + 0.01 * (hi - lo), goal = lo + 0.99 * (hi - lo);
+    ASSERT_EQ(test::bruteSegmentDistance(Eigen::Vector2d(9.03515625, 9.03515625), start, goal), 0.0);
+    const PlanResult<2> result = planner.plan(start, goal);
+    ASSERT_TRUE(result.found()) << result.message;
+    EXPECT_GT(result.path.size(), 2u);
+    EXPECT_EQ(test::brutePathProblem<2>(cloud, result.path, 0, tree.domain()), "");
+}

@@ -286,6 +286,48 @@ TEST(AdaptiveTree, SegmentQueriesOnDenseLeaves3D)
         segmentQueriesOnDenseLeaves<3>(seed);
 }
 
+namespace
+{
+    /// r = 0: a point the brute-force formula puts on the segment must count, also when it is
+    /// repeated (its leaf's box has size 0, so no margin comes from the leaf or the radius).
+    template <int D>
+    void zeroRadiusFindsPointsOnTheSegment()
+    {
+        using Vector = Eigen::Matrix<double, D, 1>;
+        std::mt19937_64 rng(D);
+        std::uniform_real_distribution<double> u(-100, 100), t(0, 1);
+        int onSegment = 0;
+        for (int q = 0; q < 300; ++q)
+        {
+            Vector a, b;
+            for (int axis = 0; axis < D; ++axis)
+                a[axis] = u(rng), b[axis] = u(rng);
+            if (q % 2 == 0)
+                b = a + Vector::Constant(u(rng));  // diagonals, as a grid path takes them
+            const Vector p = a + t(rng) * (b - a);
+            PointCloud cloud;
+            for (int copy = 0; copy < 3; ++copy)
+                cloud.points.push_back(Point3(p[0], p[1], D == 3 ? p[2] : 0.0));
+            cloud.points.emplace_back(u(rng), u(rng), D == 3 ? u(rng) : 0.0);
+            const Tree<D> tree(cloud, TreeResolution::depth(13));
+            const bool expected = test::bruteSegmentDistance(p, a, b) <= 0;
+            onSegment += expected;
+            EXPECT_EQ(tree.anyPointNearSegment(a, b, 0), expected) << "query " << q;
+            EXPECT_EQ(tree.pointsNearSegment(a, b, 0).size(), expected ? 3u : 0u) << "query " << q;
+        }
+        EXPECT_GT(onSegment, 30) << "the queries are meant to put many points exactly on their segment";
+    }
+}  // namespace
+
+TEST(AdaptiveTree, ZeroRadiusFindsPointsOnTheSegment2D)
+{
+    zeroRadiusFindsPointsOnTheSegment<2>();
+}
+TEST(AdaptiveTree, ZeroRadiusFindsPointsOnTheSegment3D)
+{
+    zeroRadiusFindsPointsOnTheSegment<3>();
+}
+
 TEST(Morton, InterleaveMatchesBitByBit)
 {
     std::mt19937_64 rng(1);
