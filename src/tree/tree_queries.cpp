@@ -257,12 +257,15 @@ namespace aoctomap
     }
 
     template <int D>
-    std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(const Vector &a, const Vector &b, double r) const
+    std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(const Vector &a, const Vector &b, double r,
+                                                                std::size_t limit) const
     {
         std::vector<std::size_t> slots;
+        if (limit == 0)
+            return slots;
         visitPointsNearSegment(*this, a, b, r, [&](std::size_t slot) {
             slots.push_back(slot);
-            return true;
+            return slots.size() < limit;
         });
         return slots;
     }
@@ -279,8 +282,8 @@ namespace aoctomap
     template AdaptiveTree<D>::NearestPoint AdaptiveTree<D>::nearest(const AdaptiveTree<D>::Vector &) const;                      \
     template bool AdaptiveTree<D>::anyPointNearSegment(const AdaptiveTree<D>::Vector &, const AdaptiveTree<D>::Vector &, double) \
         const;                                                                                                                   \
-    template std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(const AdaptiveTree<D>::Vector &,                        \
-                                                                         const AdaptiveTree<D>::Vector &, double) const;
+    template std::vector<std::size_t> AdaptiveTree<D>::pointsNearSegment(                                                        \
+        const AdaptiveTree<D>::Vector &, const AdaptiveTree<D>::Vector &, double, std::size_t) const;
     AOCTOMAP_INSTANTIATE_TREE_QUERIES(2)
     AOCTOMAP_INSTANTIATE_TREE_QUERIES(3)
 #undef AOCTOMAP_INSTANTIATE_TREE_QUERIES

@@ -258,6 +258,13 @@ namespace
             const std::vector<std::size_t> expected = brute(a, b, r);
             EXPECT_EQ(found, expected) << "seed " << seed << " query " << q << " r " << r;
             EXPECT_EQ(tree.anyPointNearSegment(a, b, r), !expected.empty());
+            // A limit keeps the first slots the walk meets: that many of the same set, no more.
+            const std::size_t limit = 1 + q % 7;
+            const std::vector<std::size_t> some = tree.pointsNearSegment(a, b, r, limit);
+            EXPECT_EQ(some.size(), std::min(limit, expected.size()));
+            for (const std::size_t slot : some)
+                EXPECT_TRUE(std::binary_search(expected.begin(), expected.end(), slot));
+            EXPECT_TRUE(tree.pointsNearSegment(a, b, r, 0).empty());
         }
         // A point at exactly r from a segment, with the other points of its leaf closer or farther.
         for (int q = 0; q < 20; ++q)

@@ -195,8 +195,10 @@ namespace aoctomap
         NearestPoint nearest(const Vector &p) const;
         /// Whether some point lies within distance r (<= r) of the segment a-b.
         bool anyPointNearSegment(const Vector &a, const Vector &b, double r) const;
-        /// The slots (into point()) of every point within distance r (<= r) of the segment a-b.
-        std::vector<std::size_t> pointsNearSegment(const Vector &a, const Vector &b, double r) const;
+        /// The slots (into point()) of every point within distance r (<= r) of the segment a-b; at
+        /// most `limit` of them (the first the walk meets), for callers that give up past it.
+        std::vector<std::size_t> pointsNearSegment(const Vector &a, const Vector &b, double r,
+                                                   std::size_t limit = std::numeric_limits<std::size_t>::max()) const;
         /// Whether some point lies within distance r (<= r) of p.
         bool anyPointNear(const Vector &p, double r) const { return anyPointNearSegment(p, p, r); }
 
