@@ -11,6 +11,7 @@ add_library(aoctomap_planners
   src/planning/path_check.cpp
   src/planning/grid_planner.cpp
   src/planning/corridor_grid.cpp
+  src/planning/detour.cpp
 )
 add_library(aoctomap::planners ALIAS aoctomap_planners)
 set_target_properties(aoctomap_planners PROPERTIES OUTPUT_NAME aoctomap_planners EXPORT_NAME planners)

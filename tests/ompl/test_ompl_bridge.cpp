@@ -485,9 +485,9 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     const Scene<2> s = scene<2>(0);
     auto planner = std::make_shared<JpsPlanner<2>>(std::make_shared<ob::SpaceInformation>(boxSpace<2>()), s.tree);
     const std::vector<std::pair<std::string, std::string>> bad{
-        {"base_depth", "99"},   {"base_depth", "-5"},        {"max_refinements", "-5"}, {"max_refinements", "40"},
-        {"robot_radius", "-5"}, {"inflation", "-2"},         {"corridor", "-1"},        {"max_cells", "0"},
-        {"max_cells", "-3"},    {"heuristic_weight", "0.5"}, {"heuristic_weight", "-1"}};
+        {"base_depth", "99"},   {"base_depth", "-5"},        {"max_refinements", "-5"},  {"max_refinements", "40"},
+        {"robot_radius", "-5"}, {"inflation", "-2"},         {"corridor", "-1"},         {"max_cells", "0"},
+        {"max_cells", "-3"},    {"heuristic_weight", "0.5"}, {"heuristic_weight", "-1"}, {"detour_tolerance", "-0.1"}};
     for (const auto &[name, value] : bad)
     {
         const std::string before = planner->params()[name].getValue();
@@ -500,6 +500,11 @@ TEST(OmplBridge, BadSettingsAreRefusedAndChangeNothing)
     EXPECT_THROW(planner->setInflation(std::numeric_limits<double>::infinity()), ompl::Exception);
     EXPECT_THROW(planner->setHeuristicWeight(std::numeric_limits<double>::infinity()), ompl::Exception);
     EXPECT_THROW(planner->setHeuristicWeight(std::nan("")), ompl::Exception);
+    EXPECT_THROW(planner->setDetourTolerance(std::nan("")), ompl::Exception);
+    EXPECT_THROW(planner->setDetourTolerance(std::numeric_limits<double>::infinity()), ompl::Exception);
+    EXPECT_DOUBLE_EQ(planner->getDetourTolerance(), kDefaultDetourTolerance);
+    EXPECT_TRUE(planner->params().setParam("detour_tolerance", "0"));
+    EXPECT_DOUBLE_EQ(planner->getDetourTolerance(), 0);
     EXPECT_TRUE(planner->params().setParam("heuristic_weight", "1.5"));
     EXPECT_DOUBLE_EQ(planner->getHeuristicWeight(), 1.5);
     EXPECT_DOUBLE_EQ(planner->getRobotRadius(), -1);

@@ -36,16 +36,34 @@ namespace
         }
     }
 
+    /// Random boxes of points in [0, 24]^D (test::obstacleCloud), the region and a tree of 0.25 m leaves.
+    template <int D>
+    struct ObstacleScene
+    {
+        static constexpr double kExtent = 24;
+        PointCloud cloud;
+        Eigen::AlignedBox<double, D> region;
+        AdaptiveTree<D> tree;
+
+        ObstacleScene(unsigned seed, int boxes)
+          : cloud(test::obstacleCloud<D>(seed, kExtent, boxes, D == 2 ? 0.15 : 0.3))
+          , region(Vector<D>::Zero(), Vector<D>::Constant(kExtent))
+          , tree(cloud, TreeResolution::leafSize(0.25), region)
+        {
+        }
+    };
+
     template <int D>
     void reportedPathsPassBruteForce(GridMapping mapping, int refine, double r, double inflation)
     {
         std::size_t found = 0, queries = 0;
         for (unsigned seed = 0; seed < (D == 2 ? 12u : 5u); ++seed)
         {
-            const double extent = 24;
-            const PointCloud cloud = test::obstacleCloud<D>(seed, extent, D == 2 ? 14 : 10, D == 2 ? 0.15 : 0.3);
-            const Eigen::AlignedBox<double, D> region(Vector<D>::Zero(), Vector<D>::Constant(extent));
-            const AdaptiveTree<D> tree(cloud, TreeResolution::leafSize(0.25), region);
+            const ObstacleScene<D> scene(seed, D == 2 ? 14 : 10);
+            const double extent = scene.kExtent;
+            const PointCloud &cloud = scene.cloud;
+            const auto &region = scene.region;
+            const AdaptiveTree<D> &tree = scene.tree;
             GridPlannerOptions options;
             options.grid.mapping = mapping;
             options.grid.depth = tree.depth() - 3;
@@ -260,6 +278,12 @@ TEST(GridPlanner, BadQueriesGetTheirOwnStatus)
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
     bad.corridorCells = std::nan("");
     EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument);
+    for (const double tolerance : {-0.01, std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        bad = options;
+        bad.detourTolerance = tolerance;
+        EXPECT_THROW(GridPlanner<2>(tree, region, bad), InvalidArgument) << tolerance;
+    }
 }
 
 TEST(GridPlanner, WholeGridPolishTakesANeckTheCorridorMisses)
@@ -480,4 +504,101 @@ TEST(GridPlanner, APointRobotGoesAroundAPointOnItsStraightLine)
     ASSERT_TRUE(result.found()) << result.message;
     EXPECT_GT(result.path.size(), 2u);
     EXPECT_EQ(test::brutePathProblem<2>(cloud, result.path, 0, tree.domain()), "");
+}
+
+namespace
+{
+    /// Every blocked query planned twice, with the one-waypoint detour and without: a detour is a
+    /// clear path through one waypoint within the tolerance of the straight line (so of the
+    /// searched path too), checked here by brute force; where none is taken, the answer is the
+    /// search's, unchanged; a path the search finds is never lost.
+    template <int D>
+    void detoursStayWithinTheirTolerance()
+    {
+        const double r = 0.3, tolerance = 0.05;
+        std::size_t blocked = 0, detours = 0;
+        for (unsigned seed = 0; seed < (D == 2 ? 16u : 6u); ++seed)
+        {
+            const ObstacleScene<D> scene(seed, D == 2 ? 10 : 8);
+            GridPlannerOptions options;
+            options.grid.depth = scene.tree.depth() - 2;
+            options.radius = r;
+            GridPlanner<D> searching(scene.tree, scene.region, options);
+            options.detourTolerance = tolerance;
+            GridPlanner<D> detouring(scene.tree, scene.region, options);
+            std::mt19937_64 rng(seed);
+            for (int q = 0; q < 12; ++q)
+            {
+                const Vector<D> start = freePoint<D>(scene.tree, rng, scene.kExtent, r),
+                                goal = freePoint<D>(scene.tree, rng, scene.kExtent, r);
+                if (!scene.tree.anyPointNearSegment(start, goal, r))
+                    continue;
+                ++blocked;
+                const PlanResult<D> searched = searching.plan(start, goal), result = detouring.plan(start, goal);
+                EXPECT_FALSE(searched.detour);
+                if (!result.detour)
+                {
+                    EXPECT_EQ(result.status, searched.status) << "seed " << seed << " query " << q;
+                    EXPECT_EQ(result.path, searched.path) << "seed " << seed << " query " << q;
+                    continue;
+                }
+                ++detours;
+                ASSERT_TRUE(result.found());
+                ASSERT_EQ(result.path.size(), 3u);
+                EXPECT_EQ(result.path.front(), start);
+                EXPECT_EQ(result.path.back(), goal);
+                EXPECT_EQ(test::brutePathProblem<D>(scene.cloud, result.path, r, scene.region), "")
+                    << "seed " << seed << " query " << q;
+                EXPECT_NEAR(result.length, pathLength(result.path), 1e-9);
+                EXPECT_LE(result.length, (1 + tolerance) * (goal - start).norm() + 1e-9);
+                EXPECT_EQ(result.expanded, 0u) << "no search ran";
+                if (searched.found())
+                {
+                    EXPECT_LE(result.length, (1 + tolerance) * searched.length + 1e-9);
+                }
+            }
+        }
+        EXPECT_GT(detours, 0u) << "the scenes are meant to offer short detours";
+        EXPECT_LT(detours, blocked) << "and queries that need the search";
+    }
+}  // namespace
+
+TEST(GridPlanner, DetoursStayWithinTheirTolerance2D)
+{
+    detoursStayWithinTheirTolerance<2>();
+}
+TEST(GridPlanner, DetoursStayWithinTheirTolerance3D)
+{
+    detoursStayWithinTheirTolerance<3>();
+}
+
+TEST(GridPlanner, ADetourPassesABlobButNotAWall)
+{
+    // A blob of 0.4 m on the line from (1, 5) to (19, 5): a waypoint 0.8 m off the line passes it
+    // for 1.8% of length. A wall across the map from y = 0 to 10 leaves no detour: the search
+    // answers, through the gap at its top.
+    const double r = 0.2;
+    PointCloud blob, wall;
+    for (double x = 9.8; x <= 10.2; x += 0.05)
+        for (double y = 4.8; y <= 5.2; y += 0.05)
+            blob.points.emplace_back(x, y, 0.0);
+    for (double y = 0; y <= 9; y += 0.05)
+        wall.points.emplace_back(10, y, 0.0);
+    const Eigen::AlignedBox2d region(Eigen::Vector2d(0, 0), Eigen::Vector2d(20, 10));
+    const Eigen::Vector2d start(1, 5), goal(19, 5);
+    GridPlannerOptions options;
+    options.radius = r;
+    options.detourTolerance = kDefaultDetourTolerance;
+    const AdaptiveTree<2> blobTree(blob, TreeResolution::leafSize(0.1), region);
+    const PlanResult<2> around = GridPlanner<2>(blobTree, region, options).plan(start, goal);
+    ASSERT_TRUE(around.found()) << around.message;
+    EXPECT_TRUE(around.detour);
+    EXPECT_EQ(test::brutePathProblem<2>(blob, around.path, r, region), "");
+    EXPECT_LE(around.length, (1 + kDefaultDetourTolerance) * 18 + 1e-9);
+    const AdaptiveTree<2> wallTree(wall, TreeResolution::leafSize(0.1), region);
+    const PlanResult<2> over = GridPlanner<2>(wallTree, region, options).plan(start, goal);
+    ASSERT_TRUE(over.found()) << over.message;
+    EXPECT_FALSE(over.detour);
+    EXPECT_GT(over.expanded, 0u);
+    EXPECT_EQ(test::brutePathProblem<2>(wall, over.path, r, region), "");
 }

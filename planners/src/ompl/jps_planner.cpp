@@ -46,6 +46,7 @@ namespace aoctomap::ompl_bridge
         if (!tree_)
             throw ::ompl::Exception("JpsPlanner: the tree is null");
         options_.corridorCells = defaultCorridorCells<D>();
+        options_.detourTolerance = kDefaultDetourTolerance;
         specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;  // a GoalState, or a sample of the region
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
@@ -61,6 +62,8 @@ namespace aoctomap::ompl_bridge
         declareParam<double>("max_cells", this, &JpsPlanner::setMaxCells, &JpsPlanner::getMaxCells, "1:1e6:1e12");
         declareParam<double>("heuristic_weight", this, &JpsPlanner::setHeuristicWeight, &JpsPlanner::getHeuristicWeight,
                              "1.:0.05:10.");
+        declareParam<double>("detour_tolerance", this, &JpsPlanner::setDetourTolerance, &JpsPlanner::getDetourTolerance,
+                             "0.:0.01:1.");
     }
 
     template <int D>
@@ -148,6 +151,13 @@ namespace aoctomap::ompl_bridge
     {
         assignChecked(options_.heuristicWeight, weight, weight >= 1 && std::isfinite(weight), "heuristic_weight",
                       "finite and >= 1");
+    }
+
+    template <int D>
+    void JpsPlanner<D>::setDetourTolerance(double tolerance)
+    {
+        assignChecked(options_.detourTolerance, tolerance, tolerance >= 0 && std::isfinite(tolerance), "detour_tolerance",
+                      "finite and >= 0");
     }
 
     template <int D>

@@ -4,6 +4,7 @@
 #include "aoctomap/search/any_angle.h"
 
 #include "corridor_grid.h"
+#include "detour.h"
 
 #include <algorithm>
 #include <chrono>
@@ -115,6 +116,8 @@ namespace aoctomap
                                       " base cells must be >= 0 (infinity: the whole fine grid)");
             if (!(options.heuristicWeight >= 1) || !std::isfinite(options.heuristicWeight))
                 throw InvalidArgument("heuristic weight " + std::to_string(options.heuristicWeight) + " must be finite and >= 1");
+            if (!(options.detourTolerance >= 0) || !std::isfinite(options.detourTolerance))
+                throw InvalidArgument("detour tolerance " + std::to_string(options.detourTolerance) + " must be finite and >= 0");
             if (!(options.timeLimit > 0))
                 throw InvalidArgument("time limit " + std::to_string(options.timeLimit) + " s must be > 0");
             return options;
@@ -412,12 +415,26 @@ namespace aoctomap
             return Ending{PlanStatus::InvalidGoal, "the goal " + problem};
         if (stop && stop())
             return Ending{PlanStatus::Timeout, "the stop request ended the query before it began"};
-        if (tree.anyPointNearSegment(query.start, query.goal, r))
-            return std::nullopt;
-        // The straight segment clears every point: no grid can give a shorter path.
         PlanResult<D> &result = query.result;
-        result.path = result.gridPath = {query.start, query.goal};
-        result.length = result.gridLength = (query.goal - query.start).norm();
+        if (!tree.anyPointNearSegment(query.start, query.goal, r))
+        {
+            // The straight segment clears every point: no grid can give a shorter path.
+            result.path = result.gridPath = {query.start, query.goal};
+            result.length = result.gridLength = (query.goal - query.start).norm();
+            return Ending{PlanStatus::Exact, ""};
+        }
+        if (options_.detourTolerance == 0)
+            return std::nullopt;
+        const auto waypoint =
+            planning_detail::detourWaypoint<D>(tree, region(), query.start, query.goal, r, options_.detourTolerance);
+        if (!waypoint)
+            return std::nullopt;
+        WorldPath<D> path{query.start, *waypoint, query.goal};
+        if (!checkPath(tree, path, r, region()).valid)
+            return std::nullopt;  // the check that stands behind every reported path
+        result.path = result.gridPath = std::move(path);
+        result.length = result.gridLength = pathLength(result.path);
+        result.detour = true;
         return Ending{PlanStatus::Exact, ""};
     }
 

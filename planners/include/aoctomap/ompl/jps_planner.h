@@ -26,7 +26,9 @@
 //   grid's cost grows with the volume around the path and the shortcut and tightening against
 //   the points already shorten it), any_angle, max_cells (the cell budget), heuristic_weight (1,
 //   the default, keeps every search optimal on its grid; w > 1 trades up to that factor of the
-//   grid path's cost for speed, SearchOptions::heuristicWeight).
+//   grid path's cost for speed, SearchOptions::heuristicWeight), detour_tolerance (0.02: before
+//   the search, a path through one waypoint at most 2% longer than the straight segment, so at
+//   most 2% longer than the shortest path, is the answer; 0: every blocked query is searched).
 // - Benchmark columns: expanded, refinements, cells, grid_length.
 
 #include "aoctomap/ompl/state_position.h"
@@ -97,6 +99,11 @@ namespace aoctomap::ompl_bridge
         /// throws ompl::Exception otherwise.
         void setHeuristicWeight(double weight);
         double getHeuristicWeight() const { return options_.heuristicWeight; }
+        /// A path through one waypoint within this fraction of the straight line's length is the
+        /// answer before any search (GridPlannerOptions::detourTolerance; default 0.02, 0 turns it
+        /// off); finite and >= 0, else ompl::Exception.
+        void setDetourTolerance(double tolerance);
+        double getDetourTolerance() const { return options_.detourTolerance; }
 
     private:
         /// A setter's body: stores value in member if valid, else throws ompl::Exception naming

@@ -6,7 +6,8 @@
 //   check against the raw points with the robot radius.
 //
 // - A straight segment from start to goal that clears every point by the radius is the answer,
-//   before any search.
+//   before any search; then, with GridPlannerOptions::detourTolerance, a path through one
+//   waypoint within that tolerance of the straight segment's length.
 // - Start and goal are points, not cells: each connects to the nearest free cell of its own cell
 //   and the 3^D - 1 around it whose centre it sees (a straight segment clear of the points by the
 //   radius). A start or goal outside the region or within the radius of a point is invalid.
@@ -106,7 +107,18 @@ namespace aoctomap
         /// default, finds the optimal path on each grid; w > 1 a path whose grid cost is at most
         /// w times that optimum, sooner (the shortcut and tightening then shorten it as any other).
         double heuristicWeight = 1;
+        /// After the straight segment and before any grid: a path through one waypoint at most
+        /// (1 + t) times as long as the segment from start to goal is the answer. No path is
+        /// shorter than that segment, so such a path is within (1 + t) of the shortest one. 0 (the
+        /// default here) leaves every blocked query to the grid search; JpsPlanner takes
+        /// kDefaultDetourTolerance. How the waypoint is sought, and what it may cost a query it
+        /// cannot answer (four segment checks at most): planning/detour.h.
+        double detourTolerance = 0;
     };
+
+    /// The detour tolerance (GridPlannerOptions::detourTolerance) JpsPlanner uses unless told
+    /// otherwise: paths within 2% of the shortest, where one waypoint is enough.
+    inline constexpr double kDefaultDetourTolerance = 0.02;
 
     /// The polish corridor (GridPlannerOptions::corridorCells) JpsPlanner and the Python planner use
     /// when the caller chooses none: 2 base cells in 2D, off in 3D. In 3D the corridor polish
@@ -177,6 +189,8 @@ namespace aoctomap
         /// whether along the any-angle route (GridPlannerOptions::anyAngleRoute).
         bool polished = false;
         bool anyAngleRoute = false;
+        /// Whether the path is the one-waypoint detour (GridPlannerOptions::detourTolerance).
+        bool detour = false;
         double timeMs = 0;
 
         bool found() const { return status == PlanStatus::Exact; }

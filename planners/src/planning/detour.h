@@ -1,0 +1,30 @@
+#pragma once
+// A path through one waypoint, found before any grid search (GridPlannerOptions::detourTolerance).
+// No path from s to g is shorter than |g - s|, so a clear path s -> w -> g of length at most
+// (1 + t) |g - s| is within (1 + t) of the optimum: the answer, without a grid.
+
+#include "aoctomap/tree/adaptive_tree.h"
+
+#include <optional>
+
+namespace aoctomap::planning_detail
+{
+    /// A waypoint w inside the region with s -> w and w -> g clear of every point by more than r
+    /// (AdaptiveTree::anyPointNearSegment) and |w - s| + |g - w| <= (1 + tolerance) |g - s|, or
+    /// nothing. The caller has found the straight segment blocked.
+    ///
+    /// How w is sought: the points blocking the straight segment, seen from the line, say how far
+    /// a waypoint must stand off it in each of a few directions around the line (2 in 2D, 8 in 3D,
+    /// the first horizontal) and where along it; the directions are tried shortest path first,
+    /// and a waypoint whose segments meet other points takes those into account and moves out
+    /// again, while the length allows. At most kMaxDetourChecks segment queries in all, each
+    /// stopping past 128 points (a segment through a dense surface, which a short detour rarely
+    /// passes), so a query the detour cannot answer loses little before its search: on the desk
+    /// scans of bench_plan_3d, about 3 us on an 18 us median query.
+    template <int D>
+    std::optional<Eigen::Matrix<double, D, 1>>
+    detourWaypoint(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, const Eigen::Matrix<double, D, 1> &s,
+                   const Eigen::Matrix<double, D, 1> &g, double r, double tolerance);
+
+    inline constexpr int kMaxDetourChecks = 4;
+}  // namespace aoctomap::planning_detail
