@@ -51,6 +51,7 @@ namespace aoctomap::cli
             options.corridorCells = values["corridor"].as<double>();
             options.anyAngleRoute = values.count("any-angle") > 0;
             options.heuristicWeight = values["heuristic-weight"].as<double>();
+            options.detourTolerance = values["detour-tolerance"].as<double>();
             options.timeLimit = values["time-limit"].as<double>();
             options.grid.maxCells = static_cast<std::size_t>(values["max-cells"].as<double>());
             if (!values.count("radius") && !scene.perlin)
@@ -130,6 +131,7 @@ namespace aoctomap::cli
             json.add("time_ms", result.timeMs)
                 .add("refinements", result.refinements)
                 .add("polished", result.polished)
+                .add("detour", result.detour)
                 .add("any_angle_route", result.anyAngleRoute)
                 .add("cells", result.cells)
                 .add("cell_size", result.cellSize)
@@ -166,6 +168,8 @@ namespace aoctomap::cli
                 throw UsageError("--max-cells must lie in 1 .. 1e12");
             if (const double w = values["heuristic-weight"].as<double>(); !(w >= 1) || !std::isfinite(w))
                 throw UsageError("--heuristic-weight must be finite and >= 1");
+            if (const double t = values["detour-tolerance"].as<double>(); !(t >= 0) || !std::isfinite(t))
+                throw UsageError("--detour-tolerance must be finite and >= 0");
             if (!(values["time-limit"].as<double>() > 0))
                 throw UsageError("--time-limit must be > 0 seconds");
             if (!(values["corridor"].as<double>() >= 0))
@@ -205,7 +209,9 @@ namespace aoctomap::cli
             "any-angle", "polish also along the route of an any-angle search (Lazy Theta*) on the grid")(
             "heuristic-weight", po::value<double>()->default_value(1.0),
             "order the searches by g + w h: 1 is optimal, w > 1 finds a grid path within w of it, sooner")(
-            "path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
+            "detour-tolerance", po::value<double>()->default_value(0.0),
+            "before the search, take a path through one waypoint at most this fraction longer than the straight line "
+            "(so than any path); 0: off")("path", po::value<std::string>(), "write the path as CSV (x,y[,z] per waypoint)")(
             "image", po::value<std::string>(),
             "write a PNG with the paths: a top view (2D: with the grid), in 3D over a side view");
         po::variables_map values;
@@ -214,7 +220,7 @@ namespace aoctomap::cli
                 "(--cloud FILE | --scene perlin:SEED | --scene shapes:SEED) [--start x,y[,z] --goal x,y[,z]] "
                 "(--cell S | --mcr P [--k K]) [--mapping fixed|adaptive] [--refine N] [--radius R] [--inflation I] "
                 "[--time-limit SEC] [--max-cells N] [--no-shortcut] [--corridor C] [--any-angle] [--heuristic-weight W] "
-                "[--path OUT.csv] [--image OUT.png]",
+                "[--detour-tolerance T] [--path OUT.csv] [--image OUT.png]",
                 args, options, values))
             return 0;
         requireOneOf(values, {"cloud", "scene"});

@@ -76,6 +76,34 @@ TEST(PlanCli, RoomScanIn3dWithARobotRadius)
     EXPECT_EQ(test::brutePathProblem<3>(points, readPathCsv<3>(csv, "x,y,z"), 0.3, Eigen::AlignedBox3d(b.min, b.max)), "");
 }
 
+TEST(PlanCli, ADetourTolerancePassesABlobWithoutASearch)
+{
+    // A cube of points 0.4 m across (0.1 m apart: some 60 within the radius of the line, under
+    // the detour's limit of 128) on the line from (1, 5, 5) to (19, 5, 5), two corner points for
+    // the map's box: with --detour-tolerance the answer is one waypoint, without it a search.
+    PointCloud blob;
+    for (double x = 9.8; x <= 10.25; x += 0.1)
+        for (double y = 4.8; y <= 5.25; y += 0.1)
+            for (double z = 4.8; z <= 5.25; z += 0.1)
+                blob.points.emplace_back(x, y, z);
+    blob.points.emplace_back(0, 0, 0);
+    blob.points.emplace_back(20, 10, 10);
+    const std::string cloud = test::tmpPath("plan_blob.xyz"), csv = test::tmpPath("plan_blob.csv");
+    writePointCloud(cloud, blob);
+    const std::string query = "plan --cloud " + cloud + " --start 1,5,5 --goal 19,5,5 --cell 0.625 --radius 0.2 --path " + csv;
+    const test::ToolRun detour = test::runTool(query + " --detour-tolerance 0.02");
+    ASSERT_EQ(detour.status, 0) << detour.err;
+    EXPECT_THAT(test::lastLine(detour.out), HasSubstr("\"detour\":true"));
+    EXPECT_THAT(test::lastLine(detour.out), HasSubstr("\"expanded\":0"));
+    const auto path = readPathCsv<3>(csv, "x,y,z");
+    EXPECT_EQ(path.size(), 3u);
+    const Eigen::AlignedBox3d box(Eigen::Vector3d::Zero(), Eigen::Vector3d(20, 10, 10));
+    EXPECT_EQ(test::brutePathProblem<3>(blob, path, 0.2, box), "");
+    const test::ToolRun searched = test::runTool(query);
+    ASSERT_EQ(searched.status, 0) << searched.err;
+    EXPECT_THAT(test::lastLine(searched.out), HasSubstr("\"detour\":false"));
+}
+
 TEST(PlanCli, QueriesThePlannerCannotAnswerAreStatuses)
 {
     // Start on the obstacle band of the map: a status, not an error.
@@ -171,6 +199,9 @@ TEST(PlanCli, SettingsThatWouldBlowUpEndAtOnceWithAMessage)
     const auto weight = test::runTool("plan --scene shapes:1 --cell 1 --heuristic-weight 0.5");
     EXPECT_EQ(weight.status, 2);
     EXPECT_THAT(weight.err, HasSubstr("--heuristic-weight must be finite and >= 1"));
+    const auto detour = test::runTool("plan --scene shapes:1 --cell 1 --detour-tolerance -0.1");
+    EXPECT_EQ(detour.status, 2);
+    EXPECT_THAT(detour.err, HasSubstr("--detour-tolerance must be finite and >= 0"));
 }
 
 TEST(PlanCli, NoAbbreviatedFlagsAndARadiusZeroWarning)
