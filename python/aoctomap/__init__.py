@@ -46,7 +46,7 @@ def plan(tree, start, goal, *, radius, **options):
     With only a radius the planner picks its base cell and refinement levels by JpsPlanner's rule
     (base cells of at most radius / 2, refined down to radius / 4). The options are Planner's:
     region, cell, mapping, refine, corridor, inflation, max_cells, time_limit, shortcut, any_angle,
-    heuristic_weight.
+    heuristic_weight, detour_tolerance.
     For several queries on one tree, make a Planner once: its grids are built once.
     """
     return Planner(tree, radius=radius, **options).plan(start, goal)

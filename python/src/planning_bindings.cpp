@@ -29,7 +29,7 @@ namespace aoctomap::python
             py::array_t<double> path, gridPath;
             double length = 0, gridLength = 0, timeMs = 0, cellSize = 0, gridMs = 0;
             std::size_t refinements = 0, refinedUnits = 0, cells = 0, expanded = 0, points = 0;
-            bool polished = false, anyAngleRoute = false;
+            bool polished = false, anyAngleRoute = false, detour = false;
 
             bool found() const { return status == "exact"; }
             /// The fields of `aoctomap plan`'s JSON line (tree_ms aside: the tree is the caller's).
@@ -43,6 +43,7 @@ namespace aoctomap::python
                 d["refinements"] = refinements;
                 d["polished"] = polished;
                 d["any_angle_route"] = anyAngleRoute;
+                d["detour"] = detour;
                 d["cells"] = cells;
                 d["cell_size"] = cellSize;
                 d["refined_units"] = refinedUnits;
@@ -87,7 +88,7 @@ namespace aoctomap::python
             PyPlanner(std::shared_ptr<PyTree> pyTree, double radius, std::optional<std::pair<py::object, py::object>> region,
                       std::optional<double> cell, const std::string &mapping, std::optional<int> refine,
                       std::optional<double> corridor, std::optional<double> inflation, double maxCells, double timeLimit,
-                      bool shortcut, bool anyAngle, double heuristicWeight)
+                      bool shortcut, bool anyAngle, double heuristicWeight, double detourTolerance)
               : tree_(std::move(pyTree))
             {
                 if (mapping != "fixed" && mapping != "adaptive")
@@ -96,6 +97,8 @@ namespace aoctomap::python
                     throw py::value_error("max_cells must lie in 1 .. 1e12");
                 if (!(heuristicWeight >= 1) || !std::isfinite(heuristicWeight))
                     throw py::value_error("heuristic_weight must be finite and >= 1, not " + std::to_string(heuristicWeight));
+                if (!(detourTolerance >= 0) || !std::isfinite(detourTolerance))
+                    throw py::value_error("detour_tolerance must be finite and >= 0, not " + std::to_string(detourTolerance));
                 revision_ = tree_->revision();
                 tree_->read([&](const auto &tree) {
                     constexpr int D = dimOf<decltype(tree)>;
@@ -108,6 +111,7 @@ namespace aoctomap::python
                     options.shortcut = shortcut;
                     options.anyAngleRoute = anyAngle;
                     options.heuristicWeight = heuristicWeight;
+                    options.detourTolerance = detourTolerance;
                     options.corridorCells = corridor.value_or(defaultCorridorCells<D>());
                     if (inflation)
                         options.grid.inflation = *inflation;
@@ -173,6 +177,7 @@ namespace aoctomap::python
                     out.points = planner.tree().pointCount();
                     out.polished = result.polished;
                     out.anyAngleRoute = result.anyAngleRoute;
+                    out.detour = result.detour;
                     return out;
                 });
             }
@@ -221,7 +226,7 @@ point.
 
 Planner(tree, *, radius, region=None, cell=None, mapping="adaptive", refine=None, corridor=None,
         inflation=None, max_cells=16777216, time_limit=10.0, shortcut=True, any_angle=False,
-        heuristic_weight=1.0)
+        heuristic_weight=1.0, detour_tolerance=0.0)
 
 With only a radius, the base cell and refinement levels follow JpsPlanner's rule
 (defaultGridDepths in grid_planner.h): base cells of at most radius / 2, refined down to radius / 4.
@@ -231,6 +236,8 @@ in 2D, 0 in 3D). inflation: how far the grid grows obstacles (default the radius
 0 is the paper's mapping). max_cells: the cell budget of every grid. time_limit: seconds per query.
 heuristic_weight: w >= 1 orders the searches by g + w h; 1 keeps them optimal, w > 1 finds a grid path
 of at most w times the optimal cost, faster where the straight way is blocked.
+detour_tolerance: t > 0 takes, before any search, a path through one waypoint at most (1 + t) times
+the straight line from start to goal, so within (1 + t) of the shortest path (JpsPlanner: 0.02).
 The tree may change between queries through update_with_scan: plan() first redraws the grid where
 the scans changed the map. Any other change (insert, remove_points, ...) makes plan() raise.)doc";
     }  // namespace
@@ -255,6 +262,7 @@ the scans changed the map. Any other change (insert, remove_points, ...) makes p
             .def_readonly("expanded", &PyPlanResult::expanded)
             .def_readonly("polished", &PyPlanResult::polished)
             .def_readonly("any_angle_route", &PyPlanResult::anyAngleRoute)
+            .def_readonly("detour", &PyPlanResult::detour, "whether the path is the one-waypoint detour (detour_tolerance)")
             .def("as_dict", &PyPlanResult::asDict)
             .def("__repr__", [](const PyPlanResult &r) {
                 return "<aoctomap.PlanResult " + r.status + (r.found() ? " length=" + std::to_string(r.length) : "") +
@@ -265,11 +273,12 @@ the scans changed the map. Any other change (insert, remove_points, ...) makes p
         py::class_<PyPlanner>(m, "Planner", kPlannerDoc)
             .def(py::init<std::shared_ptr<PyTree>, double, std::optional<std::pair<py::object, py::object>>,
                           std::optional<double>, const std::string &, std::optional<int>, std::optional<double>,
-                          std::optional<double>, double, double, bool, bool, double>(),
+                          std::optional<double>, double, double, bool, bool, double, double>(),
                  py::arg("tree"), py::kw_only(), py::arg("radius"), py::arg("region") = py::none(), py::arg("cell") = py::none(),
                  py::arg("mapping") = "adaptive", py::arg("refine") = py::none(), py::arg("corridor") = py::none(),
                  py::arg("inflation") = py::none(), py::arg("max_cells") = 16777216.0, py::arg("time_limit") = 10.0,
-                 py::arg("shortcut") = true, py::arg("any_angle") = false, py::arg("heuristic_weight") = 1.0)
+                 py::arg("shortcut") = true, py::arg("any_angle") = false, py::arg("heuristic_weight") = 1.0,
+                 py::arg("detour_tolerance") = 0.0)
             .def("plan", &PyPlanner::plan, py::arg("start"), py::arg("goal"), "one query from start to goal: a PlanResult")
             .def_property_readonly("grid_ms", &PyPlanner::gridMs, "milliseconds the base (and polish) grids took to build")
             .def("_cpp_median_ns", &PyPlanner::cppMedianNs, py::arg("start"), py::arg("goal"), py::arg("repeats"));

@@ -73,6 +73,9 @@ def test_bad_queries_are_statuses_and_bad_settings_errors(room):
     for weight in (0.5, float("nan"), float("inf")):
         with pytest.raises(ValueError, match="heuristic_weight must be finite and >= 1"):
             aoctomap.Planner(tree, radius=0.2, heuristic_weight=weight)
+    for tolerance in (-0.1, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="detour_tolerance must be finite and >= 0"):
+            aoctomap.Planner(tree, radius=0.2, detour_tolerance=tolerance)
     with pytest.raises(TypeError):
         aoctomap.Planner(tree)  # the radius is required
     with pytest.raises(ValueError, match="3 numbers"):
@@ -88,6 +91,35 @@ def test_a_heuristic_weight_trades_at_most_its_factor_for_fewer_expansions(room)
     assert weighted.grid_length <= 1.5 * optimal.grid_length
     path = weighted.path
     assert not any(tree.any_point_near_segment(path[i], path[i + 1], 0.2) for i in range(len(path) - 1))
+
+
+def test_a_detour_is_clear_and_within_its_tolerance_of_the_straight_line(room):
+    tree = aoctomap.Tree(room, leaf_size=0.1)
+    low, high = tree.bounds
+    searching = aoctomap.Planner(tree, radius=0.2)
+    detouring = aoctomap.Planner(tree, radius=0.2, detour_tolerance=0.05)
+    rng = np.random.default_rng(3)
+    detours = 0
+    for _ in range(60):
+        start, goal = rng.uniform(low + 0.5, high - 0.5), rng.uniform(low + 0.5, high - 0.5)
+        start[2] = goal[2] = 0.5 * (low[2] + high[2])
+        if tree.any_point_near_segment(start, start, 0.25) or tree.any_point_near_segment(goal, goal, 0.25):
+            continue
+        if not tree.any_point_near_segment(start, goal, 0.2):
+            continue
+        searched, result = searching.plan(start, goal), detouring.plan(start, goal)
+        assert not searched.detour
+        if not result.detour:
+            assert result.status == searched.status
+            continue
+        detours += 1
+        path = result.path
+        assert path.shape == (3, 3) and result.expanded == 0
+        assert path_clearance(room, path) > 0.2
+        assert result.length <= 1.05 * np.linalg.norm(goal - start) + 1e-9
+        if searched.found:
+            assert result.length <= 1.05 * searched.length + 1e-9
+    assert detours > 0
 
 
 def test_a_changed_tree_is_refused():
