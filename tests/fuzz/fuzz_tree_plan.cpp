@@ -1,7 +1,8 @@
 // libFuzzer target for the tree and the planner on fuzzed points. Layout: byte 0 picks the
 // dimension (bit 0) and the depth (bits 1-4), byte 1 the robot radius (/ 64 m), then 6 bytes per
 // point (three int16, / 256 m), at most 400 points. Every query is compared with brute force,
-// and a path the planner reports must pass the brute-force check.
+// and a path the planner reports (with and without the one-waypoint detour) must pass the
+// brute-force check.
 
 #include "aoctomap/planning/grid_planner.h"
 #include "aoctomap/tree/adaptive_tree.h"
@@ -77,15 +78,22 @@ namespace
         options.radius = r;
         options.maxRefinements = 2;
         options.timeLimit = 0.2;
-        fuzz::expectingErrors([&] {
-            GridPlanner<D> planner(tree, tree.domain(), options);
-            const Vector lo = tree.domain().min(), hi = tree.domain().max();
-            const Vector start = lo + 0.01 * (hi - lo), goal = lo + 0.99 * (hi - lo);
-            const PlanResult<D> result = planner.plan(start, goal);
-            if (result.found())
+        // Twice: the grid search alone, and with the one-waypoint detour first (JpsPlanner's default).
+        for (const double detour : {0.0, kDefaultDetourTolerance})
+            fuzz::expectingErrors([&] {
+                options.detourTolerance = detour;
+                GridPlanner<D> planner(tree, tree.domain(), options);
+                const Vector lo = tree.domain().min(), hi = tree.domain().max();
+                const Vector start = lo + 0.01 * (hi - lo), goal = lo + 0.99 * (hi - lo);
+                const PlanResult<D> result = planner.plan(start, goal);
+                if (!result.found())
+                    return;
                 fuzz::require(test::brutePathProblem<D>(cloud, result.path, r, tree.domain()).empty(),
                               "a reported path fails the brute-force check");
-        });
+                if (result.detour)
+                    fuzz::require(result.path.size() == 3 && result.length <= (1 + detour) * (goal - start).norm() * (1 + 1e-12),
+                                  "a detour has more than one waypoint or exceeds its tolerance");
+            });
     }
 }  // namespace
 
