@@ -149,7 +149,7 @@ namespace aoctomap::planning_detail
     template <int D>
     std::optional<Eigen::Matrix<double, D, 1>>
     detourWaypoint(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, const Eigen::Matrix<double, D, 1> &s,
-                   const Eigen::Matrix<double, D, 1> &g, double r, double tolerance)
+                   const Eigen::Matrix<double, D, 1> &g, double r, double tolerance, const std::vector<std::size_t> &onLineSlots)
     {
         DetourProblem<D> problem;
         problem.s = s;
@@ -161,21 +161,19 @@ namespace aoctomap::planning_detail
             return std::nullopt;
         problem.along = (g - s) / problem.span;
 
-        // Past this many blocking points a segment runs through a dense surface or along one, which
-        // a short detour rarely passes: the walk stops there and the query goes to the search
-        // (collecting every point near a desk scan's segment cost about as much as its search).
-        constexpr std::size_t kMaxBlockers = 128;
-        int checks = 0;
-        const auto addBlockers = [&](const Vec<D> &a, const Vec<D> &b, std::vector<Blocker<D>> &blockers) {
-            ++checks;
-            const std::vector<std::size_t> slots = tree.pointsNearSegment(a, b, r, kMaxBlockers + 1);
+        const auto appendBlockers = [&](const std::vector<std::size_t> &slots, std::vector<Blocker<D>> &blockers) {
             for (const std::size_t slot : slots)
                 blockers.push_back(problem.blocker(tree.point(slot)));
             return !slots.empty();
         };
+        int checks = 1;  // the straight segment's, by the caller
+        const auto addBlockers = [&](const Vec<D> &a, const Vec<D> &b, std::vector<Blocker<D>> &blockers) {
+            ++checks;
+            return appendBlockers(tree.pointsNearSegment(a, b, r, kMaxDetourBlockers + 1), blockers);
+        };
         std::vector<Blocker<D>> onLine;
-        addBlockers(s, g, onLine);
-        if (onLine.empty() || onLine.size() > kMaxBlockers)
+        appendBlockers(onLineSlots, onLine);
+        if (onLine.empty() || onLine.size() > kMaxDetourBlockers)
             return std::nullopt;
 
         struct Option
@@ -198,7 +196,7 @@ namespace aoctomap::planning_detail
             while (checks < kMaxDetourChecks)
             {
                 const Vec<D> w = s + standoff.t * problem.span * problem.along + standoff.h * option.u;
-                if (!region.contains(w) || blockers.size() > kMaxBlockers)
+                if (!region.contains(w) || blockers.size() > kMaxDetourBlockers)
                     break;
                 if (!addBlockers(s, w, blockers) && checks < kMaxDetourChecks && !addBlockers(w, g, blockers))
                 {
@@ -218,7 +216,9 @@ namespace aoctomap::planning_detail
     }
 
     template std::optional<Eigen::Vector2d> detourWaypoint<2>(const AdaptiveTree<2> &, const Eigen::AlignedBox2d &,
-                                                              const Eigen::Vector2d &, const Eigen::Vector2d &, double, double);
+                                                              const Eigen::Vector2d &, const Eigen::Vector2d &, double, double,
+                                                              const std::vector<std::size_t> &);
     template std::optional<Eigen::Vector3d> detourWaypoint<3>(const AdaptiveTree<3> &, const Eigen::AlignedBox3d &,
-                                                              const Eigen::Vector3d &, const Eigen::Vector3d &, double, double);
+                                                              const Eigen::Vector3d &, const Eigen::Vector3d &, double, double,
+                                                              const std::vector<std::size_t> &);
 }  // namespace aoctomap::planning_detail

@@ -5,26 +5,33 @@
 
 #include "aoctomap/tree/adaptive_tree.h"
 
+#include <cstddef>
 #include <optional>
+#include <vector>
 
 namespace aoctomap::planning_detail
 {
+    /// Past this many points near a segment it runs through a dense surface or along one, which a
+    /// short detour rarely passes: the walks stop there and the query goes to the search
+    /// (collecting every point near a desk scan's segment cost about as much as its search).
+    inline constexpr std::size_t kMaxDetourBlockers = 128;
+    inline constexpr int kMaxDetourChecks = 4;
+
     /// A waypoint w inside the region with s -> w and w -> g clear of every point by more than r
-    /// (AdaptiveTree::anyPointNearSegment) and |w - s| + |g - w| <= (1 + tolerance) |g - s|, or
-    /// nothing. The caller has found the straight segment blocked.
+    /// (AdaptiveTree::pointsNearSegment) and |w - s| + |g - w| <= (1 + tolerance) |g - s|, or
+    /// nothing. onLine: the caller's tree.pointsNearSegment(s, g, r, kMaxDetourBlockers + 1), the
+    /// points that block the straight segment (the caller's check of it, so not walked again).
     ///
     /// How w is sought: the points blocking the straight segment, seen from the line, say how far
     /// a waypoint must stand off it in each of a few directions around the line (2 in 2D, 8 in 3D,
     /// the first horizontal) and where along it; the directions are tried shortest path first,
     /// and a waypoint whose segments meet other points takes those into account and moves out
-    /// again, while the length allows. At most kMaxDetourChecks segment queries in all, each
-    /// stopping past 128 points (a segment through a dense surface, which a short detour rarely
-    /// passes), so a query the detour cannot answer loses little before its search: on the desk
-    /// scans of bench_plan_3d, about 3 us on an 18 us median query.
+    /// again, while the length allows. At most kMaxDetourChecks segment queries in all (the
+    /// straight segment's counted), each stopping past kMaxDetourBlockers points, so a query the
+    /// detour cannot answer loses little before its search: on the desk scans of bench_plan_3d,
+    /// about 3 us on an 18 us median query.
     template <int D>
     std::optional<Eigen::Matrix<double, D, 1>>
     detourWaypoint(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, const Eigen::Matrix<double, D, 1> &s,
-                   const Eigen::Matrix<double, D, 1> &g, double r, double tolerance);
-
-    inline constexpr int kMaxDetourChecks = 4;
+                   const Eigen::Matrix<double, D, 1> &g, double r, double tolerance, const std::vector<std::size_t> &onLine);
 }  // namespace aoctomap::planning_detail

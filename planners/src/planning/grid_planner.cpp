@@ -416,7 +416,11 @@ namespace aoctomap
         if (stop && stop())
             return Ending{PlanStatus::Timeout, "the stop request ended the query before it began"};
         PlanResult<D> &result = query.result;
-        if (!tree.anyPointNearSegment(query.start, query.goal, r))
+        // The straight segment's check stops at its first blocking point, or, with the detour on,
+        // collects the ones the detour starts from.
+        const std::size_t limit = options_.detourTolerance > 0 ? planning_detail::kMaxDetourBlockers + 1 : 1;
+        const std::vector<std::size_t> onLine = tree.pointsNearSegment(query.start, query.goal, r, limit);
+        if (onLine.empty())
         {
             // The straight segment clears every point: no grid can give a shorter path.
             result.path = result.gridPath = {query.start, query.goal};
@@ -426,7 +430,7 @@ namespace aoctomap
         if (options_.detourTolerance == 0)
             return std::nullopt;
         const auto waypoint =
-            planning_detail::detourWaypoint<D>(tree, region(), query.start, query.goal, r, options_.detourTolerance);
+            planning_detail::detourWaypoint<D>(tree, region(), query.start, query.goal, r, options_.detourTolerance, onLine);
         if (!waypoint)
             return std::nullopt;
         WorldPath<D> path{query.start, *waypoint, query.goal};
