@@ -64,7 +64,10 @@ namespace aoctomap::planning_detail
             Vec<D> s, g, along;
             double span = 0, r = 0, budget = 0;
 
-            double lengthThrough(double t, double h) const { return std::hypot(t * span, h) + std::hypot((1 - t) * span, h); }
+            /// Square roots, not std::hypot: nothing here can overflow, and hypot's care was a tenth
+            /// of a detour's time on the desk scans.
+            static double norm2(double x, double y) { return std::sqrt(x * x + y * y); }
+            double lengthThrough(double t, double h) const { return norm2(t * span, h) + norm2((1 - t) * span, h); }
 
             Blocker<D> blocker(const Vec<D> &p) const
             {
@@ -113,29 +116,40 @@ namespace aoctomap::planning_detail
                 }
                 if (tip < 0)
                     return std::nullopt;
+                // The bins that hold a point, with the reciprocals their reach factors need: the
+                // loops below run per place and round without a division.
+                struct Used
+                {
+                    double need, chord, low, high, invLow, invRest;
+                };
+                std::array<Used, kBins> used;
+                int count = 0;
+                for (const Bin &bin : bins)
+                    if (bin.need >= 0)
+                        used[count++] = {bin.need, bin.chord, bin.low, bin.high, 1 / bin.low, 1 / (1 - bin.high)};
                 std::optional<Standoff> best;
                 for (const double t : {tipAt, 0.5 * (lowest + highest), lowest, highest})
                 {
                     // Two rounds: the tilt of the segments follows from the stand-off. A bin
-                    // counts at its place that the path reaches least (conservative).
+                    // counts at its place that the path reaches least (conservative): the need
+                    // stretched by 1 / the fraction of the waypoint's offset the path has there.
                     double h = 0, secantBefore = 1, secantAfter = 1;
                     for (int round = 0; round < 2; ++round)
                     {
                         h = 0;
-                        for (const Bin &bin : bins)
+                        for (int k = 0; k < count; ++k)
                         {
-                            if (bin.need < 0)
-                                continue;
-                            double reach = 1, secant = 1;
+                            const Used &bin = used[k];
+                            double stretch = 1, secant = 1;
                             if (bin.low <= t)
-                                reach = std::min(reach, bin.low / t), secant = secantBefore;
+                                stretch = std::max(stretch, t * bin.invLow), secant = secantBefore;
                             if (bin.high >= t)
-                                reach = std::min(reach, (1 - bin.high) / (1 - t)), secant = std::max(secant, secantAfter);
-                            h = std::max(h, (bin.need + bin.chord * (secant - 1)) / reach);
+                                stretch = std::max(stretch, (1 - t) * bin.invRest), secant = std::max(secant, secantAfter);
+                            h = std::max(h, (bin.need + bin.chord * (secant - 1)) * stretch);
                         }
                         h = h * (1 + 1e-3) + 1e-9 * span;
-                        secantBefore = std::hypot(t * span, h) / (t * span);
-                        secantAfter = std::hypot((1 - t) * span, h) / ((1 - t) * span);
+                        secantBefore = norm2(t * span, h) / (t * span);
+                        secantAfter = norm2((1 - t) * span, h) / ((1 - t) * span);
                     }
                     const double length = lengthThrough(t, h);
                     if (length <= budget && (!best || length < best->length))

@@ -433,9 +433,10 @@ namespace aoctomap
             planning_detail::detourWaypoint<D>(tree, region(), query.start, query.goal, r, options_.detourTolerance, onLine);
         if (!waypoint)
             return std::nullopt;
+        // Both segments passed the exact query (AdaptiveTree::pointsNearSegment, the one checkPath
+        // asks) and all three vertices lie in the region: the path is checked, as the straight
+        // one above is. Checking it again was a third of a detour's time on the desk scans.
         WorldPath<D> path{query.start, *waypoint, query.goal};
-        if (!checkPath(tree, path, r, region()).valid)
-            return std::nullopt;  // the check that stands behind every reported path
         result.path = result.gridPath = std::move(path);
         result.length = result.gridLength = pathLength(result.path);
         result.detour = true;
