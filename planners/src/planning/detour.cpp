@@ -185,10 +185,10 @@ namespace aoctomap::planning_detail
             ++checks;
             return appendBlockers(tree.pointsNearSegment(a, b, r, kMaxDetourBlockers + 1), blockers);
         };
+        if (onLineSlots.empty() || onLineSlots.size() > kMaxDetourBlockers)
+            return std::nullopt;
         std::vector<Blocker<D>> onLine;
         appendBlockers(onLineSlots, onLine);
-        if (onLine.empty() || onLine.size() > kMaxDetourBlockers)
-            return std::nullopt;
 
         struct Option
         {
