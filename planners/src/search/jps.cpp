@@ -48,7 +48,11 @@ namespace aoctomap
             if constexpr (D == 2)
                 table2_.assign(static_cast<std::size_t>(Dirs::kCount) << 16, kUnknown);
             for (int code = 0; code < Dirs::kCount; ++code)
+            {
                 properSub_[code] = dirs_.natural[code] & ~(1u << code);
+                if (dirs_.support[code] >= 2)
+                    diagonals_ |= 1u << code;
+            }
         }
 
         SearchResult<D> search(const OccupancyGrid<D> &grid, const Cell &start, const Cell &goal, const SearchOptions &options);
@@ -109,6 +113,10 @@ namespace aoctomap
 
         const Dirs &dirs_ = Dirs::get();
         std::array<std::uint32_t, Dirs::kCount> properSub_{};
+        /// The edge and corner steps (2D: the diagonals).
+        std::uint32_t diagonals_ = 0;
+        /// From this many diagonal steps at a node, their boxes are read from its neighbourhood.
+        static constexpr int kNeighbourhoodSteps = 4;
         const OccupancyGrid<D> *grid_ = nullptr;
         Cell goal_{};
         double weight_ = 1;  // SearchOptions::heuristicWeight of the current search
@@ -600,13 +608,26 @@ namespace aoctomap
             // apart and out of cache, so their loads are started together instead of one by one.
             std::array<Successor, Dirs::kCount> found;
             int count = 0;
+            // Diagonal steps that do not jump test their boxes on the node's neighbourhood, read
+            // once (9 row loads in 3D) rather than cell by cell, where there are enough of them
+            // (up to 20 at the start and after a turn; often one or two along a jump).
+            const bool readAround = !options_.diagonalJumps && std::popcount(next & diagonals_) >= kNeighbourhoodSteps;
+            const std::uint32_t around = readAround ? search_detail::neighbourhood<D>(grid, cell) : 0;
             for (; next != 0; next &= next - 1)
             {
                 Successor &s = found[count];
                 s.code = std::countr_zero(next);
                 s.cell = cell;
                 int steps = 0;
-                if (!jump(s.cell, s.code, steps))
+                if (!options_.diagonalJumps && dirs_.support[s.code] >= 2)
+                {
+                    if (readAround ? (around & dirs_.box[s.code]) != 0 : !stepAllowed(cell, s.code))
+                        continue;
+                    for (int axis = 0; axis < D; ++axis)
+                        s.cell[axis] += dirs_.offset[s.code][axis];
+                    steps = 1;
+                }
+                else if (!jump(s.cell, s.code, steps))
                     continue;
                 s.g = g + steps * dirs_.cost[s.code];
                 s.index = static_cast<std::uint32_t>(grid.linearIndex(s.cell));
