@@ -45,6 +45,15 @@ namespace
                     EXPECT_LE(pathLength(shortened), pathLength(path) + 1e-9);
                     EXPECT_EQ(test::brutePathProblem<D>(cloud, shortened, r, region), "");
 
+                    // Told that its ends do not see each other, where brute force agrees, the
+                    // shortcut is the same path (that check only is skipped).
+                    if (test::brutePathProblem<D>(cloud, {path.front(), path.back()}, r, region) != "")
+                    {
+                        std::vector<Vector> told;
+                        ASSERT_FALSE(shortcutPath(tree, path, r, told, nullptr, true));
+                        EXPECT_EQ(told, shortened) << "seed " << seed << " trial " << trial;
+                    }
+
                     // The same path cut into thirds, each third told to see the end of its
                     // segment: the search starts there, and the result is as valid.
                     std::vector<Vector> dense{path.front()};

@@ -190,7 +190,11 @@ namespace aoctomap
         }
 
         /// The shortcut of a path through cell centres, run on its straight runs' ends; the index of
-        /// the first vertex of a blocked run, or nothing.
+        /// the first vertex of a blocked run, or nothing. The centres run from a query's start to
+        /// its goal, searched only once their straight segment was found blocked (the shortcuts
+        /// and tightenings below are told so: kEndsBlocked).
+        constexpr bool kEndsBlocked = true;
+
         template <int D>
         std::optional<std::size_t> shortcutRuns(const AdaptiveTree<D> &tree, const WorldPath<D> &centres,
                                                 const std::vector<std::size_t> &ends, double r, WorldPath<D> &out)
@@ -199,7 +203,7 @@ namespace aoctomap
             corners.reserve(ends.size());
             for (const std::size_t v : ends)
                 corners.push_back(centres[v]);
-            if (const auto blocked = shortcutPath(tree, corners, r, out))
+            if (const auto blocked = shortcutPath(tree, corners, r, out, nullptr, kEndsBlocked))
                 return ends[*blocked];
             return std::nullopt;
         }
@@ -325,7 +329,7 @@ namespace aoctomap
         WorldPath<D> shortened;
         if (shortcutRuns(tree, centres, runEnds<D>(search.path), r, shortened))
             return false;  // a step too close to a point: the inflated grid should not give one
-        WorldPath<D> path = tightenPath(tree, std::move(shortened), r, grid.cellSize());
+        WorldPath<D> path = tightenPath(tree, std::move(shortened), r, grid.cellSize(), 4, kEndsBlocked);
         const double length = pathLength(path);
         if (length >= result.length || !checkPath(tree, path, r, region()).valid)
             return false;
@@ -611,7 +615,7 @@ namespace aoctomap
             // the radius from the line): the steps decide, as they would without the runs.
             blocked.reset();
             if (options_.shortcut)
-                blocked = shortcutPath(tree, centres, r, shortened);
+                blocked = shortcutPath(tree, centres, r, shortened, nullptr, kEndsBlocked);
             if (!blocked)
                 return false;
             findFailing(*blocked);
@@ -649,7 +653,7 @@ namespace aoctomap
         // of a desk scan's median query and 4% of a building's, for at most 1.1% of length (the
         // median path's unchanged). The polish, when on, tightens its own path finer.
         const double slide = 2 * std::min(cells.cellSize(), tree.leafSize());
-        result.path = options_.shortcut ? tightenPath(tree, shortened, r, slide, 1) : result.gridPath;
+        result.path = options_.shortcut ? tightenPath(tree, shortened, r, slide, 1, kEndsBlocked) : result.gridPath;
         // The check that stands behind every reported path, independent of how it was made.
         PathCheck<D> check = checkPath(tree, result.path, r, region());
         if (!check.valid && options_.shortcut)

@@ -47,7 +47,7 @@ namespace aoctomap
 
     template <int D>
     std::optional<std::size_t> shortcutPath(const AdaptiveTree<D> &tree, const WorldPath<D> &path, double radius,
-                                            WorldPath<D> &out, const std::vector<std::size_t> *seenUpTo)
+                                            WorldPath<D> &out, const std::vector<std::size_t> *seenUpTo, bool endsBlocked)
     {
         out.clear();
         if (path.empty())
@@ -73,7 +73,7 @@ namespace aoctomap
             // run costs O(log n) checks rather than one check per vertex.
             if (j < last)
             {
-                if (clear(i, last))
+                if (!(endsBlocked && i == 0) && clear(i, last))
                     j = last;
                 else
                 {
@@ -101,7 +101,8 @@ namespace aoctomap
     }
 
     template <int D>
-    WorldPath<D> tightenPath(const AdaptiveTree<D> &tree, WorldPath<D> path, double radius, double spacing, int maxPasses)
+    WorldPath<D> tightenPath(const AdaptiveTree<D> &tree, WorldPath<D> path, double radius, double spacing, int maxPasses,
+                             bool endsBlocked)
     {
         double length = pathLength(path);
         WorldPath<D> dense, shorter;
@@ -121,7 +122,7 @@ namespace aoctomap
                 seenUpTo.resize(dense.size() - 1, dense.size() - 1);
             }
             seenUpTo.push_back(dense.size() - 1);
-            if (shortcutPath(tree, dense, radius, shorter, &seenUpTo))
+            if (shortcutPath(tree, dense, radius, shorter, &seenUpTo, endsBlocked))
                 break;  // not reached for a valid path: every dense segment lies on a checked one
             const double shorterLength = pathLength(shorter);
             const bool gain = shorterLength < length * (1 - 1e-3);
@@ -143,9 +144,9 @@ namespace aoctomap
     template double pathLength<2>(const WorldPath<2> &);
     template double pathLength<3>(const WorldPath<3> &);
     template std::optional<std::size_t> shortcutPath<2>(const AdaptiveTree<2> &, const WorldPath<2> &, double, WorldPath<2> &,
-                                                        const std::vector<std::size_t> *);
-    template WorldPath<2> tightenPath<2>(const AdaptiveTree<2> &, WorldPath<2>, double, double, int);
-    template WorldPath<3> tightenPath<3>(const AdaptiveTree<3> &, WorldPath<3>, double, double, int);
+                                                        const std::vector<std::size_t> *, bool);
+    template WorldPath<2> tightenPath<2>(const AdaptiveTree<2> &, WorldPath<2>, double, double, int, bool);
+    template WorldPath<3> tightenPath<3>(const AdaptiveTree<3> &, WorldPath<3>, double, double, int, bool);
     template std::optional<std::size_t> shortcutPath<3>(const AdaptiveTree<3> &, const WorldPath<3> &, double, WorldPath<3> &,
-                                                        const std::vector<std::size_t> *);
+                                                        const std::vector<std::size_t> *, bool);
 }  // namespace aoctomap

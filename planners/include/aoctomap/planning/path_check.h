@@ -43,13 +43,17 @@ namespace aoctomap
     /// itself blocked (the input path is then not valid and `out` is unspecified), or nothing.
     /// `seenUpTo`, if given, holds for each vertex i the last vertex known to be seen from it (the
     /// path from i to there lies on one segment already checked): the search starts there.
+    /// `endsBlocked`: the caller found the segment from the first vertex to the last blocked (a
+    /// planner that checked the straight segment first), so it is not asked again.
     template <int D>
     std::optional<std::size_t> shortcutPath(const AdaptiveTree<D> &tree, const WorldPath<D> &path, double radius,
-                                            WorldPath<D> &out, const std::vector<std::size_t> *seenUpTo = nullptr);
+                                            WorldPath<D> &out, const std::vector<std::size_t> *seenUpTo = nullptr,
+                                            bool endsBlocked = false);
     /// Shortens a valid path further: repeatedly inserts vertices every `spacing` along its
     /// segments and shortcuts again (so corners can slide along the obstacles), until a pass gains
     /// less than 0.1% or after maxPasses. Every vertex added lies on a checked segment, so the
-    /// result stays valid. `spacing` > 0.
+    /// result stays valid. `spacing` > 0; `endsBlocked` as for shortcutPath.
     template <int D>
-    WorldPath<D> tightenPath(const AdaptiveTree<D> &tree, WorldPath<D> path, double radius, double spacing, int maxPasses = 4);
+    WorldPath<D> tightenPath(const AdaptiveTree<D> &tree, WorldPath<D> path, double radius, double spacing, int maxPasses = 4,
+                             bool endsBlocked = false);
 }  // namespace aoctomap
