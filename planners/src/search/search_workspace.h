@@ -64,8 +64,20 @@ namespace aoctomap::search_detail
         bool empty() const { return open_.empty(); }
         void push(const OpenEntry &entry)
         {
+            // std::push_heap's sift-up, with the new entry kept in registers: push_heap reads it
+            // back from the slot just written, a load the stores before it cannot forward (a
+            // stall of about a tenth of a 3D relaxation). Same moves, same heap.
+            std::size_t hole = open_.size();
             open_.push_back(entry);
-            std::push_heap(open_.begin(), open_.end(), Worse{});
+            while (hole > 0)
+            {
+                const std::size_t parent = (hole - 1) / 2;
+                if (!Worse{}(open_[parent], entry))
+                    break;
+                open_[hole] = open_[parent];
+                hole = parent;
+            }
+            open_[hole] = entry;
         }
         OpenEntry pop()
         {
