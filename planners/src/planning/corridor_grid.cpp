@@ -3,6 +3,7 @@
 #include "aoctomap/grid/grid_mapping.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace aoctomap::planning_detail
@@ -17,20 +18,18 @@ namespace aoctomap::planning_detail
         Cell lo = home, hi = home;
         for (int axis = 0; axis < D; ++axis)
             --lo[axis], ++hi[axis];
-        std::vector<std::pair<double, Cell>> candidates;
+        // At most 3^D candidates: a fixed buffer, no allocation (this runs twice per search).
+        std::array<std::pair<double, Cell>, D == 2 ? 9 : 27> candidates;
+        std::size_t count = 0;
         OccupancyGrid<D>::forEachCellIn(lo, hi, [&](const Cell &cell) {
             if (grid.free(cell))
-                candidates.emplace_back((grid.cellCentre(cell) - p).squaredNorm(), cell);
+                candidates[count++] = {(grid.cellCentre(cell) - p).squaredNorm(), cell};
         });
-        std::sort(candidates.begin(), candidates.end());
+        std::sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(count));
         std::vector<Cell> visible;
-        for (const auto &[distance, cell] : candidates)
-        {
-            if (visible.size() == limit)
-                break;
-            if (!tree.anyPointNearSegment(p, grid.cellCentre(cell), r))
-                visible.push_back(cell);
-        }
+        for (std::size_t k = 0; k < count && visible.size() < limit; ++k)
+            if (!tree.anyPointNearSegment(p, grid.cellCentre(candidates[k].second), r))
+                visible.push_back(candidates[k].second);
         return visible;
     }
 
