@@ -189,12 +189,13 @@ namespace aoctomap
             return ends;
         }
 
-        /// The shortcut of a path through cell centres, run on its straight runs' ends; the index of
-        /// the first vertex of a blocked run, or nothing. The centres run from a query's start to
-        /// its goal, searched only once their straight segment was found blocked (the shortcuts
-        /// and tightenings below are told so: kEndsBlocked).
+        /// Every path this planner shortcuts or tightens runs from a query's start to its goal, and
+        /// is searched only once their straight segment was found blocked: shortcutPath and
+        /// tightenPath are told so.
         constexpr bool kEndsBlocked = true;
 
+        /// The shortcut of a path through cell centres, run on its straight runs' ends; the index of
+        /// the first vertex of a blocked run, or nothing.
         template <int D>
         std::optional<std::size_t> shortcutRuns(const AdaptiveTree<D> &tree, const WorldPath<D> &centres,
                                                 const std::vector<std::size_t> &ends, double r, WorldPath<D> &out)

@@ -83,7 +83,9 @@ namespace aoctomap
         std::uint32_t successors(const Cell &n, int code);
         bool hasForced(const Cell &n, int code);
         bool stepAllowed(const Cell &n, int code) const;
-        bool jump(Cell &n, int code, int &steps);
+        /// `around`, when given, is the neighbourhood of n (search_detail::neighbourhood), which a
+        /// diagonal step that does not jump tests its box on.
+        bool jump(Cell &n, int code, int &steps, const std::uint32_t *around = nullptr);
         bool jumpFace(Cell &n, int code, int &steps);
         bool jumpDiagonal(Cell &n, int code, int &steps);
         bool jumpRow(const OccupancyGrid<D> &grid, const Cell &goal, Cell &n, int dx, int &steps, int axis);
@@ -221,7 +223,7 @@ namespace aoctomap
     }
 
     template <int D>
-    bool JumpPointSearch<D>::Impl::jump(Cell &n, int code, int &steps)
+    bool JumpPointSearch<D>::Impl::jump(Cell &n, int code, int &steps, const std::uint32_t *around)
     {
         if constexpr (D == 2)
             if (useTables_ && (options_.diagonalJumps || dirs_.support[code] == 1))
@@ -230,7 +232,7 @@ namespace aoctomap
         {
             // Without diagonal jumps every cell a diagonal step reaches is a node; expanding it
             // runs what the jump would have run from there, so optimality is unaffected.
-            if (!stepAllowed(n, code))
+            if (around ? (*around & dirs_.box[code]) != 0 : !stepAllowed(n, code))
                 return false;
             for (int axis = 0; axis < D; ++axis)
                 n[axis] += dirs_.offset[code][axis];
@@ -619,15 +621,7 @@ namespace aoctomap
                 s.code = std::countr_zero(next);
                 s.cell = cell;
                 int steps = 0;
-                if (!options_.diagonalJumps && dirs_.support[s.code] >= 2)
-                {
-                    if (readAround ? (around & dirs_.box[s.code]) != 0 : !stepAllowed(cell, s.code))
-                        continue;
-                    for (int axis = 0; axis < D; ++axis)
-                        s.cell[axis] += dirs_.offset[s.code][axis];
-                    steps = 1;
-                }
-                else if (!jump(s.cell, s.code, steps))
+                if (!jump(s.cell, s.code, steps, readAround ? &around : nullptr))
                     continue;
                 s.g = g + steps * dirs_.cost[s.code];
                 s.index = static_cast<std::uint32_t>(grid.linearIndex(s.cell));
