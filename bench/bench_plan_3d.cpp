@@ -18,11 +18,13 @@
 // everything the planner builds) is timed apart from the queries.
 //
 // Usage: bench_plan_3d [--scenes a,b,...] [--planners JPS,RRTConnect,...] [--jps PARAM=VALUE]...
-//                      [--queries N] [--csv OUT.csv] [--png OUT.png] [--replot IN.csv] [--logs DIR]
+//                      [--queries N] [--query K] [--passes N] [--csv OUT.csv] [--png OUT.png]
+//                      [--replot IN.csv] [--logs DIR]
 // --replot prints the table and draws the picture from a CSV of an earlier run. --logs DIR also runs
 // harness (a): every query again in ompl::tools::Benchmark (1 s, one run, simplification on), a
 // .log per query for ompl_benchmark_statistics and DIR/harness.csv; its table comes second. Its
-// times include the harness's floor (a thread per run; bench_ompl_floor measures it).
+// times include the harness's floor (a thread per run; bench_ompl_floor measures it). --query K
+// --passes N races only query K of each scene, N passes each: a profile of one query.
 // Progress on stderr; a table on stdout.
 
 #include "bench_common.h"
@@ -216,6 +218,11 @@ namespace
     std::vector<std::string> kPlanners = {"JPS", "RRTConnect", "KPIECE1", "RRT*", "BIT*"};
     /// JpsPlanner parameters set with --jps NAME=VALUE (none by default: its defaults are raced).
     std::vector<std::pair<std::string, std::string>> jpsParams;
+    /// Passes per query of the planners that stop at their first solution (--passes), and the one
+    /// query per scene to race (--query; -1: all). With many passes of one query, a profiler sees
+    /// that query alone.
+    int kPasses = 3;
+    int onlyQuery = -1;
 
     template <int D>
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si, const ob::StateSpace *space,
@@ -254,7 +261,7 @@ namespace
         double setupMs = 0;
     };
 
-    /// One query for one planner: 3 passes for those that stop at their first solution (the
+    /// One query for one planner: kPasses passes for those that stop at their first solution (the
     /// fastest kept), one of 1 s for RRT* and BIT*.
     template <int D>
     Run raceQuery(const Scene<D> &scene, Entrant &entrant, const ob::SpaceInformationPtr &si, const ob::ScopedState<> &start,
@@ -269,7 +276,7 @@ namespace
         run.setupMs = entrant.setupMs;
         run.timeMs = std::numeric_limits<double>::infinity();
         const bool optimizing = name == "RRT*" || name == "BIT*";
-        for (int pass = 0; pass < (optimizing ? 1 : 3); ++pass)
+        for (int pass = 0; pass < (optimizing ? 1 : kPasses); ++pass)
         {
             entrant.planner->clear();
             entrant.pdef->clearSolutionPaths();
@@ -337,6 +344,8 @@ namespace
         const ompl::tools::Benchmark::Request request(1.0, 4096.0, 1, 70.0, false, false, true);
         for (std::size_t q = 0; q < pairs.size(); ++q)
         {
+            if (onlyQuery >= 0 && q != static_cast<std::size_t>(onlyQuery))
+                continue;
             std::cerr << "\r" << scene.name << ": Benchmark, query " << q + 1 << "/" << pairs.size() << "        " << std::flush;
             og::SimpleSetup ss(si);
             const auto [start, goal] = scopedQuery<D>(si->getStateSpace(), pairs[q]);
@@ -443,6 +452,8 @@ namespace
         std::vector<Run> runs(entrants.size() * pairs.size());
         for (std::size_t q = 0; q < pairs.size(); ++q)
         {
+            if (onlyQuery >= 0 && q != static_cast<std::size_t>(onlyQuery))
+                continue;
             const auto [start, goal] = scopedQuery<D>(space, pairs[q]);
             for (std::size_t i = 0; i < entrants.size(); ++i)
             {
@@ -452,6 +463,7 @@ namespace
                 runs[k * pairs.size() + q] = raceQuery<D>(scene, entrants[k], si, start, goal, static_cast<int>(q));
             }
         }
+        std::erase_if(runs, [](const Run &run) { return run.planner.empty(); });  // queries --query skipped
         if (!logsDir.empty())
             benchmarkHarness<D>(scene, si, space.get(), tree, pairs, logsDir, harnessRuns);
         std::cerr << "\r" << scene.name << ": " << pairs.size() << " queries, " << scene.cloud.size() << " points, r = " << r
@@ -638,8 +650,10 @@ namespace
                               "perlin0..perlin19)")("planners", po::value<std::string>(),
                                                     "comma-separated, of JPS, RRTConnect, KPIECE1, RRT*, BIT* (default: all)")(
             "jps", po::value<std::vector<std::string>>(), "set a JpsPlanner parameter, NAME=VALUE (repeatable)")(
-            "queries", po::value<int>()->default_value(20),
-            "start-goal pairs per scene, 1 or more")("csv", po::value<std::string>(), "write every run as CSV")(
+            "queries", po::value<int>()->default_value(20), "start-goal pairs per scene, 1 or more")(
+            "query", po::value<int>(), "race only the query of this index (0-based) in each scene")(
+            "passes", po::value<int>()->default_value(3), "passes per query of JPS, RRTConnect and KPIECE1 (the fastest kept)")(
+            "csv", po::value<std::string>(), "write every run as CSV")(
             "png", po::value<std::string>(), "draw time and length per planner, a panel pair per family")(
             "replot", po::value<std::string>(), "no race: the table and picture from the CSV of an earlier run")(
             "logs", po::value<std::string>(),
@@ -649,7 +663,7 @@ namespace
         Settings settings;
         if (!cli::parseOptions("bench_plan_3d",
                                "[--scenes a,b,...] [--planners JPS,RRTConnect,...] [--jps PARAM=VALUE]... [--queries N] "
-                               "[--csv OUT.csv] [--png OUT.png] [--replot IN.csv] [--logs DIR]",
+                               "[--query K] [--passes N] [--csv OUT.csv] [--png OUT.png] [--replot IN.csv] [--logs DIR]",
                                args, options, values))
         {
             settings.help = true;
@@ -683,6 +697,14 @@ namespace
                 jpsParams.emplace_back(param.substr(0, equals), param.substr(equals + 1));
             }
         settings.queries = cli::atLeast(values, "queries", 1);
+        kPasses = cli::atLeast(values, "passes", 1);
+        if (values.count("query"))
+        {
+            onlyQuery = values["query"].as<int>();
+            if (onlyQuery < 0 || onlyQuery >= settings.queries)
+                throw cli::UsageError("--query " + std::to_string(onlyQuery) + ": expected 0 to --queries - 1 (" +
+                                      std::to_string(settings.queries - 1) + ")");
+        }
         if (values.count("csv"))
             settings.csvPath = values["csv"].as<std::string>();
         if (values.count("png"))
