@@ -15,7 +15,9 @@ namespace aoctomap::planning_detail
     /// short detour rarely passes: the walks stop there and the query goes to the search
     /// (collecting every point near a desk scan's segment cost about as much as its search).
     inline constexpr std::size_t kMaxDetourBlockers = 128;
-    inline constexpr int kMaxDetourChecks = 4;
+    /// Five: the fifth answered a desk query whose waypoint moved out once, in 6 us instead of a
+    /// 22 us search (0.03% longer); more answered none of the 180 scan queries of bench_plan_3d.
+    inline constexpr int kMaxDetourChecks = 5;
 
     /// A waypoint w inside the region with s -> w and w -> g clear of every point by more than r
     /// (AdaptiveTree::pointsNearSegment) and |w - s| + |g - w| <= (1 + tolerance) |g - s|, or
@@ -29,7 +31,7 @@ namespace aoctomap::planning_detail
     /// again, while the length allows. At most kMaxDetourChecks segment queries in all (the
     /// straight segment's counted), each stopping past kMaxDetourBlockers points, so a query the
     /// detour cannot answer loses little before its search: on the desk scans of bench_plan_3d,
-    /// about 3 us on an 18 us median query.
+    /// a median 2 us (2%) on the queries it leaves to the search.
     template <int D>
     std::optional<Eigen::Matrix<double, D, 1>>
     detourWaypoint(const AdaptiveTree<D> &tree, const Eigen::AlignedBox<double, D> &region, const Eigen::Matrix<double, D, 1> &s,

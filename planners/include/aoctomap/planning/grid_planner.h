@@ -112,7 +112,7 @@ namespace aoctomap
         /// shorter than that segment, so such a path is within (1 + t) of the shortest one. 0 (the
         /// default here) leaves every blocked query to the grid search; JpsPlanner takes
         /// kDefaultDetourTolerance. How the waypoint is sought, and what it may cost a query it
-        /// cannot answer (four segment checks at most): planning/detour.h.
+        /// cannot answer (five segment checks at most): planning/detour.h.
         double detourTolerance = 0;
     };
 
