@@ -263,6 +263,11 @@ namespace aoctomap
         std::vector<std::size_t> slots;
         if (limit == 0)
             return slots;
+        // A caller with a small limit (a planner's detour: 129) often fills it: one allocation
+        // instead of the eight of doubling up to it.
+        constexpr std::size_t kReserveUpTo = 256;
+        if (limit <= kReserveUpTo)
+            slots.reserve(limit);
         visitPointsNearSegment(*this, a, b, r, [&](std::size_t slot) {
             slots.push_back(slot);
             return slots.size() < limit;
