@@ -25,11 +25,22 @@ namespace aoctomap::planning_detail
             if (grid.free(cell))
                 candidates[count++] = {(grid.cellCentre(cell) - p).squaredNorm(), cell};
         });
-        std::sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(count));
         std::vector<Cell> visible;
-        for (std::size_t k = 0; k < count && visible.size() < limit; ++k)
-            if (!tree.anyPointNearSegment(p, grid.cellCentre(candidates[k].second), r))
-                visible.push_back(candidates[k].second);
+        if (count == 0)
+            return visible;
+        // Nearest first. The nearest is usually seen and one is usually asked for, so it is found
+        // alone and the rest sorted only when more are needed (the order is the full sort's).
+        const auto first = candidates.begin(), last = first + static_cast<std::ptrdiff_t>(count);
+        std::iter_swap(first, std::min_element(first, last));
+        if (!tree.anyPointNearSegment(p, grid.cellCentre(first->second), r))
+            visible.push_back(first->second);
+        if (visible.size() < limit)
+        {
+            std::sort(first + 1, last);
+            for (auto c = first + 1; c != last && visible.size() < limit; ++c)
+                if (!tree.anyPointNearSegment(p, grid.cellCentre(c->second), r))
+                    visible.push_back(c->second);
+        }
         return visible;
     }
 
