@@ -306,23 +306,24 @@ namespace aoctomap::ompl_bridge
         if (goalState == nullptr)
             return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
 
-        // A start or goal too close to a point needs no grid: answered before one is built.
-        const double radius = effectiveRadius();
-        const auto bounds = positionBounds<D>(si_->getStateSpace().get());
-        if (pdef_->getStartStateCount() == 1)  // with several, another start may do
-            if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(pdef_->getStartState(0)), radius);
-                !problem.empty())
-            {
-                OMPL_WARN("%s: the start %s", getName().c_str(), problem.c_str());
-                return ob::PlannerStatus::INVALID_START;
-            }
-        if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(goalState), radius); !problem.empty())
-        {
-            OMPL_WARN("%s: the goal %s", getName().c_str(), problem.c_str());
-            return ob::PlannerStatus::INVALID_GOAL;
-        }
         if (!planner_)
         {
+            // A start or goal too close to a point needs no grid: answered before one is built.
+            // With the grids built, plan() asks the same and answers with the same message.
+            const double radius = effectiveRadius();
+            const auto bounds = positionBounds<D>(si_->getStateSpace().get());
+            if (pdef_->getStartStateCount() == 1)  // with several, another start may do
+                if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(pdef_->getStartState(0)), radius);
+                    !problem.empty())
+                {
+                    OMPL_WARN("%s: the start %s", getName().c_str(), problem.c_str());
+                    return ob::PlannerStatus::INVALID_START;
+                }
+            if (const std::string problem = endpointProblem<D>(*tree_, bounds, position(goalState), radius); !problem.empty())
+            {
+                OMPL_WARN("%s: the goal %s", getName().c_str(), problem.c_str());
+                return ob::PlannerStatus::INVALID_GOAL;
+            }
             if (ptc())
                 return ob::PlannerStatus::TIMEOUT;  // no time to build the grids
             buildGridPlanner();  // a parameter changed since setup(); the space is supported, so it builds or throws
