@@ -40,7 +40,7 @@ namespace aoctomap::search_detail
     struct OpenEntry
     {
         OpenEntry(double fValue, double gValue, std::uint32_t cell)
-          : fKey(static_cast<std::int64_t>(std::nearbyint(fValue * kFScale)))
+          : fKey(static_cast<std::int64_t>(roundToInteger(fValue * kFScale)))
           , g(gValue)
           , index(cell)
         {
@@ -51,6 +51,15 @@ namespace aoctomap::search_detail
         /// instead of the larger-g rule, and on open 3D ground A* would then expand whole plateaus
         /// of equal f. The quantum is far below any difference between distinct path costs.
         static constexpr double kFScale = 4294967296.0;
+        /// std::nearbyint in the default rounding mode (to nearest, ties to even), without its
+        /// library call: x86-64 before SSE4.1 has no rounding instruction, and the call was a tenth
+        /// of a 3D relaxation. Adding and subtracting 1.5 * 2^52 drops the fraction; exact for
+        /// |x| < 2^51 (f below 2^19 cells), beyond that still monotone, which is all an order needs.
+        static double roundToInteger(double x)
+        {
+            constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+            return (x + kShift) - kShift;
+        }
         std::int64_t fKey;
         double g;
         std::uint32_t index;
