@@ -235,33 +235,6 @@ namespace aoctomap
     }
 
     template <int D>
-    typename OccupancyGrid<D>::Vector OccupancyGrid<D>::cellMin(const Cell &cell) const
-    {
-        Vector p;
-        for (int axis = 0; axis < D; ++axis)
-            p[axis] = origin_[axis] + cell[axis] * cellSize_;
-        return p;
-    }
-
-    template <int D>
-    typename OccupancyGrid<D>::Vector OccupancyGrid<D>::cellCentre(const Cell &cell) const
-    {
-        return cellMin(cell) + Vector::Constant(cellSize_ / 2);
-    }
-
-    template <int D>
-    typename OccupancyGrid<D>::Cell OccupancyGrid<D>::cellAt(std::size_t linear) const
-    {
-        Cell cell;
-        for (int axis = 0; axis < D; ++axis)
-        {
-            cell[axis] = static_cast<int>(linear % static_cast<std::size_t>(dims_[axis]));
-            linear /= static_cast<std::size_t>(dims_[axis]);
-        }
-        return cell;
-    }
-
-    template <int D>
     bool OccupancyGrid<D>::operator==(const OccupancyGrid &other) const
     {
         return dims_ == other.dims_ && cellSize_ == other.cellSize_ && origin_ == other.origin_ && words_ == other.words_;

@@ -84,8 +84,16 @@ namespace aoctomap
 
         /// The cell holding p (floor of (p - origin) / cellSize); may lie outside the grid.
         Cell cellOf(const Vector &p) const;
-        Vector cellCentre(const Cell &cell) const;
-        Vector cellMin(const Cell &cell) const;
+        // cellMin, cellCentre and cellAt are defined here so that the searches inline them: called
+        // per expansion and per connection candidate, the calls were 4% of a short 3D query.
+        Vector cellMin(const Cell &cell) const
+        {
+            Vector p;
+            for (int axis = 0; axis < D; ++axis)
+                p[axis] = origin_[axis] + cell[axis] * cellSize_;
+            return p;
+        }
+        Vector cellCentre(const Cell &cell) const { return cellMin(cell) + Vector::Constant(cellSize_ / 2); }
 
         /// Word-level access for row scans. A row is fixed by the cell's coordinates other than x.
         std::size_t wordsPerRow() const { return wordsPerRow_; }
@@ -112,7 +120,18 @@ namespace aoctomap
                 index = index * static_cast<std::size_t>(dims_[axis]) + static_cast<std::size_t>(cell[axis]);
             return index;
         }
-        Cell cellAt(std::size_t linear) const;
+        /// The cell of a linear index (linearIndex's inverse).
+        Cell cellAt(std::size_t linear) const
+        {
+            Cell cell;
+            for (int axis = 0; axis + 1 < D; ++axis)
+            {
+                cell[axis] = static_cast<int>(linear % static_cast<std::size_t>(dims_[axis]));
+                linear /= static_cast<std::size_t>(dims_[axis]);
+            }
+            cell[D - 1] = static_cast<int>(linear);  // below dims_[D - 1] for an index in the grid
+            return cell;
+        }
 
         bool operator==(const OccupancyGrid &other) const;
         /// Occupies every cell occupied in other, a word at a time. InvalidArgument unless both
