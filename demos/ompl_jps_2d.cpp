@@ -44,7 +44,9 @@ int main()
     goal[0] = map.goal().x();
     goal[1] = map.goal().y();
     ss.setStartAndGoalStates(start, goal);
-    const ob::PlannerStatus status = ss.solve(1.0);
+    // A plain timed condition: ss.solve(seconds) with 1 s or more has OMPL 1.5 check the clock in
+    // a thread that the solve waits for on return, so a query of microseconds would read about 1 ms.
+    const ob::PlannerStatus status = ss.solve(ob::timedPlannerTerminationCondition(1.0));
     std::cout << status.asString() << ": " << ss.getSolutionPath().getStateCount() << " states, " << ss.getSolutionPath().length()
               << " m, valid " << ss.getSolutionPath().check() << "\n";
     return status == ob::PlannerStatus::EXACT_SOLUTION ? 0 : 1;
