@@ -47,6 +47,7 @@ namespace aoctomap::ompl_bridge
             throw ::ompl::Exception("JpsPlanner: the tree is null");
         options_.corridorCells = defaultCorridorCells<D>();
         options_.detourTolerance = kDefaultDetourTolerance;
+        options_.heuristicWeight = defaultHeuristicWeight<D>();
         specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;  // a GoalState, or a sample of the region
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;

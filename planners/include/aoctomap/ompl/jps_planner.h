@@ -24,9 +24,10 @@
 //   TreeValidityChecker's), inflation (-1: the radius less half a base cell), shortcut, corridor (the polish
 //   corridor in base cells; 0: off, the paper's method; default 2 in 2D, 0 in 3D, where the fine
 //   grid's cost grows with the volume around the path and the shortcut and tightening against
-//   the points already shorten it), any_angle, max_cells (the cell budget), heuristic_weight (1,
-//   the default, keeps every search optimal on its grid; w > 1 trades up to that factor of the
-//   grid path's cost for speed, SearchOptions::heuristicWeight), detour_tolerance (0.02: before
+//   the points already shorten it), any_angle, max_cells (the cell budget), heuristic_weight
+//   (SearchOptions::heuristicWeight: 1 keeps every search optimal on its grid, w > 1 trades up to
+//   that factor of the grid path's cost for speed; default 1 in 2D, 1.1 in 3D,
+//   defaultHeuristicWeight() in grid_planner.h), detour_tolerance (0.02: before
 //   the search, a path through one waypoint at most 2% longer than the straight segment, so at
 //   most 2% longer than the shortest path, is the answer; 0: every blocked query is searched).
 // - Benchmark columns: expanded, refinements, cells, grid_length.

@@ -131,6 +131,19 @@ namespace aoctomap
         return D == 2 ? 2.0 : 0.0;
     }
 
+    /// The heuristic weight (GridPlannerOptions::heuristicWeight) JpsPlanner uses unless told
+    /// otherwise: 1 in 2D (every search optimal on its grid), 1.1 in 3D. A 3D search in open space
+    /// expands the many cells of equal f around the line; at 1.1, on the 109 scan and shapes
+    /// queries of bench_plan_3d that needed a search, the buildings' median search went from 2.7 to
+    /// 0.45 ms and their total halved, and the paths after the tightening stayed within 1.07 of
+    /// RRT*'s and BIT*'s best after 1 s (1.055 at weight 1; median 1.000 either way). 1.25 went
+    /// past 1.1 of it.
+    template <int D>
+    constexpr double defaultHeuristicWeight()
+    {
+        return D == 2 ? 1.0 : 1.1;
+    }
+
     /// The inflation a base grid of cells of edge s gets when none is chosen: r - s / 2 (0 when
     /// that is negative). A fixed-rule cell within the inflation of a point is occupied, and a
     /// free cell holds a ball of radius s / 2 around its centre, so every free centre lies more
