@@ -104,7 +104,8 @@ namespace aoctomap
         /// (docs/benchmarks.md); a route the coarse grid closes it cannot find.
         bool anyAngleRoute = false;
         /// The heuristic weight of every search of a query (SearchOptions::heuristicWeight): 1, the
-        /// default, finds the optimal path on each grid; w > 1 a path whose grid cost is at most
+        /// default here (JpsPlanner takes defaultHeuristicWeight(): 1.1 in 3D), finds the optimal
+        /// path on each grid; w > 1 a path whose grid cost is at most
         /// w times that optimum, sooner (the shortcut and tightening then shorten it as any other).
         double heuristicWeight = 1;
         /// After the straight segment and before any grid: a path through one waypoint at most
