@@ -223,6 +223,11 @@ namespace
     /// that query alone.
     int kPasses = 3;
     int onlyQuery = -1;
+    /// Whether --query leaves this query in the race.
+    bool raced(std::size_t query)
+    {
+        return onlyQuery < 0 || query == static_cast<std::size_t>(onlyQuery);
+    }
 
     template <int D>
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si, const ob::StateSpace *space,
@@ -344,7 +349,7 @@ namespace
         const ompl::tools::Benchmark::Request request(1.0, 4096.0, 1, 70.0, false, false, true);
         for (std::size_t q = 0; q < pairs.size(); ++q)
         {
-            if (onlyQuery >= 0 && q != static_cast<std::size_t>(onlyQuery))
+            if (!raced(q))
                 continue;
             std::cerr << "\r" << scene.name << ": Benchmark, query " << q + 1 << "/" << pairs.size() << "        " << std::flush;
             og::SimpleSetup ss(si);
@@ -452,7 +457,7 @@ namespace
         std::vector<Run> runs(entrants.size() * pairs.size());
         for (std::size_t q = 0; q < pairs.size(); ++q)
         {
-            if (onlyQuery >= 0 && q != static_cast<std::size_t>(onlyQuery))
+            if (!raced(q))
                 continue;
             const auto [start, goal] = scopedQuery<D>(space, pairs[q]);
             for (std::size_t i = 0; i < entrants.size(); ++i)
