@@ -105,8 +105,8 @@ namespace aoctomap
         bool anyAngleRoute = false;
         /// The heuristic weight of every search of a query (SearchOptions::heuristicWeight): 1, the
         /// default here (JpsPlanner takes defaultHeuristicWeight(): 1.1 in 3D), finds the optimal
-        /// path on each grid; w > 1 a path whose grid cost is at most
-        /// w times that optimum, sooner (the shortcut and tightening then shorten it as any other).
+        /// path on each grid; w > 1 a path whose grid cost is at most w times that optimum, sooner
+        /// (the shortcut and tightening then shorten it as any other).
         double heuristicWeight = 1;
         /// After the straight segment and before any grid: a path through one waypoint at most
         /// (1 + t) times as long as the segment from start to goal is the answer. No path is
@@ -137,8 +137,8 @@ namespace aoctomap
     /// expands the many cells of equal f around the line; at 1.1, on the 109 scan and shapes
     /// queries of bench_plan_3d that needed a search, the buildings' median search went from 2.7 to
     /// 0.45 ms and their total halved, and the paths after the tightening stayed within 1.07 of
-    /// RRT*'s and BIT*'s best after 1 s (1.055 at weight 1; median 1.000 either way). 1.25 went
-    /// past 1.1 of it.
+    /// RRT*'s and BIT*'s best after 1 s (1.055 at weight 1; median 1.000 either way). At 1.25 the
+    /// worst was 1.14.
     template <int D>
     constexpr double defaultHeuristicWeight()
     {
