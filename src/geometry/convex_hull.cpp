@@ -191,10 +191,13 @@ namespace aoctomap::geometry_detail
         /// hull or above a new face. Points seeing no face are dropped for good, and so are equal
         /// points (they lie on the faces through their first copy). The faces a new point sees
         /// form a disk around the face it came from, found by walking face neighbours, so an
-        /// insertion costs what it changes, not the size of the hull. The surface is left in
-        /// s.faces and s.facePlanes, counter-clockwise seen from outside.
-        void quickHull3(const std::vector<P3> &d, const std::array<std::size_t, 4> &simplex, HullScratch &s)
+        /// insertion costs what it changes, not the size of the hull. box holds every point of
+        /// d, so each face's plane takes its bound. The surface is left in s.faces and
+        /// s.facePlanes, counter-clockwise seen from outside.
+        void quickHull3(const std::vector<P3> &d, const std::array<std::size_t, 4> &simplex, const AxisBox<3> &box,
+                        HullScratch &s)
         {
+            const std::array<double, 3> extent = box.extent();
             s.faces.clear();
             s.facePlanes.clear();
             s.faceNeighbours.clear();
@@ -205,6 +208,7 @@ namespace aoctomap::geometry_detail
             const auto addFace = [&](const Triangle &t) {
                 s.faces.push_back(t);
                 s.facePlanes.emplace_back(std::array<P3, 3>{d[t[0]], d[t[1]], d[t[2]]});
+                s.facePlanes.back().boundBy(extent);
                 s.faceNeighbours.push_back({kNoPoint, kNoPoint, kNoPoint});
                 s.faceHead.push_back(kNoPoint);
                 s.faceFarthest.push_back(kNoPoint);
@@ -501,7 +505,11 @@ namespace aoctomap::geometry_detail
             }
             else
             {
-                quickHull3(pts, simplex, s);
+                // The axis extremes (from affineBasis) span the points' box.
+                AxisBox<3> box;
+                for (std::size_t position : s.extremal)
+                    box.add(pts[position]);
+                quickHull3(pts, simplex, box, s);
                 const bool allExtreme = extremeSurfaceVertices(pts, s, out);
                 if (triangles != nullptr && allExtreme)
                     triangles->insert(triangles->end(), s.faces.begin(), s.faces.end());

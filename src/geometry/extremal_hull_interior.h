@@ -13,12 +13,23 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace aoctomap::geometry_detail
 {
     template <int D>
     CgalPoint<D> toCgal(const Eigen::Matrix<double, D, 1> &p)
+    {
+        if constexpr (D == 2)
+            return {p.x(), p.y()};
+        else
+            return {p.x(), p.y(), p.z()};
+    }
+
+    /// The coordinates by name: CGAL's indexed access is a switch.
+    template <int D>
+    std::array<double, D> coordinatesOf(const CgalPoint<D> &p)
     {
         if constexpr (D == 2)
             return {p.x(), p.y()};
@@ -37,13 +48,7 @@ namespace aoctomap::geometry_detail
         positions.clear();
         if (pts.empty())
             return;
-        // One pass, coordinates by name: CGAL's indexed access is a switch.
-        const auto coordinates = [](const CgalPoint<D> &p) {
-            if constexpr (D == 2)
-                return std::array<double, 2>{p.x(), p.y()};
-            else
-                return std::array<double, 3>{p.x(), p.y(), p.z()};
-        };
+        const auto coordinates = coordinatesOf<D>;
         std::array<std::size_t, 2 * D> extreme{};
         std::array<double, 2 * D> value{};
         const std::array<double, D> first = coordinates(pts[0]);
@@ -81,6 +86,47 @@ namespace aoctomap::geometry_detail
         }
     }
 
+    /// An axis-aligned box grown point by point, for OrientedPlane::boundBy.
+    template <int D>
+    struct AxisBox
+    {
+        std::array<double, D> lo, hi;
+
+        AxisBox()
+        {
+            lo.fill(std::numeric_limits<double>::infinity());
+            hi.fill(-std::numeric_limits<double>::infinity());
+        }
+
+        void add(const CgalPoint<D> &p)
+        {
+            const std::array<double, D> c = coordinatesOf<D>(p);
+            for (int axis = 0; axis < D; ++axis)
+            {
+                lo[axis] = std::min(lo[axis], c[axis]);
+                hi[axis] = std::max(hi[axis], c[axis]);
+            }
+        }
+
+        bool holds(const CgalPoint<D> &p) const
+        {
+            const std::array<double, D> c = coordinatesOf<D>(p);
+            bool inside = true;
+            for (int axis = 0; axis < D; ++axis)
+                inside &= c[axis] >= lo[axis] && c[axis] <= hi[axis];
+            return inside;
+        }
+
+        /// The rounded sides, as boundBy wants them.
+        std::array<double, D> extent() const
+        {
+            std::array<double, D> side;
+            for (int axis = 0; axis < D; ++axis)
+                side[axis] = hi[axis] - lo[axis];
+            return side;
+        }
+    };
+
     /// The interior of conv(E) for at most 2 D distinct points E, as the intersection of the
     /// open halfspaces of its supporting hyperplanes through D points of E. Facet hyperplanes
     /// are among them, so the intersection is exactly the interior; a hyperplane that holds
@@ -96,6 +142,9 @@ namespace aoctomap::geometry_detail
         explicit ExtremalHullInterior(const std::vector<CgalPoint<D>> &e)
         {
             const std::size_t n = e.size();
+            for (const CgalPoint<D> &p : e)
+                box_.add(p);
+            const std::array<double, D> extent = box_.extent();
             // Points of E on each kept plane, as bits: a D-subset of a kept plane's points spans
             // that plane again (E has coplanar points on flat or axis-aligned leaves).
             std::array<unsigned, kMaxPlanes> onPlane{};
@@ -120,6 +169,7 @@ namespace aoctomap::geometry_detail
                 {
                     onPlane[count_] = on;
                     planes_[count_] = plane;
+                    planes_[count_].boundBy(extent);
                     inner_[count_++] = positive ? CGAL::POSITIVE : CGAL::NEGATIVE;
                 }
             };
@@ -136,9 +186,12 @@ namespace aoctomap::geometry_detail
 
         bool empty() const { return count_ == 0; }
 
-        /// Strictly inside.
+        /// Strictly inside. A point outside the box of E is outside conv(E), and the planes'
+        /// box bound holds for the points in it.
         bool contains(const CgalPoint<D> &p) const
         {
+            if (!box_.holds(p))
+                return false;
             for (int k = 0; k < count_; ++k)
                 if (planes_[k].side(p) != inner_[k])
                     return false;
@@ -148,6 +201,7 @@ namespace aoctomap::geometry_detail
     private:
         std::array<OrientedPlane<D>, kMaxPlanes> planes_;
         std::array<CGAL::Orientation, kMaxPlanes> inner_{};
+        AxisBox<D> box_;
         int count_ = 0;
     };
 

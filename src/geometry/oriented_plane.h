@@ -11,11 +11,18 @@
 // products ((7 + 56 eps) eps in 3D, (3 + 16 eps) eps in 2D; the constants below round up). A
 // result the filter cannot tell (near the plane, subnormal or overflowing products, which give
 // NaN or infinity and fail the comparison) goes to orientation().
+//
+// A plane whose points and queries all lie in one box (a hull's faces and the hull's points) can
+// take that box's bound once (boundBy): rounding is monotone, so each |q - h0| coordinate is at
+// most the rounded side of the box, and the permanent at the box's sides bounds every query's.
+// A query far from the plane is then decided by a dot product and one comparison; the per-query
+// bound still decides the rest.
 
 #include "exact_orientation.h"
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace aoctomap::geometry_detail
 {
@@ -23,10 +30,13 @@ namespace aoctomap::geometry_detail
     class OrientedPlane
     {
     public:
+        /// A placeholder to assign to, left uninitialised: arrays of planes are made per leaf,
+        /// and zeroing each plane cost more than building the ones used.
         OrientedPlane() = default;
 
         explicit OrientedPlane(const std::array<CgalPoint<D>, D> &through)
           : through_(through)
+          , boxBound_(std::numeric_limits<double>::infinity())
         {
             const CgalPoint<D> &o = through[0];
             if constexpr (D == 2)
@@ -47,15 +57,31 @@ namespace aoctomap::geometry_detail
             }
         }
 
+        /// Promises that the plane's points and every q asked about lie in an axis-aligned box
+        /// whose sides are extent, each the rounded difference of the box's bounds on that axis
+        /// (see the top of the file).
+        void boundBy(const std::array<double, D> &extent)
+        {
+            double permanent = 0;
+            for (int axis = 0; axis < D; ++axis)
+                permanent += extent[axis] * weight_[axis];
+            boxBound_ = kBound * permanent + exact_detail::kUnderflowSlack;
+        }
+
         /// orientation(through..., q), exact; height is det in doubles (its sign may be wrong
         /// where the filter did not decide), for ranking points by distance.
         CGAL::Orientation side(const CgalPoint<D> &q, double &height) const
         {
             const std::array<double, D> v = offset(q);
+            height = dot(v);
+            // Infinite until boundBy, and NaN fails both: then the per-query bound decides.
+            if (height > boxBound_)
+                return CGAL::POSITIVE;
+            if (height < -boxBound_)
+                return CGAL::NEGATIVE;
             double permanent = 0;
             for (int axis = 0; axis < D; ++axis)
                 permanent += std::abs(v[axis]) * weight_[axis];
-            height = dot(v);
             const double bound = kBound * permanent + exact_detail::kUnderflowSlack;
             if (height > bound)
                 return CGAL::POSITIVE;
@@ -108,7 +134,8 @@ namespace aoctomap::geometry_detail
                 return orientation(through_[0], through_[1], through_[2], q);
         }
 
-        std::array<CgalPoint<D>, D> through_{};
-        std::array<double, D> normal_{}, weight_{};
+        std::array<CgalPoint<D>, D> through_;
+        std::array<double, D> normal_, weight_;
+        double boxBound_;
     };
 }  // namespace aoctomap::geometry_detail
