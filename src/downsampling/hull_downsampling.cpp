@@ -38,6 +38,7 @@ namespace aoctomap
             std::array<std::vector<std::size_t>, (1 << D)> groupPositions;
             geometry_detail::HullScratch hull;
             std::vector<std::size_t> vertices, kept;
+            std::vector<char> keptMark;  // by position among the distinct points
             std::vector<CgalPoint<D>> keptPoints;
             TriangleMesh leafMesh;
         };
@@ -140,16 +141,20 @@ namespace aoctomap
                 scratch.groupPositions[group].push_back(i);
             }
 
-            // Step 4: the hull vertices of every group.
+            // Step 4: the hull vertices of every group, marked, then read in order (a pass over
+            // the leaf's points costs less than sorting what the groups keep).
+            scratch.keptMark.assign(n, 0);
             for (int g = 0; g < (1 << D); ++g)
             {
                 if (scratch.groupPoints[g].empty())
                     continue;
                 geometry_detail::extremePositions(scratch.groupPoints[g], scratch.hull, scratch.vertices);
                 for (std::size_t vertex : scratch.vertices)
-                    scratch.kept.push_back(inputPosition(scratch.groupPositions[g][vertex]));
+                    scratch.keptMark[scratch.groupPositions[g][vertex]] = 1;
             }
-            std::sort(scratch.kept.begin(), scratch.kept.end());
+            for (std::size_t i = 0; i < n; ++i)
+                if (scratch.keptMark[i] != 0)
+                    scratch.kept.push_back(inputPosition(i));
         }
 
         /// Leaves per task: enough work to amortise scheduling, and a fixed cut so that the output
@@ -235,7 +240,10 @@ namespace aoctomap
                 const std::size_t first = out.kept.size();
                 for (std::size_t position : scratch.kept)
                     out.kept.push_back(inputIndex[position]);
-                std::sort(out.kept.begin() + static_cast<std::ptrdiff_t>(first), out.kept.end());
+                // A tree as built holds each leaf's points in input order; updates may not.
+                const auto leafKept = out.kept.begin() + static_cast<std::ptrdiff_t>(first);
+                if (!std::is_sorted(leafKept, out.kept.end()))
+                    std::sort(leafKept, out.kept.end());
                 if constexpr (D == 3)
                     if (options.meshes)
                         appendLeafMesh(points, scratch, out.mesh);
