@@ -60,13 +60,7 @@ namespace aoctomap::geometry_detail
         /// Promises that the plane's points and every q asked about lie in an axis-aligned box
         /// whose sides are extent, each the rounded difference of the box's bounds on that axis
         /// (see the top of the file).
-        void boundBy(const std::array<double, D> &extent)
-        {
-            double permanent = 0;
-            for (int axis = 0; axis < D; ++axis)
-                permanent += extent[axis] * weight_[axis];
-            boxBound_ = kBound * permanent + exact_detail::kUnderflowSlack;
-        }
+        void boundBy(const std::array<double, D> &extent) { boxBound_ = filterBound(extent); }
 
         /// orientation(through..., q), exact; height is det in doubles (its sign may be wrong
         /// where the filter did not decide), for ranking points by distance.
@@ -79,10 +73,10 @@ namespace aoctomap::geometry_detail
                 return CGAL::POSITIVE;
             if (height < -boxBound_)
                 return CGAL::NEGATIVE;
-            double permanent = 0;
+            std::array<double, D> magnitude;
             for (int axis = 0; axis < D; ++axis)
-                permanent += std::abs(v[axis]) * weight_[axis];
-            const double bound = kBound * permanent + exact_detail::kUnderflowSlack;
+                magnitude[axis] = std::abs(v[axis]);
+            const double bound = filterBound(magnitude);
             if (height > bound)
                 return CGAL::POSITIVE;
             if (height < -bound)
@@ -102,6 +96,17 @@ namespace aoctomap::geometry_detail
 
     private:
         static constexpr double kBound = D == 2 ? 3.34e-16 : 7.78e-16;  // 3.3307e-16, 7.7716e-16
+
+        /// The filter's bound for offsets of at most these magnitudes: kBound times the
+        /// permanent. One formula for the box and for a query, so that rounding, monotone in each
+        /// term, keeps the box's bound above every query's.
+        double filterBound(const std::array<double, D> &magnitude) const
+        {
+            double permanent = 0;
+            for (int axis = 0; axis < D; ++axis)
+                permanent += magnitude[axis] * weight_[axis];
+            return kBound * permanent + exact_detail::kUnderflowSlack;
+        }
 
         /// q - through[0], the row the determinant is expanded along.
         std::array<double, D> offset(const CgalPoint<D> &q) const
